@@ -1,0 +1,187 @@
+//! PyO3 bindings of graspcore-core. No algorithm lives here: each function extracts read-only
+//! numpy arrays, runs the core with the GIL released (`py.detach`) inside a panic guard, and
+//! converts the core's error enum into Python exceptions. Validation with argument names
+//! happens in the Python package; the core re-checks what it relies on.
+
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray2};
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+
+use graspcore_core as core;
+
+mod screw;
+
+/// Converts a core error into a Python exception.
+fn to_py(err: core::Error) -> PyErr {
+    match err {
+        core::Error::InvalidInput { .. } | core::Error::TooLarge(_) => {
+            PyValueError::new_err(err.to_string())
+        }
+        core::Error::Numerical(_) => PyRuntimeError::new_err(err.to_string()),
+    }
+}
+
+/// Runs `work` without the GIL; a panic becomes a `RuntimeError`, never an abort.
+pub(crate) fn detached<T, F>(py: Python<'_>, work: F) -> PyResult<T>
+where
+    T: Send,
+    F: FnOnce() -> core::Result<T> + Send,
+{
+    let outcome = py.detach(|| catch_unwind(AssertUnwindSafe(work)));
+    match outcome {
+        Ok(result) => result.map_err(to_py),
+        Err(panic) => {
+            let msg = panic
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| panic.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".into());
+            Err(PyRuntimeError::new_err(format!(
+                "graspcore internal error (please report): {msg}"
+            )))
+        }
+    }
+}
+
+/// A C-contiguous copy of a 2-D array as (rows, cols, data).
+pub(crate) fn rows_of(a: &PyReadonlyArray2<'_, f64>) -> (usize, usize, Vec<f64>) {
+    let view = a.as_array();
+    let (r, c) = view.dim();
+    (r, c, view.iter().copied().collect())
+}
+
+pub(crate) fn matrix<'py>(
+    py: Python<'py>,
+    data: Vec<f64>,
+    cols: usize,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let rows = if cols == 0 { 0 } else { data.len() / cols };
+    let flat = data.into_pyarray(py);
+    Ok(flat.reshape([rows, cols])?)
+}
+
+fn system(
+    unisense: &PyReadonlyArray2<'_, f64>,
+    bisense: &PyReadonlyArray2<'_, f64>,
+) -> PyResult<core::WrenchSystem> {
+    let (_, d, uni) = rows_of(unisense);
+    let (kb, db, bi) = rows_of(bisense);
+    if kb > 0 && db != d {
+        return Err(PyValueError::new_err(
+            "bisense: must have as many columns as unisense",
+        ));
+    }
+    core::WrenchSystem::new(d, bi, uni).map_err(to_py)
+}
+
+type ContactOut<'py> = (
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray1<i64>>,
+);
+
+/// Wrench system of contacts: returns (bisense, unisense, contact).
+#[pyfunction]
+#[pyo3(signature = (points, normals, model, mu, edges, torsion, center, torque_scale))]
+#[allow(clippy::too_many_arguments)]
+fn contact_wrenches<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArray2<'py, f64>,
+    normals: PyReadonlyArray2<'py, f64>,
+    model: &str,
+    mu: f64,
+    edges: usize,
+    torsion: f64,
+    center: Vec<f64>,
+    torque_scale: f64,
+) -> PyResult<ContactOut<'py>> {
+    let model = match model {
+        "frictionless" => core::ContactModel::Frictionless,
+        "friction" => core::ContactModel::Friction { mu, edges },
+        "soft" => core::ContactModel::Soft { mu, edges, torsion },
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "model: unknown contact model {other:?}; expected 'frictionless', 'friction' or 'soft'"
+            )))
+        }
+    };
+    let (_, s, p) = rows_of(&points);
+    let (_, _, n) = rows_of(&normals);
+    let cw = detached(py, || {
+        core::contact_wrenches(&p, &n, s, model, &center, torque_scale)
+    })?;
+    let d = cw.system.dim();
+    let contact: Vec<i64> = cw.contact.iter().map(|&c| c as i64).collect();
+    Ok((
+        matrix(py, cw.system.bisense().to_vec(), d)?,
+        matrix(py, cw.system.unisense().to_vec(), d)?,
+        contact.into_pyarray(py),
+    ))
+}
+
+type ClosureOut<'py> = (
+    bool,
+    Option<Bound<'py, PyArray1<f64>>>,
+    Option<Bound<'py, PyArray1<f64>>>,
+);
+
+/// Force/torque closure: (closed, internal_force or None, escape_twist or None).
+#[pyfunction]
+fn closure<'py>(
+    py: Python<'py>,
+    unisense: PyReadonlyArray2<'py, f64>,
+    bisense: PyReadonlyArray2<'py, f64>,
+) -> PyResult<ClosureOut<'py>> {
+    let ws = system(&unisense, &bisense)?;
+    let c = detached(py, || Ok(core::closure(&ws)))?;
+    Ok((
+        c.closed,
+        c.internal_force.map(|f| f.into_pyarray(py)),
+        c.escape_twist.map(|t| t.into_pyarray(py)),
+    ))
+}
+
+type QualityOut<'py> = (
+    f64,
+    f64,
+    bool,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<i64>>,
+    (f64, f64),
+);
+
+/// Quality of one wrench system: (value, signed, closed, direction, support, bounds).
+#[pyfunction]
+fn quality<'py>(
+    py: Python<'py>,
+    unisense: PyReadonlyArray2<'py, f64>,
+    bisense: PyReadonlyArray2<'py, f64>,
+    metric: &str,
+    method: &str,
+) -> PyResult<QualityOut<'py>> {
+    let ws = system(&unisense, &bisense)?;
+    let metric = core::Metric::parse(metric).map_err(to_py)?;
+    let method = core::Method::parse(method).map_err(to_py)?;
+    let q = detached(py, || core::quality(&ws, metric, method))?;
+    let support: Vec<i64> = q.support.iter().map(|&i| i as i64).collect();
+    Ok((
+        q.value,
+        q.signed,
+        q.closed,
+        q.direction.into_pyarray(py),
+        support.into_pyarray(py),
+        q.bounds,
+    ))
+}
+
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_function(wrap_pyfunction!(contact_wrenches, m)?)?;
+    m.add_function(wrap_pyfunction!(closure, m)?)?;
+    m.add_function(wrap_pyfunction!(quality, m)?)?;
+    screw::register(m)?;
+    Ok(())
+}

@@ -1,0 +1,219 @@
+//! The paper's reference enumerations (section 7.1 (1)), generic in d and parallel with rayon.
+//!
+//! * χ_con: every d-subset of the points `±bisense ∪ unisense` spans a hyperplane; it bounds a
+//!   facet when all other points lie on one side. The residual radius is the smallest facet
+//!   offset, O(N^(d+1)) for N points.
+//! * χ_max: a facet of the zonotope `Σ [0, w_i] + Σ [-b_j, b_j]` is orthogonal to d − 1
+//!   independent generators, so the minimum of the support function over the normals of all
+//!   (d − 1)-subsets of generators is the residual radius, O(N^d).
+//!
+//! Both are the references the fast engine is tested against, and are limited to inputs whose
+//! enumeration stays below [`MAX_WORK`] elementary steps.
+
+use rayon::prelude::*;
+
+use crate::error::{Error, Result};
+use crate::linalg::{dot, hyperplane_normal, orthogonal_normal, rows, span_split};
+use crate::support::{SupportSet, Zonotope};
+use crate::tol;
+
+/// The most elementary steps (subsets × points) a reference enumeration may take.
+pub const MAX_WORK: f64 = 4e10;
+
+/// A supporting hyperplane `{x : normal·x = offset}` with the set on the side `normal·x <= offset`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Facet {
+    pub normal: Vec<f64>,
+    pub offset: f64,
+}
+
+/// Number of k-subsets of n, as a float (no overflow).
+pub fn binomial(n: usize, k: usize) -> f64 {
+    if k > n {
+        return 0.0;
+    }
+    let k = k.min(n - k);
+    (0..k).fold(1.0, |acc, i| acc * (n - i) as f64 / (i + 1) as f64)
+}
+
+fn check_work(subsets: f64, per_subset: usize, what: &str) -> Result<()> {
+    let work = subsets * per_subset as f64;
+    if work > MAX_WORK {
+        return Err(Error::TooLarge(format!(
+            "method='brute': the {what} enumeration needs about {work:.1e} steps (limit {MAX_WORK:.0e}); use method='auto'"
+        )));
+    }
+    Ok(())
+}
+
+/// Calls `visit` with every k-subset of `0..n` (increasing indices), in parallel over the first
+/// two indices. Returns the minimum of `visit`'s keyed results.
+fn min_over_subsets<T, F>(n: usize, k: usize, visit: F) -> Option<(f64, T)>
+where
+    T: Send,
+    F: Fn(&[usize]) -> Option<(f64, T)> + Sync,
+{
+    if k == 0 || k > n {
+        return None;
+    }
+    let better = |a: Option<(f64, T)>, b: Option<(f64, T)>| match (a, b) {
+        (None, x) | (x, None) => x,
+        (Some(x), Some(y)) => Some(if y.0 < x.0 { y } else { x }),
+    };
+    let prefixes: Vec<Vec<usize>> = if k == 1 {
+        (0..n).map(|i| vec![i]).collect()
+    } else {
+        (0..n)
+            .flat_map(|i| ((i + 1)..n).map(move |j| vec![i, j]))
+            .filter(|p| n - p[1] > k - 2)
+            .collect()
+    };
+    // Keep the reduction order fixed so that ties resolve the same whatever the worker count.
+    let results: Vec<Option<(f64, T)>> = prefixes
+        .par_iter()
+        .map(|prefix| {
+            let mut best = None;
+            let mut idx = prefix.clone();
+            let rest = k - prefix.len();
+            extend(&mut idx, rest, n, &mut |s| {
+                if let Some(r) = visit(s) {
+                    best = better(best.take(), Some(r));
+                }
+            });
+            best
+        })
+        .collect();
+    results.into_iter().fold(None, better)
+}
+
+/// Extends `idx` by `rest` more increasing indices below `n` in every way, calling `f` on each.
+fn extend(idx: &mut Vec<usize>, rest: usize, n: usize, f: &mut dyn FnMut(&[usize])) {
+    if rest == 0 {
+        f(idx);
+        return;
+    }
+    let start = idx.last().map_or(0, |&l| l + 1);
+    for i in start..=(n - rest) {
+        idx.push(i);
+        extend(idx, rest - 1, n, f);
+        idx.pop();
+    }
+}
+
+/// The facet of conv(points) with the smallest offset, by the enumeration of 7.1 (1); `None`
+/// when the points are not full-dimensional (no d-subset spans a supporting hyperplane that
+/// separates nothing).
+pub fn min_offset_facet(points: &[f64], dim: usize) -> Result<Option<Facet>> {
+    let n = points.len() / dim;
+    let scale = tol::scale(points, dim);
+    if n < dim || scale == 0.0 {
+        return Ok(None);
+    }
+    check_work(binomial(n, dim), n + dim * dim, "hull")?;
+    let side = tol::SIDE * scale;
+    let all: Vec<&[f64]> = rows(points, dim).collect();
+    let best = min_over_subsets(n, dim, |s| {
+        let pts: Vec<&[f64]> = s.iter().map(|&i| all[i]).collect();
+        let normal = hyperplane_normal(&pts, dim, scale)?;
+        let offset = dot(&normal, pts[0]);
+        let (mut lo, mut hi) = (0.0f64, 0.0f64);
+        for p in &all {
+            let v = dot(&normal, p) - offset;
+            lo = lo.min(v);
+            hi = hi.max(v);
+            if lo < -side && hi > side {
+                return None;
+            }
+        }
+        if hi <= side {
+            Some((offset, normal))
+        } else {
+            Some((-offset, normal.iter().map(|x| -x).collect()))
+        }
+    });
+    Ok(best.map(|(offset, normal)| Facet { normal, offset }))
+}
+
+/// The minimum of the zonotope's support function over the normals of all (d − 1)-subsets of
+/// generators, with the minimising normal. `None` when the generators do not span R^d.
+pub fn min_zonotope_support(
+    unisense: &[f64],
+    bisense: &[f64],
+    dim: usize,
+) -> Result<Option<Facet>> {
+    let mut gens = bisense.to_vec();
+    gens.extend_from_slice(unisense);
+    let n = gens.len() / dim;
+    let scale = tol::scale(&gens, dim);
+    if n < dim || scale == 0.0 {
+        return Ok(None);
+    }
+    if span_split(&gens, dim, scale, tol::RANK).rank < dim {
+        return Ok(None);
+    }
+    let zono = Zonotope::new(unisense, bisense, dim);
+    if dim == 1 {
+        let h_pos = zono.support_value(&[1.0]);
+        let h_neg = zono.support_value(&[-1.0]);
+        let (offset, normal) = if h_neg < h_pos {
+            (h_neg, vec![-1.0])
+        } else {
+            (h_pos, vec![1.0])
+        };
+        return Ok(Some(Facet { normal, offset }));
+    }
+    check_work(binomial(n, dim - 1), 2 * n + dim * dim, "zonotope")?;
+    let all: Vec<&[f64]> = rows(&gens, dim).collect();
+    let best = min_over_subsets(n, dim - 1, |s| {
+        let vs: Vec<&[f64]> = s.iter().map(|&i| all[i]).collect();
+        let normal = orthogonal_normal(&vs, dim, scale)?;
+        let neg: Vec<f64> = normal.iter().map(|x| -x).collect();
+        let hp = zono.support_value(&normal);
+        let hn = zono.support_value(&neg);
+        Some(if hn < hp { (hn, neg) } else { (hp, normal) })
+    });
+    Ok(best.map(|(offset, normal)| Facet { normal, offset }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cross_polytope(d: usize) -> Vec<f64> {
+        let mut pts = Vec::new();
+        for i in 0..d {
+            for s in [1.0, -1.0] {
+                let mut p = vec![0.0; d];
+                p[i] = s;
+                pts.extend(p);
+            }
+        }
+        pts
+    }
+
+    #[test]
+    fn cross_polytope_radius() {
+        for d in 2..=5 {
+            let f = min_offset_facet(&cross_polytope(d), d).unwrap().unwrap();
+            assert!((f.offset - 1.0 / (d as f64).sqrt()).abs() < 1e-12, "d={d}");
+        }
+    }
+
+    #[test]
+    fn cube_zonotope_radius() {
+        // Bisense unit axes: the zonotope is the cube [-1, 1]^d, radius 1.
+        for d in 1..=4 {
+            let f = min_zonotope_support(&[], &crate::linalg::identity(d), d)
+                .unwrap()
+                .unwrap();
+            assert!((f.offset - 1.0).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn binomials() {
+        assert_eq!(binomial(5, 2), 10.0);
+        assert_eq!(binomial(32, 6), 906192.0);
+        assert_eq!(binomial(3, 5), 0.0);
+    }
+}

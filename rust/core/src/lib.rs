@@ -1,0 +1,27 @@
+//! graspcore-core: exact grasp analysis after B. Mishra, "Grasp Metrics: Optimality and
+//! Complexity" (1995). Pure Rust; the Python bindings live in a separate crate.
+//!
+//! One module per idea of the paper:
+//! [`screw`] (A.2), [`wrench`] and [`contact`] (2), [`lp`] (fixed-dimension LP, 7.2),
+//! [`closure`] (2.1, 2.5), [`support`] (support functions of feasible wrench sets, 2.3),
+//! [`distance`] (nearest point of a convex set), [`brute`] (the enumerations of 7.1),
+//! [`metrics`] (2.3–2.5).
+
+pub mod brute;
+pub mod closure;
+pub mod contact;
+pub mod distance;
+pub mod error;
+pub mod linalg;
+pub mod lp;
+pub mod metrics;
+pub mod screw;
+pub mod support;
+pub mod tol;
+pub mod wrench;
+
+pub use closure::{closure, Closure};
+pub use contact::{contact_wrenches, ContactModel, ContactWrenches};
+pub use error::{Error, Result};
+pub use metrics::{quality, Method, Metric, Quality};
+pub use wrench::WrenchSystem;

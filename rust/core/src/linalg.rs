@@ -1,0 +1,253 @@
+//! Small dense linear algebra shared by the algorithms: dot products, rank and orthonormal
+//! bases of spans and their complements, and hyperplanes through d points.
+
+use nalgebra::{DMatrix, DVector};
+
+/// Dot product of two equally long slices.
+#[inline]
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// Euclidean norm.
+#[inline]
+pub fn norm(a: &[f64]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+/// Rows of a row-major `(len / dim, dim)` array.
+pub fn rows(data: &[f64], dim: usize) -> impl Iterator<Item = &[f64]> {
+    data.chunks_exact(dim.max(1))
+}
+
+/// An orthonormal basis of the span of some vectors in R^d, and of its orthogonal complement.
+#[derive(Debug, Clone)]
+pub struct SpanSplit {
+    /// `rank` rows of length `dim` spanning the vectors.
+    pub span: Vec<f64>,
+    /// `dim - rank` rows of length `dim` spanning the orthogonal complement.
+    pub complement: Vec<f64>,
+    pub rank: usize,
+    pub dim: usize,
+}
+
+/// Splits R^d into span(rows) and its orthogonal complement. Singular values below
+/// `rel_tol * scale` count as zero, where `scale` is given by the caller (usually the input's).
+pub fn span_split(data: &[f64], dim: usize, scale: f64, rel_tol: f64) -> SpanSplit {
+    let n = data.len() / dim.max(1);
+    if n == 0 || scale == 0.0 {
+        return SpanSplit {
+            span: Vec::new(),
+            complement: identity(dim),
+            rank: 0,
+            dim,
+        };
+    }
+    // The eigenvectors of the d x d Gram matrix would square the condition number; the SVD of
+    // the n x d matrix itself does not.
+    let m = DMatrix::from_row_slice(n, dim, data);
+    let m = if n < dim {
+        // Pad with zero rows so that the SVD returns all d right singular vectors.
+        let mut padded = DMatrix::zeros(dim, dim);
+        padded.rows_mut(0, n).copy_from(&m);
+        padded
+    } else {
+        m
+    };
+    let svd = m.svd(false, true);
+    let v_t = svd.v_t.expect("requested V^T");
+    let sv = &svd.singular_values;
+    let mut order: Vec<usize> = (0..sv.len()).collect();
+    order.sort_by(|&a, &b| sv[b].total_cmp(&sv[a]));
+    let cutoff = rel_tol * scale * (n.max(dim) as f64).sqrt();
+    let mut span = Vec::new();
+    let mut complement = Vec::new();
+    let mut rank = 0;
+    for &i in &order {
+        let row: Vec<f64> = v_t.row(i).iter().copied().collect();
+        if sv[i] > cutoff {
+            span.extend_from_slice(&row);
+            rank += 1;
+        } else {
+            complement.extend_from_slice(&row);
+        }
+    }
+    SpanSplit {
+        span,
+        complement,
+        rank,
+        dim,
+    }
+}
+
+/// The d x d identity as `d` rows.
+pub fn identity(dim: usize) -> Vec<f64> {
+    let mut out = vec![0.0; dim * dim];
+    for i in 0..dim {
+        out[i * dim + i] = 1.0;
+    }
+    out
+}
+
+/// Coordinates of each row of `data` in the orthonormal basis `basis` (rows): `data @ basis^T`.
+pub fn project_rows(data: &[f64], dim: usize, basis: &[f64]) -> Vec<f64> {
+    let k = basis.len() / dim.max(1);
+    let mut out = Vec::with_capacity(data.len() / dim.max(1) * k);
+    for r in rows(data, dim) {
+        for b in rows(basis, dim) {
+            out.push(dot(r, b));
+        }
+    }
+    out
+}
+
+/// `coords @ basis`: lifts coordinates in an orthonormal basis back to R^d.
+pub fn lift(coords: &[f64], basis: &[f64], dim: usize) -> Vec<f64> {
+    let mut out = vec![0.0; dim];
+    for (c, b) in coords.iter().zip(rows(basis, dim)) {
+        for (o, x) in out.iter_mut().zip(b) {
+            *o += c * x;
+        }
+    }
+    out
+}
+
+/// The unit normal of the hyperplane through `d` points of R^d (given as row slices), or
+/// `None` when they are affinely dependent (relative to `scale`). Gaussian elimination with
+/// full pivoting on the `(d-1) x d` matrix of differences; the normal spans its null space.
+pub fn hyperplane_normal(points: &[&[f64]], dim: usize, scale: f64) -> Option<Vec<f64>> {
+    let rows_n = dim - 1;
+    let mut m = vec![0.0; rows_n * dim];
+    for i in 0..rows_n {
+        for j in 0..dim {
+            m[i * dim + j] = points[i + 1][j] - points[0][j];
+        }
+    }
+    null_vector(&mut m, rows_n, dim, scale)
+}
+
+/// The unit vector orthogonal to `dim - 1` given vectors, or `None` if they are dependent.
+pub fn orthogonal_normal(vectors: &[&[f64]], dim: usize, scale: f64) -> Option<Vec<f64>> {
+    let rows_n = dim - 1;
+    let mut m = vec![0.0; rows_n * dim];
+    for (i, v) in vectors.iter().enumerate().take(rows_n) {
+        m[i * dim..(i + 1) * dim].copy_from_slice(v);
+    }
+    null_vector(&mut m, rows_n, dim, scale)
+}
+
+/// Null vector of a `(dim-1) x dim` row-major matrix of full row rank, by elimination with
+/// full pivoting. Consumes `m` as scratch space.
+fn null_vector(m: &mut [f64], rows_n: usize, dim: usize, scale: f64) -> Option<Vec<f64>> {
+    let mut col_perm: Vec<usize> = (0..dim).collect();
+    let tol = crate::tol::RANK * scale.max(f64::MIN_POSITIVE);
+    for k in 0..rows_n {
+        // Full pivot over the remaining submatrix.
+        let (mut pr, mut pc, mut best) = (k, k, 0.0);
+        for i in k..rows_n {
+            for j in k..dim {
+                let a = m[i * dim + col_perm[j]].abs();
+                if a > best {
+                    best = a;
+                    pr = i;
+                    pc = j;
+                }
+            }
+        }
+        if best <= tol {
+            return None;
+        }
+        if pr != k {
+            for j in 0..dim {
+                m.swap(k * dim + j, pr * dim + j);
+            }
+        }
+        col_perm.swap(k, pc);
+        let piv = m[k * dim + col_perm[k]];
+        for i in (k + 1)..rows_n {
+            let f = m[i * dim + col_perm[k]] / piv;
+            if f != 0.0 {
+                for j in k..dim {
+                    let c = col_perm[j];
+                    m[i * dim + c] -= f * m[k * dim + c];
+                }
+            }
+        }
+    }
+    // Free variable: the last permuted column, set to 1; back-substitute the pivots.
+    let mut x = vec![0.0; dim];
+    let free = col_perm[dim - 1];
+    x[free] = 1.0;
+    for k in (0..rows_n).rev() {
+        let mut s = 0.0;
+        for j in (k + 1)..dim {
+            let c = col_perm[j];
+            s += m[k * dim + c] * x[c];
+        }
+        x[col_perm[k]] = -s / m[k * dim + col_perm[k]];
+    }
+    let n = norm(&x);
+    if !n.is_finite() || n == 0.0 {
+        return None;
+    }
+    x.iter_mut().for_each(|v| *v /= n);
+    Some(x)
+}
+
+/// Least-squares solution of `a x = b` (a is `rows x cols`, row-major) by SVD.
+pub fn least_squares(a: &[f64], rows_n: usize, cols: usize, b: &[f64]) -> Vec<f64> {
+    if rows_n == 0 || cols == 0 {
+        return vec![0.0; cols];
+    }
+    let m = DMatrix::from_row_slice(rows_n, cols, a);
+    let rhs = DVector::from_column_slice(b);
+    let svd = m.svd(true, true);
+    let eps = svd.singular_values.max() * 1e-12;
+    match svd.solve(&rhs, eps) {
+        Ok(x) => x.iter().copied().collect(),
+        Err(_) => vec![0.0; cols],
+    }
+}
+
+/// Singular values of a row-major `rows x cols` matrix, largest first.
+pub fn singular_values(a: &[f64], rows_n: usize, cols: usize) -> Vec<f64> {
+    if rows_n == 0 || cols == 0 {
+        return Vec::new();
+    }
+    let m = DMatrix::from_row_slice(rows_n, cols, a);
+    let mut sv: Vec<f64> = m.singular_values().iter().copied().collect();
+    sv.sort_by(|a, b| b.total_cmp(a));
+    sv
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn normal_of_axis_points() {
+        let p: Vec<Vec<f64>> = vec![vec![1.0, 0.0, 0.0], vec![0.0, 1.0, 0.0], vec![0.0, 0.0, 1.0]];
+        let refs: Vec<&[f64]> = p.iter().map(|v| v.as_slice()).collect();
+        let n = hyperplane_normal(&refs, 3, 1.0).unwrap();
+        let s = 1.0 / 3f64.sqrt();
+        for x in n {
+            assert!((x.abs() - s).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn dependent_points_have_no_normal() {
+        let p: Vec<Vec<f64>> = vec![vec![1.0, 0.0, 0.0], vec![2.0, 0.0, 0.0], vec![3.0, 0.0, 0.0]];
+        let refs: Vec<&[f64]> = p.iter().map(|v| v.as_slice()).collect();
+        assert!(hyperplane_normal(&refs, 3, 3.0).is_none());
+    }
+
+    #[test]
+    fn span_split_of_a_plane() {
+        let data = [1.0, 0.0, 0.0, 0.0, 2.0, 0.0, 1.0, 1.0, 0.0];
+        let s = span_split(&data, 3, 2.0, 1e-10);
+        assert_eq!(s.rank, 2);
+        assert_eq!(s.complement.len(), 3);
+        assert!((s.complement[2].abs() - 1.0).abs() < 1e-12);
+    }
+}

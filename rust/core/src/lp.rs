@@ -1,0 +1,262 @@
+//! Fixed-dimension linear programming (paper, section 7.2): Seidel's randomized incremental
+//! algorithm, expected O(d! · m) for m constraints in d variables — linear in m for the small,
+//! fixed dimensions of grasp analysis (d <= 7).
+//!
+//! The program is `maximize c·x subject to a_i·x <= b_i, |x_j| <= bound`. The box keeps every
+//! subproblem bounded; callers choose `bound` so that it does not cut the optimum they need.
+//! Constraints are normalised (`|a_i| = 1`) so that the feasibility tolerance is a distance.
+//!
+//! Seidel's argument needs no uniqueness of the optimum: when the current optimum violates a new
+//! constraint, some optimum of the enlarged program lies on that constraint's hyperplane, and the
+//! recursion finds one there.
+
+use crate::tol;
+
+/// Outcome of a linear program.
+#[derive(Debug, Clone, PartialEq)]
+pub enum LpOutcome {
+    Optimal { x: Vec<f64>, value: f64 },
+    Infeasible,
+}
+
+#[derive(Clone)]
+struct Constraint {
+    a: Vec<f64>,
+    b: f64,
+}
+
+/// A small deterministic generator (SplitMix64) for the random constraint order.
+pub struct SplitMix(u64);
+
+impl SplitMix {
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in `0..n` (n > 0).
+    pub fn below(&mut self, n: usize) -> usize {
+        (self.next_u64() % n as u64) as usize
+    }
+    /// Uniform in `[0, 1)`.
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Maximises `c·x` subject to `a x <= b` (`a` row-major `(m, d)`, `d = c.len()`) and
+/// `|x_j| <= bound`. The constraint order is shuffled with `seed`; the result is deterministic
+/// for a given seed.
+pub fn maximize(c: &[f64], a: &[f64], b: &[f64], bound: f64, seed: u64) -> LpOutcome {
+    let d = c.len();
+    let eps = tol::LP * bound;
+    let mut cons = Vec::with_capacity(b.len());
+    for (row, &bi) in a.chunks_exact(d.max(1)).zip(b) {
+        match normalised(row.to_vec(), bi, eps) {
+            Normalised::Keep(k) => cons.push(k),
+            Normalised::Redundant => {}
+            Normalised::Infeasible => return LpOutcome::Infeasible,
+        }
+    }
+    let mut rng = SplitMix::new(seed);
+    for i in (1..cons.len()).rev() {
+        let j = rng.below(i + 1);
+        cons.swap(i, j);
+    }
+    match solve(c, &cons, bound, eps) {
+        Some(x) => {
+            let value = crate::linalg::dot(c, &x);
+            LpOutcome::Optimal { x, value }
+        }
+        None => LpOutcome::Infeasible,
+    }
+}
+
+enum Normalised {
+    Keep(Constraint),
+    Redundant,
+    Infeasible,
+}
+
+fn normalised(mut a: Vec<f64>, b: f64, eps: f64) -> Normalised {
+    let n = crate::linalg::norm(&a);
+    if n <= 1e-14 * (1.0 + b.abs()) || n == 0.0 {
+        return if b < -eps {
+            Normalised::Infeasible
+        } else {
+            Normalised::Redundant
+        };
+    }
+    a.iter_mut().for_each(|x| *x /= n);
+    Normalised::Keep(Constraint { a, b: b / n })
+}
+
+/// The optimum of the box alone: each coordinate at the bound its objective sign prefers.
+fn box_optimum(c: &[f64], bound: f64) -> Vec<f64> {
+    c.iter()
+        .map(|&cj| {
+            if cj > 0.0 {
+                bound
+            } else if cj < 0.0 {
+                -bound
+            } else {
+                0.0
+            }
+        })
+        .collect()
+}
+
+fn solve(c: &[f64], cons: &[Constraint], bound: f64, eps: f64) -> Option<Vec<f64>> {
+    let d = c.len();
+    if d == 0 {
+        return if cons.iter().all(|h| h.b >= -eps) {
+            Some(Vec::new())
+        } else {
+            None
+        };
+    }
+    if d == 1 {
+        return solve_1d(c[0], cons, bound, eps);
+    }
+    let mut x = box_optimum(c, bound);
+    for i in 0..cons.len() {
+        let h = &cons[i];
+        if crate::linalg::dot(&h.a, &x) <= h.b + eps {
+            continue;
+        }
+        x = on_hyperplane(c, h, &cons[..i], bound, eps)?;
+    }
+    Some(x)
+}
+
+/// Optimum of `cons` and the box restricted to `h.a · x = h.b`, by eliminating the coordinate
+/// with the largest coefficient in `h.a`.
+fn on_hyperplane(
+    c: &[f64],
+    h: &Constraint,
+    cons: &[Constraint],
+    bound: f64,
+    eps: f64,
+) -> Option<Vec<f64>> {
+    let d = c.len();
+    let k = (0..d)
+        .max_by(|&i, &j| h.a[i].abs().total_cmp(&h.a[j].abs()))
+        .expect("d >= 1");
+    let ak = h.a[k];
+    // x_k = (h.b - Σ_{j≠k} h.a_j x_j) / ak
+    let reduce = |g: &[f64]| -> Vec<f64> {
+        (0..d)
+            .filter(|&j| j != k)
+            .map(|j| g[j] - g[k] * h.a[j] / ak)
+            .collect()
+    };
+    let c_sub = reduce(c);
+    let mut sub = Vec::with_capacity(cons.len() + 2);
+    // The eliminated coordinate's box, x_k <= bound and -x_k <= bound, becomes two constraints.
+    for sign in [1.0, -1.0] {
+        let mut g = vec![0.0; d];
+        g[k] = sign;
+        let a = reduce(&g);
+        let b = bound - sign * h.b / ak;
+        match normalised(a, b, eps) {
+            Normalised::Keep(kc) => sub.push(kc),
+            Normalised::Redundant => {}
+            Normalised::Infeasible => return None,
+        }
+    }
+    for g in cons {
+        let a = reduce(&g.a);
+        let b = g.b - g.a[k] * h.b / ak;
+        match normalised(a, b, eps) {
+            Normalised::Keep(kc) => sub.push(kc),
+            Normalised::Redundant => {}
+            Normalised::Infeasible => return None,
+        }
+    }
+    let y = solve(&c_sub, &sub, bound, eps)?;
+    let mut x = Vec::with_capacity(d);
+    let mut yi = y.iter();
+    for j in 0..d {
+        if j == k {
+            x.push(0.0);
+        } else {
+            x.push(*yi.next().expect("d - 1 values"));
+        }
+    }
+    let s: f64 = (0..d).filter(|&j| j != k).map(|j| h.a[j] * x[j]).sum();
+    x[k] = (h.b - s) / ak;
+    Some(x)
+}
+
+fn solve_1d(c: f64, cons: &[Constraint], bound: f64, eps: f64) -> Option<Vec<f64>> {
+    let (mut lo, mut hi) = (-bound, bound);
+    for h in cons {
+        let a = h.a[0];
+        if a > 0.0 {
+            hi = hi.min(h.b / a);
+        } else if a < 0.0 {
+            lo = lo.max(h.b / a);
+        } else if h.b < -eps {
+            return None;
+        }
+    }
+    if lo > hi + eps {
+        return None;
+    }
+    if lo > hi {
+        let mid = 0.5 * (lo + hi);
+        return Some(vec![mid]);
+    }
+    let x = if c > 0.0 {
+        hi
+    } else if c < 0.0 {
+        lo
+    } else {
+        0.0f64.clamp(lo, hi)
+    };
+    Some(vec![x])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn value(o: &LpOutcome) -> f64 {
+        match o {
+            LpOutcome::Optimal { value, .. } => *value,
+            LpOutcome::Infeasible => f64::NAN,
+        }
+    }
+
+    #[test]
+    fn triangle() {
+        // max x + y s.t. x + 2y <= 4, 3x + y <= 6, x, y >= 0
+        let a = [1.0, 2.0, 3.0, 1.0, -1.0, 0.0, 0.0, -1.0];
+        let b = [4.0, 6.0, 0.0, 0.0];
+        let o = maximize(&[1.0, 1.0], &a, &b, 100.0, 1);
+        assert!((value(&o) - 2.8).abs() < 1e-9, "{o:?}");
+    }
+
+    #[test]
+    fn infeasible() {
+        let a = [1.0, 0.0, -1.0, 0.0];
+        let b = [-1.0, -1.0];
+        assert_eq!(maximize(&[1.0, 0.0], &a, &b, 10.0, 3), LpOutcome::Infeasible);
+    }
+
+    #[test]
+    fn degenerate_cone_through_origin() {
+        // max x+y+z s.t. x,y,z <= 0 (all through the origin), box 1: optimum 0.
+        let a = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0];
+        let b = [0.0; 4];
+        for seed in 0..20 {
+            let o = maximize(&[1.0, 1.0, 1.0], &a, &b, 1.0, seed);
+            assert!(value(&o).abs() < 1e-9);
+        }
+    }
+}

@@ -1,0 +1,123 @@
+//! Support functions of feasible wrench sets (DESIGN.md, "The one seam"; paper 2.3).
+//!
+//! Every feasible wrench set G_χ is a compact convex set known through its support function
+//! `h(u) = max_{x in G} u·x` and a point attaining it. The residual radius is
+//! `r = min_{|u| = 1} h(u)` when the origin is interior, and `min_{|u|=1} h(u) = -dist(0, G)`
+//! when it is not, so one quantity serves both signs.
+
+use crate::linalg::{dot, rows};
+
+/// A compact convex set in R^d given by its support function.
+pub trait SupportSet: Sync {
+    /// The dimension d.
+    fn dim(&self) -> usize;
+    /// `h(u)`; writes a point of the set attaining it into `point` (length d).
+    fn support(&self, u: &[f64], point: &mut [f64]) -> f64;
+    /// The largest norm of a point of the set, or an upper bound of it: the scale of tolerances.
+    fn scale(&self) -> f64;
+    /// The support value alone; implementations may skip building the point.
+    fn support_value(&self, u: &[f64]) -> f64 {
+        let mut p = vec![0.0; self.dim()];
+        self.support(u, &mut p)
+    }
+}
+
+/// conv(points): the feasible set of χ_con when the points are `±bisense ∪ unisense`.
+pub struct PointHull<'a> {
+    pub points: &'a [f64],
+    pub dim: usize,
+    scale: f64,
+}
+
+impl<'a> PointHull<'a> {
+    pub fn new(points: &'a [f64], dim: usize) -> Self {
+        Self {
+            points,
+            dim,
+            scale: crate::tol::scale(points, dim),
+        }
+    }
+    /// Index of a point attaining `h(u)`.
+    pub fn argmax(&self, u: &[f64]) -> (usize, f64) {
+        let mut best = (0, f64::NEG_INFINITY);
+        for (i, p) in rows(self.points, self.dim).enumerate() {
+            let v = dot(p, u);
+            if v > best.1 {
+                best = (i, v);
+            }
+        }
+        best
+    }
+}
+
+impl SupportSet for PointHull<'_> {
+    fn dim(&self) -> usize {
+        self.dim
+    }
+    fn support(&self, u: &[f64], point: &mut [f64]) -> f64 {
+        let (i, v) = self.argmax(u);
+        point.copy_from_slice(&self.points[i * self.dim..(i + 1) * self.dim]);
+        v
+    }
+    fn scale(&self) -> f64 {
+        self.scale
+    }
+    fn support_value(&self, u: &[f64]) -> f64 {
+        self.argmax(u).1
+    }
+}
+
+/// The zonotope of χ_max: `Σ_unisense [0, w_i] + Σ_bisense [-b_j, b_j]`, with
+/// `h(u) = Σ max(0, u·w_i) + Σ |u·b_j|`.
+pub struct Zonotope<'a> {
+    pub unisense: &'a [f64],
+    pub bisense: &'a [f64],
+    pub dim: usize,
+    scale: f64,
+}
+
+impl<'a> Zonotope<'a> {
+    pub fn new(unisense: &'a [f64], bisense: &'a [f64], dim: usize) -> Self {
+        let sum = |data: &[f64]| -> f64 { rows(data, dim).map(crate::linalg::norm).sum() };
+        Self {
+            unisense,
+            bisense,
+            dim,
+            scale: sum(unisense) + sum(bisense),
+        }
+    }
+}
+
+impl SupportSet for Zonotope<'_> {
+    fn dim(&self) -> usize {
+        self.dim
+    }
+    fn support(&self, u: &[f64], point: &mut [f64]) -> f64 {
+        point.iter_mut().for_each(|x| *x = 0.0);
+        let mut h = 0.0;
+        for w in rows(self.unisense, self.dim) {
+            let v = dot(w, u);
+            if v > 0.0 {
+                h += v;
+                point.iter_mut().zip(w).for_each(|(p, x)| *p += x);
+            }
+        }
+        for b in rows(self.bisense, self.dim) {
+            let v = dot(b, u);
+            let s = if v >= 0.0 { 1.0 } else { -1.0 };
+            h += v.abs();
+            point.iter_mut().zip(b).for_each(|(p, x)| *p += s * x);
+        }
+        h
+    }
+    fn scale(&self) -> f64 {
+        self.scale
+    }
+    fn support_value(&self, u: &[f64]) -> f64 {
+        let uni: f64 = rows(self.unisense, self.dim)
+            .map(|w| dot(w, u).max(0.0))
+            .sum();
+        let bi: f64 = rows(self.bisense, self.dim).map(|b| dot(b, u).abs()).sum();
+        uni + bi
+    }
+}

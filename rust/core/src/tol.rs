@@ -1,0 +1,29 @@
+//! Numerical tolerances, in one place (DESIGN.md, "Numerics").
+//!
+//! Every tolerance is relative: it is multiplied by the scale of the input, the largest
+//! Euclidean norm of a wrench (or point), before it is compared with a distance or offset.
+
+/// Relative tolerance for "this point lies on that hyperplane" and "on the same side".
+pub const SIDE: f64 = 1e-10;
+
+/// Relative tolerance on singular values when deciding the rank of a set of vectors.
+pub const RANK: f64 = 1e-10;
+
+/// Relative tolerance below which a residual radius counts as zero (origin on the boundary).
+pub const RADIUS: f64 = 1e-10;
+
+/// Relative tolerance of the minimum-norm-point (Wolfe/GJK) iteration.
+pub const DISTANCE: f64 = 1e-12;
+
+/// Relative feasibility tolerance of the fixed-dimension LP.
+pub const LP: f64 = 1e-11;
+
+/// The scale of a set of row vectors: their largest Euclidean norm (0 for an empty set).
+pub fn scale(rows: &[f64], dim: usize) -> f64 {
+    if dim == 0 {
+        return 0.0;
+    }
+    rows.chunks_exact(dim)
+        .map(|r| r.iter().map(|x| x * x).sum::<f64>().sqrt())
+        .fold(0.0, f64::max)
+}
