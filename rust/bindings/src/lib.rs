@@ -5,7 +5,9 @@
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray2};
+use numpy::{
+    IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2, PyReadonlyArray3,
+};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 
@@ -154,17 +156,20 @@ type QualityOut<'py> = (
 
 /// Quality of one wrench system: (value, signed, closed, direction, support, bounds).
 #[pyfunction]
+#[pyo3(signature = (unisense, bisense, metric, method, task=None))]
 fn quality<'py>(
     py: Python<'py>,
     unisense: PyReadonlyArray2<'py, f64>,
     bisense: PyReadonlyArray2<'py, f64>,
     metric: &str,
     method: &str,
+    task: Option<PyReadonlyArray2<'py, f64>>,
 ) -> PyResult<QualityOut<'py>> {
     let ws = system(&unisense, &bisense)?;
     let metric = core::Metric::parse(metric).map_err(to_py)?;
     let method = core::Method::parse(method).map_err(to_py)?;
-    let q = detached(py, || core::quality(&ws, metric, method))?;
+    let task = task.map(|t| rows_of(&t).2);
+    let q = detached(py, || core::quality(&ws, metric, method, task.as_deref()))?;
     let support: Vec<i64> = q.support.iter().map(|&i| i as i64).collect();
     Ok((
         q.value,
@@ -176,12 +181,56 @@ fn quality<'py>(
     ))
 }
 
+/// Quality values of a dense batch `(B, n, d)` with optional bisense `(B, k, d)`.
+#[pyfunction]
+#[pyo3(signature = (wrenches, bisense, metric, method, workers=None))]
+fn quality_batch_dense<'py>(
+    py: Python<'py>,
+    wrenches: PyReadonlyArray3<'py, f64>,
+    bisense: PyReadonlyArray3<'py, f64>,
+    metric: &str,
+    method: &str,
+    workers: Option<usize>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let metric = core::Metric::parse(metric).map_err(to_py)?;
+    let method = core::Method::parse(method).map_err(to_py)?;
+    let (count, n, dim) = wrenches.as_array().dim();
+    let (_, k, _) = bisense.as_array().dim();
+    let uni = wrenches.as_slice().map_err(|_| PyValueError::new_err("wrenches: must be C-contiguous"))?;
+    let bi = bisense.as_slice().map_err(|_| PyValueError::new_err("bisense: must be C-contiguous"))?;
+    let batch = core::batch::DenseBatch { unisense: uni, bisense: bi, count, n, k, dim };
+    let values = detached(py, || core::batch::quality_dense(&batch, metric, method, workers))?;
+    Ok(values.into_pyarray(py))
+}
+
+/// Quality values of a list of (unisense, bisense) pairs of 2-D arrays.
+#[pyfunction]
+#[pyo3(signature = (systems, metric, method, workers=None))]
+fn quality_batch_ragged<'py>(
+    py: Python<'py>,
+    systems: Vec<(PyReadonlyArray2<'py, f64>, PyReadonlyArray2<'py, f64>)>,
+    metric: &str,
+    method: &str,
+    workers: Option<usize>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let metric = core::Metric::parse(metric).map_err(to_py)?;
+    let method = core::Method::parse(method).map_err(to_py)?;
+    let systems = systems
+        .iter()
+        .map(|(u, b)| system(u, b))
+        .collect::<PyResult<Vec<_>>>()?;
+    let values = detached(py, || core::batch::quality_many(&systems, metric, method, workers))?;
+    Ok(values.into_pyarray(py))
+}
+
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_function(wrap_pyfunction!(contact_wrenches, m)?)?;
     m.add_function(wrap_pyfunction!(closure, m)?)?;
     m.add_function(wrap_pyfunction!(quality, m)?)?;
+    m.add_function(wrap_pyfunction!(quality_batch_dense, m)?)?;
+    m.add_function(wrap_pyfunction!(quality_batch_ragged, m)?)?;
     screw::register(m)?;
     Ok(())
 }

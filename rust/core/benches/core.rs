@@ -37,13 +37,13 @@ fn benches(c: &mut Criterion) {
         b.iter(|| closure(black_box(&g)))
     });
     c.bench_function("l1 brute 4x4", |b| {
-        b.iter(|| quality(black_box(&g44), Metric::L1, Method::Brute).unwrap())
+        b.iter(|| quality(black_box(&g44), Metric::L1, Method::Brute, None).unwrap())
     });
     c.bench_function("linf brute 4x4", |b| {
-        b.iter(|| quality(black_box(&g44), Metric::Linf, Method::Brute).unwrap())
+        b.iter(|| quality(black_box(&g44), Metric::Linf, Method::Brute, None).unwrap())
     });
     c.bench_function("sigma_min 4x8", |b| {
-        b.iter(|| quality(black_box(&g48), Metric::SigmaMin, Method::Auto).unwrap())
+        b.iter(|| quality(black_box(&g48), Metric::SigmaMin, Method::Auto, None).unwrap())
     });
 }
 

@@ -20,11 +20,22 @@ use crate::tol;
 /// The most elementary steps (subsets × points) a reference enumeration may take.
 pub const MAX_WORK: f64 = 4e10;
 
-/// A supporting hyperplane `{x : normal·x = offset}` with the set on the side `normal·x <= offset`.
+/// A supporting hyperplane `{x : normal·x = offset}` with the set on the side `normal·x <= offset`,
+/// and its margin `offset - max_{t in T} normal·t` over a task set T (the offset itself when
+/// there is no task: T = {0}).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Facet {
     pub normal: Vec<f64>,
     pub offset: f64,
+    pub margin: f64,
+}
+
+/// `max_{t in task} u·t`, or 0 without a task (the origin).
+pub fn task_support(task: Option<&[f64]>, u: &[f64]) -> f64 {
+    match task {
+        None => 0.0,
+        Some(t) => rows(t, u.len()).map(|r| dot(r, u)).fold(f64::NEG_INFINITY, f64::max),
+    }
 }
 
 /// Number of k-subsets of n, as a float (no overflow).
@@ -100,10 +111,11 @@ fn extend(idx: &mut Vec<usize>, rest: usize, n: usize, f: &mut dyn FnMut(&[usize
     }
 }
 
-/// The facet of conv(points) with the smallest offset, by the enumeration of 7.1 (1); `None`
-/// when the points are not full-dimensional (no d-subset spans a supporting hyperplane that
-/// separates nothing).
-pub fn min_offset_facet(points: &[f64], dim: usize) -> Result<Option<Facet>> {
+/// The facet of conv(points) with the smallest margin over `task` (smallest offset without a
+/// task), by the enumeration of 7.1 (1); `None` when the points are not full-dimensional.
+/// Since G is the intersection of its facet half-spaces, `T ⊕ r·Ball ⊆ G` exactly when `r` is
+/// at most every facet's margin.
+pub fn min_offset_facet(points: &[f64], dim: usize, task: Option<&[f64]>) -> Result<Option<Facet>> {
     let n = points.len() / dim;
     let scale = tol::scale(points, dim);
     if n < dim || scale == 0.0 {
@@ -125,21 +137,30 @@ pub fn min_offset_facet(points: &[f64], dim: usize) -> Result<Option<Facet>> {
                 return None;
             }
         }
-        if hi <= side {
-            Some((offset, normal))
+        let (offset, normal) = if hi <= side {
+            (offset, normal)
         } else {
-            Some((-offset, normal.iter().map(|x| -x).collect()))
-        }
+            (-offset, normal.iter().map(|x| -x).collect())
+        };
+        let margin = offset - task_support(task, &normal);
+        Some((margin, (offset, normal)))
     });
-    Ok(best.map(|(offset, normal)| Facet { normal, offset }))
+    Ok(best.map(|(margin, (offset, normal))| Facet {
+        normal,
+        offset,
+        margin,
+    }))
 }
 
-/// The minimum of the zonotope's support function over the normals of all (d − 1)-subsets of
-/// generators, with the minimising normal. `None` when the generators do not span R^d.
+/// The minimum of the zonotope's support function (less the task's) over the normals of all
+/// (d − 1)-subsets of generators, with the minimising normal. The candidates include every
+/// facet normal, and no candidate goes below the true minimum, so the minimum is exact. `None`
+/// when the generators do not span R^d.
 pub fn min_zonotope_support(
     unisense: &[f64],
     bisense: &[f64],
     dim: usize,
+    task: Option<&[f64]>,
 ) -> Result<Option<Facet>> {
     let mut gens = bisense.to_vec();
     gens.extend_from_slice(unisense);
@@ -152,15 +173,22 @@ pub fn min_zonotope_support(
         return Ok(None);
     }
     let zono = Zonotope::new(unisense, bisense, dim);
+    let facet = |normal: Vec<f64>| -> (f64, Facet) {
+        let offset = zono.support_value(&normal);
+        let margin = offset - task_support(task, &normal);
+        (
+            margin,
+            Facet {
+                normal,
+                offset,
+                margin,
+            },
+        )
+    };
+    let better = |a: (f64, Facet), b: (f64, Facet)| if b.0 < a.0 { b } else { a };
     if dim == 1 {
-        let h_pos = zono.support_value(&[1.0]);
-        let h_neg = zono.support_value(&[-1.0]);
-        let (offset, normal) = if h_neg < h_pos {
-            (h_neg, vec![-1.0])
-        } else {
-            (h_pos, vec![1.0])
-        };
-        return Ok(Some(Facet { normal, offset }));
+        let best = better(facet(vec![1.0]), facet(vec![-1.0]));
+        return Ok(Some(best.1));
     }
     check_work(binomial(n, dim - 1), 2 * n + dim * dim, "zonotope")?;
     let all: Vec<&[f64]> = rows(&gens, dim).collect();
@@ -168,11 +196,9 @@ pub fn min_zonotope_support(
         let vs: Vec<&[f64]> = s.iter().map(|&i| all[i]).collect();
         let normal = orthogonal_normal(&vs, dim, scale)?;
         let neg: Vec<f64> = normal.iter().map(|x| -x).collect();
-        let hp = zono.support_value(&normal);
-        let hn = zono.support_value(&neg);
-        Some(if hn < hp { (hn, neg) } else { (hp, normal) })
+        Some(better(facet(normal), facet(neg)))
     });
-    Ok(best.map(|(offset, normal)| Facet { normal, offset }))
+    Ok(best.map(|(_, f)| f))
 }
 
 #[cfg(test)]
@@ -194,7 +220,7 @@ mod tests {
     #[test]
     fn cross_polytope_radius() {
         for d in 2..=5 {
-            let f = min_offset_facet(&cross_polytope(d), d).unwrap().unwrap();
+            let f = min_offset_facet(&cross_polytope(d), d, None).unwrap().unwrap();
             assert!((f.offset - 1.0 / (d as f64).sqrt()).abs() < 1e-12, "d={d}");
         }
     }
@@ -203,7 +229,7 @@ mod tests {
     fn cube_zonotope_radius() {
         // Bisense unit axes: the zonotope is the cube [-1, 1]^d, radius 1.
         for d in 1..=4 {
-            let f = min_zonotope_support(&[], &crate::linalg::identity(d), d)
+            let f = min_zonotope_support(&[], &crate::linalg::identity(d), d, None)
                 .unwrap()
                 .unwrap();
             assert!((f.offset - 1.0).abs() < 1e-12);

@@ -7,6 +7,7 @@
 //! [`distance`] (nearest point of a convex set), [`brute`] (the enumerations of 7.1),
 //! [`metrics`] (2.3–2.5).
 
+pub mod batch;
 pub mod brute;
 pub mod closure;
 pub mod contact;

@@ -16,7 +16,7 @@
 //! negative number; the zonotope always holds the origin (zero forces are feasible), so its
 //! signed value of a non-closure grasp is 0.
 
-use crate::brute::{min_offset_facet, min_zonotope_support};
+use crate::brute::{min_offset_facet, min_zonotope_support, task_support};
 use crate::closure::closure;
 use crate::distance::nearest_point;
 use crate::error::{invalid, Result};
@@ -106,13 +106,38 @@ impl Quality {
     }
 }
 
-/// Computes the quality of `ws` under `metric`.
-pub fn quality(ws: &WrenchSystem, metric: Metric, method: Method) -> Result<Quality> {
-    match (metric, method) {
-        (Metric::L1, Method::Auto | Method::Brute) => l1_brute(ws),
-        (Metric::Linf, Method::Auto | Method::Brute) => linf_brute(ws),
-        (Metric::SigmaMin, _) => Ok(sigma_min(ws)),
+/// Computes the quality of `ws` under `metric`. With a `task` (rows of length d), the value is
+/// the largest r with `task ⊕ r·Ball ⊆ G` (paper 2.4 (4); an offset wrench w is the task
+/// `{-w}`), and `signed` is the smallest facet margin `offset_f - max_t n_f·t`, negative when
+/// the task set leaves G; `closed` still reports force closure of the grasp.
+pub fn quality(
+    ws: &WrenchSystem,
+    metric: Metric,
+    method: Method,
+    task: Option<&[f64]>,
+) -> Result<Quality> {
+    if let Some(t) = task {
+        if t.is_empty() || t.len() % ws.dim() != 0 {
+            return Err(invalid("task", "must be a non-empty (t, d) array"));
+        }
+        if t.iter().any(|x| !x.is_finite()) {
+            return Err(invalid("task", "contains NaN or inf"));
+        }
     }
+    let mut q = match (metric, method) {
+        (Metric::L1, Method::Auto | Method::Brute) => l1_brute(ws, task)?,
+        (Metric::Linf, Method::Auto | Method::Brute) => linf_brute(ws, task)?,
+        (Metric::SigmaMin, _) => {
+            if task.is_some() {
+                return Err(invalid("task", "is not defined for metric 'sigma_min'"));
+            }
+            sigma_min(ws)
+        }
+    };
+    if task.is_some() {
+        q.closed = closure(ws).closed;
+    }
+    Ok(q)
 }
 
 /// A unit vector orthogonal to every row (rows spanning less than R^d), else `e_1`.
@@ -134,14 +159,19 @@ fn dedup_sorted(mut v: Vec<usize>) -> Vec<usize> {
 }
 
 /// χ_con by the hyperplane enumeration of 7.1 (1).
-pub fn l1_brute(ws: &WrenchSystem) -> Result<Quality> {
+pub fn l1_brute(ws: &WrenchSystem, task: Option<&[f64]>) -> Result<Quality> {
     let (pts, origin) = ws.hull_points();
-    residual_radius_brute(&pts, &origin, ws.dim())
+    residual_radius_brute(&pts, &origin, ws.dim(), task)
 }
 
 /// The residual radius of conv(points) by enumeration; `origin[i]` names the wrench behind
 /// point i in the reported support.
-pub fn residual_radius_brute(pts: &[f64], origin: &[usize], d: usize) -> Result<Quality> {
+pub fn residual_radius_brute(
+    pts: &[f64],
+    origin: &[usize],
+    d: usize,
+    task: Option<&[f64]>,
+) -> Result<Quality> {
     let scale = tol::scale(pts, d);
     if pts.is_empty() || scale == 0.0 {
         let mut e = vec![0.0; d];
@@ -154,7 +184,11 @@ pub fn residual_radius_brute(pts: &[f64], origin: &[usize], d: usize) -> Result<
         .flat_map(|p| p.iter().zip(first).map(|(a, b)| a - b).collect::<Vec<_>>())
         .collect();
     let flat = span_split(&diffs, d, scale, tol::RANK).rank < d;
-    let facet = if flat { None } else { min_offset_facet(pts, d)? };
+    let facet = if flat {
+        None
+    } else {
+        min_offset_facet(pts, d, task)?
+    };
     let signed_outside = || -> f64 {
         let np = nearest_point(&PointHull::new(pts, d));
         if np.distance <= tol::RADIUS * scale {
@@ -170,9 +204,18 @@ pub fn residual_radius_brute(pts: &[f64], origin: &[usize], d: usize) -> Result<
             u.iter_mut().for_each(|x| *x = -*x);
         }
         let direction: Vec<f64> = u.iter().map(|x| -x).collect();
+        let signed = match task {
+            None => signed_outside(),
+            Some(_) => {
+                // A flat G holds no ball; report the margin across its hyperplane.
+                let up = dot(&u, first) - task_support(task, &u);
+                let down = -dot(&u, first) - task_support(task, &direction);
+                up.min(down).min(0.0)
+            }
+        };
         return Ok(Quality::exact(
             0.0,
-            signed_outside(),
+            signed,
             direction,
             dedup_sorted(origin.to_vec()),
         ));
@@ -184,11 +227,13 @@ pub fn residual_radius_brute(pts: &[f64], origin: &[usize], d: usize) -> Result<
             .map(|(_, &o)| o)
             .collect(),
     );
-    let r = facet.offset;
+    let r = facet.margin;
     if r > tol::RADIUS * scale {
         Ok(Quality::exact(r, r, facet.normal, support))
     } else {
-        let signed = if r < -tol::RADIUS * scale {
+        let signed = if task.is_some() {
+            r.min(0.0)
+        } else if r < -tol::RADIUS * scale {
             signed_outside()
         } else {
             0.0
@@ -198,10 +243,10 @@ pub fn residual_radius_brute(pts: &[f64], origin: &[usize], d: usize) -> Result<
 }
 
 /// χ_max by the zonotope enumeration.
-pub fn linf_brute(ws: &WrenchSystem) -> Result<Quality> {
+pub fn linf_brute(ws: &WrenchSystem, task: Option<&[f64]>) -> Result<Quality> {
     let d = ws.dim();
     let scale = ws.scale();
-    let facet = min_zonotope_support(ws.unisense(), ws.bisense(), d)?;
+    let facet = min_zonotope_support(ws.unisense(), ws.bisense(), d, task)?;
     let all = ws.all_rows();
     let Some(facet) = facet else {
         return Ok(Quality::exact(
@@ -217,12 +262,14 @@ pub fn linf_brute(ws: &WrenchSystem) -> Result<Quality> {
         .filter(|(_, w)| dot(w, &facet.normal).abs() <= side)
         .map(|(i, _)| i)
         .collect();
-    let r = facet.offset;
+    let r = facet.margin;
     let zonotope_scale = rows(&all, d).map(crate::linalg::norm).sum::<f64>();
     if r > tol::RADIUS * zonotope_scale {
         Ok(Quality::exact(r, r, facet.normal, support))
     } else {
-        Ok(Quality::exact(0.0, 0.0, facet.normal, support))
+        // Without a task the zonotope holds the origin: min h = 0 exactly.
+        let signed = if task.is_some() { r.min(0.0) } else { 0.0 };
+        Ok(Quality::exact(0.0, signed, facet.normal, support))
     }
 }
 

@@ -1,0 +1,29 @@
+"""graspcore: exact, fast grasp analysis with a Rust core.
+
+Wrench systems from contacts, force/torque closure with certificates, and the grasp metrics of
+B. Mishra, "Grasp Metrics: Optimality and Complexity" (1995). See ``graspcore demo``.
+"""
+
+from __future__ import annotations
+
+from . import examples, screw
+from ._native import __version__
+from ._validate import GraspError
+from .closure import Closure, closure
+from .quality import Quality, quality, quality_batch, residual_radius
+from .wrench import WrenchSystem, contact_wrenches
+
+__all__ = [
+    "__version__",
+    "GraspError",
+    "WrenchSystem",
+    "contact_wrenches",
+    "Closure",
+    "closure",
+    "Quality",
+    "quality",
+    "quality_batch",
+    "residual_radius",
+    "screw",
+    "examples",
+]

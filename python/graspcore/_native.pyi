@@ -1,0 +1,46 @@
+"""Type stubs of the compiled module ``graspcore._native`` (PyO3 bindings of graspcore-core)."""
+
+from typing import Optional, Sequence
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+Array = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
+
+def contact_wrenches(
+    points: Array,
+    normals: Array,
+    model: str,
+    mu: float,
+    edges: int,
+    torsion: float,
+    center: Sequence[float],
+    torque_scale: float,
+) -> tuple[Array, Array, IntArray]: ...
+def closure(
+    unisense: Array, bisense: Array
+) -> tuple[bool, Optional[Array], Optional[Array]]: ...
+def quality(
+    unisense: Array,
+    bisense: Array,
+    metric: str,
+    method: str,
+    task: Optional[Array] = None,
+) -> tuple[float, float, bool, Array, IntArray, tuple[float, float]]: ...
+def quality_batch_dense(
+    wrenches: Array, bisense: Array, metric: str, method: str, workers: Optional[int] = None
+) -> Array: ...
+def quality_batch_ragged(
+    systems: Sequence[tuple[Array, Array]],
+    metric: str,
+    method: str,
+    workers: Optional[int] = None,
+) -> Array: ...
+def screw_pitch(s: Array) -> Array: ...
+def screw_magnitude(s: Array) -> Array: ...
+def screw_plucker(s: Array) -> Array: ...
+def screw_virtual_coefficient(a: Array, b: Array) -> Array: ...
+def wrench_on_twist(w: Array, t: Array) -> Array: ...

@@ -1,0 +1,96 @@
+"""Input validation shared by the public API: every bad input becomes a ``ValueError`` (a
+:class:`GraspError`) whose message names the argument."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+__all__ = ["GraspError", "as_matrix", "as_vector", "as_choice", "as_positive_int"]
+
+
+class GraspError(ValueError):
+    """Invalid input to graspcore; the message names the offending argument."""
+
+
+def _as_float(x: Any, name: str) -> np.ndarray:
+    try:
+        a = np.asarray(x, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise GraspError(f"{name}: cannot be converted to a float64 array ({exc})") from None
+    return a
+
+
+def _check_finite(a: np.ndarray, name: str) -> None:
+    if not np.all(np.isfinite(a)):
+        raise GraspError(f"{name}: contains NaN or inf")
+
+
+def as_matrix(
+    x: Any,
+    name: str,
+    *,
+    cols: int | tuple[int, ...] | None = None,
+    allow_empty: bool = True,
+    min_cols: int = 1,
+) -> np.ndarray:
+    """A C-contiguous float64 ``(rows, cols)`` array, finite, with the requested column count."""
+    a = _as_float(x, name)
+    if a.ndim == 1 and a.size == 0:
+        a = a.reshape(0, cols if isinstance(cols, int) else 0)
+    if a.ndim != 2:
+        raise GraspError(f"{name}: must be a 2-D array, got shape {a.shape}")
+    if cols is not None:
+        allowed = (cols,) if isinstance(cols, int) else cols
+        if a.shape[1] not in allowed and not (a.shape[0] == 0 and a.shape[1] == 0):
+            want = " or ".join(str(c) for c in allowed)
+            raise GraspError(f"{name}: must have {want} columns, got shape {a.shape}")
+    elif a.shape[1] < min_cols and a.shape[0] > 0:
+        raise GraspError(f"{name}: must have at least {min_cols} column(s), got shape {a.shape}")
+    if not allow_empty and a.shape[0] == 0:
+        raise GraspError(f"{name}: must not be empty")
+    _check_finite(a, name)
+    return np.ascontiguousarray(a)
+
+
+def as_vector(x: Any, name: str, *, length: int | None = None) -> np.ndarray:
+    """A finite float64 vector, optionally of a given length."""
+    a = _as_float(x, name)
+    if a.ndim != 1:
+        raise GraspError(f"{name}: must be a 1-D array, got shape {a.shape}")
+    if length is not None and a.shape[0] != length:
+        raise GraspError(f"{name}: must have length {length}, got {a.shape[0]}")
+    _check_finite(a, name)
+    return np.ascontiguousarray(a)
+
+
+def as_scalar(x: Any, name: str, *, minimum: float | None = None, strict: bool = False) -> float:
+    """A finite float, optionally bounded below (strictly or not)."""
+    try:
+        v = float(x)
+    except (TypeError, ValueError):
+        raise GraspError(f"{name}: must be a number, got {x!r}") from None
+    if not np.isfinite(v):
+        raise GraspError(f"{name}: must be finite, got {v}")
+    if minimum is not None and (v < minimum or (strict and v == minimum)):
+        op = ">" if strict else ">="
+        raise GraspError(f"{name}: must be {op} {minimum}, got {v}")
+    return v
+
+
+def as_positive_int(x: Any, name: str, *, minimum: int = 1) -> int:
+    """An integer >= ``minimum`` (bools are rejected)."""
+    if isinstance(x, bool) or not isinstance(x, (int, np.integer)):
+        raise GraspError(f"{name}: must be an integer, got {x!r}")
+    if x < minimum:
+        raise GraspError(f"{name}: must be at least {minimum}, got {x}")
+    return int(x)
+
+
+def as_choice(x: Any, name: str, choices: tuple[str, ...]) -> str:
+    """One of the given strings."""
+    if not isinstance(x, str) or x not in choices:
+        listed = ", ".join(repr(c) for c in choices)
+        raise GraspError(f"{name}: must be one of {listed}, got {x!r}")
+    return x

@@ -1,0 +1,51 @@
+"""Force/torque closure with a certificate either way (paper, sections 2.1 and 2.5)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+
+from . import _native
+from .wrench import WrenchSystem
+
+__all__ = ["Closure", "closure"]
+
+
+@dataclass(frozen=True, eq=False)
+class Closure:
+    """Result of :func:`closure`.
+
+    ``internal_force``: when closed, ``f`` with ``ws.grip_matrix() @ f == 0`` and every unisense
+    entry ``> 0`` (normalised to ``sum(|f|) == 1``). ``escape_twist``: when not closed, a unit
+    twist ``t = (omega, v)`` (planar: ``(omega_z, v_x, v_y)``) with virtual coefficient
+    ``w ⊙ t >= 0`` for every unisense and ``== 0`` for every bisense wrench: a motion that no
+    wrench of the grasp can resist.
+    """
+
+    closed: bool
+    internal_force: Optional[np.ndarray]
+    escape_twist: Optional[np.ndarray]
+
+    def __bool__(self) -> bool:
+        return self.closed
+
+    def __repr__(self) -> str:
+        return f"Closure(closed={self.closed})"
+
+
+def _require_system(ws: object) -> WrenchSystem:
+    if not isinstance(ws, WrenchSystem):
+        raise ValueError(f"ws: must be a WrenchSystem, got {type(ws).__name__}")
+    return ws
+
+
+def closure(ws: WrenchSystem) -> Closure:
+    """Decides force/torque closure of ``ws`` exactly, by a fixed-dimension LP (Seidel)."""
+    ws = _require_system(ws)
+    closed, force, twist = _native.closure(ws.unisense, ws.bisense)
+    for a in (force, twist):
+        if a is not None:
+            a.setflags(write=False)
+    return Closure(bool(closed), force, twist)

@@ -1,0 +1,174 @@
+"""Wrench systems and contact models (paper, section 2).
+
+A wrench system holds ``k`` bisense wrenches (applicable in either sense: sticky contacts) and
+``n`` unisense wrenches (applicable only positively: frictionless contacts, friction-cone edges).
+The grip matrix has the bisense wrenches as its first ``k`` columns.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from . import _native
+from ._validate import GraspError, as_choice, as_matrix, as_positive_int, as_scalar, as_vector
+
+__all__ = ["WrenchSystem", "contact_wrenches"]
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    a = np.array(a, dtype=a.dtype, copy=True)
+    a.setflags(write=False)
+    return a
+
+
+class WrenchSystem:
+    """A grasp's wrenches: ``unisense`` ``(n, d)``, ``bisense`` ``(k, d)`` and the ``contact``
+    index of every wrench (bisense first, then unisense, as in the grip matrix).
+
+    Instances are immutable and picklable.
+    """
+
+    __slots__ = ("_unisense", "_bisense", "_contact")
+
+    def __init__(self, unisense: Any, bisense: Any = None, contact: Any = None) -> None:
+        uni = as_matrix(unisense, "unisense")
+        if uni.shape[1] == 0 and bisense is None:
+            raise GraspError("unisense: wrench dimension d must be at least 1")
+        d = uni.shape[1]
+        if bisense is None:
+            bi = np.zeros((0, d))
+        else:
+            bi = as_matrix(bisense, "bisense")
+            if uni.shape[0] == 0 and uni.shape[1] == 0:
+                d = bi.shape[1]
+                uni = np.zeros((0, d))
+            if bi.shape[0] == 0:
+                bi = np.zeros((0, d))
+            if bi.shape[1] != d:
+                raise GraspError(
+                    f"bisense: must have {d} columns like unisense, got shape {bi.shape}"
+                )
+        if d < 1:
+            raise GraspError("unisense: wrench dimension d must be at least 1")
+        total = bi.shape[0] + uni.shape[0]
+        if contact is None:
+            con = np.arange(total, dtype=np.int64)
+        else:
+            con = np.asarray(contact)
+            if con.ndim != 1 or con.shape[0] != total:
+                raise GraspError(
+                    f"contact: must be a 1-D array of length k + n = {total}, got shape {con.shape}"
+                )
+            if con.size and not np.issubdtype(con.dtype, np.integer):
+                if not np.all(np.equal(np.mod(con, 1), 0)):
+                    raise GraspError("contact: must hold integers")
+            con = con.astype(np.int64)
+            if con.size and con.min() < 0:
+                raise GraspError("contact: indices must be >= 0")
+        object.__setattr__(self, "_unisense", _frozen(uni))
+        object.__setattr__(self, "_bisense", _frozen(bi))
+        object.__setattr__(self, "_contact", _frozen(con))
+
+    @property
+    def unisense(self) -> np.ndarray:
+        """``(n, d)`` unisense wrenches (read-only)."""
+        return self._unisense
+
+    @property
+    def bisense(self) -> np.ndarray:
+        """``(k, d)`` bisense wrenches (read-only)."""
+        return self._bisense
+
+    @property
+    def contact(self) -> np.ndarray:
+        """``(k + n,)`` contact index of each wrench, bisense first (read-only)."""
+        return self._contact
+
+    @property
+    def dim(self) -> int:
+        """The wrench dimension d."""
+        return int(self._unisense.shape[1])
+
+    def __len__(self) -> int:
+        return int(self._bisense.shape[0] + self._unisense.shape[0])
+
+    def grip_matrix(self) -> np.ndarray:
+        """The ``(d, k + n)`` grip matrix: bisense columns first."""
+        return np.concatenate([self._bisense, self._unisense], axis=0).T.copy()
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError("WrenchSystem is immutable")
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (WrenchSystem, (self._unisense, self._bisense, self._contact))
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, WrenchSystem):
+            return NotImplemented
+        return (
+            np.array_equal(self._unisense, other._unisense)
+            and np.array_equal(self._bisense, other._bisense)
+            and np.array_equal(self._contact, other._contact)
+        )
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def __repr__(self) -> str:
+        return (
+            f"WrenchSystem(d={self.dim}, unisense={self._unisense.shape[0]}, "
+            f"bisense={self._bisense.shape[0]})"
+        )
+
+
+def contact_wrenches(
+    points: Any,
+    normals: Any,
+    *,
+    model: str = "frictionless",
+    mu: float = 0.5,
+    edges: int = 8,
+    torsion: float = 0.0,
+    center: Any = None,
+    torque_scale: float = 1.0,
+) -> WrenchSystem:
+    """The wrench system of point contacts.
+
+    Parameters
+    ----------
+    points, normals:
+        ``(m, 3)`` contact points and inward normals of a 3-D object (wrenches in R^6), or
+        ``(m, 2)`` for a planar object (wrenches ``(fx, fy, tz)`` in R^3). Normals are
+        normalised; a zero normal is an error.
+    model:
+        ``"frictionless"``: one unisense wrench per contact. ``"friction"``: Coulomb point
+        contact, the cone of half-angle ``atan(mu)`` linearised by ``edges`` unit edge forces
+        (planar: the cone's two edges). ``"soft"``: friction plus torsional friction
+        ``|tau_n| <= torsion * f_n`` about the normal, linearised as ``2 * edges`` unisense
+        wrenches (3-D only).
+    center:
+        Torque origin (default: the coordinate origin; pass the centre of mass).
+    torque_scale:
+        Torques are divided by it (a characteristic length of the object).
+    """
+    model = as_choice(model, "model", ("frictionless", "friction", "soft"))
+    pts = as_matrix(points, "points", cols=(2, 3), allow_empty=False)
+    nrm = as_matrix(normals, "normals", cols=(2, 3))
+    if nrm.shape != pts.shape:
+        raise GraspError(f"normals: must have the shape of points {pts.shape}, got {nrm.shape}")
+    norms = np.linalg.norm(nrm, axis=1)
+    if np.any(norms == 0.0):
+        raise GraspError(f"normals: normal {int(np.argmin(norms))} is zero")
+    mu = as_scalar(mu, "mu", minimum=0.0)
+    edges = as_positive_int(edges, "edges", minimum=1)
+    if model != "frictionless" and pts.shape[1] == 3 and edges < 3:
+        raise GraspError(f"edges: must be at least 3 for a 3-D friction cone, got {edges}")
+    torsion = as_scalar(torsion, "torsion", minimum=0.0)
+    torque_scale = as_scalar(torque_scale, "torque_scale", minimum=0.0, strict=True)
+    s = pts.shape[1]
+    c = np.zeros(s) if center is None else as_vector(center, "center", length=s)
+    bi, uni, contact = _native.contact_wrenches(
+        pts, nrm, model, mu, edges, torsion, [float(x) for x in c], torque_scale
+    )
+    return WrenchSystem(uni, bi if bi.shape[0] else None, contact)
