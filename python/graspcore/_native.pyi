@@ -1,6 +1,6 @@
 """Type stubs of the compiled module ``graspcore._native`` (PyO3 bindings of graspcore-core)."""
 
-from typing import Optional, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 import numpy.typing as npt
@@ -20,24 +20,22 @@ def contact_wrenches(
     center: Sequence[float],
     torque_scale: float,
 ) -> tuple[Array, Array, IntArray]: ...
-def closure(
-    unisense: Array, bisense: Array
-) -> tuple[bool, Optional[Array], Optional[Array]]: ...
+def closure(unisense: Array, bisense: Array) -> tuple[bool, Array | None, Array | None]: ...
 def quality(
     unisense: Array,
     bisense: Array,
     metric: str,
     method: str,
-    task: Optional[Array] = None,
+    task: Array | None = None,
 ) -> tuple[float, float, bool, Array, IntArray, tuple[float, float]]: ...
 def quality_batch_dense(
-    wrenches: Array, bisense: Array, metric: str, method: str, workers: Optional[int] = None
+    wrenches: Array, bisense: Array, metric: str, method: str, workers: int | None = None
 ) -> Array: ...
 def quality_batch_ragged(
     systems: Sequence[tuple[Array, Array]],
     metric: str,
     method: str,
-    workers: Optional[int] = None,
+    workers: int | None = None,
 ) -> Array: ...
 def screw_pitch(s: Array) -> Array: ...
 def screw_magnitude(s: Array) -> Array: ...

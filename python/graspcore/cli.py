@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -57,12 +57,12 @@ def _demo(args: argparse.Namespace) -> int:
         f"({1e6 * (end - closed_t) / max(1, args.grasps):.1f} us/grasp)"
     )
     order = np.argsort(-values, kind="stable")[: args.top]
-    print(f"best {len(order)} grasps (l1 = Ferrari-Canny epsilon, torque scale "
-          f"{obj.characteristic_length:.4f} m):")
+    print(
+        f"best {len(order)} grasps (l1 = Ferrari-Canny epsilon, torque scale "
+        f"{obj.characteristic_length:.4f} m):"
+    )
     for rank, i in enumerate(order, 1):
-        contacts = "  ".join(
-            "(" + ", ".join(f"{x:+.3f}" for x in p) + ")" for p in pts[i]
-        )
+        contacts = "  ".join("(" + ", ".join(f"{x:+.3f}" for x in p) + ")" for p in pts[i])
         print(f"  {rank}. grasp {i:4d}  l1 = {values[i]:.5f}  contacts {contacts}")
     return 0
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Optional
 
 import numpy as np
 
@@ -25,8 +24,8 @@ class Closure:
     """
 
     closed: bool
-    internal_force: Optional[np.ndarray]
-    escape_twist: Optional[np.ndarray]
+    internal_force: np.ndarray | None
+    escape_twist: np.ndarray | None
 
     def __bool__(self) -> bool:
         return self.closed

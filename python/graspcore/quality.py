@@ -13,8 +13,9 @@ coordinates, an orthogonal map.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -83,7 +84,9 @@ def quality(
     metric = as_choice(metric, "metric", METRICS)
     method = as_choice(method, "method", METHODS)
     if groups is not None:
-        raise GraspError("groups: only the 'hybrid' metric takes groups, which is not available yet")
+        raise GraspError(
+            "groups: only the 'hybrid' metric takes groups, which is not available yet"
+        )
     d = ws.dim
     if offset is not None and task is not None:
         raise GraspError("offset: give either offset or task, not both")
@@ -141,7 +144,9 @@ def quality_batch(
     """
     metric = as_choice(metric, "metric", METRICS)
     if groups is not None:
-        raise GraspError("groups: only the 'hybrid' metric takes groups, which is not available yet")
+        raise GraspError(
+            "groups: only the 'hybrid' metric takes groups, which is not available yet"
+        )
     w = _workers(workers)
     if isinstance(wrenches, WrenchSystem):
         raise GraspError("wrenches: pass a (B, n, d) array or a sequence of WrenchSystem")

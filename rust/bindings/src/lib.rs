@@ -5,9 +5,7 @@
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use numpy::{
-    IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2, PyReadonlyArray3,
-};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2, PyReadonlyArray3};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 
@@ -59,9 +57,8 @@ pub(crate) fn matrix<'py>(
     data: Vec<f64>,
     cols: usize,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let rows = if cols == 0 { 0 } else { data.len() / cols };
-    let flat = data.into_pyarray(py);
-    Ok(flat.reshape([rows, cols])?)
+    let rows = data.len().checked_div(cols).unwrap_or(0);
+    data.into_pyarray(py).reshape([rows, cols])
 }
 
 fn system(
@@ -105,8 +102,8 @@ fn contact_wrenches<'py>(
         "soft" => core::ContactModel::Soft { mu, edges, torsion },
         other => {
             return Err(PyValueError::new_err(format!(
-                "model: unknown contact model {other:?}; expected 'frictionless', 'friction' or 'soft'"
-            )))
+            "model: unknown contact model {other:?}; expected 'frictionless', 'friction' or 'soft'"
+        )))
         }
     };
     let (_, s, p) = rows_of(&points);
@@ -196,10 +193,23 @@ fn quality_batch_dense<'py>(
     let method = core::Method::parse(method).map_err(to_py)?;
     let (count, n, dim) = wrenches.as_array().dim();
     let (_, k, _) = bisense.as_array().dim();
-    let uni = wrenches.as_slice().map_err(|_| PyValueError::new_err("wrenches: must be C-contiguous"))?;
-    let bi = bisense.as_slice().map_err(|_| PyValueError::new_err("bisense: must be C-contiguous"))?;
-    let batch = core::batch::DenseBatch { unisense: uni, bisense: bi, count, n, k, dim };
-    let values = detached(py, || core::batch::quality_dense(&batch, metric, method, workers))?;
+    let uni = wrenches
+        .as_slice()
+        .map_err(|_| PyValueError::new_err("wrenches: must be C-contiguous"))?;
+    let bi = bisense
+        .as_slice()
+        .map_err(|_| PyValueError::new_err("bisense: must be C-contiguous"))?;
+    let batch = core::batch::DenseBatch {
+        unisense: uni,
+        bisense: bi,
+        count,
+        n,
+        k,
+        dim,
+    };
+    let values = detached(py, || {
+        core::batch::quality_dense(&batch, metric, method, workers)
+    })?;
     Ok(values.into_pyarray(py))
 }
 
@@ -219,7 +229,9 @@ fn quality_batch_ragged<'py>(
         .iter()
         .map(|(u, b)| system(u, b))
         .collect::<PyResult<Vec<_>>>()?;
-    let values = detached(py, || core::batch::quality_many(&systems, metric, method, workers))?;
+    let values = detached(py, || {
+        core::batch::quality_many(&systems, metric, method, workers)
+    })?;
     Ok(values.into_pyarray(py))
 }
 

@@ -11,7 +11,9 @@ use crate::{matrix, rows_of};
 fn screws(a: &PyReadonlyArray2<'_, f64>, name: &str) -> PyResult<Vec<[f64; 6]>> {
     let (_, c, data) = rows_of(a);
     if c != 6 {
-        return Err(PyValueError::new_err(format!("{name}: must have 6 columns")));
+        return Err(PyValueError::new_err(format!(
+            "{name}: must have 6 columns"
+        )));
     }
     Ok(data
         .chunks_exact(6)
@@ -20,19 +22,28 @@ fn screws(a: &PyReadonlyArray2<'_, f64>, name: &str) -> PyResult<Vec<[f64; 6]>> 
 }
 
 #[pyfunction]
-fn screw_pitch<'py>(py: Python<'py>, s: PyReadonlyArray2<'py, f64>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+fn screw_pitch<'py>(
+    py: Python<'py>,
+    s: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let v: Vec<f64> = screws(&s, "s")?.iter().map(screw::pitch).collect();
     Ok(v.into_pyarray(py))
 }
 
 #[pyfunction]
-fn screw_magnitude<'py>(py: Python<'py>, s: PyReadonlyArray2<'py, f64>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+fn screw_magnitude<'py>(
+    py: Python<'py>,
+    s: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let v: Vec<f64> = screws(&s, "s")?.iter().map(screw::magnitude).collect();
     Ok(v.into_pyarray(py))
 }
 
 #[pyfunction]
-fn screw_plucker<'py>(py: Python<'py>, s: PyReadonlyArray2<'py, f64>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+fn screw_plucker<'py>(
+    py: Python<'py>,
+    s: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let v: Vec<f64> = screws(&s, "s")?.iter().flat_map(screw::plucker).collect();
     matrix(py, v, 6)
 }
@@ -46,7 +57,9 @@ fn screw_virtual_coefficient<'py>(
     let a = screws(&a, "a")?;
     let b = screws(&b, "b")?;
     if a.len() != b.len() && b.len() != 1 && a.len() != 1 {
-        return Err(PyValueError::new_err("b: must have as many rows as a, or one"));
+        return Err(PyValueError::new_err(
+            "b: must have as many rows as a, or one",
+        ));
     }
     let n = a.len().max(b.len());
     let v: Vec<f64> = (0..n)
@@ -64,10 +77,14 @@ fn wrench_on_twist<'py>(
     let (nw, dw, wd) = rows_of(&w);
     let (nt, dt, td) = rows_of(&t);
     if dw != dt {
-        return Err(PyValueError::new_err("twists: must have as many columns as wrenches"));
+        return Err(PyValueError::new_err(
+            "twists: must have as many columns as wrenches",
+        ));
     }
     if nw != nt && nt != 1 && nw != 1 {
-        return Err(PyValueError::new_err("twists: must have as many rows as wrenches, or one"));
+        return Err(PyValueError::new_err(
+            "twists: must have as many rows as wrenches, or one",
+        ));
     }
     let n = nw.max(nt);
     let v: Vec<f64> = (0..n)

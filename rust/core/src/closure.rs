@@ -25,6 +25,9 @@ use crate::support::PointHull;
 use crate::tol;
 use crate::wrench::WrenchSystem;
 
+/// Seed of the LP's constraint order: fixed, so results are reproducible.
+const LP_SEED: u64 = 0x0067_7261_7370;
+
 /// The closure decision and its certificate.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Closure {
@@ -71,13 +74,11 @@ pub fn closure(ws: &WrenchSystem) -> Closure {
         let t = &own.complement[..dp];
         return Closure::open(lift(t, &free, d));
     }
-    let c: Vec<f64> = (0..dp)
-        .map(|j| rows(&p, dp).map(|r| r[j]).sum())
-        .collect();
+    let c: Vec<f64> = (0..dp).map(|j| rows(&p, dp).map(|r| r[j]).sum()).collect();
     let a: Vec<f64> = p.iter().map(|x| -x).collect();
     let b = vec![0.0; p.len() / dp];
     let total: f64 = rows(&p, dp).map(norm).sum();
-    if let LpOutcome::Optimal { x, value } = maximize(&c, &a, &b, 1.0, 0x6772_6173_70) {
+    if let LpOutcome::Optimal { x, value } = maximize(&c, &a, &b, 1.0, LP_SEED) {
         if value > 1e3 * tol::LP * total {
             let y = lift(&x, &free, d);
             // Accept the escape only if it is a certificate: no unisense wrench resists it.
@@ -138,7 +139,12 @@ fn strictly_positive_combination(p: &[f64], dp: usize, c: &[f64]) -> Option<Vec<
     for _ in 0..80 {
         // conv{p_i + ε c}: the origin is in it iff -ε c is in conv{p_i}.
         let shifted: Vec<f64> = rows(p, dp)
-            .flat_map(|r| r.iter().zip(c).map(|(a, b)| a + eps * b).collect::<Vec<_>>())
+            .flat_map(|r| {
+                r.iter()
+                    .zip(c)
+                    .map(|(a, b)| a + eps * b)
+                    .collect::<Vec<_>>()
+            })
             .collect();
         let hull = PointHull::new(&shifted, dp);
         let np = nearest_point(&hull);
@@ -178,7 +184,9 @@ mod tests {
         let d = ws.dim();
         let mut r = vec![0.0; d];
         for (i, fi) in f.iter().enumerate() {
-            r.iter_mut().zip(ws.wrench(i)).for_each(|(a, b)| *a += fi * b);
+            r.iter_mut()
+                .zip(ws.wrench(i))
+                .for_each(|(a, b)| *a += fi * b);
         }
         norm(&r)
     }
@@ -217,7 +225,11 @@ mod tests {
 
     #[test]
     fn rank_deficient_is_not_closure() {
-        let w = ws(3, &[], &[1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0]);
+        let w = ws(
+            3,
+            &[],
+            &[1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0],
+        );
         let c = closure(&w);
         assert!(!c.closed);
         let t = c.escape_twist.unwrap();

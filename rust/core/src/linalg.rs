@@ -167,8 +167,7 @@ fn null_vector(m: &mut [f64], rows_n: usize, dim: usize, scale: f64) -> Option<V
         for i in (k + 1)..rows_n {
             let f = m[i * dim + col_perm[k]] / piv;
             if f != 0.0 {
-                for j in k..dim {
-                    let c = col_perm[j];
+                for &c in &col_perm[k..dim] {
                     m[i * dim + c] -= f * m[k * dim + c];
                 }
             }
@@ -180,8 +179,7 @@ fn null_vector(m: &mut [f64], rows_n: usize, dim: usize, scale: f64) -> Option<V
     x[free] = 1.0;
     for k in (0..rows_n).rev() {
         let mut s = 0.0;
-        for j in (k + 1)..dim {
-            let c = col_perm[j];
+        for &c in &col_perm[(k + 1)..dim] {
             s += m[k * dim + c] * x[c];
         }
         x[col_perm[k]] = -s / m[k * dim + col_perm[k]];
@@ -226,7 +224,11 @@ mod tests {
 
     #[test]
     fn normal_of_axis_points() {
-        let p: Vec<Vec<f64>> = vec![vec![1.0, 0.0, 0.0], vec![0.0, 1.0, 0.0], vec![0.0, 0.0, 1.0]];
+        let p: Vec<Vec<f64>> = vec![
+            vec![1.0, 0.0, 0.0],
+            vec![0.0, 1.0, 0.0],
+            vec![0.0, 0.0, 1.0],
+        ];
         let refs: Vec<&[f64]> = p.iter().map(|v| v.as_slice()).collect();
         let n = hyperplane_normal(&refs, 3, 1.0).unwrap();
         let s = 1.0 / 3f64.sqrt();
@@ -237,7 +239,11 @@ mod tests {
 
     #[test]
     fn dependent_points_have_no_normal() {
-        let p: Vec<Vec<f64>> = vec![vec![1.0, 0.0, 0.0], vec![2.0, 0.0, 0.0], vec![3.0, 0.0, 0.0]];
+        let p: Vec<Vec<f64>> = vec![
+            vec![1.0, 0.0, 0.0],
+            vec![2.0, 0.0, 0.0],
+            vec![3.0, 0.0, 0.0],
+        ];
         let refs: Vec<&[f64]> = p.iter().map(|v| v.as_slice()).collect();
         assert!(hyperplane_normal(&refs, 3, 3.0).is_none());
     }

@@ -1,0 +1,88 @@
+"""pytest-benchmark: graspcore against the tools a user would otherwise call, in one run.
+
+Run: ``pytest benches --benchmark-enable --benchmark-only --benchmark-group-by=group``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.optimize import linprog
+from scipy.spatial import ConvexHull
+
+import graspcore as gc
+from conftest import fibonacci_grasp
+
+
+def scipy_l1(ws: gc.WrenchSystem) -> float:
+    pts = np.concatenate([ws.bisense, -ws.bisense, ws.unisense])
+    return max(0.0, float(np.min(-ConvexHull(pts).equations[:, -1])))
+
+
+def scipy_closure(ws: gc.WrenchSystem) -> bool:
+    w = ws.grip_matrix()
+    d, n = w.shape
+    c = np.zeros(n + 1)
+    c[-1] = -1
+    a_ub = np.hstack([-np.eye(n), np.ones((n, 1))])
+    res = linprog(
+        c,
+        A_ub=a_ub,
+        b_ub=np.zeros(n),
+        A_eq=np.hstack([w, np.zeros((d, 1))]),
+        b_eq=np.zeros(d),
+        bounds=[(0, 1)] * n + [(None, 1)],
+        method="highs",
+    )
+    return bool(-res.fun > 1e-9) and np.linalg.matrix_rank(w) == d
+
+
+GRASPS = {"4x4": (4, 4), "4x8": (4, 8)}
+
+
+@pytest.mark.parametrize("size", list(GRASPS))
+@pytest.mark.benchmark(group="l1")
+def test_l1_scipy_convexhull(benchmark, size):
+    ws = fibonacci_grasp(*GRASPS[size])
+    r = benchmark(scipy_l1, ws)
+    assert r == pytest.approx(gc.quality(ws, "l1", method="brute").value, rel=1e-9)
+
+
+@pytest.mark.parametrize("size", list(GRASPS))
+@pytest.mark.benchmark(group="l1")
+def test_l1_graspcore_brute(benchmark, size):
+    ws = fibonacci_grasp(*GRASPS[size])
+    q = benchmark(gc.quality, ws, "l1", method="brute")
+    assert q.closed
+
+
+@pytest.mark.benchmark(group="linf")
+def test_linf_graspcore_brute_4x4(benchmark):
+    ws = fibonacci_grasp(4, 4)
+    assert benchmark(gc.quality, ws, "linf", method="brute").closed
+
+
+@pytest.mark.parametrize("size", [(4, 8), (20, 16)])
+@pytest.mark.benchmark(group="closure")
+def test_closure_scipy_linprog(benchmark, size):
+    ws = fibonacci_grasp(*size)
+    assert benchmark(scipy_closure, ws)
+
+
+@pytest.mark.parametrize("size", [(4, 8), (20, 16)])
+@pytest.mark.benchmark(group="closure")
+def test_closure_graspcore(benchmark, size):
+    ws = fibonacci_grasp(*size)
+    assert benchmark(gc.closure, ws).closed
+
+
+@pytest.mark.benchmark(group="sigma_min")
+def test_sigma_min_numpy(benchmark):
+    ws = fibonacci_grasp(4, 8)
+    benchmark(lambda: np.linalg.svd(ws.grip_matrix(), compute_uv=False).min())
+
+
+@pytest.mark.benchmark(group="sigma_min")
+def test_sigma_min_graspcore(benchmark):
+    ws = fibonacci_grasp(4, 8)
+    benchmark(gc.quality, ws, "sigma_min")

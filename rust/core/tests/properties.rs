@@ -1,0 +1,119 @@
+//! Property tests of the core against independent computations: Seidel's LP against vertex
+//! enumeration, closure against the hull enumeration, and the metric desiderata.
+
+use graspcore_core::linalg::dot;
+use graspcore_core::lp::{maximize, LpOutcome};
+use graspcore_core::metrics::{l1_brute, linf_brute};
+use graspcore_core::{closure, WrenchSystem};
+use nalgebra::{DMatrix, DVector};
+use proptest::prelude::*;
+
+/// max c·x over {a x <= b, |x| <= bound} by enumerating every vertex (d-subsets of the
+/// constraints and box faces).
+fn lp_by_vertices(c: &[f64], a: &[f64], b: &[f64], bound: f64) -> Option<f64> {
+    let d = c.len();
+    let mut rows: Vec<(Vec<f64>, f64)> = a.chunks(d).map(|r| r.to_vec()).zip(b.to_vec()).collect();
+    for j in 0..d {
+        for s in [1.0, -1.0] {
+            let mut e = vec![0.0; d];
+            e[j] = s;
+            rows.push((e, bound));
+        }
+    }
+    let m = rows.len();
+    let mut best: Option<f64> = None;
+    let mut idx: Vec<usize> = (0..d).collect();
+    loop {
+        let mat = DMatrix::from_fn(d, d, |i, j| rows[idx[i]].0[j]);
+        let rhs = DVector::from_fn(d, |i, _| rows[idx[i]].1);
+        if let Some(x) = mat.lu().solve(&rhs) {
+            let x: Vec<f64> = x.iter().copied().collect();
+            if rows.iter().all(|(r, bb)| dot(r, &x) <= bb + 1e-7) {
+                let v = dot(c, &x);
+                best = Some(best.map_or(v, |b: f64| b.max(v)));
+            }
+        }
+        // next combination
+        let mut i = d;
+        loop {
+            if i == 0 {
+                return best;
+            }
+            i -= 1;
+            if idx[i] < m - d + i {
+                idx[i] += 1;
+                for j in i + 1..d {
+                    idx[j] = idx[j - 1] + 1;
+                }
+                break;
+            }
+        }
+    }
+}
+
+fn coords(n: usize) -> impl Strategy<Value = Vec<f64>> {
+    prop::collection::vec(-5.0f64..5.0, n)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn seidel_matches_vertex_enumeration(
+        d in 2usize..4,
+        m in 1usize..9,
+        seed in any::<u64>(),
+        raw in coords(64),
+    ) {
+        let c: Vec<f64> = raw[..d].to_vec();
+        let a: Vec<f64> = raw[d..d + m * d].to_vec();
+        let b: Vec<f64> = raw[d + m * d..d + m * d + m].iter().map(|x| x.abs() - 1.0).collect();
+        let reference = lp_by_vertices(&c, &a, &b, 10.0);
+        match maximize(&c, &a, &b, 10.0, seed) {
+            LpOutcome::Optimal { value, x } => {
+                let r = reference.expect("vertex enumeration finds the optimum");
+                prop_assert!((value - r).abs() <= 1e-6 * (1.0 + r.abs()), "{value} vs {r}");
+                for (row, bb) in a.chunks(d).zip(&b) {
+                    prop_assert!(dot(row, &x) <= bb + 1e-7);
+                }
+            }
+            LpOutcome::Infeasible => prop_assert!(reference.is_none()),
+        }
+    }
+
+    #[test]
+    fn closure_agrees_with_hull_radius(
+        d in 2usize..5,
+        n in 2usize..10,
+        k in 0usize..2,
+        raw in coords(60),
+    ) {
+        let uni = raw[..n * d].to_vec();
+        let bi = raw[n * d..(n + k) * d].to_vec();
+        let ws = WrenchSystem::new(d, bi, uni).unwrap();
+        let c = closure(&ws);
+        let q = l1_brute(&ws, None).unwrap();
+        prop_assert_eq!(c.closed, q.value > 0.0);
+        if let Some(f) = c.internal_force {
+            let mut r = vec![0.0; d];
+            for (i, fi) in f.iter().enumerate() {
+                r.iter_mut().zip(ws.wrench(i)).for_each(|(a, b)| *a += fi * b);
+            }
+            prop_assert!(r.iter().all(|x| x.abs() < 1e-9));
+            prop_assert!(f[k..].iter().all(|&x| x > 0.0));
+        }
+        // r_con <= r_max <= (k + n) r_con
+        let rmax = linf_brute(&ws, None).unwrap().value;
+        prop_assert!(q.value <= rmax * (1.0 + 1e-9) + 1e-12);
+        prop_assert!(rmax <= (n + k) as f64 * q.value * (1.0 + 1e-9) + 1e-9);
+    }
+
+    #[test]
+    fn radius_scales_linearly(d in 2usize..4, n in 3usize..9, lam in 1e-6f64..1e6, raw in coords(40)) {
+        let uni = raw[..n * d].to_vec();
+        let scaled: Vec<f64> = uni.iter().map(|x| x * lam).collect();
+        let r = l1_brute(&WrenchSystem::unisense_only(d, uni).unwrap(), None).unwrap().value;
+        let rs = l1_brute(&WrenchSystem::unisense_only(d, scaled).unwrap(), None).unwrap().value;
+        prop_assert!((rs - lam * r).abs() <= 1e-9 * lam * (1.0 + r));
+    }
+}

@@ -1,0 +1,55 @@
+"""Batch scoring, the CLI, and the native module's stubs."""
+
+from __future__ import annotations
+
+import ast
+import pathlib
+
+import numpy as np
+import pytest
+
+import graspcore as gc
+from conftest import sphere_grasp
+from graspcore import _native
+from graspcore.cli import main
+
+
+def test_batch_equals_single_and_ignores_workers(rng):
+    arr = rng.normal(size=(40, 9, 3))
+    one = np.array([gc.quality(gc.WrenchSystem(a)).value for a in arr])
+    for workers in (1, 2, None):
+        np.testing.assert_array_equal(gc.quality_batch(arr, workers=workers), one)
+    ragged = [sphere_grasp(rng, int(rng.integers(2, 4)), 3) for _ in range(10)]
+    vals = gc.quality_batch(ragged, "linf")
+    np.testing.assert_array_equal(vals, [gc.quality(w, "linf").value for w in ragged])
+    np.testing.assert_array_equal(gc.quality_batch(arr, progress=True), one)
+    bi = rng.normal(size=(40, 1, 3))
+    with_bi = gc.quality_batch(arr, bisense=bi)
+    np.testing.assert_array_equal(
+        with_bi, [gc.quality(gc.WrenchSystem(a, b)).value for a, b in zip(arr, bi)]
+    )
+
+
+def test_demo_runs(capsys):
+    assert main(["demo", "--grasps", "60", "--top", "3"]) == 0
+    out = capsys.readouterr().out
+    assert "force closure" in out and "best 3 grasps" in out
+    assert main(["demo", "--object", "cylinder", "--grasps", "20"]) == 0
+
+
+def test_cli_reports_bad_arguments(capsys):
+    assert main(["demo", "--grasps", "10", "--mu", "-1"]) == 2
+    assert "mu" in capsys.readouterr().err
+
+
+def test_stubs_match_native_module():
+    stub = pathlib.Path(gc.__file__).with_name("_native.pyi")
+    tree = ast.parse(stub.read_text())
+    stubbed = {n.name for n in tree.body if isinstance(n, ast.FunctionDef)}
+    native = {n for n in dir(_native) if not n.startswith("_") and callable(getattr(_native, n))}
+    assert stubbed == native
+
+
+def test_native_errors_are_value_errors():
+    with pytest.raises(ValueError):
+        _native.quality(np.zeros((3, 2)), np.zeros((1, 5)), "l1", "auto", None)

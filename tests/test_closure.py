@@ -1,0 +1,116 @@
+"""Force/torque closure against scipy's LP, with both certificates verified."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import graspcore as gc
+from conftest import lp_closure, sphere_grasp
+from graspcore.screw import wrench_on_twist
+
+
+def check_certificate(ws: gc.WrenchSystem, c: gc.Closure) -> None:
+    scale = max(1.0, float(np.abs(np.concatenate([ws.unisense, ws.bisense])).max(initial=0)))
+    if c.closed:
+        assert c.escape_twist is None
+        f = c.internal_force
+        assert f.shape == (len(ws),)
+        k = ws.bisense.shape[0]
+        assert np.all(f[k:] > 0)
+        assert np.linalg.norm(ws.grip_matrix() @ f) <= 1e-9 * scale * np.abs(f).sum()
+    else:
+        assert c.internal_force is None
+        t = c.escape_twist
+        assert t.shape == (ws.dim,)
+        assert np.linalg.norm(t) == pytest.approx(1.0)
+        if ws.unisense.shape[0]:
+            assert np.all(wrench_on_twist(ws.unisense, t) >= -1e-9 * scale)
+        if ws.bisense.shape[0]:
+            assert np.all(np.abs(wrench_on_twist(ws.bisense, t)) <= 1e-9 * scale)
+
+
+def random_cases(seed: int, count: int):
+    rng = np.random.default_rng(seed)
+    for i in range(count):
+        kind = i % 5
+        d = int(rng.choice([2, 3, 6]))
+        if kind == 0:  # near the closure threshold: d+1 .. 2d+2 Gaussian wrenches
+            yield gc.WrenchSystem(rng.normal(size=(int(rng.integers(d, 2 * d + 3)), d)))
+        elif kind == 1:  # one-sided sets (never closure) and their perturbations
+            uni = rng.normal(size=(int(rng.integers(d, 3 * d)), d))
+            uni[:, 0] = np.abs(uni[:, 0])
+            if rng.random() < 0.5:
+                uni = np.vstack([uni, -uni[0]])
+            yield gc.WrenchSystem(uni)
+        elif kind == 2:  # bisense mixes
+            k = int(rng.integers(1, d + 1))
+            yield gc.WrenchSystem(
+                rng.normal(size=(int(rng.integers(0, 2 * d)), d)), rng.normal(size=(k, d))
+            )
+        elif kind == 3:  # rank-deficient sets: every wrench in a hyperplane
+            uni = rng.normal(size=(int(rng.integers(d + 1, 3 * d)), d))
+            uni[:, -1] = 0.0
+            yield gc.WrenchSystem(uni @ np.linalg.qr(rng.normal(size=(d, d)))[0])
+        else:  # friction-cone grasps
+            planar = bool(rng.random() < 0.5)
+            yield sphere_grasp(
+                rng,
+                int(rng.integers(1, 5)),
+                2 if planar else 4,
+                mu=float(rng.uniform(0, 1)),
+                planar=planar,
+            )
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_closure_agrees_with_linprog(seed):
+    n = 0
+    closed = 0
+    for ws in random_cases(seed, 200):
+        c = gc.closure(ws)
+        assert c.closed == lp_closure(ws.unisense, ws.bisense), ws
+        check_certificate(ws, c)
+        n += 1
+        closed += c.closed
+    assert n == 200
+    assert 30 < closed < 170
+
+
+def test_closure_agrees_with_l1_quality(rng):
+    for ws in random_cases(7, 100):
+        if len(ws) > 18:
+            continue
+        assert gc.closure(ws).closed == (gc.quality(ws, "l1").value > 0)
+
+
+def test_antipodal_two_finger_friction_grasp_of_a_sphere():
+    # Two opposite Coulomb contacts cannot resist rotation about their common axis.
+    ws = gc.contact_wrenches(
+        [[0, 0, 1.0], [0, 0, -1.0]], [[0, 0, -1.0], [0, 0, 1.0]], model="friction", mu=0.5, edges=8
+    )
+    c = gc.closure(ws)
+    assert not c.closed
+    omega = c.escape_twist[:3]
+    assert abs(abs(omega[2]) - 1.0) < 1e-9  # the escape is the rotation about z
+    # Soft fingers add torsional friction: the same grasp becomes closure.
+    soft = gc.contact_wrenches(
+        [[0, 0, 1.0], [0, 0, -1.0]],
+        [[0, 0, -1.0], [0, 0, 1.0]],
+        model="soft",
+        mu=0.5,
+        edges=8,
+        torsion=0.1,
+    )
+    sc = gc.closure(soft)
+    assert sc.closed
+    check_certificate(soft, sc)
+
+
+def test_empty_and_trivial_systems():
+    c = gc.closure(gc.WrenchSystem(np.zeros((0, 3))))
+    assert not c.closed and c.escape_twist.shape == (3,)
+    c = gc.closure(gc.WrenchSystem(np.zeros((0, 3)), np.eye(3)))
+    assert c.closed
+    c = gc.closure(gc.WrenchSystem(np.zeros((2, 3))))
+    assert not c.closed

@@ -1,0 +1,99 @@
+"""Contact models, wrench systems and screw theory."""
+
+from __future__ import annotations
+
+import pickle
+
+import numpy as np
+import pytest
+
+import graspcore as gc
+from graspcore import screw
+
+
+def test_frictionless_wrench_is_normal_and_moment():
+    p = np.array([[0.1, 0.2, 0.3]])
+    n = np.array([[0.0, 0.0, -2.0]])
+    ws = gc.contact_wrenches(p, n, center=[0.1, 0.0, 0.0], torque_scale=0.5)
+    nn = np.array([0.0, 0.0, -1.0])
+    expected = np.concatenate([nn, np.cross(p[0] - [0.1, 0, 0], nn) / 0.5])
+    np.testing.assert_allclose(ws.unisense[0], expected, atol=1e-15)
+    assert ws.contact.tolist() == [0]
+    assert ws.dim == 6
+
+
+@pytest.mark.parametrize("edges", [3, 4, 8, 16])
+def test_friction_cone_edges(edges):
+    mu = 0.7
+    ws = gc.contact_wrenches(
+        [[0, 0, 1.0], [1.0, 0, 0]],
+        [[0, 0, -1.0], [-1.0, 0, 0]],
+        model="friction",
+        mu=mu,
+        edges=edges,
+    )
+    assert ws.unisense.shape == (2 * edges, 6)
+    assert ws.contact.tolist() == [0] * edges + [1] * edges
+    forces = ws.unisense[:, :3]
+    np.testing.assert_allclose(np.linalg.norm(forces, axis=1), 1.0)
+    cos = np.concatenate([forces[:edges] @ [0, 0, -1.0], forces[edges:] @ [-1.0, 0, 0]])
+    np.testing.assert_allclose(cos, np.cos(np.arctan(mu)))
+    # Edges are spread evenly: their tangential parts sum to zero.
+    np.testing.assert_allclose(forces[:edges].sum(axis=0)[:2], 0.0, atol=1e-12)
+
+
+def test_planar_contacts():
+    ws = gc.contact_wrenches(
+        [[1.0, 0.0], [-1.0, 0.0]], [[-1.0, 0.0], [1.0, 0.0]], model="friction", mu=1.0
+    )
+    assert ws.unisense.shape == (4, 3)
+    np.testing.assert_allclose(np.abs(ws.unisense[:, 2]), np.sin(np.pi / 4))
+    fl = gc.contact_wrenches([[1.0, 0.0]], [[-1.0, 0.0]])
+    np.testing.assert_allclose(fl.unisense, [[-1.0, 0.0, 0.0]])
+
+
+def test_soft_finger_torsion():
+    ws = gc.contact_wrenches(
+        [[0, 0, 1.0]], [[0, 0, -1.0]], model="soft", mu=0.5, edges=4, torsion=0.2
+    )
+    assert ws.unisense.shape == (8, 6)
+    # Torque about the normal is +-torsion * normal force component.
+    tz = ws.unisense[:, 5] - np.cross([0, 0, 1.0], ws.unisense[:, :3])[:, 2]
+    np.testing.assert_allclose(np.abs(tz), 0.2 * np.cos(np.arctan(0.5)))
+
+
+def test_wrench_system_is_frozen_and_picklable():
+    ws = gc.WrenchSystem(np.eye(3), np.ones((1, 3)), contact=[0, 1, 1, 2])
+    assert ws.grip_matrix().shape == (3, 4)
+    np.testing.assert_array_equal(ws.grip_matrix()[:, 0], [1, 1, 1])
+    with pytest.raises(AttributeError):
+        ws.dim = 4
+    with pytest.raises(ValueError):
+        ws.unisense[0, 0] = 5.0
+    assert pickle.loads(pickle.dumps(ws)) == ws
+    assert repr(ws) == "WrenchSystem(d=3, unisense=3, bisense=1)"
+    q = gc.quality(gc.WrenchSystem(np.vstack([np.eye(3), -np.eye(3)])))
+    q2 = pickle.loads(pickle.dumps(q))
+    assert q2.value == q.value and q2.metric == "l1"
+    assert repr(q).startswith("Quality(l1=0.57735")
+    c = pickle.loads(pickle.dumps(gc.closure(ws)))
+    assert isinstance(c.closed, bool)
+    with pytest.raises(AttributeError):
+        q.value = 1.0
+
+
+def test_screw_basics():
+    w = np.array([0.0, 0.0, 1.0, 2.0, 0.0, 0.5])
+    assert screw.pitch(w) == pytest.approx(0.5)
+    assert screw.magnitude(w) == pytest.approx(1.0)
+    assert screw.pitch([0, 0, 0, 0, 0, 1.0]) == np.inf
+    np.testing.assert_allclose(screw.plucker(w), [0, 0, 1.0, 2.0, 0.0, 0.0])
+    a, b = np.arange(6.0), np.arange(6.0)[::-1]
+    assert screw.virtual_coefficient(a, b) == pytest.approx(a[:3] @ b[3:] + a[3:] @ b[:3])
+    assert screw.virtual_coefficient(a, b) == screw.virtual_coefficient(b, a)
+    force = np.array([0, 0, 1.0, 0, 0, 0])
+    assert screw.classify(force, [0, 0, 0, 0, 0, 1.0]) == "repelling"
+    assert screw.classify(force, [0, 0, 0, 0, 0, -1.0]) == "contrary"
+    assert screw.classify(force, [0, 0, 1.0, 0, 0, 0]) == "reciprocal"
+    many = screw.pitch(np.tile(w, (4, 1)))
+    assert many.shape == (4,)

@@ -1,0 +1,76 @@
+"""The paper's theorems and desiderata (2.2, 2.3) as property tests."""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
+
+import graspcore as gc
+
+finite = st.floats(-10, 10, allow_nan=False, allow_infinity=False, width=64)
+
+
+def wrench_sets(min_n=4, max_n=10, d=3):
+    return st.integers(min_n, max_n).flatmap(lambda n: arrays(np.float64, (n, d), elements=finite))
+
+
+@settings(max_examples=150, deadline=None)
+@given(wrench_sets(), st.floats(1e-3, 1e3))
+def test_scaling(w, lam):
+    """Scaling: r(λW) = λ r(W) for l1 and linf."""
+    for metric in ("l1", "linf"):
+        r = gc.quality(gc.WrenchSystem(w), metric).value
+        rs = gc.quality(gc.WrenchSystem(lam * w), metric).value
+        assert abs(rs - lam * r) <= 1e-9 * max(1.0, lam * r) + 1e-12 * lam * np.abs(w).max()
+
+
+@settings(max_examples=150, deadline=None)
+@given(wrench_sets(max_n=9), arrays(np.float64, (3,), elements=finite))
+def test_monotonicity(w, extra):
+    """Monotonicity: adding a wrench never lowers the quality."""
+    for metric in ("l1", "linf"):
+        r = gc.quality(gc.WrenchSystem(w), metric).value
+        r2 = gc.quality(gc.WrenchSystem(np.vstack([w, extra])), metric).value
+        assert r2 >= r - 1e-9 * max(1.0, np.abs(w).max())
+
+
+@settings(max_examples=150, deadline=None)
+@given(wrench_sets())
+def test_positivity_and_chain(w):
+    """Positivity (r > 0 iff closure) and r_con <= r_max <= n r_con (2.3)."""
+    ws = gc.WrenchSystem(w)
+    r1 = gc.quality(ws, "l1")
+    rinf = gc.quality(ws, "linf")
+    closed = gc.closure(ws).closed
+    scale = max(1.0, np.abs(w).max())
+    if closed:
+        assert r1.value > 0 or r1.value == 0 and abs(r1.signed) < 1e-9 * scale
+    else:
+        assert r1.value == 0.0 and rinf.value == 0.0
+    assert r1.value <= rinf.value * (1 + 1e-9) + 1e-12 * scale
+    assert rinf.value <= len(w) * r1.value * (1 + 1e-9) + 1e-9 * scale
+
+
+@settings(max_examples=100, deadline=None)
+@given(wrench_sets(), st.randoms(use_true_random=False))
+def test_order_invariance(w, rnd):
+    perm = list(range(len(w)))
+    rnd.shuffle(perm)
+    a = gc.quality(gc.WrenchSystem(w)).value
+    b = gc.quality(gc.WrenchSystem(w[perm])).value
+    assert abs(a - b) <= 1e-12 * max(1.0, np.abs(w).max())
+
+
+@settings(max_examples=100, deadline=None)
+@given(wrench_sets(min_n=2, max_n=8), arrays(np.float64, (2, 3), elements=finite))
+def test_bisense_is_both_senses(w, b):
+    """A bisense wrench is the pair ±b of unisense wrenches (2.3: G_con = conv(±b ∪ u))."""
+    with_bi = gc.quality(gc.WrenchSystem(w, b)).value
+    as_pairs = gc.quality(gc.WrenchSystem(np.vstack([w, b, -b]))).value
+    assert abs(with_bi - as_pairs) <= 1e-9 * max(1.0, np.abs(w).max(), np.abs(b).max())
+    assert (
+        gc.closure(gc.WrenchSystem(w, b)).closed
+        == gc.closure(gc.WrenchSystem(np.vstack([w, b, -b]))).closed
+    )

@@ -1,0 +1,84 @@
+"""Every bad input is a ValueError naming the argument; nothing panics."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import graspcore as gc
+
+P = np.array([[0, 0, 1.0], [0, 0, -1.0], [1.0, 0, 0]])
+N = -P
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "name"),
+    [
+        ({"points": [[np.nan, 0, 0]], "normals": [[1.0, 0, 0]]}, "points"),
+        ({"points": [[np.inf, 0, 0]], "normals": [[1.0, 0, 0]]}, "points"),
+        ({"points": [[0, 0, 0]], "normals": [[0.0, 0, 0]]}, "normals"),
+        ({"points": [[0, 0, 0]], "normals": [[1.0, 0]]}, "normals"),
+        ({"points": [[0, 0, 0, 0]], "normals": [[1.0, 0, 0, 0]]}, "points"),
+        ({"points": np.zeros((0, 3)), "normals": np.zeros((0, 3))}, "points"),
+        ({"points": P, "normals": N, "model": "friction", "mu": -0.1}, "mu"),
+        ({"points": P, "normals": N, "model": "friction", "edges": 2}, "edges"),
+        ({"points": P, "normals": N, "model": "sticky"}, "model"),
+        ({"points": P, "normals": N, "model": "soft", "torsion": -1.0}, "torsion"),
+        ({"points": P, "normals": N, "torque_scale": 0.0}, "torque_scale"),
+        ({"points": P, "normals": N, "center": [0, 0]}, "center"),
+        ({"points": [[1.0, 0.0]], "normals": [[-1.0, 0.0]], "model": "soft"}, "model"),
+    ],
+)
+def test_contact_wrenches_rejects(kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        gc.contact_wrenches(**kwargs)
+
+
+def test_wrench_system_rejects():
+    with pytest.raises(ValueError, match="unisense"):
+        gc.WrenchSystem([[np.nan, 1.0]])
+    with pytest.raises(ValueError, match="unisense"):
+        gc.WrenchSystem(np.zeros(3))
+    with pytest.raises(ValueError, match="bisense"):
+        gc.WrenchSystem(np.eye(3), np.ones((1, 2)))
+    with pytest.raises(ValueError, match="contact"):
+        gc.WrenchSystem(np.eye(3), contact=[0, 1])
+    with pytest.raises(ValueError, match="unisense"):
+        gc.WrenchSystem("abc")
+
+
+def test_quality_rejects():
+    ws = gc.WrenchSystem(np.vstack([np.eye(3), -np.eye(3)]))
+    with pytest.raises(ValueError, match="metric"):
+        gc.quality(ws, "l3")
+    with pytest.raises(ValueError, match="method"):
+        gc.quality(ws, method="fast")
+    with pytest.raises(ValueError, match="ws"):
+        gc.quality(np.eye(3))
+    with pytest.raises(ValueError, match="offset"):
+        gc.quality(ws, offset=[1.0, 2.0])
+    with pytest.raises(ValueError, match="task"):
+        gc.quality(ws, task=[[np.nan, 0, 0]])
+    with pytest.raises(ValueError, match="task"):
+        gc.quality(ws, "sigma_min", task=[[0, 0, 0.0]])
+    with pytest.raises(ValueError, match="points"):
+        gc.residual_radius([[1.0, np.inf]])
+    with pytest.raises(ValueError, match="ws"):
+        gc.closure([[1.0]])
+
+
+def test_brute_refuses_huge_inputs_instead_of_hanging():
+    big = gc.WrenchSystem(np.random.default_rng(0).normal(size=(400, 6)))
+    with pytest.raises(ValueError, match="brute"):
+        gc.quality(big, "l1", method="brute")
+
+
+def test_batch_rejects():
+    with pytest.raises(ValueError, match="wrenches"):
+        gc.quality_batch(np.zeros((3, 4)))
+    with pytest.raises(ValueError, match="workers"):
+        gc.quality_batch(np.zeros((1, 4, 3)), workers=0)
+    with pytest.raises(ValueError, match="bisense"):
+        gc.quality_batch(np.zeros((2, 4, 3)), bisense=np.zeros((1, 1, 3)))
+    with pytest.raises(ValueError, match="wrenches"):
+        gc.quality_batch(np.full((1, 4, 3), np.nan))
