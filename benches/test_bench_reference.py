@@ -11,7 +11,7 @@ from scipy.optimize import linprog
 from scipy.spatial import ConvexHull
 
 import graspcore as gc
-from conftest import fibonacci_grasp
+from bench_grasps import fibonacci_grasp
 
 
 def scipy_l1(ws: gc.WrenchSystem) -> float:

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 import graspcore as gc
-from conftest import sphere_grasp
 from graspcore import _native
 from graspcore.cli import main
+from oracles import sphere_grasp
 
 
 def test_batch_equals_single_and_ignores_workers(rng):

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 import graspcore as gc
-from conftest import lp_closure, sphere_grasp
 from graspcore.screw import wrench_on_twist
+from oracles import lp_closure, sphere_grasp
 
 
 def check_certificate(ws: gc.WrenchSystem, c: gc.Closure) -> None:

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import graspcore as gc
-from conftest import hull_radius, sphere_grasp
+from oracles import hull_radius, sphere_grasp
 
 
 def hull_points(ws: gc.WrenchSystem) -> np.ndarray:

@@ -61,6 +61,13 @@ pub(crate) fn matrix<'py>(
     data.into_pyarray(py).reshape([rows, cols])
 }
 
+fn metric_and_method(metric: &str, method: &str) -> PyResult<(core::Metric, core::Method)> {
+    Ok((
+        core::Metric::parse(metric).map_err(to_py)?,
+        core::Method::parse(method).map_err(to_py)?,
+    ))
+}
+
 fn system(
     unisense: &PyReadonlyArray2<'_, f64>,
     bisense: &PyReadonlyArray2<'_, f64>,
@@ -163,8 +170,7 @@ fn quality<'py>(
     task: Option<PyReadonlyArray2<'py, f64>>,
 ) -> PyResult<QualityOut<'py>> {
     let ws = system(&unisense, &bisense)?;
-    let metric = core::Metric::parse(metric).map_err(to_py)?;
-    let method = core::Method::parse(method).map_err(to_py)?;
+    let (metric, method) = metric_and_method(metric, method)?;
     let task = task.map(|t| rows_of(&t).2);
     let q = detached(py, || core::quality(&ws, metric, method, task.as_deref()))?;
     let support: Vec<i64> = q.support.iter().map(|&i| i as i64).collect();
@@ -189,8 +195,7 @@ fn quality_batch_dense<'py>(
     method: &str,
     workers: Option<usize>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let metric = core::Metric::parse(metric).map_err(to_py)?;
-    let method = core::Method::parse(method).map_err(to_py)?;
+    let (metric, method) = metric_and_method(metric, method)?;
     let (count, n, dim) = wrenches.as_array().dim();
     let (_, k, _) = bisense.as_array().dim();
     let uni = wrenches
@@ -223,8 +228,7 @@ fn quality_batch_ragged<'py>(
     method: &str,
     workers: Option<usize>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let metric = core::Metric::parse(metric).map_err(to_py)?;
-    let method = core::Method::parse(method).map_err(to_py)?;
+    let (metric, method) = metric_and_method(metric, method)?;
     let systems = systems
         .iter()
         .map(|(u, b)| system(u, b))

@@ -1,0 +1,52 @@
+"""Test-case generators and independent oracles (scipy) shared by the test modules."""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.optimize import linprog
+from scipy.spatial import ConvexHull, QhullError
+
+import graspcore as gc
+
+
+def hull_radius(points: np.ndarray) -> float:
+    """Residual radius of conv(points) by Qhull: min facet offset (0 if the origin is not
+    interior or the set is flat)."""
+    try:
+        hull = ConvexHull(points)
+    except QhullError:
+        return 0.0
+    r = float(np.min(-hull.equations[:, -1]))
+    return max(r, 0.0)
+
+
+def sphere_grasp(rng: np.random.Generator, m: int, edges: int, mu: float = 0.5, planar=False):
+    """``m`` random contacts on the unit sphere (circle when planar), inward normals."""
+    s = 2 if planar else 3
+    p = rng.normal(size=(m, s))
+    p /= np.linalg.norm(p, axis=1, keepdims=True)
+    return gc.contact_wrenches(p, -p, model="friction", mu=mu, edges=edges)
+
+
+def lp_closure(uni: np.ndarray, bi: np.ndarray) -> bool:
+    """Closure by scipy's LP: max s with W f = 0, s <= f_uni <= 1, |f_bi| <= 1, plus rank."""
+    d = uni.shape[1] if uni.size else bi.shape[1]
+    w = np.concatenate([bi, uni]).T
+    if w.shape[1] == 0 or np.linalg.matrix_rank(w, tol=1e-9 * max(1.0, np.abs(w).max())) < d:
+        return False
+    k, n = bi.shape[0], uni.shape[0]
+    if n == 0:
+        return True
+    # variables: f (k + n), s ; maximise s
+    c = np.zeros(k + n + 1)
+    c[-1] = -1.0
+    a_eq = np.hstack([w, np.zeros((d, 1))])
+    a_ub = np.zeros((n, k + n + 1))
+    a_ub[:, k : k + n] = -np.eye(n)
+    a_ub[:, -1] = 1.0
+    bounds = [(-1, 1)] * k + [(0, 1)] * n + [(None, 1)]
+    res = linprog(
+        c, A_ub=a_ub, b_ub=np.zeros(n), A_eq=a_eq, b_eq=np.zeros(d), bounds=bounds, method="highs"
+    )
+    assert res.status == 0, res.message
+    return bool(-res.fun > 1e-9)
