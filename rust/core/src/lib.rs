@@ -15,6 +15,7 @@ pub mod error;
 pub mod linalg;
 pub mod lp;
 pub mod metrics;
+pub mod planar;
 pub mod screw;
 pub mod support;
 pub mod tol;

@@ -1,0 +1,273 @@
+//! Sweep against brute force on random and degenerate polygons, and the variants against brute
+//! force restricted the same way.
+
+use super::*;
+use proptest::prelude::*;
+use std::f64::consts::{PI, TAU};
+
+fn opts(method: PlanarMethod) -> PlanarOptions {
+    PlanarOptions {
+        method,
+        ..Default::default()
+    }
+}
+
+fn solve(p: &[[f64; 2]], o: &PlanarOptions) -> Option<PlanarGrasp> {
+    optimal_three_finger(p, o).unwrap().into_iter().next()
+}
+
+fn rho(g: &Option<PlanarGrasp>) -> f64 {
+    g.as_ref().map_or(0.0, |g| g.rho)
+}
+
+/// Contacts on their edges, normals inward unit and concurrent at the centre, rho = formula.
+fn check_valid(p: &[[f64; 2]], g: &PlanarGrasp, metric: PlanarMetric) {
+    let n = p.len();
+    let scale = p
+        .iter()
+        .flat_map(|v| v.iter())
+        .fold(0.0f64, |m, x| m.max(x.abs()))
+        .max(1.0);
+    for i in 0..3 {
+        let (a, b) = (p[g.edges[i]], p[(g.edges[i] + 1) % n]);
+        let c = g.contacts[i];
+        let e = [b[0] - a[0], b[1] - a[1]];
+        let len2 = e[0] * e[0] + e[1] * e[1];
+        let t = ((c[0] - a[0]) * e[0] + (c[1] - a[1]) * e[1]) / len2;
+        assert!(t > 0.0 && t < 1.0, "contact off its edge: t = {t}");
+        let off = ((c[0] - a[0]) * e[1] - (c[1] - a[1]) * e[0]) / len2.sqrt();
+        assert!(
+            off.abs() < 1e-9 * scale,
+            "contact off the edge line by {off}"
+        );
+        let q = g.normals[i];
+        assert!((q[0] * q[0] + q[1] * q[1] - 1.0).abs() < 1e-12);
+        assert!((q[0] * e[0] + q[1] * e[1]).abs() < 1e-9 * len2.sqrt());
+        let d = [g.center[0] - c[0], g.center[1] - c[1]];
+        assert!(
+            (d[0] * q[1] - d[1] * q[0]).abs() < 1e-9 * scale,
+            "normal line misses centre"
+        );
+    }
+    let a = residual::alpha_max(g.normals.map(residual::angle_of));
+    assert!((metric.rho(a) - g.rho).abs() < 1e-12);
+    assert!(g.rho > 0.0);
+}
+
+fn regular(n: usize, r: f64, phase: f64) -> Vec<[f64; 2]> {
+    (0..n)
+        .map(|i| {
+            let t = phase + TAU * i as f64 / n as f64;
+            [r * t.cos(), r * t.sin()]
+        })
+        .collect()
+}
+
+fn star(radii: &[f64], jitter: &[f64]) -> Vec<[f64; 2]> {
+    let n = radii.len();
+    (0..n)
+        .map(|i| {
+            let t = TAU * (i as f64 + 0.8 * jitter[i]) / n as f64;
+            [radii[i] * t.cos(), radii[i] * t.sin()]
+        })
+        .collect()
+}
+
+fn compare(p: &[[f64; 2]]) {
+    for metric in [PlanarMetric::L1, PlanarMetric::Linf] {
+        let mut o = opts(PlanarMethod::Sweep);
+        o.metric = metric;
+        let s = solve(p, &o);
+        o.method = PlanarMethod::Brute;
+        let b = solve(p, &o);
+        assert!(
+            (rho(&s) - rho(&b)).abs() < 1e-9,
+            "sweep {} brute {} on {p:?}",
+            rho(&s),
+            rho(&b)
+        );
+        for g in s.iter().chain(b.iter()) {
+            check_valid(p, g, metric);
+        }
+    }
+}
+
+#[test]
+fn triangle_is_grasped_at_its_normals() {
+    let p = [[0.0, 0.0], [4.0, 0.0], [1.0, 3.0]];
+    let g = solve(&p, &opts(PlanarMethod::Sweep)).unwrap();
+    check_valid(&p, &g, PlanarMetric::L1);
+    compare(&p);
+    let rev: Vec<_> = p.iter().rev().copied().collect();
+    compare(&rev);
+}
+
+#[test]
+fn rectangles_l_and_combs_have_no_closure() {
+    let rect = [[0.0, 0.0], [3.0, 0.0], [3.0, 1.0], [0.0, 1.0]];
+    let l = [
+        [0.0, 0.0],
+        [2.0, 0.0],
+        [2.0, 1.0],
+        [1.0, 1.0],
+        [1.0, 2.0],
+        [0.0, 2.0],
+    ];
+    let mut comb = vec![[0.0, 0.0], [7.0, 0.0], [7.0, 3.0]];
+    for k in (0..3).rev() {
+        let x = 2.0 * k as f64 + 1.0;
+        comb.extend([[x + 1.0, 3.0], [x + 1.0, 1.0], [x, 1.0], [x, 3.0]]);
+    }
+    comb.push([0.0, 3.0]);
+    for p in [rect.to_vec(), l.to_vec(), comb] {
+        for m in [PlanarMethod::Sweep, PlanarMethod::Brute] {
+            assert!(solve(&p, &opts(m)).is_none());
+        }
+    }
+}
+
+#[test]
+fn regular_polygons_agree() {
+    for n in 3..=13 {
+        for phase in [0.0, 0.3] {
+            let p = regular(n, 1.0, phase);
+            compare(&p);
+            let g = solve(&p, &opts(PlanarMethod::Sweep));
+            // A square has no three-finger closure (any three of its normals contain an
+            // antiparallel pair); n divisible by 3 has an equilateral triple of normals.
+            assert_eq!(g.is_none(), n == 4);
+            if let Some(g) = g.filter(|_| n % 3 == 0) {
+                assert!((g.rho - 0.5).abs() < 1e-12);
+            }
+        }
+    }
+}
+
+#[test]
+fn collinear_split_edges_agree() {
+    // A triangle whose sides are split into 2 and 3 collinear edges.
+    let mut p = Vec::new();
+    let tri = [[0.0, 0.0], [6.0, 0.0], [2.0, 5.0]];
+    for i in 0..3 {
+        let (a, b) = (tri[i], tri[(i + 1) % 3]);
+        let parts = i + 1;
+        for k in 0..parts {
+            let t = k as f64 / parts as f64;
+            p.push([a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]);
+        }
+    }
+    compare(&p);
+    let whole = solve(&tri, &opts(PlanarMethod::Sweep)).unwrap();
+    let split = solve(&p, &opts(PlanarMethod::Sweep)).unwrap();
+    assert!((whole.rho - split.rho).abs() < 1e-12);
+}
+
+#[test]
+fn circular_and_center_match_restricted_brute() {
+    for n in [3, 5, 8, 12, 31] {
+        let p = regular(n, 2.0, 0.1);
+        let c = solve(&p, &opts(PlanarMethod::Circular)).unwrap();
+        let b = solve(&p, &opts(PlanarMethod::Brute)).unwrap();
+        assert!((c.rho - b.rho).abs() < 1e-12);
+        check_valid(&p, &c, PlanarMetric::L1);
+        let mut o = opts(PlanarMethod::Sweep);
+        o.center = Some([0.3, -0.2]);
+        let s = solve(&p, &o);
+        o.method = PlanarMethod::Brute;
+        let bb = solve(&p, &o);
+        assert!((rho(&s) - rho(&bb)).abs() < 1e-12);
+        if let Some(g) = s {
+            check_valid(&p, &g, PlanarMetric::L1);
+            assert!((g.center[0] - 0.3).abs() < 1e-12 && (g.center[1] + 0.2).abs() < 1e-12);
+        }
+    }
+    let l = [
+        [0.0, 0.0],
+        [2.0, 0.0],
+        [2.0, 1.0],
+        [1.0, 1.0],
+        [1.0, 2.0],
+        [0.0, 2.0],
+    ];
+    assert!(optimal_three_finger(&l, &opts(PlanarMethod::Circular)).is_err());
+}
+
+#[test]
+fn all_optimal_of_a_hexagon() {
+    let p = regular(6, 1.0, 0.0);
+    let mut o = opts(PlanarMethod::Sweep);
+    o.all_optimal = true;
+    let all = optimal_three_finger(&p, &o).unwrap();
+    o.method = PlanarMethod::Brute;
+    let reference = optimal_three_finger(&p, &o).unwrap();
+    assert_eq!(all.len(), 2);
+    assert_eq!(all, reference);
+}
+
+#[test]
+fn feasible_segments_restrict_the_brute_force() {
+    let p = [[0.0, 0.0], [4.0, 0.0], [1.0, 3.0]];
+    let mut o = opts(PlanarMethod::Sweep);
+    // Only the first tenth of every edge: the slabs no longer meet.
+    o.feasible = Some(
+        (0..3)
+            .map(|e| FeasibleSegment {
+                edge: e,
+                t0: 0.0,
+                t1: 0.1,
+            })
+            .collect(),
+    );
+    assert!(solve(&p, &o).is_none());
+    o.feasible = Some(
+        (0..3)
+            .map(|e| FeasibleSegment {
+                edge: e,
+                t0: 0.2,
+                t1: 0.9,
+            })
+            .collect(),
+    );
+    let s = solve(&p, &o).unwrap();
+    o.method = PlanarMethod::Brute;
+    let b = solve(&p, &o).unwrap();
+    assert!((s.rho - b.rho).abs() < 1e-12);
+    check_valid(&p, &s, PlanarMetric::L1);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+    #[test]
+    fn sweep_matches_brute_on_star_polygons(
+        n in 3usize..16,
+        radii in proptest::collection::vec(0.3f64..1.0, 16),
+        jitter in proptest::collection::vec(-0.5f64..0.5, 16),
+        flip in any::<bool>(),
+    ) {
+        let mut p = star(&radii[..n], &jitter[..n]);
+        if flip { p.reverse(); }
+        if polygon::Polygon::new(&p).is_ok() {
+            compare(&p);
+        }
+    }
+
+    #[test]
+    fn feasible_sweep_matches_brute(
+        n in 3usize..10,
+        radii in proptest::collection::vec(0.5f64..1.0, 10),
+        cuts in proptest::collection::vec((0.0f64..0.5, 0.5f64..1.0), 20),
+    ) {
+        let jitter = vec![0.0; n];
+        let p = star(&radii[..n], &jitter);
+        let feasible: Vec<FeasibleSegment> = (0..2 * n)
+            .map(|k| FeasibleSegment { edge: k % n, t0: cuts[k].0 * (k / n) as f64 + 0.5 * cuts[k].0 * (1 - k / n) as f64, t1: cuts[k].1 })
+            .collect();
+        let mut o = opts(PlanarMethod::Sweep);
+        o.feasible = Some(feasible);
+        let s = solve(&p, &o);
+        o.method = PlanarMethod::Brute;
+        let b = solve(&p, &o);
+        prop_assert!((rho(&s) - rho(&b)).abs() < 1e-9);
+        let _ = PI;
+    }
+}
