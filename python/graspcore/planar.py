@@ -1,0 +1,193 @@
+"""Optimal three-finger frictionless planar grasps (Mishra, section 6 and 6.1–6.2).
+
+For a simple polygon, choose three contacts on its edges whose inner normals positively span
+the plane and whose normal lines meet at one point (torque equilibrium), maximising the residual
+radius of the three normals: ``cos(alpha_max / 2)`` under ``metric="l1"`` (chi_con) and
+``sin(alpha_max)`` under ``metric="linf"`` (chi_max), where ``alpha_max`` is the largest angular
+gap between the normals.
+
+Methods: ``"sweep"`` (the arrangement sweep of Theorem 6.8, O(n² log n)), ``"brute"`` (every
+edge triple, O(n³)), ``"circular"`` (circular convex polygons, all slabs sharing a point, O(n)).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Optional, Union
+
+import numpy as np
+
+from . import _native
+
+__all__ = ["PlanarGrasp", "optimal_three_finger", "read_polygon"]
+
+_METRICS = ("l1", "linf")
+_METHODS = ("sweep", "brute", "circular")
+
+
+@dataclass(frozen=True, repr=False, eq=False)
+class PlanarGrasp:
+    """A three-finger frictionless grasp of a polygon.
+
+    ``rho`` is the residual radius (0.0 when no three-finger closure exists, and then every
+    other field is ``None``); ``edges`` the three edge indices (edge ``i`` joins vertices ``i``
+    and ``i + 1``), in counter-clockwise order of their normals; ``contacts`` ``(3, 2)``;
+    ``normals`` ``(3, 2)`` inner unit normals; ``center`` ``(2,)`` the point where the three
+    normal lines meet; ``alpha_max`` the largest angular gap between the normals (radians).
+    """
+
+    rho: float
+    edges: Optional[tuple[int, int, int]]
+    contacts: Optional[np.ndarray]
+    normals: Optional[np.ndarray]
+    center: Optional[np.ndarray]
+    alpha_max: Optional[float] = None
+    metric: str = "l1"
+
+    @property
+    def closed(self) -> bool:
+        """Whether this is a force-closure grasp (``rho > 0``)."""
+        return self.edges is not None
+
+    def __repr__(self) -> str:
+        if self.edges is None:
+            return f"PlanarGrasp(rho=0.0, no closure, metric={self.metric!r})"
+        c = self.center
+        return (
+            f"PlanarGrasp(rho={self.rho:.6g}, edges={self.edges}, "
+            f"center=({c[0]:.4g}, {c[1]:.4g}), metric={self.metric!r})"
+        )
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, PlanarGrasp):
+            return NotImplemented
+        if (self.rho, self.edges, self.metric) != (other.rho, other.edges, other.metric):
+            return False
+        for a, b in ((self.contacts, other.contacts), (self.center, other.center)):
+            if (a is None) != (b is None) or (a is not None and not np.array_equal(a, b)):
+                return False
+        return True
+
+    __hash__ = None  # type: ignore[assignment]
+
+
+def _none(metric: str) -> PlanarGrasp:
+    return PlanarGrasp(0.0, None, None, None, None, None, metric)
+
+
+def _as_polygon(polygon: Any) -> np.ndarray:
+    try:
+        p = np.asarray(polygon, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"polygon: cannot be converted to a float array ({exc})") from None
+    if p.ndim != 2 or p.shape[1] != 2:
+        raise ValueError(f"polygon: must have shape (n, 2), got {p.shape}")
+    if p.shape[0] < 3:
+        raise ValueError(f"polygon: needs at least 3 vertices, got {p.shape[0]}")
+    if not np.all(np.isfinite(p)):
+        raise ValueError("polygon: contains NaN or inf")
+    return np.ascontiguousarray(p)
+
+
+def _as_feasible(feasible: Any, n: int) -> Optional[list[tuple[int, float, float]]]:
+    if feasible is None:
+        return None
+    out = []
+    try:
+        items = list(feasible)
+    except TypeError:
+        raise ValueError("feasible: must be a list of (edge, t0, t1)") from None
+    for k, item in enumerate(items):
+        try:
+            e, t0, t1 = item
+        except (TypeError, ValueError):
+            raise ValueError(f"feasible: entry {k} is not an (edge, t0, t1) triple") from None
+        if isinstance(e, bool) or not isinstance(e, (int, np.integer)) or not 0 <= e < n:
+            raise ValueError(f"feasible: entry {k}: edge must be an integer in 0..{n - 1}")
+        t0, t1 = float(t0), float(t1)
+        if not (np.isfinite(t0) and np.isfinite(t1) and 0.0 <= t0 < t1 <= 1.0):
+            raise ValueError(f"feasible: entry {k}: need 0 <= t0 < t1 <= 1, got ({t0}, {t1})")
+        out.append((int(e), t0, t1))
+    return out
+
+
+def _as_center(center: Any) -> Optional[tuple[float, float]]:
+    if center is None:
+        return None
+    c = np.asarray(center, dtype=np.float64)
+    if c.shape != (2,) or not np.all(np.isfinite(c)):
+        raise ValueError("center: must be two finite numbers")
+    return float(c[0]), float(c[1])
+
+
+def optimal_three_finger(
+    polygon: Any,
+    *,
+    metric: str = "l1",
+    method: str = "sweep",
+    feasible: Any = None,
+    center: Any = None,
+    all_optimal: bool = False,
+) -> Union[PlanarGrasp, list[PlanarGrasp]]:
+    """The optimal frictionless three-finger grasp of a simple polygon.
+
+    Parameters
+    ----------
+    polygon : (n, 2) array
+        Vertices of a simple polygon, either orientation.
+    metric : ``"l1"`` or ``"linf"``
+        Finger-force constraint: rho = cos(alpha_max/2) (sum of forces <= 1) or
+        sin(alpha_max) (each force <= 1).
+    method : ``"sweep"``, ``"brute"`` or ``"circular"``
+    feasible : list of ``(edge, t0, t1)``, optional
+        Fingers only on these sub-segments of edges (0 <= t0 < t1 <= 1, from vertex ``edge``).
+    center : (2,) point, optional
+        The three normal lines must meet at this point.
+    all_optimal : bool
+        Return a list of every optimal grasp (empty when there is no closure).
+
+    Returns
+    -------
+    PlanarGrasp, or a list of them with ``all_optimal=True``.
+    """
+    p = _as_polygon(polygon)
+    if metric not in _METRICS:
+        raise ValueError(f"metric: must be one of {_METRICS}, got {metric!r}")
+    if method not in _METHODS:
+        raise ValueError(f"method: must be one of {_METHODS}, got {method!r}")
+    feas = _as_feasible(feasible, p.shape[0])
+    c = _as_center(center)
+    raw = _native.planar_optimal(p, metric, method, feas, c, bool(all_optimal))
+    grasps = [
+        PlanarGrasp(
+            float(rho),
+            tuple(int(e) for e in edges),  # type: ignore[arg-type]
+            np.asarray(contacts, dtype=np.float64).reshape(3, 2),
+            np.asarray(normals, dtype=np.float64).reshape(3, 2),
+            np.asarray(cen, dtype=np.float64),
+            float(alpha),
+            metric,
+        )
+        for rho, alpha, edges, contacts, normals, cen in raw
+    ]
+    if all_optimal:
+        return grasps
+    return grasps[0] if grasps else _none(metric)
+
+
+def read_polygon(path: str) -> np.ndarray:
+    """Reads a polygon file: one vertex ``x y`` per line (whitespace or comma separated),
+    ``#`` starts a comment, blank lines are ignored."""
+    rows = []
+    with open(path, encoding="utf-8") as fh:
+        for lineno, line in enumerate(fh, 1):
+            text = line.split("#", 1)[0].replace(",", " ").split()
+            if not text:
+                continue
+            if len(text) != 2:
+                raise ValueError(f"polygon: {path}:{lineno}: expected 'x y', got {line.strip()!r}")
+            try:
+                rows.append((float(text[0]), float(text[1])))
+            except ValueError:
+                raise ValueError(f"polygon: {path}:{lineno}: not a number: {line.strip()!r}") from None
+    return _as_polygon(rows) if rows else _as_polygon(np.zeros((0, 2)))
