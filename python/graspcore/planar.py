@@ -13,7 +13,7 @@ edge triple, O(n³)), ``"circular"`` (circular convex polygons, all slabs sharin
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Optional, Union
+from typing import Any
 
 import numpy as np
 
@@ -37,11 +37,11 @@ class PlanarGrasp:
     """
 
     rho: float
-    edges: Optional[tuple[int, int, int]]
-    contacts: Optional[np.ndarray]
-    normals: Optional[np.ndarray]
-    center: Optional[np.ndarray]
-    alpha_max: Optional[float] = None
+    edges: tuple[int, int, int] | None
+    contacts: np.ndarray | None
+    normals: np.ndarray | None
+    center: np.ndarray | None
+    alpha_max: float | None = None
     metric: str = "l1"
 
     @property
@@ -89,7 +89,7 @@ def _as_polygon(polygon: Any) -> np.ndarray:
     return np.ascontiguousarray(p)
 
 
-def _as_feasible(feasible: Any, n: int) -> Optional[list[tuple[int, float, float]]]:
+def _as_feasible(feasible: Any, n: int) -> list[tuple[int, float, float]] | None:
     if feasible is None:
         return None
     out = []
@@ -111,7 +111,7 @@ def _as_feasible(feasible: Any, n: int) -> Optional[list[tuple[int, float, float
     return out
 
 
-def _as_center(center: Any) -> Optional[tuple[float, float]]:
+def _as_center(center: Any) -> tuple[float, float] | None:
     if center is None:
         return None
     c = np.asarray(center, dtype=np.float64)
@@ -128,7 +128,7 @@ def optimal_three_finger(
     feasible: Any = None,
     center: Any = None,
     all_optimal: bool = False,
-) -> Union[PlanarGrasp, list[PlanarGrasp]]:
+) -> PlanarGrasp | list[PlanarGrasp]:
     """The optimal frictionless three-finger grasp of a simple polygon.
 
     Parameters
@@ -189,5 +189,7 @@ def read_polygon(path: str) -> np.ndarray:
             try:
                 rows.append((float(text[0]), float(text[1])))
             except ValueError:
-                raise ValueError(f"polygon: {path}:{lineno}: not a number: {line.strip()!r}") from None
+                raise ValueError(
+                    f"polygon: {path}:{lineno}: not a number: {line.strip()!r}"
+                ) from None
     return _as_polygon(rows) if rows else _as_polygon(np.zeros((0, 2)))

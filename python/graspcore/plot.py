@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any, Optional
+from typing import Any
 
 import numpy as np
 
@@ -19,7 +19,7 @@ def _pyplot() -> Any:
     return plt
 
 
-def plot_planar_grasp(polygon: Any, grasp: Any, path: Optional[str] = None, *, title: str = "") -> Any:
+def plot_planar_grasp(polygon: Any, grasp: Any, path: str | None = None, *, title: str = "") -> Any:
     """Draws a :class:`graspcore.planar.PlanarGrasp`: left, the polygon, the three contacts and
     their normal lines meeting at the centre; right, the unit circle with the three inner
     normals, their triangle (l1) or hexagon (linf) and the residual disk of radius ``rho``.
@@ -48,8 +48,15 @@ def plot_planar_grasp(polygon: Any, grasp: Any, path: Optional[str] = None, *, t
             ax.plot([q[0], c[0]], [q[1], c[1]], "--", color=colors[i], lw=1.0)
             ax.plot(*q, "o", color=colors[i], ms=7)
             size = 0.08 * float(np.ptp(p, axis=0).max())
-            ax.arrow(q[0], q[1], size * grasp.normals[i][0], size * grasp.normals[i][1],
-                     color=colors[i], width=size * 0.05, length_includes_head=True)
+            ax.arrow(
+                q[0],
+                q[1],
+                size * grasp.normals[i][0],
+                size * grasp.normals[i][1],
+                color=colors[i],
+                width=size * 0.05,
+                length_includes_head=True,
+            )
         ax.plot(*c, "k*", ms=10)
         n = grasp.normals
         if grasp.metric == "linf":
@@ -65,8 +72,9 @@ def plot_planar_grasp(polygon: Any, grasp: Any, path: Optional[str] = None, *, t
             tri = np.vstack([n, n[:1]])
             axc.plot(tri[:, 0], tri[:, 1], color="0.3", lw=1.0)
         for i in range(3):
-            axc.annotate("", xy=n[i], xytext=(0, 0),
-                         arrowprops={"arrowstyle": "->", "color": colors[i]})
+            axc.annotate(
+                "", xy=n[i], xytext=(0, 0), arrowprops={"arrowstyle": "->", "color": colors[i]}
+            )
         r = grasp.rho
         axc.fill(r * np.cos(t), r * np.sin(t), color="tab:orange", alpha=0.4)
     else:
