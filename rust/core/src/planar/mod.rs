@@ -111,7 +111,7 @@ pub fn optimal_three_finger(
             }
             Some(frame.to_local(c))
         }
-        (None, PlanarMethod::Circular) => Some(circular_center(&segs)?),
+        (None, PlanarMethod::Circular) => Some(circular_center(&poly, &segs)?),
         (None, _) => None,
     };
 
@@ -171,9 +171,21 @@ fn is_closure_triple(segs: &[Segment], t: [usize; 3]) -> bool {
     residual::is_closure(alpha_of(segs, t))
 }
 
-/// The Chebyshev centre of all slabs (local frame), by Seidel's LP (expected O(n)); an error
-/// if the slabs share no point, i.e. the polygon is not circular.
-fn circular_center(segs: &[Segment]) -> Result<[f64; 2]> {
+/// A point in every slab (local frame): the polygon's vertex centroid if it qualifies (O(n),
+/// true for polygons inscribed in a circle), else the Chebyshev centre of all slabs by
+/// Seidel's LP (expected O(n)); an error if the slabs share no point (not circular).
+fn circular_center(poly: &Polygon, segs: &[Segment]) -> Result<[f64; 2]> {
+    let k = poly.len() as f64;
+    let g = poly
+        .vertices
+        .iter()
+        .fold([0.0, 0.0], |a, v| [a[0] + v[0] / k, a[1] + v[1] / k]);
+    if segs
+        .iter()
+        .all(|s| s.slab_contains(g, concurrency::FEAS_TOL))
+    {
+        return Ok(g);
+    }
     // max s  s.t.  −u·x + s <= −lo,  u·x + s <= hi.
     let mut a = Vec::with_capacity(6 * segs.len());
     let mut b = Vec::with_capacity(2 * segs.len());
