@@ -11,6 +11,7 @@ use pyo3::prelude::*;
 
 use graspcore_core as core;
 
+mod planar;
 mod screw;
 
 /// Converts a core error into a Python exception.
@@ -248,5 +249,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(quality_batch_dense, m)?)?;
     m.add_function(wrap_pyfunction!(quality_batch_ragged, m)?)?;
     screw::register(m)?;
+    planar::register(m)?;
     Ok(())
 }
