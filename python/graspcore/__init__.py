@@ -6,7 +6,7 @@ B. Mishra, "Grasp Metrics: Optimality and Complexity" (1995). See ``graspcore de
 
 from __future__ import annotations
 
-from . import examples, screw
+from . import examples, planar, screw
 from ._native import __version__
 from ._validate import GraspError
 from .closure import Closure, closure
@@ -26,4 +26,5 @@ __all__ = [
     "residual_radius",
     "screw",
     "examples",
+    "planar",
 ]

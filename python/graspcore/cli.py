@@ -10,7 +10,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from . import __version__, examples
+from . import __version__, _cli_planar, examples
 from .closure import closure
 from .quality import quality_batch
 from .wrench import contact_wrenches
@@ -83,6 +83,7 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--seed", type=int, default=0)
     demo.add_argument("--workers", type=int, default=None)
     demo.set_defaults(run=_demo)
+    _cli_planar.add_parser(sub).set_defaults(run=_cli_planar.run)
     return parser
 
 
