@@ -34,7 +34,9 @@ pub struct Facet {
 pub fn task_support(task: Option<&[f64]>, u: &[f64]) -> f64 {
     match task {
         None => 0.0,
-        Some(t) => rows(t, u.len()).map(|r| dot(r, u)).fold(f64::NEG_INFINITY, f64::max),
+        Some(t) => rows(t, u.len())
+            .map(|r| dot(r, u))
+            .fold(f64::NEG_INFINITY, f64::max),
     }
 }
 
@@ -220,7 +222,9 @@ mod tests {
     #[test]
     fn cross_polytope_radius() {
         for d in 2..=5 {
-            let f = min_offset_facet(&cross_polytope(d), d, None).unwrap().unwrap();
+            let f = min_offset_facet(&cross_polytope(d), d, None)
+                .unwrap()
+                .unwrap();
             assert!((f.offset - 1.0 / (d as f64).sqrt()).abs() < 1e-12, "d={d}");
         }
     }

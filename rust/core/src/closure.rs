@@ -71,9 +71,7 @@ pub fn closure(ws: &WrenchSystem) -> Closure {
         let t = &own.complement[..dp];
         return Closure::open(lift(t, &free, d));
     }
-    let c: Vec<f64> = (0..dp)
-        .map(|j| rows(&p, dp).map(|r| r[j]).sum())
-        .collect();
+    let c: Vec<f64> = (0..dp).map(|j| rows(&p, dp).map(|r| r[j]).sum()).collect();
     let a: Vec<f64> = p.iter().map(|x| -x).collect();
     let b = vec![0.0; p.len() / dp];
     let total: f64 = rows(&p, dp).map(norm).sum();
@@ -138,7 +136,12 @@ fn strictly_positive_combination(p: &[f64], dp: usize, c: &[f64]) -> Option<Vec<
     for _ in 0..80 {
         // conv{p_i + ε c}: the origin is in it iff -ε c is in conv{p_i}.
         let shifted: Vec<f64> = rows(p, dp)
-            .flat_map(|r| r.iter().zip(c).map(|(a, b)| a + eps * b).collect::<Vec<_>>())
+            .flat_map(|r| {
+                r.iter()
+                    .zip(c)
+                    .map(|(a, b)| a + eps * b)
+                    .collect::<Vec<_>>()
+            })
             .collect();
         let hull = PointHull::new(&shifted, dp);
         let np = nearest_point(&hull);
@@ -178,7 +181,9 @@ mod tests {
         let d = ws.dim();
         let mut r = vec![0.0; d];
         for (i, fi) in f.iter().enumerate() {
-            r.iter_mut().zip(ws.wrench(i)).for_each(|(a, b)| *a += fi * b);
+            r.iter_mut()
+                .zip(ws.wrench(i))
+                .for_each(|(a, b)| *a += fi * b);
         }
         norm(&r)
     }
@@ -217,7 +222,11 @@ mod tests {
 
     #[test]
     fn rank_deficient_is_not_closure() {
-        let w = ws(3, &[], &[1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0]);
+        let w = ws(
+            3,
+            &[],
+            &[1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0],
+        );
         let c = closure(&w);
         assert!(!c.closed);
         let t = c.escape_twist.unwrap();

@@ -85,8 +85,16 @@ pub fn contact_wrenches(
     if !torque_scale.is_finite() || torque_scale <= 0.0 {
         return Err(invalid("torque_scale", "must be finite and > 0"));
     }
-    if points.iter().chain(normals).chain(center).any(|x| !x.is_finite()) {
-        return Err(invalid("points", "points, normals and center must be finite"));
+    if points
+        .iter()
+        .chain(normals)
+        .chain(center)
+        .any(|x| !x.is_finite())
+    {
+        return Err(invalid(
+            "points",
+            "points, normals and center must be finite",
+        ));
     }
     let planar = space_dim == 2;
     model.validate(planar)?;

@@ -13,6 +13,7 @@ pub mod closure;
 pub mod contact;
 pub mod distance;
 pub mod error;
+pub mod expand;
 pub mod linalg;
 pub mod lp;
 pub mod metrics;

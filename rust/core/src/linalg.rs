@@ -226,7 +226,11 @@ mod tests {
 
     #[test]
     fn normal_of_axis_points() {
-        let p: Vec<Vec<f64>> = vec![vec![1.0, 0.0, 0.0], vec![0.0, 1.0, 0.0], vec![0.0, 0.0, 1.0]];
+        let p: Vec<Vec<f64>> = vec![
+            vec![1.0, 0.0, 0.0],
+            vec![0.0, 1.0, 0.0],
+            vec![0.0, 0.0, 1.0],
+        ];
         let refs: Vec<&[f64]> = p.iter().map(|v| v.as_slice()).collect();
         let n = hyperplane_normal(&refs, 3, 1.0).unwrap();
         let s = 1.0 / 3f64.sqrt();
@@ -237,7 +241,11 @@ mod tests {
 
     #[test]
     fn dependent_points_have_no_normal() {
-        let p: Vec<Vec<f64>> = vec![vec![1.0, 0.0, 0.0], vec![2.0, 0.0, 0.0], vec![3.0, 0.0, 0.0]];
+        let p: Vec<Vec<f64>> = vec![
+            vec![1.0, 0.0, 0.0],
+            vec![2.0, 0.0, 0.0],
+            vec![3.0, 0.0, 0.0],
+        ];
         let refs: Vec<&[f64]> = p.iter().map(|v| v.as_slice()).collect();
         assert!(hyperplane_normal(&refs, 3, 3.0).is_none());
     }

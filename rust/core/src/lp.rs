@@ -246,7 +246,10 @@ mod tests {
     fn infeasible() {
         let a = [1.0, 0.0, -1.0, 0.0];
         let b = [-1.0, -1.0];
-        assert_eq!(maximize(&[1.0, 0.0], &a, &b, 10.0, 3), LpOutcome::Infeasible);
+        assert_eq!(
+            maximize(&[1.0, 0.0], &a, &b, 10.0, 3),
+            LpOutcome::Infeasible
+        );
     }
 
     #[test]

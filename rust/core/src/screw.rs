@@ -148,10 +148,16 @@ mod tests {
         let w = line_wrench(&[1.0, 0.0, 0.0], &[0.0, 0.0, 1.0]);
         let v = cross(&[0.0, 0.0, 1.0], &[-1.0, 0.0, 0.0]); // v = ω × (0 - p) at the origin
         let t = [0.0, 0.0, 1.0, v[0], v[1], v[2]];
-        assert_eq!(classify(wrench_on_twist(&w, &t), 1e-12), Relation::Reciprocal);
+        assert_eq!(
+            classify(wrench_on_twist(&w, &t), 1e-12),
+            Relation::Reciprocal
+        );
         // Translation along the force repels it.
         let t2 = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
-        assert_eq!(classify(wrench_on_twist(&w, &t2), 1e-12), Relation::Repelling);
+        assert_eq!(
+            classify(wrench_on_twist(&w, &t2), 1e-12),
+            Relation::Repelling
+        );
         assert_eq!(virtual_coefficient(&w, &t2), wrench_on_twist(&w, &t2));
     }
 

@@ -20,10 +20,16 @@ impl WrenchSystem {
             return Err(invalid("unisense", "wrench dimension must be at least 1"));
         }
         if bisense.len() % dim != 0 {
-            return Err(invalid("bisense", "length is not a multiple of the dimension"));
+            return Err(invalid(
+                "bisense",
+                "length is not a multiple of the dimension",
+            ));
         }
         if unisense.len() % dim != 0 {
-            return Err(invalid("unisense", "length is not a multiple of the dimension"));
+            return Err(invalid(
+                "unisense",
+                "length is not a multiple of the dimension",
+            ));
         }
         if bisense.iter().any(|x| !x.is_finite()) {
             return Err(invalid("bisense", "contains NaN or inf"));

@@ -1,0 +1,262 @@
+//! The expansion engine against the paper's reference enumerations (7.1) and the inequalities
+//! of 2.3–2.4. Every random input comes from a proptest-drawn seed, so failures reproduce.
+
+use graspcore_core::brute::{min_zonotope_support, task_support};
+use graspcore_core::contact::{contact_wrenches, ContactModel};
+use graspcore_core::expand::{residual_radius, ExpandOptions, Expansion};
+use graspcore_core::metrics::residual_radius_brute;
+use graspcore_core::support::{PointHull, SupportSet, Zonotope};
+use graspcore_core::WrenchSystem;
+use proptest::prelude::*;
+
+/// A small deterministic generator (xorshift64*), seeded by proptest.
+struct Rng(u64);
+
+impl Rng {
+    fn new(seed: u64) -> Self {
+        Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
+    }
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    fn uniform(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.uniform()
+    }
+    fn int(&mut self, lo: usize, hi: usize) -> usize {
+        lo + (self.next() % (hi - lo + 1) as u64) as usize
+    }
+    fn gauss(&mut self) -> f64 {
+        let u = self.uniform().max(1e-300);
+        let v = self.uniform();
+        (-2.0 * u.ln()).sqrt() * (2.0 * std::f64::consts::PI * v).cos()
+    }
+    /// A scale factor 10^k, k uniform in [-6, 6].
+    fn scale(&mut self) -> f64 {
+        10f64.powf(self.range(-6.0, 6.0))
+    }
+}
+
+fn opts() -> ExpandOptions {
+    ExpandOptions::default()
+}
+
+fn close(a: f64, b: f64, scale: f64) -> bool {
+    (a - b).abs() <= 1e-9 * a.abs().max(b.abs()) + 1e-13 * scale
+}
+
+/// A friction-cone grasp: `m` contacts near a sphere (or circle) with jittered inward normals.
+fn friction_grasp(rng: &mut Rng, m: usize, edges: usize, planar: bool) -> (Vec<f64>, usize) {
+    let s = if planar { 2 } else { 3 };
+    let mut pts = Vec::new();
+    let mut nrm = Vec::new();
+    for _ in 0..m {
+        let mut p: Vec<f64> = (0..s).map(|_| rng.gauss()).collect();
+        let l = p.iter().map(|x| x * x).sum::<f64>().sqrt().max(1e-9);
+        let radius = rng.range(0.5, 1.5);
+        p.iter_mut().for_each(|x| *x *= radius / l);
+        let n: Vec<f64> = p.iter().map(|x| -x + 0.3 * rng.gauss()).collect();
+        pts.extend(p);
+        nrm.extend(n);
+    }
+    let center: Vec<f64> = (0..s).map(|_| 0.1 * rng.gauss()).collect();
+    let mu = rng.range(0.1, 1.0);
+    let torque_scale = rng.range(0.5, 2.0);
+    let cw = contact_wrenches(
+        &pts,
+        &nrm,
+        s,
+        ContactModel::Friction { mu, edges },
+        &center,
+        torque_scale,
+    )
+    .unwrap();
+    let d = cw.system.dim();
+    (cw.system.hull_points().0, d)
+}
+
+fn scaled(mut pts: Vec<f64>, k: f64) -> Vec<f64> {
+    pts.iter_mut().for_each(|x| *x *= k);
+    pts
+}
+
+/// The expansion of conv(pts) equals the brute-force enumeration.
+fn check_hull(pts: &[f64], d: usize) -> Expansion {
+    let hull = PointHull::new(pts, d);
+    let e = residual_radius(&hull, &opts()).unwrap();
+    let n = pts.len() / d;
+    let q = residual_radius_brute(pts, &(0..n).collect::<Vec<_>>(), d, None).unwrap();
+    let scale = hull.scale();
+    assert!(e.exact, "not exact: {e:?}");
+    assert!(
+        close(e.upper, q.value, scale),
+        "expand {} vs brute {} (scale {scale}, d {d}, n {n})",
+        e.upper,
+        q.value
+    );
+    assert!(
+        close(e.signed, q.signed, scale),
+        "signed: expand {} vs brute {}",
+        e.signed,
+        q.signed
+    );
+    assert!(e.lower <= e.upper);
+    let u_norm = e.direction.iter().map(|x| x * x).sum::<f64>().sqrt();
+    assert!((u_norm - 1.0).abs() < 1e-9);
+    if e.upper > 0.0 {
+        // The reported direction attains the radius.
+        assert!(close(hull.support_value(&e.direction), e.upper, scale));
+    }
+    e
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    /// Planar friction grasps, 3–20 contacts (d = 3, up to 40 points), scales 1e-6..1e6.
+    #[test]
+    fn planar_friction_grasps(seed in any::<u64>()) {
+        let mut rng = Rng::new(seed);
+        let m = rng.int(3, 20);
+        let (pts, d) = friction_grasp(&mut rng, m, 2, true);
+        let k = rng.scale();
+        check_hull(&scaled(pts, k), d);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 250, ..ProptestConfig::default() })]
+
+    /// Spatial friction grasps with up to 20 cone edges in all (d = 6).
+    #[test]
+    fn spatial_friction_grasps(seed in any::<u64>()) {
+        let mut rng = Rng::new(seed);
+        let edges = rng.int(4, 6);
+        let m = rng.int(3, 20 / edges);
+        let (pts, d) = friction_grasp(&mut rng, m, edges, false);
+        let k = rng.scale();
+        check_hull(&scaled(pts, k), d);
+    }
+
+    /// Gaussian point sets in d = 2..6, some shifted off the origin.
+    #[test]
+    fn gaussian_sets(seed in any::<u64>()) {
+        let mut rng = Rng::new(seed);
+        let d = rng.int(2, 6);
+        let max_n = [0, 0, 60, 40, 24, 20, 16][d];
+        let n = rng.int(d + 1, max_n);
+        let shift: Vec<f64> = (0..d).map(|_| if rng.uniform() < 0.3 { rng.gauss() } else { 0.0 }).collect();
+        let k = rng.scale();
+        let pts: Vec<f64> = (0..n * d).map(|i| k * (rng.gauss() + shift[i % d])).collect();
+        check_hull(&pts, d);
+    }
+
+    /// Bisense and unisense wrenches mixed: conv(±b ∪ w).
+    #[test]
+    fn bisense_mixes(seed in any::<u64>()) {
+        let mut rng = Rng::new(seed);
+        let d = rng.int(2, 6);
+        let kb = rng.int(1, d);
+        let nu = rng.int(1, [0, 0, 20, 16, 12, 10, 8][d]);
+        let k = rng.scale();
+        let b: Vec<f64> = (0..kb * d).map(|_| k * rng.gauss()).collect();
+        let w: Vec<f64> = (0..nu * d).map(|_| k * rng.gauss()).collect();
+        let ws = WrenchSystem::new(d, b, w).unwrap();
+        check_hull(&ws.hull_points().0, d);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 120, ..ProptestConfig::default() })]
+
+    /// Flat sets (in a hyperplane, through the origin or not): r = 0 and the same signed value.
+    #[test]
+    fn flat_sets(seed in any::<u64>()) {
+        let mut rng = Rng::new(seed);
+        let d = rng.int(2, 6);
+        let n = rng.int(d, 3 * d);
+        let k = rng.scale();
+        // Points in span(e_1..e_{d-1}) + offset·e_d, then rotated by a random orthogonal map.
+        let offset = if rng.uniform() < 0.5 { 0.0 } else { rng.gauss() };
+        let flat: Vec<f64> = (0..n).flat_map(|_| {
+            let mut p: Vec<f64> = (0..d - 1).map(|_| rng.gauss()).collect();
+            p.push(offset);
+            p
+        }).collect();
+        let rot = random_rotation(&mut rng, d);
+        let pts: Vec<f64> = flat.chunks(d).flat_map(|p| {
+            (0..d).map(|i| k * (0..d).map(|j| rot[i * d + j] * p[j]).sum::<f64>()).collect::<Vec<_>>()
+        }).collect();
+        let e = check_hull(&pts, d);
+        prop_assert_eq!(e.upper, 0.0);
+    }
+
+    /// Repeated points and points repeated up to rounding.
+    #[test]
+    fn repeated_points(seed in any::<u64>()) {
+        let mut rng = Rng::new(seed);
+        let d = rng.int(2, 5);
+        let n = rng.int(d + 1, [0, 0, 12, 10, 8, 7][d]);
+        let k = rng.scale();
+        let base: Vec<f64> = (0..n * d).map(|_| k * rng.gauss()).collect();
+        let mut pts = base.clone();
+        for _ in 0..rng.int(1, n) {
+            let i = rng.int(0, n - 1);
+            let jitter = if rng.uniform() < 0.5 { 0.0 } else { 1e-15 };
+            pts.extend(base[i * d..(i + 1) * d].iter().map(|x| x * (1.0 + jitter)));
+        }
+        check_hull(&pts, d);
+    }
+
+    /// Zonotopes (χ_max) against the (d−1)-subset enumeration.
+    #[test]
+    fn zonotopes(seed in any::<u64>()) {
+        let mut rng = Rng::new(seed);
+        let d = rng.int(2, 6);
+        let kb = rng.int(0, 2);
+        let nu = rng.int(1, [0, 0, 30, 20, 14, 12, 12][d]);
+        let k = rng.scale();
+        let b: Vec<f64> = (0..kb * d).map(|_| k * rng.gauss()).collect();
+        let w: Vec<f64> = (0..nu * d).map(|_| k * rng.gauss()).collect();
+        let z = Zonotope::new(&w, &b, d);
+        let e = residual_radius(&z, &opts()).unwrap();
+        let reference = min_zonotope_support(&w, &b, d, None).unwrap().map_or(0.0, |f| f.offset.max(0.0));
+        prop_assert!(e.exact);
+        let eps = 1e-10 * z.scale();
+        let reference = if reference <= eps { 0.0 } else { reference };
+        prop_assert!(close(e.upper, reference, z.scale()), "{} vs {}", e.upper, reference);
+        prop_assert_eq!(task_support(None, &e.direction), 0.0);
+    }
+}
+
+/// A random orthogonal d × d matrix (Gram–Schmidt of a Gaussian matrix), row-major.
+fn random_rotation(rng: &mut Rng, d: usize) -> Vec<f64> {
+    let mut q: Vec<Vec<f64>> = Vec::new();
+    while q.len() < d {
+        let mut v: Vec<f64> = (0..d).map(|_| rng.gauss()).collect();
+        for b in &q {
+            let c: f64 = v.iter().zip(b).map(|(x, y)| x * y).sum();
+            v.iter_mut().zip(b).for_each(|(x, y)| *x -= c * y);
+        }
+        let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if n > 1e-6 {
+            q.push(v.iter().map(|x| x / n).collect());
+        }
+    }
+    q.concat()
+}
+
+#[test]
+fn larger_spatial_grasps_against_brute() {
+    // 3 contacts × 8 edges = 24 points in d = 6: C(24, 6) hyperplanes for the reference.
+    let mut rng = Rng::new(7);
+    for _ in 0..4 {
+        let (pts, d) = friction_grasp(&mut rng, 3, 8, false);
+        check_hull(&pts, d);
+    }
+}
