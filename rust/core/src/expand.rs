@@ -130,7 +130,30 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions) -> Result<Exp
         Start::Flat(normal) => return flat(set, normal, oracle.calls),
         Start::Full(points) => points,
     };
-    let mut poly = match Polytope::new(d, simplex, eps) {
+    macro_rules! dispatch {
+        ($($n:literal)*) => {
+            match d {
+                $($n => expand::<$n>(set, opts, simplex, eps, oracle),)*
+                _ => Err(invalid("set", format!("dimension {d} is above the engine's limit of {MAX_DIM}"))),
+            }
+        };
+    }
+    dispatch!(1 2 3 4 5 6 7 8 9 10 11 12)
+}
+
+/// The largest dimension the engine is compiled for (wrench spaces have d = 3 or 6).
+pub const MAX_DIM: usize = 12;
+
+/// Steps 2–3 of the module docs, monomorphised for the dimension `D`.
+fn expand<const D: usize>(
+    set: &dyn SupportSet,
+    opts: &ExpandOptions,
+    simplex: Vec<f64>,
+    eps: f64,
+    mut oracle: Oracle,
+) -> Result<Expansion> {
+    let d = D;
+    let mut poly = match Polytope::<D>::new(&simplex, eps) {
         Some(p) => p,
         None => return Err(Error::Numerical("degenerate initial simplex".into())),
     };
@@ -154,7 +177,7 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions) -> Result<Exp
         let capped = oracle.calls >= opts.max_iterations || poly.n_facets() >= opts.max_facets;
         let stuck = !(final_facet || converged || capped) && {
             let pi = poly.add_point(&point);
-            !poly.insert(pi, f)
+            !poly.insert(pi, f, upper)
         };
         if final_facet || converged || capped || stuck {
             if upper <= eps {
@@ -349,74 +372,87 @@ impl Ord for Entry {
 
 const NONE: u32 = u32::MAX;
 
+#[inline]
+fn dot_d<const D: usize>(a: &[f64; D], b: &[f64; D]) -> f64 {
+    let mut s = 0.0;
+    for k in 0..D {
+        s += a[k] * b[k];
+    }
+    s
+}
+
 /// The inner polytope: a simplicial complex of facets over support points. Facet `f` has
-/// vertices `verts[f*d..][..d]`; `nbrs[f*d + s]` is the facet across the ridge opposite vertex
-/// slot `s`.
-struct Polytope {
-    d: usize,
+/// vertices `verts[f]`; `nbrs[f][s]` is the facet across the ridge opposite vertex slot `s`.
+struct Polytope<const D: usize> {
     eps: f64,
     /// An interior point (the initial simplex's centroid) that orients every facet.
-    center: Vec<f64>,
-    pts: Vec<f64>,
-    verts: Vec<u32>,
-    nbrs: Vec<u32>,
-    normals: Vec<f64>,
+    center: [f64; D],
+    pts: Vec<[f64; D]>,
+    verts: Vec<[u32; D]>,
+    nbrs: Vec<[u32; D]>,
+    normals: Vec<[f64; D]>,
     offsets: Vec<f64>,
     alive: Vec<bool>,
     /// Epoch stamps of the current insertion's search.
     seen: Vec<u32>,
     visible: Vec<u32>,
     /// For a visible facet's horizon slot: the new facet coned over that ridge.
-    cone_of: Vec<u32>,
+    cone_of: Vec<[u32; D]>,
     epoch: u32,
     heap: BinaryHeap<Entry>,
     // Scratch space, kept to avoid allocation per insertion.
-    elim: Vec<f64>,
-    perm: Vec<usize>,
     stack: Vec<u32>,
     visible_list: Vec<u32>,
     /// (new facet, visible facet, horizon slot).
     created: Vec<(u32, u32, usize)>,
 }
 
-impl Polytope {
-    /// The simplex on d + 1 points; `None` if a facet is degenerate.
-    fn new(d: usize, simplex: Vec<f64>, eps: f64) -> Option<Self> {
-        let mut center = vec![0.0; d];
-        for p in simplex.chunks_exact(d) {
-            center
-                .iter_mut()
-                .zip(p)
-                .for_each(|(c, x)| *c += x / (d + 1) as f64);
+impl<const D: usize> Polytope<D> {
+    /// The simplex on D + 1 points (row-major); `None` if a facet is degenerate.
+    fn new(simplex: &[f64], eps: f64) -> Option<Self> {
+        let mut pts = Vec::with_capacity(64);
+        let mut center = [0.0; D];
+        for p in simplex.chunks_exact(D) {
+            let mut q = [0.0; D];
+            q.copy_from_slice(p);
+            for k in 0..D {
+                center[k] += q[k] / (D + 1) as f64;
+            }
+            pts.push(q);
         }
+        let cap = 64 * D;
         let mut poly = Polytope {
-            d,
             eps,
             center,
-            pts: simplex,
-            verts: Vec::new(),
-            nbrs: Vec::new(),
-            normals: Vec::new(),
-            offsets: Vec::new(),
-            alive: Vec::new(),
-            seen: Vec::new(),
-            visible: Vec::new(),
-            cone_of: Vec::new(),
+            pts,
+            verts: Vec::with_capacity(cap),
+            nbrs: Vec::with_capacity(cap),
+            normals: Vec::with_capacity(cap),
+            offsets: Vec::with_capacity(cap),
+            alive: Vec::with_capacity(cap),
+            seen: Vec::with_capacity(cap),
+            visible: Vec::with_capacity(cap),
+            cone_of: Vec::with_capacity(cap),
             epoch: 0,
-            heap: BinaryHeap::new(),
-            elim: vec![0.0; d * d],
-            perm: vec![0; d],
+            heap: BinaryHeap::with_capacity(cap),
             stack: Vec::new(),
             visible_list: Vec::new(),
             created: Vec::new(),
         };
         // Facet k omits vertex k; across the ridge opposite vertex m lies facet m.
-        for k in 0..=d {
-            let vs: Vec<u32> = (0..=d as u32).filter(|&v| v != k as u32).collect();
+        for k in 0..=D as u32 {
+            let mut vs = [0u32; D];
+            let mut s = 0;
+            for v in 0..=D as u32 {
+                if v != k {
+                    vs[s] = v;
+                    s += 1;
+                }
+            }
             let id = poly.add_facet(&vs)?;
-            poly.nbrs[id as usize * d..(id as usize + 1) * d].copy_from_slice(&vs);
+            poly.nbrs[id as usize] = vs;
         }
-        for k in 0..=d as u32 {
+        for k in 0..=D as u32 {
             poly.push(k);
         }
         Some(poly)
@@ -426,16 +462,13 @@ impl Polytope {
         self.offsets.len()
     }
 
-    fn normal(&self, f: u32) -> &[f64] {
-        &self.normals[f as usize * self.d..(f as usize + 1) * self.d]
+    fn normal(&self, f: u32) -> &[f64; D] {
+        &self.normals[f as usize]
     }
 
-    fn point(&self, i: u32) -> &[f64] {
-        &self.pts[i as usize * self.d..(i as usize + 1) * self.d]
-    }
-
-    fn distance(&self, f: u32, p: &[f64]) -> f64 {
-        dot(self.normal(f), p) - self.offsets[f as usize]
+    #[inline]
+    fn distance(&self, f: u32, p: &[f64; D]) -> f64 {
+        dot_d(&self.normals[f as usize], p) - self.offsets[f as usize]
     }
 
     fn push(&mut self, f: u32) {
@@ -456,60 +489,105 @@ impl Polytope {
     }
 
     fn add_point(&mut self, p: &[f64]) -> u32 {
-        let i = (self.pts.len() / self.d) as u32;
-        self.pts.extend_from_slice(p);
-        i
+        let mut q = [0.0; D];
+        q.copy_from_slice(p);
+        self.pts.push(q);
+        (self.pts.len() - 1) as u32
     }
 
-    /// Appends a facet on `vs` with its oriented hyperplane; `None` when it is degenerate.
-    fn add_facet(&mut self, vs: &[u32]) -> Option<u32> {
-        let d = self.d;
-        let mut normal = vec![0.0; d];
-        if !self.plane(vs, &mut normal) {
+    /// Appends a facet on `vs` with its oriented hyperplane by elimination; `None` when it is
+    /// degenerate.
+    fn add_facet(&mut self, vs: &[u32; D]) -> Option<u32> {
+        let normal = self.plane(vs)?;
+        self.append(vs, &normal)
+    }
+
+    /// Appends the facet `vs` coned from point `p` over the ridge shared by the visible facet `f`
+    /// and the kept facet `g`. Its normal is orthogonal to the ridge, so it lies in
+    /// span(n_f, n_g): with `a`, `b` the distances of p beyond f and g, `a·n_g − b·n_f` is
+    /// orthogonal to p − (any ridge vertex) as well. O(d) instead of an elimination; `append`
+    /// checks it against the vertices and elimination takes over when cancellation spoilt it.
+    fn add_cone_facet(&mut self, vs: &[u32; D], f: u32, g: u32, p: &[f64; D]) -> Option<u32> {
+        let a = self.distance(f, p);
+        let b = self.distance(g, p);
+        let (nf, ng) = (&self.normals[f as usize], &self.normals[g as usize]);
+        let mut normal = [0.0; D];
+        for k in 0..D {
+            normal[k] = a * ng[k] - b * nf[k];
+        }
+        let len = dot_d(&normal, &normal).sqrt();
+        if len.is_finite() && len > 0.0 {
+            for x in normal.iter_mut() {
+                *x /= len;
+            }
+            if let Some(id) = self.append(vs, &normal) {
+                return Some(id);
+            }
+        }
+        self.add_facet(vs)
+    }
+
+    /// Appends a facet on `vs` with unit normal `normal` (either orientation) if the normal fits
+    /// every vertex within a tight tolerance and the interior point lies strictly beneath.
+    fn append(&mut self, vs: &[u32; D], normal: &[f64; D]) -> Option<u32> {
+        let mut lo = f64::INFINITY;
+        let mut hi = f64::NEG_INFINITY;
+        let mut sum = 0.0;
+        for &v in vs {
+            let x = dot_d(normal, &self.pts[v as usize]);
+            lo = lo.min(x);
+            hi = hi.max(x);
+            sum += x;
+        }
+        if !(hi - lo <= 1e-3 * self.eps) {
             return None;
         }
-        let mut offset = vs.iter().map(|&v| dot(&normal, self.point(v))).sum::<f64>() / d as f64;
-        let inner = dot(&normal, &self.center);
-        if offset < inner {
-            normal.iter_mut().for_each(|x| *x = -*x);
-            offset = -offset;
-        }
-        if offset - dot(&normal, &self.center) <= 0.0 {
+        let mut offset = sum / D as f64;
+        let mut inner = dot_d(normal, &self.center);
+        let sign = if offset < inner { -1.0 } else { 1.0 };
+        offset *= sign;
+        inner *= sign;
+        if !(offset - inner > 0.0) {
             return None;
         }
         let id = self.offsets.len() as u32;
-        self.verts.extend_from_slice(vs);
-        self.nbrs.extend(std::iter::repeat_n(NONE, d));
-        self.normals.extend_from_slice(&normal);
+        let mut oriented = *normal;
+        for x in oriented.iter_mut() {
+            *x *= sign;
+        }
+        self.verts.push(*vs);
+        self.nbrs.push([NONE; D]);
+        self.normals.push(oriented);
         self.offsets.push(offset);
         self.alive.push(true);
         self.seen.push(0);
         self.visible.push(0);
-        self.cone_of.extend(std::iter::repeat_n(NONE, d));
+        self.cone_of.push([NONE; D]);
         Some(id)
     }
 
     /// Unit normal of the hyperplane through the points `vs`, by elimination with full pivoting
-    /// on their differences; false when they are affinely dependent.
-    fn plane(&mut self, vs: &[u32], out: &mut [f64]) -> bool {
-        let d = self.d;
-        let rows = d - 1;
-        let p0 = vs[0] as usize * d;
+    /// on their differences; `None` when they are affinely dependent.
+    fn plane(&self, vs: &[u32; D]) -> Option<[f64; D]> {
+        let rows = D - 1;
+        let p0 = &self.pts[vs[0] as usize];
+        let mut m = [[0.0; D]; D];
         for i in 0..rows {
-            let pi = vs[i + 1] as usize * d;
-            for j in 0..d {
-                self.elim[i * d + j] = self.pts[pi + j] - self.pts[p0 + j];
+            let pi = &self.pts[vs[i + 1] as usize];
+            for j in 0..D {
+                m[i][j] = pi[j] - p0[j];
             }
         }
-        let m = &mut self.elim;
-        let perm = &mut self.perm;
-        perm.iter_mut().enumerate().for_each(|(i, p)| *p = i);
+        let mut perm = [0usize; D];
+        for (i, p) in perm.iter_mut().enumerate() {
+            *p = i;
+        }
         let tiny = 1e-4 * self.eps;
         for k in 0..rows {
             let (mut pr, mut pc, mut best) = (k, k, 0.0);
-            for i in k..rows {
-                for j in k..d {
-                    let a = m[i * d + perm[j]].abs();
+            for (i, row) in m.iter().enumerate().take(rows).skip(k) {
+                for (j, &c) in perm.iter().enumerate().skip(k) {
+                    let a = row[c].abs();
                     if a > best {
                         best = a;
                         pr = i;
@@ -518,60 +596,57 @@ impl Polytope {
                 }
             }
             if best <= tiny {
-                return false;
+                return None;
             }
-            if pr != k {
-                for j in 0..d {
-                    m.swap(k * d + j, pr * d + j);
-                }
-            }
+            m.swap(k, pr);
             perm.swap(k, pc);
-            let piv = m[k * d + perm[k]];
-            for i in (k + 1)..rows {
-                let f = m[i * d + perm[k]] / piv;
+            let pivot_row = m[k];
+            let piv = pivot_row[perm[k]];
+            for row in m.iter_mut().take(rows).skip(k + 1) {
+                let f = row[perm[k]] / piv;
                 if f != 0.0 {
-                    for &c in &perm[k..d] {
-                        m[i * d + c] -= f * m[k * d + c];
+                    for &c in &perm[k..] {
+                        row[c] -= f * pivot_row[c];
                     }
                 }
             }
         }
-        out.iter_mut().for_each(|x| *x = 0.0);
-        out[perm[d - 1]] = 1.0;
+        let mut out = [0.0; D];
+        out[perm[D - 1]] = 1.0;
         for k in (0..rows).rev() {
             let mut s = 0.0;
-            for &c in &perm[k + 1..d] {
-                s += m[k * d + c] * out[c];
+            for &c in &perm[k + 1..] {
+                s += m[k][c] * out[c];
             }
-            out[perm[k]] = -s / m[k * d + perm[k]];
+            out[perm[k]] = -s / m[k][perm[k]];
         }
-        let n = norm(out);
+        let n = dot_d(&out, &out).sqrt();
         if !n.is_finite() || n == 0.0 {
-            return false;
+            return None;
         }
-        out.iter_mut().for_each(|x| *x /= n);
-        true
+        for x in out.iter_mut() {
+            *x /= n;
+        }
+        Some(out)
     }
 
+    #[inline]
     fn slot_of(&self, f: u32, v: u32) -> Option<usize> {
-        let d = self.d;
-        self.verts[f as usize * d..(f as usize + 1) * d]
-            .iter()
-            .position(|&x| x == v)
+        self.verts[f as usize].iter().position(|&x| x == v)
     }
 
+    #[inline]
     fn slot_towards(&self, f: u32, g: u32) -> Option<usize> {
-        let d = self.d;
-        self.nbrs[f as usize * d..(f as usize + 1) * d]
-            .iter()
-            .position(|&x| x == g)
+        self.nbrs[f as usize].iter().position(|&x| x == g)
     }
 
     /// Beneath–beyond insertion of point `pi`, which lies beyond facet `start` by more than eps.
     /// Returns false (and leaves the polytope unchanged) when a consistency check fails.
-    fn insert(&mut self, pi: u32, start: u32) -> bool {
+    /// New facets with offsets above `upper` (an upper bound of r) are not queued: the popped
+    /// offset never exceeds r, so they could never be popped.
+    fn insert(&mut self, pi: u32, start: u32, upper: f64) -> bool {
         let base = self.offsets.len();
-        let ok = self.try_insert(pi, start, base);
+        let ok = self.try_insert(pi, start, base, upper);
         if !ok {
             self.rollback(base);
         }
@@ -579,19 +654,17 @@ impl Polytope {
     }
 
     fn rollback(&mut self, base: usize) {
-        let d = self.d;
-        self.verts.truncate(base * d);
-        self.nbrs.truncate(base * d);
-        self.normals.truncate(base * d);
+        self.verts.truncate(base);
+        self.nbrs.truncate(base);
+        self.normals.truncate(base);
         self.offsets.truncate(base);
         self.alive.truncate(base);
         self.seen.truncate(base);
         self.visible.truncate(base);
-        self.cone_of.truncate(base * d);
+        self.cone_of.truncate(base);
     }
 
-    fn try_insert(&mut self, pi: u32, start: u32, base: usize) -> bool {
-        let d = self.d;
+    fn try_insert(&mut self, pi: u32, start: u32, base: usize, upper: f64) -> bool {
         self.epoch = self.epoch.wrapping_add(1);
         if self.epoch == 0 {
             self.seen.iter_mut().for_each(|x| *x = 0);
@@ -599,7 +672,7 @@ impl Polytope {
             self.epoch = 1;
         }
         let ep = self.epoch;
-        let p = self.point(pi).to_vec();
+        let p = self.pts[pi as usize];
 
         // The visible region: facets p is strictly beyond, connected to `start`.
         let mut stack = std::mem::take(&mut self.stack);
@@ -611,8 +684,8 @@ impl Polytope {
         stack.push(start);
         while let Some(f) = stack.pop() {
             visible.push(f);
-            for s in 0..d {
-                let g = self.nbrs[f as usize * d + s];
+            for s in 0..D {
+                let g = self.nbrs[f as usize][s];
                 if self.seen[g as usize] != ep {
                     self.seen[g as usize] = ep;
                     if self.distance(g, &p) > self.eps {
@@ -628,16 +701,15 @@ impl Polytope {
         let mut created = std::mem::take(&mut self.created);
         created.clear();
         let mut ok = true;
-        let mut vs = vec![0u32; d];
         'horizon: for &f in &visible {
-            for i in 0..d {
-                let g = self.nbrs[f as usize * d + i];
+            for i in 0..D {
+                let g = self.nbrs[f as usize][i];
                 if self.visible[g as usize] == ep {
                     continue;
                 }
-                vs.copy_from_slice(&self.verts[f as usize * d..(f as usize + 1) * d]);
+                let mut vs = self.verts[f as usize];
                 vs[i] = pi;
-                let Some(id) = self.add_facet(&vs) else {
+                let Some(id) = self.add_cone_facet(&vs, f, g, &p) else {
                     ok = false;
                     break 'horizon;
                 };
@@ -646,15 +718,13 @@ impl Polytope {
                     ok = false;
                     break 'horizon;
                 };
-                let q = self.verts[g as usize * d + back];
-                if self.distance(id, &self.pts[q as usize * d..(q as usize + 1) * d])
-                    > 10.0 * self.eps
-                {
+                let q = self.verts[g as usize][back];
+                if self.distance(id, &self.pts[q as usize]) > 10.0 * self.eps {
                     ok = false;
                     break 'horizon;
                 }
-                self.nbrs[id as usize * d + i] = g;
-                self.cone_of[f as usize * d + i] = id;
+                self.nbrs[id as usize][i] = g;
+                self.cone_of[f as usize][i] = id;
                 created.push((id, f, i));
             }
         }
@@ -664,12 +734,12 @@ impl Polytope {
         if ok {
             let limit = visible.len() + 2;
             'adjacency: for &(id, f, i) in &created {
-                for j in 0..d {
+                for j in 0..D {
                     if j == i {
                         continue;
                     }
                     match self.rotate(f, i, j, ep, limit) {
-                        Some(m) if m as usize >= base => self.nbrs[id as usize * d + j] = m,
+                        Some(m) if m as usize >= base => self.nbrs[id as usize][j] = m,
                         _ => {
                             ok = false;
                             break 'adjacency;
@@ -679,30 +749,27 @@ impl Polytope {
             }
         }
         if ok {
-            ok = created.iter().all(|&(id, _, i)| {
-                (0..d).all(|j| {
-                    j == i || {
-                        let m = self.nbrs[id as usize * d + j];
-                        self.slot_towards(m, id).is_some()
-                    }
+            ok = created.iter().all(|&(id, f, i)| {
+                (0..D).all(|j| {
+                    let m = self.nbrs[id as usize][j];
+                    self.slot_towards(m, if j == i { f } else { id }).is_some()
                 })
-            }) && created.iter().all(|&(id, f, i)| {
-                let g = self.nbrs[id as usize * d + i];
-                self.slot_towards(g, f).is_some()
             });
         }
         if ok {
             for &(id, f, i) in &created {
-                let g = self.nbrs[id as usize * d + i];
+                let g = self.nbrs[id as usize][i];
                 if let Some(s) = self.slot_towards(g, f) {
-                    self.nbrs[g as usize * d + s] = id;
+                    self.nbrs[g as usize][s] = id;
                 }
             }
             for &f in &visible {
                 self.alive[f as usize] = false;
             }
             for &(id, _, _) in &created {
-                self.push(id);
+                if self.offsets[id as usize] <= upper + self.eps {
+                    self.push(id);
+                }
             }
         }
         self.visible_list = visible;
@@ -714,19 +781,18 @@ impl Polytope {
     /// visible facet `f`: walk around the codimension-2 face `verts(f) \ {v_i, v_j}` through
     /// visible facets until a horizon ridge.
     fn rotate(&self, f: u32, i: usize, j: usize, ep: u32, limit: usize) -> Option<u32> {
-        let d = self.d;
         let mut cur = f;
-        let mut exit = self.verts[f as usize * d + j];
-        let mut kept = self.verts[f as usize * d + i];
+        let mut exit = self.verts[f as usize][j];
+        let mut kept = self.verts[f as usize][i];
         for _ in 0..limit {
             let s = self.slot_of(cur, exit)?;
-            let next = self.nbrs[cur as usize * d + s];
+            let next = self.nbrs[cur as usize][s];
             if self.visible[next as usize] != ep {
-                let m = self.cone_of[cur as usize * d + s];
+                let m = self.cone_of[cur as usize][s];
                 return (m != NONE).then_some(m);
             }
             let back = self.slot_towards(next, cur)?;
-            let far = self.verts[next as usize * d + back];
+            let far = self.verts[next as usize][back];
             cur = next;
             exit = kept;
             kept = far;
@@ -737,8 +803,8 @@ impl Polytope {
     /// Every point of the polytope within eps of the hyperplane `{x : u·x = offset}`.
     fn points_on(&self, u: &[f64], offset: f64) -> Vec<Vec<f64>> {
         let mut out: Vec<Vec<f64>> = Vec::new();
-        for p in self.pts.chunks_exact(self.d) {
-            if (dot(u, p) - offset).abs() <= self.eps && !out.iter().any(|q| q == p) {
+        for p in &self.pts {
+            if (dot(u, p) - offset).abs() <= self.eps && !out.iter().any(|q| q[..] == p[..]) {
                 out.push(p.to_vec());
             }
         }
