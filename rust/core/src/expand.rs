@@ -24,7 +24,9 @@
 //! expansion ends after finitely many steps with the exact minimum facet — the quantity the
 //! paper's O(n^7) enumeration of 7.1 computes. For smooth sets (χ_2 of 2.4 (1), exact Coulomb
 //! cones) it stops when the relative gap `(upper - lower) / upper` reaches
-//! [`ExpandOptions::tolerance`].
+//! [`ExpandOptions::tolerance`]; the gap cannot close below about `eps` (below), so a smooth set
+//! whose radius is tiny against its scale gets a bracket of width a few `eps` and
+//! `exact == false`.
 //!
 //! # Degenerate geometry
 //! The friction cones of a grasp put all edges of one cone on a 2-plane, so the facets of G carry
@@ -372,6 +374,9 @@ impl Ord for Entry {
 
 const NONE: u32 = u32::MAX;
 
+/// How often one insertion may grow its visible region to restore local convexity.
+const MAX_REGROW: usize = 16;
+
 #[inline]
 fn dot_d<const D: usize>(a: &[f64; D], b: &[f64; D]) -> f64 {
     let mut s = 0.0;
@@ -539,7 +544,8 @@ impl<const D: usize> Polytope<D> {
             hi = hi.max(x);
             sum += x;
         }
-        if !(hi - lo <= 1e-3 * self.eps) {
+        let spread = hi - lo;
+        if spread.is_nan() || spread > 1e-3 * self.eps {
             return None;
         }
         let mut offset = sum / D as f64;
@@ -547,7 +553,8 @@ impl<const D: usize> Polytope<D> {
         let sign = if offset < inner { -1.0 } else { 1.0 };
         offset *= sign;
         inner *= sign;
-        if !(offset - inner > 0.0) {
+        let depth = offset - inner;
+        if depth.is_nan() || depth <= 0.0 {
             return None;
         }
         let id = self.offsets.len() as u32;
@@ -682,52 +689,67 @@ impl<const D: usize> Polytope<D> {
         self.seen[start as usize] = ep;
         self.visible[start as usize] = ep;
         stack.push(start);
-        while let Some(f) = stack.pop() {
-            visible.push(f);
-            for s in 0..D {
-                let g = self.nbrs[f as usize][s];
-                if self.seen[g as usize] != ep {
-                    self.seen[g as usize] = ep;
-                    if self.distance(g, &p) > self.eps {
-                        self.visible[g as usize] = ep;
-                        stack.push(g);
+        let mut created = std::mem::take(&mut self.created);
+        let mut ok = true;
+        // A kept facet that p lies just beyond (within eps) can make the cone over their ridge
+        // reflex; such a facet joins the visible region and the horizon is rebuilt.
+        for _attempt in 0..=MAX_REGROW {
+            while let Some(f) = stack.pop() {
+                visible.push(f);
+                for s in 0..D {
+                    let g = self.nbrs[f as usize][s];
+                    if self.seen[g as usize] != ep {
+                        self.seen[g as usize] = ep;
+                        if self.distance(g, &p) > self.eps {
+                            self.visible[g as usize] = ep;
+                            stack.push(g);
+                        }
                     }
                 }
             }
-        }
-        self.stack = stack;
-
-        // Cone the horizon ridges to p.
-        let mut created = std::mem::take(&mut self.created);
-        created.clear();
-        let mut ok = true;
-        'horizon: for &f in &visible {
-            for i in 0..D {
-                let g = self.nbrs[f as usize][i];
-                if self.visible[g as usize] == ep {
-                    continue;
+            self.rollback(base);
+            created.clear();
+            ok = true;
+            let mut regrow = None;
+            'horizon: for &f in &visible {
+                for i in 0..D {
+                    let g = self.nbrs[f as usize][i];
+                    if self.visible[g as usize] == ep {
+                        continue;
+                    }
+                    let mut vs = self.verts[f as usize];
+                    vs[i] = pi;
+                    let Some(id) = self.add_cone_facet(&vs, f, g, &p) else {
+                        ok = false;
+                        break 'horizon;
+                    };
+                    // Local convexity: the far vertex of the kept neighbour is beneath the cone.
+                    let Some(back) = self.slot_towards(g, f) else {
+                        ok = false;
+                        break 'horizon;
+                    };
+                    let q = self.verts[g as usize][back];
+                    if self.distance(id, &self.pts[q as usize]) > self.eps {
+                        ok = false;
+                        if self.distance(g, &p) > 0.0 {
+                            regrow = Some(g);
+                        }
+                        break 'horizon;
+                    }
+                    self.nbrs[id as usize][i] = g;
+                    self.cone_of[f as usize][i] = id;
+                    created.push((id, f, i));
                 }
-                let mut vs = self.verts[f as usize];
-                vs[i] = pi;
-                let Some(id) = self.add_cone_facet(&vs, f, g, &p) else {
-                    ok = false;
-                    break 'horizon;
-                };
-                // Local convexity: the far vertex of the kept neighbour is beneath the new facet.
-                let Some(back) = self.slot_towards(g, f) else {
-                    ok = false;
-                    break 'horizon;
-                };
-                let q = self.verts[g as usize][back];
-                if self.distance(id, &self.pts[q as usize]) > 10.0 * self.eps {
-                    ok = false;
-                    break 'horizon;
+            }
+            match regrow {
+                Some(g) if !ok => {
+                    self.visible[g as usize] = ep;
+                    stack.push(g);
                 }
-                self.nbrs[id as usize][i] = g;
-                self.cone_of[f as usize][i] = id;
-                created.push((id, f, i));
+                _ => break,
             }
         }
+        self.stack = stack;
 
         // Adjacency among the new facets: rotate about each codimension-2 face through the
         // visible region until the horizon is reached.

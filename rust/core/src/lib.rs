@@ -19,6 +19,7 @@ pub mod lp;
 pub mod metrics;
 pub mod screw;
 pub mod support;
+pub mod support_sets;
 pub mod tol;
 pub mod wrench;
 

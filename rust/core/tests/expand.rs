@@ -260,3 +260,219 @@ fn larger_spatial_grasps_against_brute() {
         check_hull(&pts, d);
     }
 }
+
+mod support_sets {
+    use super::*;
+    use graspcore_core::linalg::singular_values;
+    use graspcore_core::support_sets::{ConeSlice, CoulombCones, Hybrid, Smooth2};
+
+    /// A friction-cone grasp as a wrench system with its contact groups.
+    fn grasp(rng: &mut Rng, m: usize, edges: usize, planar: bool) -> (WrenchSystem, Vec<usize>) {
+        let (pts, nrm, s) = contacts(rng, m, planar);
+        let mu = rng.range(0.2, 1.0);
+        let cw = contact_wrenches(
+            &pts,
+            &nrm,
+            s,
+            ContactModel::Friction { mu, edges },
+            &vec![0.0; s],
+            1.0,
+        )
+        .unwrap();
+        (cw.system, cw.contact)
+    }
+
+    fn contacts(rng: &mut Rng, m: usize, planar: bool) -> (Vec<f64>, Vec<f64>, usize) {
+        let s = if planar { 2 } else { 3 };
+        let mut pts = Vec::new();
+        let mut nrm = Vec::new();
+        for _ in 0..m {
+            let p: Vec<f64> = (0..s).map(|_| rng.gauss()).collect();
+            let l = p.iter().map(|x| x * x).sum::<f64>().sqrt().max(1e-9);
+            pts.extend(p.iter().map(|x| x / l));
+            nrm.extend(p.iter().map(|x| -x / l + 0.2 * rng.gauss()));
+        }
+        (pts, nrm, s)
+    }
+
+    fn radius(set: &dyn SupportSet) -> Expansion {
+        residual_radius(set, &opts()).unwrap()
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 150, ..ProptestConfig::default() })]
+
+        /// The paper's chain r_con <= r_hyb <= r_max <= n·r_con (2.3), per-contact groups.
+        #[test]
+        fn hybrid_chain(seed in any::<u64>()) {
+            let mut rng = Rng::new(seed);
+            let planar = rng.uniform() < 0.5;
+            let m = rng.int(2, if planar { 8 } else { 5 });
+            let edges = rng.int(3, 6);
+            let (ws, groups) = grasp(&mut rng, m, edges, planar);
+            let d = ws.dim();
+            let (pts, _) = ws.hull_points();
+            let con = radius(&PointHull::new(&pts, d));
+            let hyb_set = Hybrid::from_system(&ws, &groups).unwrap();
+            let hyb = radius(&hyb_set);
+            let max = radius(&Zonotope::new(ws.unisense(), ws.bisense(), d));
+            prop_assert!(con.exact && hyb.exact && max.exact);
+            let slack = 1e-9 * max.upper;
+            prop_assert!(con.upper <= hyb.upper + slack, "{} {}", con.upper, hyb.upper);
+            prop_assert!(hyb.upper <= max.upper + slack, "{} {}", hyb.upper, max.upper);
+            prop_assert!(hyb.upper <= hyb_set.n_groups() as f64 * con.upper + slack);
+            prop_assert!(max.upper <= ws.len() as f64 * con.upper + slack);
+        }
+
+        /// Singleton groups make χ_hyb the zonotope; one group makes it conv({0} ∪ points).
+        #[test]
+        fn hybrid_extremes(seed in any::<u64>()) {
+            let mut rng = Rng::new(seed);
+            let d = rng.int(2, 5);
+            let kb = rng.int(0, 2);
+            let nu = rng.int(d, 10);
+            let b: Vec<f64> = (0..kb * d).map(|_| rng.gauss()).collect();
+            let w: Vec<f64> = (0..nu * d).map(|_| rng.gauss()).collect();
+            let singles = Hybrid::new(&w, &(0..nu).collect::<Vec<_>>(), &b, &(nu..nu + kb).collect::<Vec<_>>(), d).unwrap();
+            let z = min_zonotope_support(&w, &b, d, None).unwrap().map_or(0.0, |f| f.offset.max(0.0));
+            let e = radius(&singles);
+            let z = if z <= 1e-10 * singles.scale() { 0.0 } else { z };
+            prop_assert!(close(e.upper, z, singles.scale()), "{} vs {}", e.upper, z);
+            let one = Hybrid::new(&w, &vec![0; nu], &b, &vec![0; kb], d).unwrap();
+            let ws = WrenchSystem::new(d, b.clone(), w.clone()).unwrap();
+            let mut pts = ws.hull_points().0;
+            pts.extend(vec![0.0; d]);
+            let q = residual_radius_brute(&pts, &vec![0; pts.len() / d], d, None).unwrap();
+            prop_assert!(close(radius(&one).upper, q.value, one.scale()));
+        }
+
+        /// χ_2 (2.4 (1)): r_con <= r_chi2 <= sigma_min, with a bracket at the tolerance.
+        #[test]
+        fn smooth2_chain(seed in any::<u64>()) {
+            let mut rng = Rng::new(seed);
+            let planar = rng.uniform() < 0.5;
+            let m = rng.int(2, if planar { 6 } else { 4 });
+            let edges = rng.int(3, 5);
+            let (ws, _) = grasp(&mut rng, m, edges, planar);
+            let d = ws.dim();
+            let con = radius(&PointHull::new(&ws.hull_points().0, d));
+            let o = ExpandOptions { tolerance: 1e-6, ..opts() };
+            let chi2 = residual_radius(&Smooth2::from_system(&ws), &o).unwrap();
+            let sigma = singular_values(&ws.all_rows(), ws.len(), d)[d - 1];
+            prop_assert!(chi2.lower <= chi2.upper);
+            if chi2.upper > 0.0 {
+                let eps = 1e-10 * Smooth2::from_system(&ws).scale();
+                prop_assert!(chi2.upper - chi2.lower <= 1e-6 * chi2.upper + 10.0 * eps, "{:?}", chi2);
+            }
+            prop_assert!(con.upper <= chi2.upper * (1.0 + 1e-9), "{} {}", con.upper, chi2.upper);
+            prop_assert!(chi2.lower <= sigma * (1.0 + 1e-9));
+            prop_assert!((con.upper > 0.0) == (chi2.upper > 0.0));
+        }
+
+        /// Exact cones are bracketed by inscribed and circumscribed linearisations, and the
+        /// engine's own bracket is consistent with them.
+        #[test]
+        fn coulomb_cones_bracketed(seed in any::<u64>()) {
+            let mut rng = Rng::new(seed);
+            let planar = rng.uniform() < 0.4;
+            let m = rng.int(2, if planar { 6 } else { 4 });
+            let (pts, nrm, s) = contacts(&mut rng, m, planar);
+            let mu = rng.range(0.2, 1.0);
+            let center: Vec<f64> = (0..s).map(|_| 0.1 * rng.gauss()).collect();
+            let slice = if rng.uniform() < 0.5 { ConeSlice::Disc } else { ConeSlice::Cap };
+            let cones = CoulombCones::new(&pts, &nrm, s, mu, &center, rng.range(0.5, 2.0), slice).unwrap();
+            let o = ExpandOptions { tolerance: 1e-6, ..opts() };
+            let exact = residual_radius(&cones, &o).unwrap();
+            let d = cones.dim();
+            let edges = if planar { 24 } else { 12 };
+            let inner = radius(&PointHull::new(&cones.linearisation(edges, false), d));
+            let outer = radius(&PointHull::new(&cones.linearisation(edges, true), d));
+            let slack = 1e-9 * cones.scale();
+            prop_assert!(inner.upper <= exact.upper + slack, "inner {} exact {:?}", inner.upper, exact);
+            prop_assert!(exact.lower <= outer.upper + slack, "outer {} exact {:?}", outer.upper, exact);
+            prop_assert!(inner.upper <= outer.upper + slack);
+            if exact.upper > 0.0 {
+                prop_assert!(exact.upper - exact.lower <= 1e-6 * exact.upper + 10.0 * slack);
+            }
+        }
+    }
+
+    /// Bisense-only χ_2 is the ellipsoid W·Bⁿ: r = sigma_min exactly.
+    #[test]
+    fn smooth2_bisense_is_sigma_min() {
+        let mut rng = Rng::new(11);
+        for d in 2..=6 {
+            let n = d + 3;
+            let b: Vec<f64> = (0..n * d).map(|_| rng.gauss()).collect();
+            let sigma = singular_values(&b, n, d)[d - 1];
+            let o = ExpandOptions {
+                tolerance: 1e-8,
+                ..opts()
+            };
+            let e = residual_radius(&Smooth2::new(&[], &b, d), &o).unwrap();
+            assert!(
+                e.lower <= sigma * (1.0 + 1e-12) && sigma <= e.upper * (1.0 + 1e-12),
+                "{e:?} {sigma}"
+            );
+            assert!((e.upper - sigma).abs() <= 1e-7 * sigma);
+        }
+    }
+
+    /// The planar disc is exactly the two-edge cone: the engine is exact there.
+    #[test]
+    fn planar_disc_equals_two_edges() {
+        let mut rng = Rng::new(5);
+        for _ in 0..50 {
+            let (pts, nrm, _) = contacts(&mut rng, 4, true);
+            let mu = rng.range(0.2, 1.0);
+            let cones =
+                CoulombCones::new(&pts, &nrm, 2, mu, &[0.0, 0.0], 1.0, ConeSlice::Disc).unwrap();
+            let cw = contact_wrenches(
+                &pts,
+                &nrm,
+                2,
+                ContactModel::Friction { mu, edges: 2 },
+                &[0.0, 0.0],
+                1.0,
+            )
+            .unwrap();
+            let lin = radius(&PointHull::new(&cw.system.hull_points().0, 3));
+            let e = radius(&cones);
+            assert!(
+                close(e.upper, lin.upper, 1.0),
+                "{} {} {pts:?} {nrm:?} {mu} {e:?} {lin:?}",
+                e.upper,
+                lin.upper
+            );
+        }
+    }
+
+    /// The fine linearisations squeeze the exact value.
+    #[test]
+    fn fine_linearisations_converge() {
+        let mut rng = Rng::new(3);
+        let mut checked = 0;
+        while checked < 5 {
+            let (pts, nrm, _) = contacts(&mut rng, 4, false);
+            for slice in [ConeSlice::Disc, ConeSlice::Cap] {
+                let cones = CoulombCones::new(&pts, &nrm, 3, 0.6, &[0.0; 3], 1.0, slice).unwrap();
+                let e = residual_radius(
+                    &cones,
+                    &ExpandOptions {
+                        tolerance: 1e-7,
+                        ..opts()
+                    },
+                )
+                .unwrap();
+                if e.upper == 0.0 {
+                    continue;
+                }
+                let inner = radius(&PointHull::new(&cones.linearisation(24, false), 6)).upper;
+                let outer = radius(&PointHull::new(&cones.linearisation(24, true), 6)).upper;
+                assert!(inner <= e.upper * (1.0 + 1e-9) && e.lower <= outer * (1.0 + 1e-9));
+                assert!(outer - inner <= 0.05 * e.upper, "{inner} {outer} {e:?}");
+                checked += 1;
+            }
+        }
+    }
+}

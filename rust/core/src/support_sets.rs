@@ -1,0 +1,492 @@
+//! Feasible wrench sets beyond the hull and the zonotope of [`crate::support`] (paper 2.3–2.4),
+//! each given by its support function for the expansion engine [`crate::expand`].
+//!
+//! * [`Hybrid`] — χ_hyb of 2.3: `Σ_{i in P_j} |f_i| <= 1` for each group P_j, so
+//!   G = ⊕_j conv({0} ∪ {±b_i : i in P'_j} ∪ {w_i : i in P''_j}) and
+//!   `h(u) = Σ_j max(0, max_{P''_j} u·w_i, max_{P'_j} |u·b_i|)`. With one group per contact it is
+//!   the per-finger L∞ metric. (The paper's formula omits the origin from each hull; the constraint
+//!   it states, which allows f = 0, includes it, and so do we.)
+//! * [`Smooth2`] — χ_2 of 2.4 (1): unisense `f_i >= 0` and `Σ f_i² <= 1`, so
+//!   `h(u) = ‖((u·w_i)_+ over unisense, u·b_j over bisense)‖_2`.
+//! * [`CoulombCones`] — Coulomb friction cones without linearisation: the χ_con feasible set of
+//!   unit contact forces, `conv ∪_k {(f, (p_k − c) × f / s) : f in F_k}` over the contacts k, with a
+//!   closed-form support per contact (see [`ConeSlice`]).
+
+use crate::error::{invalid, Result};
+use crate::linalg::{dot, norm, rows};
+use crate::screw::cross;
+use crate::support::SupportSet;
+use crate::wrench::WrenchSystem;
+
+/// One group of χ_hyb: its unisense and bisense wrenches, row-major.
+#[derive(Debug, Clone, PartialEq)]
+struct Group {
+    unisense: Vec<f64>,
+    bisense: Vec<f64>,
+}
+
+/// χ_hyb: the Minkowski sum of per-group hulls (module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Hybrid {
+    dim: usize,
+    groups: Vec<Group>,
+    scale: f64,
+}
+
+impl Hybrid {
+    /// Groups the wrenches of `ws` by `groups[i]`, the group of wrench i in grip-matrix order
+    /// (bisense first), e.g. `ContactWrenches::contact`.
+    pub fn from_system(ws: &WrenchSystem, groups: &[usize]) -> Result<Self> {
+        if groups.len() != ws.len() {
+            return Err(invalid(
+                "groups",
+                format!(
+                    "needs one group per wrench ({}), got {}",
+                    ws.len(),
+                    groups.len()
+                ),
+            ));
+        }
+        let k = ws.n_bisense();
+        Self::new(
+            ws.unisense(),
+            &groups[k..],
+            ws.bisense(),
+            &groups[..k],
+            ws.dim(),
+        )
+    }
+
+    /// Unisense rows with their groups and bisense rows with theirs.
+    pub fn new(
+        unisense: &[f64],
+        unisense_groups: &[usize],
+        bisense: &[f64],
+        bisense_groups: &[usize],
+        dim: usize,
+    ) -> Result<Self> {
+        if dim == 0 || unisense.len() % dim != 0 || bisense.len() % dim != 0 {
+            return Err(invalid("unisense", "rows must have the wrench dimension"));
+        }
+        if unisense.len() / dim != unisense_groups.len()
+            || bisense.len() / dim != bisense_groups.len()
+        {
+            return Err(invalid("groups", "needs one group per wrench"));
+        }
+        if unisense.iter().chain(bisense).any(|x| !x.is_finite()) {
+            return Err(invalid("unisense", "contains NaN or inf"));
+        }
+        let n_groups = unisense_groups
+            .iter()
+            .chain(bisense_groups)
+            .map(|g| g + 1)
+            .max()
+            .unwrap_or(0);
+        let mut groups = vec![
+            Group {
+                unisense: Vec::new(),
+                bisense: Vec::new(),
+            };
+            n_groups
+        ];
+        for (w, &g) in rows(unisense, dim).zip(unisense_groups) {
+            groups[g].unisense.extend_from_slice(w);
+        }
+        for (b, &g) in rows(bisense, dim).zip(bisense_groups) {
+            groups[g].bisense.extend_from_slice(b);
+        }
+        groups.retain(|g| !(g.unisense.is_empty() && g.bisense.is_empty()));
+        let scale = groups
+            .iter()
+            .map(|g| crate::tol::scale(&g.unisense, dim).max(crate::tol::scale(&g.bisense, dim)))
+            .sum();
+        Ok(Self { dim, groups, scale })
+    }
+
+    /// Number of non-empty groups l: `G_hyb ⊆ l · conv({0} ∪ G_con)`, so `r_hyb <= l · r_con`.
+    pub fn n_groups(&self) -> usize {
+        self.groups.len()
+    }
+}
+
+impl SupportSet for Hybrid {
+    fn dim(&self) -> usize {
+        self.dim
+    }
+    fn support(&self, u: &[f64], point: &mut [f64]) -> f64 {
+        point.iter_mut().for_each(|x| *x = 0.0);
+        let d = self.dim;
+        let mut h = 0.0;
+        for g in &self.groups {
+            let mut best = (0.0, None, 1.0);
+            for w in rows(&g.unisense, d) {
+                let v = dot(w, u);
+                if v > best.0 {
+                    best = (v, Some(w), 1.0);
+                }
+            }
+            for b in rows(&g.bisense, d) {
+                let v = dot(b, u);
+                if v.abs() > best.0 {
+                    best = (v.abs(), Some(b), v.signum());
+                }
+            }
+            h += best.0;
+            if let (_, Some(w), s) = best {
+                point.iter_mut().zip(w).for_each(|(p, x)| *p += s * x);
+            }
+        }
+        h
+    }
+    fn scale(&self) -> f64 {
+        self.scale
+    }
+}
+
+/// χ_2: unisense forces non-negative, the force vector in the unit Euclidean ball (2.4 (1)).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Smooth2<'a> {
+    pub unisense: &'a [f64],
+    pub bisense: &'a [f64],
+    pub dim: usize,
+    scale: f64,
+}
+
+impl<'a> Smooth2<'a> {
+    pub fn new(unisense: &'a [f64], bisense: &'a [f64], dim: usize) -> Self {
+        // |W f| <= ‖W‖_F |f|: the Frobenius norm bounds every point.
+        let frob = unisense
+            .iter()
+            .chain(bisense)
+            .map(|x| x * x)
+            .sum::<f64>()
+            .sqrt();
+        Self {
+            unisense,
+            bisense,
+            dim,
+            scale: frob,
+        }
+    }
+    pub fn from_system(ws: &'a WrenchSystem) -> Self {
+        Self::new(ws.unisense(), ws.bisense(), ws.dim())
+    }
+}
+
+impl SupportSet for Smooth2<'_> {
+    fn dim(&self) -> usize {
+        self.dim
+    }
+    /// `max_{f in S} (Wᵀu)·f` over `S = {f : f_uni >= 0, |f| <= 1}` is `|a|` for `a` the
+    /// projection of `Wᵀu` onto the cone (positive parts of the unisense entries), attained at
+    /// `f = a / |a|`.
+    fn support(&self, u: &[f64], point: &mut [f64]) -> f64 {
+        let d = self.dim;
+        point.iter_mut().for_each(|x| *x = 0.0);
+        let mut h2 = 0.0;
+        for w in rows(self.unisense, d) {
+            let v = dot(w, u).max(0.0);
+            h2 += v * v;
+            point.iter_mut().zip(w).for_each(|(p, x)| *p += v * x);
+        }
+        for b in rows(self.bisense, d) {
+            let v = dot(b, u);
+            h2 += v * v;
+            point.iter_mut().zip(b).for_each(|(p, x)| *p += v * x);
+        }
+        let h = h2.sqrt();
+        if h > 0.0 {
+            point.iter_mut().for_each(|x| *x /= h);
+        }
+        h
+    }
+    fn scale(&self) -> f64 {
+        self.scale
+    }
+}
+
+/// Which contact forces of a Coulomb cone `{f : angle(f, n) <= atan(mu)}` are feasible.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ConeSlice {
+    /// The cone's disc at height cos θ bounded by its unit-length surface forces: the limit of
+    /// the edge linearisation of [`crate::contact`] as the number of edges grows, so
+    /// `r_edges <= r_disc`. Support `cos θ a_n + sin θ |a_t|`.
+    Disc,
+    /// Every force of the cone of magnitude at most 1 (the χ_con constraint `Σ |f_k| <= 1` on
+    /// force magnitudes). Support `|a|` when `a` is inside the cone, else the disc's.
+    Cap,
+}
+
+/// Exact Coulomb friction cones at contacts `points` with inward `normals` (module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CoulombCones {
+    /// `(p_k − c) / s` per contact, row-major (length = space dimension).
+    arms: Vec<f64>,
+    /// Unit inward normals, row-major.
+    normals: Vec<f64>,
+    space_dim: usize,
+    cos: f64,
+    sin: f64,
+    mu: f64,
+    pub slice: ConeSlice,
+    scale: f64,
+}
+
+impl CoulombCones {
+    /// Contacts `points`/`normals` (row-major `(m, s)`, s = 2 or 3), friction `mu`, torques
+    /// about `center` divided by `torque_scale`. Wrenches have d = 3 (planar) or 6.
+    pub fn new(
+        points: &[f64],
+        normals: &[f64],
+        space_dim: usize,
+        mu: f64,
+        center: &[f64],
+        torque_scale: f64,
+        slice: ConeSlice,
+    ) -> Result<Self> {
+        if space_dim != 2 && space_dim != 3 {
+            return Err(invalid("points", "must have 2 or 3 columns"));
+        }
+        if points.len() % space_dim != 0 || points.len() != normals.len() || points.is_empty() {
+            return Err(invalid(
+                "normals",
+                "must have the same non-empty shape as points",
+            ));
+        }
+        if center.len() != space_dim {
+            return Err(invalid("center", format!("must have length {space_dim}")));
+        }
+        if !mu.is_finite() || mu < 0.0 {
+            return Err(invalid("mu", format!("must be finite and >= 0, got {mu}")));
+        }
+        if !torque_scale.is_finite() || torque_scale <= 0.0 {
+            return Err(invalid("torque_scale", "must be finite and > 0"));
+        }
+        if points
+            .iter()
+            .chain(normals)
+            .chain(center)
+            .any(|x| !x.is_finite())
+        {
+            return Err(invalid(
+                "points",
+                "points, normals and center must be finite",
+            ));
+        }
+        let mut arms = Vec::with_capacity(points.len());
+        let mut units = Vec::with_capacity(normals.len());
+        let mut scale = 0.0f64;
+        for (k, (p, n)) in rows(points, space_dim)
+            .zip(rows(normals, space_dim))
+            .enumerate()
+        {
+            let len = norm(n);
+            if len <= f64::MIN_POSITIVE {
+                return Err(invalid("normals", format!("normal {k} is zero")));
+            }
+            units.extend(n.iter().map(|x| x / len));
+            let arm: Vec<f64> = p
+                .iter()
+                .zip(center)
+                .map(|(a, c)| (a - c) / torque_scale)
+                .collect();
+            scale = scale.max((1.0 + dot(&arm, &arm)).sqrt());
+            arms.extend(arm);
+        }
+        let theta = mu.atan();
+        Ok(Self {
+            arms,
+            normals: units,
+            space_dim,
+            cos: theta.cos(),
+            sin: theta.sin(),
+            mu,
+            slice,
+            scale,
+        })
+    }
+
+    pub fn n_contacts(&self) -> usize {
+        self.arms.len() / self.space_dim
+    }
+
+    /// The best unit-cone force of contact k against the force-space vector `a`, and its value.
+    /// When `a` is (nearly) along the axis — which happens exactly on the facets of G that
+    /// contain the whole rim of a cone — the tangential direction is rounding noise, so it is
+    /// computed in an orthonormal frame and replaced by a fixed tangent when negligible.
+    fn best_force(&self, k: usize, a: &[f64], f: &mut [f64; 3]) -> f64 {
+        let s = self.space_dim;
+        let n = &self.normals[k * s..(k + 1) * s];
+        let an = dot(a, n);
+        let (t1, t2) = self.tangents(k);
+        let c1 = dot(a, &t1[..s]);
+        let c2 = if s == 3 { dot(a, &t2) } else { 0.0 };
+        let tn = c1.hypot(c2);
+        if self.slice == ConeSlice::Cap && an > 0.0 && tn <= self.mu * an {
+            // a points into the cone: the unit force along a.
+            let l = an.hypot(tn);
+            for i in 0..s {
+                f[i] = (an * n[i] + c1 * t1[i] + c2 * t2[i]) / l;
+            }
+            return l;
+        }
+        let (e1, e2) = if tn > 1e-14 * an.abs() && tn > 0.0 {
+            (c1 / tn, c2 / tn)
+        } else {
+            (1.0, 0.0)
+        };
+        for i in 0..s {
+            f[i] = self.cos * n[i] + self.sin * (e1 * t1[i] + e2 * t2[i]);
+        }
+        self.cos * an + self.sin * tn
+    }
+
+    /// An orthonormal tangent frame of contact k's normal (the second is 0 in the plane).
+    fn tangents(&self, k: usize) -> ([f64; 3], [f64; 3]) {
+        let s = self.space_dim;
+        let n = &self.normals[k * s..(k + 1) * s];
+        if s == 2 {
+            return ([-n[1], n[0], 0.0], [0.0; 3]);
+        }
+        let nn = [n[0], n[1], n[2]];
+        let axis = if n[0].abs() < 0.9 {
+            [1.0, 0.0, 0.0]
+        } else {
+            [0.0, 1.0, 0.0]
+        };
+        let t1 = cross(&nn, &axis);
+        let l = norm(&t1);
+        let t1 = [t1[0] / l, t1[1] / l, t1[2] / l];
+        (t1, cross(&nn, &t1))
+    }
+
+    /// Edge linearisations that bracket the exact set: `outer == false` gives points of the
+    /// exact set (an inscribed polytope, r_inner <= r_exact); `outer == true` a polytope
+    /// containing it (r_exact <= r_outer), from circumscribed polygons. `edges` >= 3 per ring;
+    /// the cap also uses `edges` rings in polar angle. Row-major hull points of dimension 3 or 6.
+    pub fn linearisation(&self, edges: usize, outer: bool) -> Vec<f64> {
+        let s = self.space_dim;
+        let m = edges.max(3);
+        let theta = self.mu.atan();
+        let mut out = Vec::new();
+        for k in 0..self.n_contacts() {
+            let n = &self.normals[k * s..(k + 1) * s];
+            let arm = &self.arms[k * s..(k + 1) * s];
+            let mut forces: Vec<Vec<f64>> = Vec::new();
+            let (t1, t2) = self.tangents(k);
+            // Forces as (polar angle, azimuth, length) on the cone's rotational profile.
+            let add = |polar: f64, radial_stretch: f64, length: f64, forces: &mut Vec<Vec<f64>>| {
+                if s == 2 {
+                    let t = [-n[1], n[0]];
+                    for sign in [1.0, -1.0] {
+                        let (sp, cp) = polar.sin_cos();
+                        forces.push(vec![
+                            length * (cp * n[0] + sign * radial_stretch * sp * t[0]),
+                            length * (cp * n[1] + sign * radial_stretch * sp * t[1]),
+                        ]);
+                    }
+                } else {
+                    let nn = [n[0], n[1], n[2]];
+                    let (sp, cp) = polar.sin_cos();
+                    for j in 0..m {
+                        let phi = 2.0 * std::f64::consts::PI * j as f64 / m as f64;
+                        let (sa, ca) = phi.sin_cos();
+                        forces.push(
+                            (0..3)
+                                .map(|i| {
+                                    length
+                                        * (cp * nn[i]
+                                            + radial_stretch * sp * (ca * t1[i] + sa * t2[i]))
+                                })
+                                .collect(),
+                        );
+                    }
+                }
+            };
+            // Planar cones are 2 rays: their "rings" are exact, only the cap's profile needs a
+            // circumscribing stretch.
+            let ring = if s == 2 {
+                1.0
+            } else {
+                1.0 / (std::f64::consts::PI / m as f64).cos()
+            };
+            match (self.slice, outer) {
+                (ConeSlice::Disc, false) => add(theta, 1.0, 1.0, &mut forces),
+                (ConeSlice::Disc, true) => {
+                    // The disc's circumscribed polygon at the same height.
+                    let stretch = (theta.tan() * ring).atan();
+                    add(stretch, 1.0, theta.cos() / stretch.cos(), &mut forces);
+                }
+                (ConeSlice::Cap, false) => {
+                    for l in 0..=m {
+                        add(theta * l as f64 / m as f64, 1.0, 1.0, &mut forces);
+                    }
+                }
+                (ConeSlice::Cap, true) => {
+                    // Profile polygon circumscribing the arc, each ring circumscribed, and the apex.
+                    let half = theta / (2 * m) as f64;
+                    let r = 1.0 / half.cos();
+                    for l in 0..=m {
+                        let polar = theta * l as f64 / m as f64;
+                        let stretched = (polar.tan() * ring).atan();
+                        let length = r * polar.cos() / stretched.cos();
+                        add(stretched, 1.0, length, &mut forces);
+                    }
+                    forces.push(vec![0.0; s]);
+                }
+            }
+            for f in forces {
+                out.extend(self.wrench(arm, &f));
+            }
+        }
+        out
+    }
+
+    fn wrench(&self, arm: &[f64], f: &[f64]) -> Vec<f64> {
+        if self.space_dim == 2 {
+            vec![f[0], f[1], arm[0] * f[1] - arm[1] * f[0]]
+        } else {
+            let t = cross(&[arm[0], arm[1], arm[2]], &[f[0], f[1], f[2]]);
+            vec![f[0], f[1], f[2], t[0], t[1], t[2]]
+        }
+    }
+}
+
+impl SupportSet for CoulombCones {
+    fn dim(&self) -> usize {
+        if self.space_dim == 2 {
+            3
+        } else {
+            6
+        }
+    }
+    /// `max_k max_{f in F_k} u·(f, arm_k × f)`, and `u·(f, arm × f) = f·(u_f + u_τ × arm)`, so
+    /// each contact maximises `f·a` over its cone slice in closed form ([`ConeSlice`]).
+    fn support(&self, u: &[f64], point: &mut [f64]) -> f64 {
+        let s = self.space_dim;
+        let mut best = f64::NEG_INFINITY;
+        let mut f = [0.0; 3];
+        let mut a = [0.0; 3];
+        for k in 0..self.n_contacts() {
+            let arm = &self.arms[k * s..(k + 1) * s];
+            if s == 2 {
+                a[0] = u[0] - u[2] * arm[1];
+                a[1] = u[1] + u[2] * arm[0];
+            } else {
+                let t = cross(&[u[3], u[4], u[5]], &[arm[0], arm[1], arm[2]]);
+                for i in 0..3 {
+                    a[i] = u[i] + t[i];
+                }
+            }
+            let v = self.best_force(k, &a[..s], &mut f);
+            if v > best {
+                best = v;
+                point.copy_from_slice(&self.wrench(arm, &f[..s]));
+            }
+        }
+        best
+    }
+    fn scale(&self) -> f64 {
+        self.scale
+    }
+}
