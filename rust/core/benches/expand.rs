@@ -3,6 +3,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use graspcore_core::expand::{residual_radius, ExpandOptions};
 use graspcore_core::support::{PointHull, Zonotope};
+use graspcore_core::support_sets::Hybrid;
 use graspcore_core::{contact_wrenches, ContactModel, ContactWrenches};
 use std::hint::black_box;
 
@@ -50,5 +51,14 @@ fn benches(c: &mut Criterion) {
     });
 }
 
-criterion_group!(expand_benches, benches);
+fn hybrid(c: &mut Criterion) {
+    let opts = ExpandOptions::default();
+    let g = sphere_grasp(4, 8);
+    let set = Hybrid::from_system(&g.system, &g.contact).expect("groups");
+    c.bench_function("hybrid expand 4x8", |b| {
+        b.iter(|| residual_radius(black_box(&set), &opts).expect("ok"))
+    });
+}
+
+criterion_group!(expand_benches, benches, hybrid);
 criterion_main!(expand_benches);
