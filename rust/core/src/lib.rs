@@ -20,6 +20,7 @@ pub mod metrics;
 pub mod planar;
 pub mod screw;
 pub mod support;
+pub mod support_sets;
 pub mod tol;
 pub mod wrench;
 
