@@ -19,8 +19,8 @@ def wrench_sets(min_n=4, max_n=10, d=3):
 @settings(max_examples=150, deadline=None)
 @given(wrench_sets(), st.floats(1e-3, 1e3))
 def test_scaling(w, lam):
-    """Scaling: r(λW) = λ r(W) for l1 and linf."""
-    for metric in ("l1", "linf"):
+    """Scaling: r(λW) = λ r(W)."""
+    for metric in ("l1", "linf", "hybrid", "l2"):
         r = gc.quality(gc.WrenchSystem(w), metric).value
         rs = gc.quality(gc.WrenchSystem(lam * w), metric).value
         assert abs(rs - lam * r) <= 1e-9 * max(1.0, lam * r) + 1e-12 * lam * np.abs(w).max()
@@ -29,8 +29,8 @@ def test_scaling(w, lam):
 @settings(max_examples=150, deadline=None)
 @given(wrench_sets(max_n=9), arrays(np.float64, (3,), elements=finite))
 def test_monotonicity(w, extra):
-    """Monotonicity: adding a wrench never lowers the quality."""
-    for metric in ("l1", "linf"):
+    """Monotonicity: adding a wrench never lowers the quality (r_null excepted, 2.4 (2))."""
+    for metric in ("l1", "linf", "hybrid", "l2"):
         r = gc.quality(gc.WrenchSystem(w), metric).value
         r2 = gc.quality(gc.WrenchSystem(np.vstack([w, extra])), metric).value
         assert r2 >= r - 1e-9 * max(1.0, np.abs(w).max())

@@ -10,7 +10,14 @@ from . import examples, planar, screw
 from ._native import __version__
 from ._validate import GraspError
 from .closure import Closure, closure
-from .quality import Quality, quality, quality_batch, residual_radius
+from .quality import (
+    Quality,
+    exact_cone_quality,
+    null_bound,
+    quality,
+    quality_batch,
+    residual_radius,
+)
 from .wrench import WrenchSystem, contact_wrenches
 
 __all__ = [
@@ -24,6 +31,8 @@ __all__ = [
     "quality",
     "quality_batch",
     "residual_radius",
+    "exact_cone_quality",
+    "null_bound",
     "screw",
     "examples",
     "planar",

@@ -27,12 +27,28 @@ def quality(
     metric: str,
     method: str,
     task: Array | None = None,
+    groups: Sequence[int] | None = None,
 ) -> tuple[float, float, bool, Array, IntArray, tuple[float, float]]: ...
+def exact_cone_quality(
+    points: Array,
+    normals: Array,
+    mu: float,
+    center: Sequence[float],
+    torque_scale: float,
+    cap: bool,
+    tolerance: float,
+) -> tuple[float, float, bool, Array, IntArray, tuple[float, float]]: ...
+def null_bound(unisense: Array, bisense: Array) -> tuple[float, float]: ...
 def quality_batch_dense(
-    wrenches: Array, bisense: Array, metric: str, method: str, workers: int | None = None
+    wrenches: Array,
+    bisense: Array,
+    metric: str,
+    method: str,
+    workers: int | None = None,
+    groups: Sequence[int] | None = None,
 ) -> Array: ...
 def quality_batch_ragged(
-    systems: Sequence[tuple[Array, Array]],
+    systems: Sequence[tuple[Array, Array, Sequence[int]]],
     metric: str,
     method: str,
     workers: int | None = None,

@@ -1,10 +1,13 @@
 """Grasp quality: the residual radius of the feasible wrench set (paper, sections 2.3–2.5).
 
-| metric        | paper    | feasible wrench set                                       |
-|---------------|----------|-----------------------------------------------------------|
-| ``"l1"``      | chi_con  | conv(±bisense ∪ unisense): sum of finger forces <= 1       |
-| ``"linf"``    | chi_max  | the zonotope: every wrench magnitude <= 1                  |
-| ``"sigma_min"`` | chi~_2 | the grip matrix's image of the unit ball: sigma_min(W)     |
+| metric          | paper    | feasible wrench set                                       |
+|-----------------|----------|-----------------------------------------------------------|
+| ``"l1"``        | chi_con  | conv(±bisense ∪ unisense): sum of finger forces <= 1       |
+| ``"linf"``      | chi_max  | the zonotope: every wrench magnitude <= 1                  |
+| ``"hybrid"``    | chi_hyb  | sum of magnitudes within each group <= 1 (per finger)      |
+| ``"l2"``        | chi_2    | sum of squared magnitudes <= 1, unisense >= 0 (smooth)     |
+| ``"sigma_min"`` | chi~_2   | the grip matrix's image of the unit ball: sigma_min(W)     |
+| ``"null"``      | r_null   | Trinkle's internal-force LP with chi_con (2.4 (2))         |
 
 The virtual-coefficient metrics mu_con and mu_max of section 2.5 equal the ``"l1"`` and
 ``"linf"`` radii: the virtual coefficient is the dot product after swapping force and torque
@@ -24,10 +27,19 @@ from ._validate import GraspError, as_choice, as_matrix, as_vector
 from .closure import _require_system
 from .wrench import WrenchSystem
 
-__all__ = ["Quality", "quality", "quality_batch", "residual_radius", "METRICS", "METHODS"]
+__all__ = [
+    "Quality",
+    "quality",
+    "quality_batch",
+    "residual_radius",
+    "exact_cone_quality",
+    "null_bound",
+    "METRICS",
+    "METHODS",
+]
 
-METRICS = ("l1", "linf", "sigma_min")
-METHODS = ("auto", "brute")
+METRICS = ("l1", "linf", "hybrid", "l2", "sigma_min", "null")
+METHODS = ("auto", "brute", "expand")
 
 
 @dataclass(frozen=True, eq=False)
@@ -73,20 +85,20 @@ def quality(
 ) -> Quality:
     """The quality of the grasp ``ws`` under ``metric`` (see the module table).
 
-    ``method``: ``"auto"`` (the fastest exact engine) or ``"brute"`` (the paper's enumeration,
-    the reference; small inputs only). ``offset``: a wrench ``w`` the grasp must also hold (for
-    example gravity): the radius of the largest ball centred at ``-w`` inside G. ``task``:
-    ``(t, d)`` task wrenches: the largest ``r`` with ``task ⊕ r·Ball ⊆ G``. With ``offset`` or
-    ``task``, ``signed`` is the smallest facet margin (negative when the task leaves G) and
-    ``closed`` still reports force closure.
+    ``method``: ``"auto"`` (the fastest exact engine), ``"expand"`` (the support-function
+    expansion) or ``"brute"`` (the paper's enumeration, the reference; ``l1``/``linf``, small
+    inputs only). ``groups``: for ``"hybrid"``, the group of every wrench (bisense first);
+    default ``ws.contact``, the per-finger limit. ``offset``: a wrench ``w`` the grasp must
+    also hold (for example gravity): the radius of the largest ball centred at ``-w`` inside G.
+    ``task``: ``(t, d)`` task wrenches: the largest ``r`` with ``task ⊕ r·Ball ⊆ G`` (several
+    task wrenches: ``l1``/``linf`` by the reference enumeration). With ``task``, ``signed`` is
+    the smallest facet margin (negative when the task leaves G) and ``closed`` still reports
+    force closure. ``"l2"`` is a smooth set: ``bounds`` bracket its radius to 1e-9 relative.
     """
     ws = _require_system(ws)
     metric = as_choice(metric, "metric", METRICS)
     method = as_choice(method, "method", METHODS)
-    if groups is not None:
-        raise GraspError(
-            "groups: only the 'hybrid' metric takes groups, which is not available yet"
-        )
+    g = _groups(groups, metric, ws)
     d = ws.dim
     if offset is not None and task is not None:
         raise GraspError("offset: give either offset or task, not both")
@@ -96,7 +108,7 @@ def quality(
     elif task is not None:
         t = as_matrix(task, "task", cols=d, allow_empty=False)
     value, signed, closed, direction, support, bounds = _native.quality(
-        ws.unisense, ws.bisense, metric, method, t
+        ws.unisense, ws.bisense, metric, method, t, g
     )
     return Quality(
         float(value),
@@ -107,6 +119,25 @@ def quality(
         _frozen(support),
         (float(bounds[0]), float(bounds[1])),
     )
+
+
+def _groups(groups: Any, metric: str, ws: WrenchSystem | None, count: int | None = None):
+    """The hybrid metric's group labels as a list of ints (``None`` for other metrics)."""
+    if metric != "hybrid":
+        if groups is not None:
+            raise GraspError("groups: only the 'hybrid' metric takes groups")
+        return None
+    if groups is None:
+        return None if ws is None else [int(x) for x in ws.contact]
+    g = np.asarray(groups)
+    n = len(ws) if ws is not None else count
+    if g.ndim != 1 or (n is not None and g.shape[0] != n):
+        raise GraspError(f"groups: must be a 1-D array with one group per wrench ({n})")
+    if g.size and not np.issubdtype(g.dtype, np.integer):
+        raise GraspError("groups: must hold integers")
+    if g.size and g.min() < 0:
+        raise GraspError("groups: must be >= 0")
+    return [int(x) for x in g]
 
 
 def residual_radius(points: Any, *, method: str = "auto") -> float:
@@ -138,22 +169,24 @@ def quality_batch(
     """Quality values of many grasps, in parallel with the GIL released.
 
     ``wrenches``: a ``(B, n, d)`` array of unisense wrench sets (with optional ``bisense``
-    ``(B, k, d)``), or a sequence of :class:`WrenchSystem` (ragged sizes allowed). Returns
+    ``(B, k, d)``; ``groups``, one label per wrench, bisense first, shared by every grasp, for
+    ``"hybrid"``: default one group per wrench), or a sequence of :class:`WrenchSystem`
+    (ragged sizes allowed; ``"hybrid"`` groups by each system's ``contact``). Returns
     ``(B,)`` float64 values, 0.0 for non-closure. ``workers=None`` uses all cores; results do
     not depend on it. ``progress=True`` shows a tqdm bar (scored in chunks).
     """
     metric = as_choice(metric, "metric", METRICS)
-    if groups is not None:
-        raise GraspError(
-            "groups: only the 'hybrid' metric takes groups, which is not available yet"
-        )
+    if groups is not None and metric != "hybrid":
+        raise GraspError("groups: only the 'hybrid' metric takes groups")
     w = _workers(workers)
     if isinstance(wrenches, WrenchSystem):
         raise GraspError("wrenches: pass a (B, n, d) array or a sequence of WrenchSystem")
     if isinstance(wrenches, Sequence) and all(isinstance(x, WrenchSystem) for x in wrenches):
         if bisense is not None:
             raise GraspError("bisense: not used with a sequence of WrenchSystem")
-        systems = [(x.unisense, x.bisense) for x in wrenches]
+        if groups is not None:
+            raise GraspError("groups: a sequence of WrenchSystem uses each system's contact")
+        systems = [(x.unisense, x.bisense, [int(c) for c in x.contact]) for x in wrenches]
         return _chunked(
             len(systems),
             lambda a, b: _native.quality_batch_ragged(systems[a:b], metric, "auto", w),
@@ -175,9 +208,10 @@ def quality_batch(
             )
         if not np.all(np.isfinite(bi)):
             raise GraspError("bisense: contains NaN or inf")
+    g = _groups(groups, metric, None, arr.shape[1] + bi.shape[1])
     return _chunked(
         arr.shape[0],
-        lambda a, b: _native.quality_batch_dense(arr[a:b], bi[a:b], metric, "auto", w),
+        lambda a, b: _native.quality_batch_dense(arr[a:b], bi[a:b], metric, "auto", w, g),
         progress,
     )
 
@@ -197,3 +231,53 @@ def _chunked(count: int, score: Any, progress: bool) -> np.ndarray:
             out[a:b] = score(a, b)
             bar.update(b - a)
     return out
+
+
+def exact_cone_quality(
+    points: Any,
+    normals: Any,
+    *,
+    mu: float = 0.5,
+    center: Any = None,
+    torque_scale: float = 1.0,
+    forces: str = "disc",
+    tolerance: float = 1e-9,
+) -> Quality:
+    """The ``l1`` (chi_con) quality of Coulomb point contacts with exact, non-linearised cones.
+
+    ``forces="disc"``: each contact applies the unit-length forces on its cone's surface and
+    their convex combinations — the limit of ``contact_wrenches(model="friction", edges=k)`` as
+    ``k`` grows, so every linearised value is a lower bound of it. ``forces="cap"``: every cone
+    force of magnitude at most 1. ``bounds`` bracket the radius to ``tolerance`` (relative);
+    ``value`` is the upper end, a support value the set attains. ``support`` is empty.
+    """
+    from ._validate import as_scalar
+    from .wrench import _contacts
+
+    pts, nrm, c = _contacts(points, normals, center)
+    mu = as_scalar(mu, "mu", minimum=0.0)
+    torque_scale = as_scalar(torque_scale, "torque_scale", minimum=0.0, strict=True)
+    forces = as_choice(forces, "forces", ("disc", "cap"))
+    tolerance = as_scalar(tolerance, "tolerance", minimum=0.0, strict=True)
+    value, signed, closed, direction, support, bounds = _native.exact_cone_quality(
+        pts, nrm, mu, [float(x) for x in c], torque_scale, forces == "cap", tolerance
+    )
+    return Quality(
+        float(value),
+        float(signed),
+        bool(closed),
+        "l1",
+        _frozen(direction),
+        _frozen(support),
+        (float(bounds[0]), float(bounds[1])),
+    )
+
+
+def null_bound(ws: WrenchSystem) -> tuple[float, float]:
+    """``(d(W*), bound)``: the best-basis measure of section 2.4 (2),
+    ``d(W) = |det W| · min |w| / prod |w|`` maximised over the bases drawn from the wrenches,
+    and the paper's lower bound ``r_con >= d(W*) · r_null / (1 + d · r_null)`` (the paper writes
+    6 for d). Enumerates every basis: for small systems."""
+    ws = _require_system(ws)
+    dstar, bound = _native.null_bound(ws.unisense, ws.bisense)
+    return float(dstar), float(bound)

@@ -122,6 +122,20 @@ class WrenchSystem:
         )
 
 
+def _contacts(points: Any, normals: Any, center: Any) -> tuple[np.ndarray, ...]:
+    """Validated ``(m, s)`` points, non-zero normals of the same shape, and the torque origin."""
+    pts = as_matrix(points, "points", cols=(2, 3), allow_empty=False)
+    nrm = as_matrix(normals, "normals", cols=(2, 3))
+    if nrm.shape != pts.shape:
+        raise GraspError(f"normals: must have the shape of points {pts.shape}, got {nrm.shape}")
+    norms = np.linalg.norm(nrm, axis=1)
+    if np.any(norms == 0.0):
+        raise GraspError(f"normals: normal {int(np.argmin(norms))} is zero")
+    s = pts.shape[1]
+    c = np.zeros(s) if center is None else as_vector(center, "center", length=s)
+    return pts, nrm, c
+
+
 def contact_wrenches(
     points: Any,
     normals: Any,
@@ -153,21 +167,13 @@ def contact_wrenches(
         Torques are divided by it (a characteristic length of the object).
     """
     model = as_choice(model, "model", ("frictionless", "friction", "soft"))
-    pts = as_matrix(points, "points", cols=(2, 3), allow_empty=False)
-    nrm = as_matrix(normals, "normals", cols=(2, 3))
-    if nrm.shape != pts.shape:
-        raise GraspError(f"normals: must have the shape of points {pts.shape}, got {nrm.shape}")
-    norms = np.linalg.norm(nrm, axis=1)
-    if np.any(norms == 0.0):
-        raise GraspError(f"normals: normal {int(np.argmin(norms))} is zero")
+    pts, nrm, c = _contacts(points, normals, center)
     mu = as_scalar(mu, "mu", minimum=0.0)
     edges = as_positive_int(edges, "edges", minimum=1)
     if model != "frictionless" and pts.shape[1] == 3 and edges < 3:
         raise GraspError(f"edges: must be at least 3 for a 3-D friction cone, got {edges}")
     torsion = as_scalar(torsion, "torsion", minimum=0.0)
     torque_scale = as_scalar(torque_scale, "torque_scale", minimum=0.0, strict=True)
-    s = pts.shape[1]
-    c = np.zeros(s) if center is None else as_vector(center, "center", length=s)
     bi, uni, contact = _native.contact_wrenches(
         pts, nrm, model, mu, edges, torsion, [float(x) for x in c], torque_scale
     )

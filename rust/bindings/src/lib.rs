@@ -159,9 +159,21 @@ type QualityOut<'py> = (
     (f64, f64),
 );
 
+fn quality_out(py: Python<'_>, q: core::Quality) -> QualityOut<'_> {
+    let support: Vec<i64> = q.support.iter().map(|&i| i as i64).collect();
+    (
+        q.value,
+        q.signed,
+        q.closed,
+        q.direction.into_pyarray(py),
+        support.into_pyarray(py),
+        q.bounds,
+    )
+}
+
 /// Quality of one wrench system: (value, signed, closed, direction, support, bounds).
 #[pyfunction]
-#[pyo3(signature = (unisense, bisense, metric, method, task=None))]
+#[pyo3(signature = (unisense, bisense, metric, method, task=None, groups=None))]
 fn quality<'py>(
     py: Python<'py>,
     unisense: PyReadonlyArray2<'py, f64>,
@@ -169,25 +181,67 @@ fn quality<'py>(
     metric: &str,
     method: &str,
     task: Option<PyReadonlyArray2<'py, f64>>,
+    groups: Option<Vec<usize>>,
 ) -> PyResult<QualityOut<'py>> {
     let ws = system(&unisense, &bisense)?;
     let (metric, method) = metric_and_method(metric, method)?;
     let task = task.map(|t| rows_of(&t).2);
-    let q = detached(py, || core::quality(&ws, metric, method, task.as_deref()))?;
-    let support: Vec<i64> = q.support.iter().map(|&i| i as i64).collect();
-    Ok((
-        q.value,
-        q.signed,
-        q.closed,
-        q.direction.into_pyarray(py),
-        support.into_pyarray(py),
-        q.bounds,
-    ))
+    let q = detached(py, || {
+        let mut req = core::Request::new(metric).method(method);
+        if let Some(t) = task.as_deref() {
+            req = req.task(t);
+        }
+        if let Some(g) = groups.as_deref() {
+            req = req.groups(g);
+        }
+        core::quality(&ws, &req)
+    })?;
+    Ok(quality_out(py, q))
+}
+
+/// χ_con radius of exact Coulomb cones: as `quality`.
+#[pyfunction]
+#[pyo3(signature = (points, normals, mu, center, torque_scale, cap, tolerance))]
+#[allow(clippy::too_many_arguments)]
+fn exact_cone_quality<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArray2<'py, f64>,
+    normals: PyReadonlyArray2<'py, f64>,
+    mu: f64,
+    center: Vec<f64>,
+    torque_scale: f64,
+    cap: bool,
+    tolerance: f64,
+) -> PyResult<QualityOut<'py>> {
+    let (_, s, p) = rows_of(&points);
+    let (_, _, n) = rows_of(&normals);
+    let slice = if cap {
+        core::support_sets::ConeSlice::Cap
+    } else {
+        core::support_sets::ConeSlice::Disc
+    };
+    let q = detached(py, || {
+        let cones =
+            core::support_sets::CoulombCones::new(&p, &n, s, mu, &center, torque_scale, slice)?;
+        core::metrics::exact_cone_quality(&cones, tolerance)
+    })?;
+    Ok(quality_out(py, q))
+}
+
+/// (d(W*), the paper's lower bound d(W*) r_null / (1 + d r_null) on r_con).
+#[pyfunction]
+fn null_bound(
+    py: Python<'_>,
+    unisense: PyReadonlyArray2<'_, f64>,
+    bisense: PyReadonlyArray2<'_, f64>,
+) -> PyResult<(f64, f64)> {
+    let ws = system(&unisense, &bisense)?;
+    detached(py, || core::null::null_bound(&ws))
 }
 
 /// Quality values of a dense batch `(B, n, d)` with optional bisense `(B, k, d)`.
 #[pyfunction]
-#[pyo3(signature = (wrenches, bisense, metric, method, workers=None))]
+#[pyo3(signature = (wrenches, bisense, metric, method, workers=None, groups=None))]
 fn quality_batch_dense<'py>(
     py: Python<'py>,
     wrenches: PyReadonlyArray3<'py, f64>,
@@ -195,6 +249,7 @@ fn quality_batch_dense<'py>(
     metric: &str,
     method: &str,
     workers: Option<usize>,
+    groups: Option<Vec<usize>>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let (metric, method) = metric_and_method(metric, method)?;
     let (count, n, dim) = wrenches.as_array().dim();
@@ -214,28 +269,41 @@ fn quality_batch_dense<'py>(
         dim,
     };
     let values = detached(py, || {
-        core::batch::quality_dense(&batch, metric, method, workers)
+        let req = core::Request::new(metric).method(method);
+        let req = match groups.as_deref() {
+            Some(g) => req.groups(g),
+            None => req,
+        };
+        core::batch::quality_dense(&batch, &req, workers)
     })?;
     Ok(values.into_pyarray(py))
 }
 
-/// Quality values of a list of (unisense, bisense) pairs of 2-D arrays.
+type RaggedSystem<'py> = (
+    PyReadonlyArray2<'py, f64>,
+    PyReadonlyArray2<'py, f64>,
+    Vec<usize>,
+);
+
+/// Quality values of a list of (unisense, bisense, groups) triples.
 #[pyfunction]
 #[pyo3(signature = (systems, metric, method, workers=None))]
 fn quality_batch_ragged<'py>(
     py: Python<'py>,
-    systems: Vec<(PyReadonlyArray2<'py, f64>, PyReadonlyArray2<'py, f64>)>,
+    systems: Vec<RaggedSystem<'py>>,
     metric: &str,
     method: &str,
     workers: Option<usize>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let (metric, method) = metric_and_method(metric, method)?;
+    let groups: Vec<Vec<usize>> = systems.iter().map(|(_, _, g)| g.clone()).collect();
     let systems = systems
         .iter()
-        .map(|(u, b)| system(u, b))
+        .map(|(u, b, _)| system(u, b))
         .collect::<PyResult<Vec<_>>>()?;
     let values = detached(py, || {
-        core::batch::quality_many(&systems, metric, method, workers)
+        let req = core::Request::new(metric).method(method);
+        core::batch::quality_many(&systems, Some(&groups), &req, workers)
     })?;
     Ok(values.into_pyarray(py))
 }
@@ -248,6 +316,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(quality, m)?)?;
     m.add_function(wrap_pyfunction!(quality_batch_dense, m)?)?;
     m.add_function(wrap_pyfunction!(quality_batch_ragged, m)?)?;
+    m.add_function(wrap_pyfunction!(exact_cone_quality, m)?)?;
+    m.add_function(wrap_pyfunction!(null_bound, m)?)?;
     screw::register(m)?;
     planar::register(m)?;
     Ok(())

@@ -1,6 +1,6 @@
 //! Criterion benches of the core: closure and the reference metrics on friction-cone grasps.
 use criterion::{criterion_group, criterion_main, Criterion};
-use graspcore_core::{closure, contact_wrenches, quality, ContactModel, Method, Metric};
+use graspcore_core::{closure, contact_wrenches, quality, ContactModel, Method, Metric, Request};
 use std::hint::black_box;
 
 /// `m` contacts spread over the unit sphere with inward normals (a Fibonacci lattice).
@@ -37,13 +37,25 @@ fn benches(c: &mut Criterion) {
         b.iter(|| closure(black_box(&g)))
     });
     c.bench_function("l1 brute 4x4", |b| {
-        b.iter(|| quality(black_box(&g44), Metric::L1, Method::Brute, None).unwrap())
+        b.iter(|| {
+            quality(
+                black_box(&g44),
+                &Request::new(Metric::L1).method(Method::Brute),
+            )
+            .unwrap()
+        })
     });
     c.bench_function("linf brute 4x4", |b| {
-        b.iter(|| quality(black_box(&g44), Metric::Linf, Method::Brute, None).unwrap())
+        b.iter(|| {
+            quality(
+                black_box(&g44),
+                &Request::new(Metric::Linf).method(Method::Brute),
+            )
+            .unwrap()
+        })
     });
     c.bench_function("sigma_min 4x8", |b| {
-        b.iter(|| quality(black_box(&g48), Metric::SigmaMin, Method::Auto, None).unwrap())
+        b.iter(|| quality(black_box(&g48), &Request::new(Metric::SigmaMin)).unwrap())
     });
 }
 

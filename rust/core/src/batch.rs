@@ -6,7 +6,7 @@
 use rayon::prelude::*;
 
 use crate::error::{invalid, Error, Result};
-use crate::metrics::{quality, Method, Metric};
+use crate::metrics::{quality, Request};
 use crate::wrench::WrenchSystem;
 
 /// A batch of `count` grasps, each with `n` unisense and `k` bisense wrenches in R^d, stored
@@ -29,34 +29,30 @@ impl DenseBatch<'_> {
     }
 }
 
-/// Runs `f` on a pool of `workers` threads (`None`: all cores; `Some(1)`: the calling thread).
-pub fn with_workers<T: Send>(workers: Option<usize>, f: impl FnOnce() -> T + Send) -> Result<T> {
+/// `f(0..count)` collected in order: on the calling thread for `workers == Some(1)`, on a pool
+/// of `workers` threads otherwise (`None`: rayon's global pool, one thread per core).
+pub fn map_indexed<T, F>(count: usize, workers: Option<usize>, f: F) -> Result<Vec<T>>
+where
+    T: Send,
+    F: Fn(usize) -> Result<T> + Sync + Send,
+{
     match workers {
         Some(0) => Err(invalid("workers", "must be at least 1")),
-        Some(1) => {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(1)
-                .use_current_thread()
-                .build()
-                .map_err(|e| Error::Numerical(e.to_string()))?;
-            Ok(pool.install(f))
-        }
-        Some(w) => {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(w)
-                .build()
-                .map_err(|e| Error::Numerical(e.to_string()))?;
-            Ok(pool.install(f))
-        }
-        None => Ok(f()),
+        Some(1) => (0..count).map(f).collect(),
+        Some(w) => rayon::ThreadPoolBuilder::new()
+            .num_threads(w)
+            .build()
+            .map_err(|e| Error::Numerical(e.to_string()))?
+            .install(|| (0..count).into_par_iter().map(f).collect()),
+        None => (0..count).into_par_iter().map(f).collect(),
     }
 }
 
-/// Quality values of every grasp of a dense batch (0 for non-closure).
+/// Quality values of every grasp of a dense batch (0 for non-closure). `req.groups`, when
+/// given, holds one group per wrench of a grasp and serves every grasp.
 pub fn quality_dense(
     batch: &DenseBatch<'_>,
-    metric: Metric,
-    method: Method,
+    req: &Request<'_>,
     workers: Option<usize>,
 ) -> Result<Vec<f64>> {
     let expect_u = batch.count * batch.n * batch.dim;
@@ -67,25 +63,29 @@ pub fn quality_dense(
     if batch.bisense.len() != expect_b {
         return Err(invalid("bisense", "length does not match (B, k, d)"));
     }
-    with_workers(workers, || {
-        (0..batch.count)
-            .into_par_iter()
-            .map(|i| Ok(quality(&batch.system(i)?, metric, method, None)?.value))
-            .collect::<Result<Vec<f64>>>()
-    })?
+    map_indexed(batch.count, workers, |i| {
+        Ok(quality(&batch.system(i)?, req)?.value)
+    })
 }
 
-/// Quality values of a list of (possibly ragged) wrench systems.
+/// Quality values of a list of (possibly ragged) wrench systems, each with its own groups
+/// (used by the hybrid metric) when `groups` is given.
 pub fn quality_many(
     systems: &[WrenchSystem],
-    metric: Metric,
-    method: Method,
+    groups: Option<&[Vec<usize>]>,
+    req: &Request<'_>,
     workers: Option<usize>,
 ) -> Result<Vec<f64>> {
-    with_workers(workers, || {
-        systems
-            .par_iter()
-            .map(|ws| Ok(quality(ws, metric, method, None)?.value))
-            .collect::<Result<Vec<f64>>>()
-    })?
+    if let Some(g) = groups {
+        if g.len() != systems.len() {
+            return Err(invalid("groups", "needs one group array per wrench system"));
+        }
+    }
+    map_indexed(systems.len(), workers, |i| {
+        let r = match groups {
+            Some(g) => req.groups(&g[i]),
+            None => *req,
+        };
+        Ok(quality(&systems[i], &r)?.value)
+    })
 }

@@ -20,28 +20,45 @@ use crate::brute::{min_offset_facet, min_zonotope_support, task_support};
 use crate::closure::closure;
 use crate::distance::nearest_point;
 use crate::error::{invalid, Result};
+use crate::expand::{self, ExpandOptions};
 use crate::linalg::{dot, rows, span_split};
-use crate::support::PointHull;
+pub use crate::null::null_metric;
+use crate::support::{PointHull, SupportSet, Zonotope};
+use crate::support_sets::{Hybrid, Smooth2};
 use crate::tol;
 use crate::wrench::WrenchSystem;
 
 /// The finger-force constraint that defines the metric.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Metric {
+    /// χ_con: conv(±bisense ∪ unisense).
     L1,
+    /// χ_max: the zonotope.
     Linf,
+    /// χ_hyb: the Minkowski sum of per-group hulls (per-finger limits).
+    Hybrid,
+    /// χ_2: Σ f_i² <= 1 with unisense f_i >= 0 (a smooth set: reported with a bracket).
+    L2,
+    /// χ̃_2: σ_min of the grip matrix.
     SigmaMin,
+    /// Trinkle's r_null (2.4 (2)).
+    Null,
 }
+
+const METRIC_NAMES: &str = "'l1', 'linf', 'hybrid', 'l2', 'sigma_min', 'null'";
 
 impl Metric {
     pub fn parse(name: &str) -> Result<Self> {
         match name {
             "l1" => Ok(Metric::L1),
             "linf" => Ok(Metric::Linf),
+            "hybrid" => Ok(Metric::Hybrid),
+            "l2" => Ok(Metric::L2),
             "sigma_min" => Ok(Metric::SigmaMin),
+            "null" => Ok(Metric::Null),
             other => Err(invalid(
                 "metric",
-                format!("unknown metric {other:?}; expected one of 'l1', 'linf', 'sigma_min'"),
+                format!("unknown metric {other:?}; expected one of {METRIC_NAMES}"),
             )),
         }
     }
@@ -49,7 +66,10 @@ impl Metric {
         match self {
             Metric::L1 => "l1",
             Metric::Linf => "linf",
+            Metric::Hybrid => "hybrid",
+            Metric::L2 => "l2",
             Metric::SigmaMin => "sigma_min",
+            Metric::Null => "null",
         }
     }
 }
@@ -57,10 +77,13 @@ impl Metric {
 /// How the metric is computed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Method {
-    /// The fastest exact engine available for the metric.
+    /// The fastest exact engine available for the metric: the expansion for l1, linf, hybrid
+    /// and l2; the reference enumeration when a task set has several wrenches.
     Auto,
-    /// The paper's enumeration (the reference; small inputs only).
+    /// The paper's enumeration (the reference; l1 and linf, small inputs only).
     Brute,
+    /// The support-function expansion ([`crate::expand`]).
+    Expand,
 }
 
 impl Method {
@@ -68,10 +91,53 @@ impl Method {
         match name {
             "auto" => Ok(Method::Auto),
             "brute" => Ok(Method::Brute),
+            "expand" => Ok(Method::Expand),
             other => Err(invalid(
                 "method",
-                format!("unknown method {other:?}; expected 'auto' or 'brute'"),
+                format!("unknown method {other:?}; expected 'auto', 'brute' or 'expand'"),
             )),
+        }
+    }
+}
+
+/// What to compute: the metric, the method, and the optional task set and groups.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Request<'a> {
+    pub metric: Metric,
+    pub method: Method,
+    /// `(t, d)` task wrenches, row-major: the largest r with `task ⊕ r·Ball ⊆ G`.
+    pub task: Option<&'a [f64]>,
+    /// The group of every wrench (grip-matrix order) for [`Metric::Hybrid`]; default: one
+    /// group per wrench.
+    pub groups: Option<&'a [usize]>,
+}
+
+impl Request<'static> {
+    /// The metric by the automatic method, without task or groups.
+    pub fn new(metric: Metric) -> Self {
+        Request {
+            metric,
+            method: Method::Auto,
+            task: None,
+            groups: None,
+        }
+    }
+}
+
+impl<'a> Request<'a> {
+    pub fn method(self, method: Method) -> Self {
+        Request { method, ..self }
+    }
+    pub fn task(self, task: &'a [f64]) -> Request<'a> {
+        Request {
+            task: Some(task),
+            ..self
+        }
+    }
+    pub fn groups(self, groups: &'a [usize]) -> Request<'a> {
+        Request {
+            groups: Some(groups),
+            ..self
         }
     }
 }
@@ -106,38 +172,197 @@ impl Quality {
     }
 }
 
-/// Computes the quality of `ws` under `metric`. With a `task` (rows of length d), the value is
+/// Computes the quality of `ws` as `req` asks. With a `task` (rows of length d), the value is
 /// the largest r with `task ⊕ r·Ball ⊆ G` (paper 2.4 (4); an offset wrench w is the task
 /// `{-w}`), and `signed` is the smallest facet margin `offset_f - max_t n_f·t`, negative when
 /// the task set leaves G; `closed` still reports force closure of the grasp.
-pub fn quality(
-    ws: &WrenchSystem,
-    metric: Metric,
-    method: Method,
-    task: Option<&[f64]>,
-) -> Result<Quality> {
-    if let Some(t) = task {
-        if t.is_empty() || t.len() % ws.dim() != 0 {
+pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
+    let d = ws.dim();
+    if let Some(t) = req.task {
+        if t.is_empty() || t.len() % d != 0 {
             return Err(invalid("task", "must be a non-empty (t, d) array"));
         }
         if t.iter().any(|x| !x.is_finite()) {
             return Err(invalid("task", "contains NaN or inf"));
         }
     }
-    let mut q = match (metric, method) {
-        (Metric::L1, Method::Auto | Method::Brute) => l1_brute(ws, task)?,
-        (Metric::Linf, Method::Auto | Method::Brute) => linf_brute(ws, task)?,
-        (Metric::SigmaMin, _) => {
-            if task.is_some() {
-                return Err(invalid("task", "is not defined for metric 'sigma_min'"));
-            }
-            sigma_min(ws)
+    if let Some(g) = req.groups {
+        if g.len() != ws.len() {
+            return Err(invalid(
+                "groups",
+                format!("needs one group per wrench ({}), got {}", ws.len(), g.len()),
+            ));
         }
+    }
+    let single_task = req.task.filter(|t| t.len() == d);
+    let many_task = req.task.is_some() && single_task.is_none();
+    let mut q = match (req.metric, req.method) {
+        (Metric::SigmaMin | Metric::Null, _) if req.task.is_some() => {
+            return Err(invalid(
+                "task",
+                format!("is not defined for metric '{}'", req.metric.name()),
+            ))
+        }
+        (Metric::SigmaMin, _) => sigma_min(ws),
+        (Metric::Null, _) => null_metric(ws)?,
+        (Metric::L1, Method::Brute) => l1_brute(ws, req.task)?,
+        (Metric::Linf, Method::Brute) => linf_brute(ws, req.task)?,
+        (Metric::Hybrid | Metric::L2, Method::Brute) => {
+            return Err(invalid(
+                "method",
+                "'brute' (the reference enumeration) exists for 'l1' and 'linf' only",
+            ))
+        }
+        (Metric::L1, Method::Auto) if many_task => l1_brute(ws, req.task)?,
+        (Metric::Linf, Method::Auto) if many_task => linf_brute(ws, req.task)?,
+        (_, Method::Auto | Method::Expand) if many_task => {
+            return Err(invalid(
+                "task",
+                "a task of several wrenches needs method 'brute' with 'l1' or 'linf'",
+            ))
+        }
+        (metric, _) => by_expansion(ws, metric, req.groups, single_task)?,
     };
-    if task.is_some() {
+    if req.task.is_some() {
         q.closed = closure(ws).closed;
     }
     Ok(q)
+}
+
+/// l1, linf, hybrid or l2 by the expanding polytope on the metric's support function, shifted
+/// by `-task` when a single task wrench (an offset) is given.
+fn by_expansion(
+    ws: &WrenchSystem,
+    metric: Metric,
+    groups: Option<&[usize]>,
+    task: Option<&[f64]>,
+) -> Result<Quality> {
+    let d = ws.dim();
+    let (pts, origin) = ws.hull_points();
+    let singletons: Vec<usize>;
+    let hybrid;
+    let hull;
+    let zonotope;
+    let smooth;
+    let set: &dyn SupportSet = match metric {
+        Metric::L1 => {
+            hull = PointHull::new(&pts, d);
+            &hull
+        }
+        Metric::Linf => {
+            zonotope = Zonotope::new(ws.unisense(), ws.bisense(), d);
+            &zonotope
+        }
+        Metric::Hybrid => {
+            let g = match groups {
+                Some(g) => g,
+                None => {
+                    singletons = (0..ws.len()).collect();
+                    &singletons
+                }
+            };
+            hybrid = Hybrid::from_system(ws, g)?;
+            &hybrid
+        }
+        Metric::L2 => {
+            smooth = Smooth2::from_system(ws);
+            &smooth
+        }
+        Metric::SigmaMin | Metric::Null => {
+            return Err(invalid("metric", "has no support-function expansion"))
+        }
+    };
+    let shift: Option<Vec<f64>> = task.map(|t| t.iter().map(|x| -x).collect());
+    let shifted;
+    let set: &dyn SupportSet = match &shift {
+        Some(w) => {
+            shifted = Shifted {
+                inner: set,
+                shift: w,
+            };
+            &shifted
+        }
+        None => set,
+    };
+    let e = expand::residual_radius(set, &ExpandOptions::default())?;
+    let direction = e.direction.clone();
+    let scale = set.scale().max(f64::MIN_POSITIVE);
+    let side = tol::SIDE * scale;
+    let support = match metric {
+        Metric::L1 => {
+            let h = direction_support(&pts, d, &direction, shift.as_deref());
+            dedup_sorted(
+                rows(&pts, d)
+                    .zip(&origin)
+                    .filter(|(p, _)| dot(p, &direction) >= h - side)
+                    .map(|(_, &o)| o)
+                    .collect(),
+            )
+        }
+        _ => {
+            let all = ws.all_rows();
+            rows(&all, d)
+                .enumerate()
+                .filter(|(_, w)| dot(w, &direction).abs() <= side)
+                .map(|(i, _)| i)
+                .collect()
+        }
+    };
+    let polytope = !matches!(metric, Metric::L2);
+    if e.closed() {
+        let value = e.value();
+        let bounds = if polytope && e.exact {
+            (value, value)
+        } else {
+            (e.lower.min(value), value)
+        };
+        Ok(Quality {
+            value,
+            signed: value,
+            closed: true,
+            direction,
+            support,
+            bounds,
+        })
+    } else {
+        let signed = if e.signed.abs() <= tol::RADIUS * scale {
+            0.0
+        } else {
+            e.signed.min(0.0)
+        };
+        Ok(Quality::exact(0.0, signed, direction, support))
+    }
+}
+
+/// `max_i p_i·u` over the hull points, shifted by `shift·u` when given.
+fn direction_support(pts: &[f64], d: usize, u: &[f64], shift: Option<&[f64]>) -> f64 {
+    let h = rows(pts, d)
+        .map(|p| dot(p, u))
+        .fold(f64::NEG_INFINITY, f64::max);
+    h + shift.map_or(0.0, |w| dot(w, u))
+}
+
+/// A support set translated by `shift`: `h(u) + u·shift`.
+struct Shifted<'a> {
+    inner: &'a dyn SupportSet,
+    shift: &'a [f64],
+}
+
+impl SupportSet for Shifted<'_> {
+    fn dim(&self) -> usize {
+        self.inner.dim()
+    }
+    fn support(&self, u: &[f64], point: &mut [f64]) -> f64 {
+        let h = self.inner.support(u, point);
+        point.iter_mut().zip(self.shift).for_each(|(p, w)| *p += w);
+        h + dot(u, self.shift)
+    }
+    fn scale(&self) -> f64 {
+        self.inner.scale() + crate::linalg::norm(self.shift)
+    }
+    fn support_value(&self, u: &[f64]) -> f64 {
+        self.inner.support_value(u) + dot(u, self.shift)
+    }
 }
 
 /// A unit vector orthogonal to every row (rows spanning less than R^d), else `e_1`.
@@ -306,4 +531,35 @@ fn weakest_left_singular_vector(all: &[f64], n: usize, d: usize, scale: f64) -> 
         .min_by(|a, b| a.1.total_cmp(b.1))
         .expect("d >= 1");
     v_t.row(i).iter().copied().collect()
+}
+
+/// The χ_con radius of exact (non-linearised) Coulomb cones, with a bracket `(lower, upper)`
+/// closed to the relative `tolerance`; `value` is `upper`, a support value the set attains.
+/// `support` is empty: the set has no finite list of wrenches.
+pub fn exact_cone_quality(
+    cones: &crate::support_sets::CoulombCones,
+    tolerance: f64,
+) -> Result<Quality> {
+    if !(tolerance.is_finite() && tolerance > 0.0) {
+        return Err(invalid("tolerance", "must be finite and > 0"));
+    }
+    let opts = ExpandOptions {
+        tolerance,
+        ..ExpandOptions::default()
+    };
+    let e = expand::residual_radius(cones, &opts)?;
+    if e.closed() {
+        let value = e.value();
+        Ok(Quality {
+            value,
+            signed: value,
+            closed: true,
+            direction: e.direction,
+            support: Vec::new(),
+            bounds: (e.lower.min(value), value),
+        })
+    } else {
+        let signed = e.signed.min(0.0);
+        Ok(Quality::exact(0.0, signed, e.direction, Vec::new()))
+    }
 }

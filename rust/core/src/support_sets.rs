@@ -76,24 +76,27 @@ impl Hybrid {
         if unisense.iter().chain(bisense).any(|x| !x.is_finite()) {
             return Err(invalid("unisense", "contains NaN or inf"));
         }
-        let n_groups = unisense_groups
+        // Labels may be any integers (contact ids): number them densely, in increasing order.
+        let mut labels: Vec<usize> = unisense_groups
             .iter()
             .chain(bisense_groups)
-            .map(|g| g + 1)
-            .max()
-            .unwrap_or(0);
+            .copied()
+            .collect();
+        labels.sort_unstable();
+        labels.dedup();
+        let slot = |g: usize| labels.binary_search(&g).unwrap_or(0);
         let mut groups = vec![
             Group {
                 unisense: Vec::new(),
                 bisense: Vec::new(),
             };
-            n_groups
+            labels.len()
         ];
         for (w, &g) in rows(unisense, dim).zip(unisense_groups) {
-            groups[g].unisense.extend_from_slice(w);
+            groups[slot(g)].unisense.extend_from_slice(w);
         }
         for (b, &g) in rows(bisense, dim).zip(bisense_groups) {
-            groups[g].bisense.extend_from_slice(b);
+            groups[slot(g)].bisense.extend_from_slice(b);
         }
         groups.retain(|g| !(g.unisense.is_empty() && g.bisense.is_empty()));
         let scale = groups

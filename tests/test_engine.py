@@ -1,0 +1,320 @@
+"""The fast engine (method="auto"/"expand") against the references: the paper's enumeration,
+Qhull, and Qhull of explicit Minkowski-sum vertices; smooth sets against their brackets."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+import graspcore as gc
+from oracles import hull_radius, lp_closure, sphere_grasp
+
+
+def hull_points(ws: gc.WrenchSystem) -> np.ndarray:
+    return np.concatenate([ws.bisense, -ws.bisense, ws.unisense])
+
+
+def engine_cases(seed: int, count: int):
+    """Random and degenerate wrench systems of every family the issue names."""
+    rng = np.random.default_rng(seed)
+    for i in range(count):
+        kind = i % 8
+        scale = float(10.0 ** rng.uniform(-6, 6))
+        if kind == 0:  # spatial friction-cone grasps, 3-6 contacts x 4-16 edges
+            ws = sphere_grasp(
+                rng,
+                int(rng.integers(3, 7)),
+                int(rng.integers(4, 17)),
+                mu=float(rng.uniform(0.1, 1.0)),
+            )
+        elif kind == 1:  # planar friction grasps with many contacts
+            ws = sphere_grasp(
+                rng, int(rng.integers(3, 21)), 2, mu=float(rng.uniform(0.1, 1)), planar=True
+            )
+        elif kind == 2:  # Gaussian sets
+            d = int(rng.choice([2, 3, 4, 6]))
+            ws = gc.WrenchSystem(rng.normal(size=(int(rng.integers(d + 1, 40)), d)))
+        elif kind == 3:  # bisense mixes
+            d = int(rng.choice([3, 6]))
+            ws = gc.WrenchSystem(
+                rng.normal(size=(int(rng.integers(2, 20)), d)),
+                rng.normal(size=(int(rng.integers(1, d)), d)),
+            )
+        elif kind == 4:  # flat sets: everything in a hyperplane through the origin
+            d = int(rng.choice([3, 6]))
+            w = rng.normal(size=(int(rng.integers(d + 1, 30)), d))
+            w[:, -1] = 0.0
+            ws = gc.WrenchSystem(w @ np.linalg.qr(rng.normal(size=(d, d)))[0])
+        elif kind == 5:  # repeated points
+            d = int(rng.choice([3, 6]))
+            w = rng.normal(size=(int(rng.integers(d + 1, 15)), d))
+            ws = gc.WrenchSystem(np.vstack([w, w, w[:3]]))
+        elif kind == 6:  # nearly flat sets
+            d = 3
+            w = rng.normal(size=(20, d))
+            w[:, 2] *= 1e-7
+            ws = gc.WrenchSystem(w)
+        else:  # one-sided sets (not closure)
+            d = int(rng.choice([3, 6]))
+            w = rng.normal(size=(int(rng.integers(d, 20)), d))
+            w[:, 0] = np.abs(w[:, 0]) + 0.1
+            ws = gc.WrenchSystem(w)
+        yield gc.WrenchSystem(
+            ws.unisense * scale, ws.bisense * scale if len(ws.bisense) else None, ws.contact
+        )
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2, 3])
+def test_l1_expand_equals_qhull(seed):
+    for ws in engine_cases(seed, 260):
+        q = gc.quality(ws, "l1", method="expand")
+        ref = hull_radius(hull_points(ws))
+        scale = np.abs(hull_points(ws)).max()
+        if ref <= 1e-9 * scale:  # on the boundary within Qhull's own precision
+            assert q.value <= 1e-8 * scale
+            continue
+        assert q.value == pytest.approx(ref, rel=1e-9), ws
+        assert q.closed and q.bounds == (q.value, q.value)
+        assert np.max(hull_points(ws) @ q.direction) == pytest.approx(q.value, rel=1e-9)
+
+
+@pytest.mark.parametrize("seed", [10, 11, 12, 13])
+def test_l1_and_linf_expand_equal_brute(seed):
+    for ws in engine_cases(seed, 260):
+        if hull_points(ws).shape[0] > 24 and ws.dim == 6:
+            continue  # the O(N^7) reference would take too long
+        for metric in ("l1", "linf"):
+            try:
+                ref = gc.quality(ws, metric, method="brute")
+            except ValueError:
+                continue
+            q = gc.quality(ws, metric)
+            # Relative to the feasible set's scale (DESIGN.md, "Numerics"): for a zonotope, the
+            # sum of its generators' norms.
+            set_scale = (
+                ws_scale(ws)
+                if metric == "l1"
+                else float(np.linalg.norm(hull_points(ws), axis=1).sum())
+            )
+            assert q.value == pytest.approx(ref.value, rel=1e-9, abs=1e-9 * set_scale)
+            assert q.closed == ref.closed or ref.value <= 1e-9 * ws_scale(ws)
+            if not q.closed and metric == "l1":
+                assert q.signed == pytest.approx(ref.signed, rel=1e-6, abs=1e-12 * ws_scale(ws))
+
+
+def ws_scale(ws):
+    return max(1e-300, float(np.abs(hull_points(ws)).max(initial=0)))
+
+
+def minkowski_vertices(ws: gc.WrenchSystem, groups) -> np.ndarray:
+    """All sums of one point (or the origin) per group: a superset of G_hyb's vertices."""
+    labels = np.unique(groups)
+    allw = np.concatenate([ws.bisense, ws.unisense])
+    k = len(ws.bisense)
+    choices = []
+    for g in labels:
+        members = [i for i in range(len(allw)) if groups[i] == g]
+        pts = [np.zeros(ws.dim)]
+        for i in members:
+            pts.append(allw[i])
+            if i < k:
+                pts.append(-allw[i])
+        choices.append(pts)
+    return np.array([np.sum(c, axis=0) for c in itertools.product(*choices)])
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_hybrid_equals_qhull_of_minkowski_sum(seed):
+    rng = np.random.default_rng(300 + seed)
+    for _ in range(30):
+        if rng.random() < 0.5:
+            ws = sphere_grasp(rng, int(rng.integers(3, 5)), int(rng.integers(3, 5)))
+        else:
+            ws = sphere_grasp(rng, int(rng.integers(3, 7)), 2, planar=True)
+        q = gc.quality(ws, "hybrid")  # groups default to ws.contact: per-finger limits
+        ref = hull_radius(minkowski_vertices(ws, ws.contact))
+        assert q.value == pytest.approx(ref, rel=1e-9, abs=1e-12)
+
+
+def test_hybrid_groups_interpolate_between_l1_and_linf(rng):
+    for _ in range(40):
+        ws = gc.WrenchSystem(rng.normal(size=(8, 3)))
+        singletons = gc.quality(ws, "hybrid", groups=np.arange(8)).value
+        assert singletons == pytest.approx(gc.quality(ws, "linf").value, rel=1e-9, abs=1e-12)
+        one = gc.quality(ws, "hybrid", groups=np.zeros(8, dtype=int)).value
+        with_origin = hull_radius(np.vstack([ws.unisense, np.zeros(3)]))
+        assert one == pytest.approx(with_origin, rel=1e-9, abs=1e-12)
+        # Group labels are names, not positions.
+        big = gc.quality(ws, "hybrid", groups=10**12 + np.arange(8) // 2).value
+        pairs = gc.quality(ws, "hybrid", groups=np.arange(8) // 2).value
+        assert big == pairs
+
+
+def test_metric_chain_and_smooth_brackets(rng):
+    """2.3: r_con <= r_hyb <= r_max <= n r_con; 2.4 (1): r_con <= r_chi2 <= sigma_min."""
+    checked = 0
+    for _ in range(80):
+        ws = sphere_grasp(rng, int(rng.integers(3, 6)), int(rng.integers(3, 7)))
+        r = {m: gc.quality(ws, m).value for m in ("l1", "hybrid", "linf", "l2", "sigma_min")}
+        n = len(ws)
+        tol = 1e-9
+        assert r["l1"] <= r["hybrid"] * (1 + tol) + 1e-15
+        assert r["hybrid"] <= r["linf"] * (1 + tol) + 1e-15
+        assert r["linf"] <= n * r["l1"] * (1 + tol) + 1e-15
+        assert r["l1"] <= r["l2"] * (1 + tol) + 1e-15
+        assert r["l2"] <= r["sigma_min"] * (1 + tol) + 1e-15
+        q2 = gc.quality(ws, "l2")
+        lo, hi = q2.bounds
+        # The bracket closes to the geometric tolerance, relative to the set's scale.
+        assert lo <= q2.value <= hi and (hi - lo) <= 1e-8 * np.linalg.norm(ws.unisense)
+        if q2.closed:
+            checked += 1
+            # The radius is the minimum of h over unit directions: no direction goes below it.
+            u = rng.normal(size=(4000, ws.dim))
+            u /= np.linalg.norm(u, axis=1, keepdims=True)
+            h = np.sqrt((np.clip(u @ ws.unisense.T, 0, None) ** 2).sum(axis=1))
+            assert h.min() >= lo * (1 - 1e-9)
+            assert np.sqrt((np.clip(ws.unisense @ q2.direction, 0, None) ** 2).sum()) == (
+                pytest.approx(hi, rel=1e-9)
+            )
+    assert checked > 20
+
+
+def test_bisense_only_l2_equals_sigma_min(rng):
+    for _ in range(20):
+        b = rng.normal(size=(int(rng.integers(3, 9)), 3))
+        ws = gc.WrenchSystem(np.zeros((0, 3)), b)
+        assert gc.quality(ws, "l2").value == pytest.approx(
+            gc.quality(ws, "sigma_min").value, rel=1e-7
+        )
+
+
+def test_exact_cones_bracket_their_linearisations(rng):
+    for _ in range(25):
+        m = int(rng.integers(3, 6))
+        p = rng.normal(size=(m, 3))
+        p /= np.linalg.norm(p, axis=1, keepdims=True)
+        mu = float(rng.uniform(0.2, 0.9))
+        exact = gc.exact_cone_quality(p, -p, mu=mu)
+        lo, hi = exact.bounds
+        assert lo <= exact.value == hi and hi - lo <= 1e-8 * m
+        inscribed = [
+            gc.quality(gc.contact_wrenches(p, -p, model="friction", mu=mu, edges=k), "l1").value
+            for k in (4, 8, 32)
+        ]
+        for r in inscribed:  # a linearised cone is inside the exact one
+            assert r <= hi * (1 + 1e-9) + 1e-15
+        assert inscribed[0] <= inscribed[2] * (1 + 1e-9) + 1e-15
+        if exact.closed:
+            assert inscribed[2] >= 0.95 * lo  # fine linearisations converge to it
+        cap = gc.exact_cone_quality(p, -p, mu=mu, forces="cap")
+        assert cap.value >= exact.value * (1 - 1e-9)  # the cap holds the disc
+
+
+def trinkle_lp(ws: gc.WrenchSystem) -> float:
+    """r_null by scipy: max lam with W f = 0, f_u >= lam, sum |f| <= 1 (f_b = p - q)."""
+    from scipy.optimize import linprog
+
+    w = ws.grip_matrix()
+    d, total = w.shape
+    k = len(ws.bisense)
+    n = total - k
+    # variables: p (k), q (k), f_u (n), lam
+    nv = 2 * k + n + 1
+    c = np.zeros(nv)
+    c[-1] = -1
+    a_eq = np.hstack([w[:, :k], -w[:, :k], w[:, k:], np.zeros((d, 1))])
+    a_ub = [np.concatenate([np.ones(2 * k + n), [0.0]])]
+    b_ub = [1.0]
+    for i in range(n):
+        row = np.zeros(nv)
+        row[2 * k + i] = -1
+        row[-1] = 1
+        a_ub.append(row)
+        b_ub.append(0.0)
+    res = linprog(
+        c,
+        A_ub=np.array(a_ub),
+        b_ub=b_ub,
+        A_eq=a_eq,
+        b_eq=np.zeros(d),
+        bounds=[(0, None)] * nv,
+        method="highs",
+    )
+    assert res.status == 0
+    return float(-res.fun)
+
+
+def test_null_metric_equals_trinkle_lp(rng):
+    closed = 0
+    for i in range(150):
+        if i % 3 == 0:
+            ws = sphere_grasp(rng, int(rng.integers(2, 6)), 4)
+        elif i % 3 == 1:
+            d = int(rng.choice([3, 6]))
+            ws = gc.WrenchSystem(
+                rng.normal(size=(int(rng.integers(d + 1, 3 * d)), d)) * 10.0 ** rng.uniform(-3, 3)
+            )
+        else:
+            ws = gc.WrenchSystem(rng.normal(size=(8, 3)), rng.normal(size=(1, 3)))
+        q = gc.quality(ws, "null")
+        if lp_closure(ws.unisense, ws.bisense):
+            closed += 1
+            assert q.value == pytest.approx(trinkle_lp(ws), rel=1e-7)
+            assert q.value <= 1.0 / len(ws.unisense) + 1e-12
+        else:
+            assert q.value == 0.0 and not q.closed
+    assert closed > 40
+
+
+def test_null_bound_of_the_paper(rng):
+    """2.4 (2): r_con >= d(W*) r_null / (1 + d r_null) — checked, not assumed."""
+    for _ in range(60):
+        d = 3
+        ws = gc.WrenchSystem(rng.normal(size=(int(rng.integers(4, 9)), d)))
+        dstar, bound = gc.null_bound(ws)
+        # Hadamard: d(W) <= min over the basis of |w|, so d(W*) <= the largest norm.
+        assert 0 <= dstar <= np.linalg.norm(ws.unisense, axis=1).max() * (1 + 1e-12)
+        assert gc.quality(ws, "l1").value >= bound * (1 - 1e-9)
+
+
+def test_offset_by_expansion_equals_brute(rng):
+    for _ in range(40):
+        ws = sphere_grasp(rng, 4, 3)
+        w = rng.normal(size=6) * 0.02
+        for metric in ("l1", "linf"):
+            a = gc.quality(ws, metric, offset=w)
+            b = gc.quality(ws, metric, offset=w, method="brute")
+            assert a.value == pytest.approx(b.value, rel=1e-9, abs=1e-13)
+        assert (
+            gc.quality(ws, "hybrid", offset=w).value
+            <= gc.quality(ws, "linf", offset=w).value + 1e-12
+        )
+
+
+def test_pathological_inputs_terminate(rng):
+    big = gc.WrenchSystem(rng.normal(size=(10_000, 6)))
+    q = gc.quality(big, "l1")
+    assert q.closed and q.value == pytest.approx(hull_radius(big.unisense), rel=1e-9)
+    for s in (1e-150, 1e150):
+        w = rng.normal(size=(12, 3)) * s
+        assert gc.quality(gc.WrenchSystem(w), "l1").value == pytest.approx(hull_radius(w), rel=1e-9)
+    nearly = rng.normal(size=(50, 6))
+    nearly[:, 5] *= 1e-13
+    assert gc.quality(gc.WrenchSystem(nearly), "l1").value <= 1e-12 * np.abs(nearly).max()
+
+
+def test_batch_is_bit_identical_across_workers(rng):
+    arr = np.stack([sphere_grasp(rng, 4, 8).unisense for _ in range(64)])
+    a = gc.quality_batch(arr, "l1", workers=1)
+    b = gc.quality_batch(arr, "l1", workers=2)
+    c = gc.quality_batch(arr, "l1")
+    assert a.tobytes() == b.tobytes() == c.tobytes()
+    np.testing.assert_array_equal(a, [gc.quality(gc.WrenchSystem(x)).value for x in arr])
+    groups = np.repeat(np.arange(4), 8)
+    h = gc.quality_batch(arr, "hybrid", groups=groups, workers=2)
+    np.testing.assert_array_equal(
+        h, [gc.quality(gc.WrenchSystem(x, contact=groups), "hybrid").value for x in arr]
+    )
