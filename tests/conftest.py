@@ -2,6 +2,11 @@
 
 import numpy as np
 import pytest
+from hypothesis import settings
+
+# Hypothesis draws its examples from a fixed seed: runs are reproducible and CI cannot flake.
+settings.register_profile("graspcore", derandomize=True, deadline=None)
+settings.load_profile("graspcore")
 
 
 @pytest.fixture

@@ -3,30 +3,26 @@
 //! A mixed system is closure when the positive span of `±bisense ∪ unisense` is all of R^d.
 //! Following 2.1, the bisense wrenches are projected out: with `L = span(bisense)`, the system
 //! is closure iff the projections `p_i` of the unisense wrenches onto `L^⊥` positively span
-//! `L^⊥`. That holds iff the `p_i` span `L^⊥` and the fixed-dimension LP
+//! `L^⊥`, i.e. iff they span `L^⊥` and the origin is interior to conv{p_i}. With full rank,
+//! the origin is interior exactly when the ray from it along `-c = -Σ p_i` stays inside
+//! conv{p_i} for a positive length λ* (if `-ε c ∈ conv{p_i}` then `Σ (ε + α_i) p_i = 0` with
+//! every coefficient positive). One fixed-dimension LP, the dual of ray shooting
+//! ([`crate::ray`]), decides it and gives both certificates:
+//! * closure: `-λ* c = Σ α_i p_i` on the LP's tight points, so `f_i = λ* + α_i > 0` is an
+//!   internal force (bisense entries by least squares);
+//! * not closure: the dual optimum a* has `max_i a*·p_i = s* <= 0`, so `y = -a*` has
+//!   `u·y >= 0` for every unisense and `b·y = 0` for every bisense wrench: an escape, returned
+//!   as the twist `t` with `w ⊙ t = w·y` (see [`crate::screw`]).
 //!
-//! ```text
-//! maximize (Σ p_i)·t  subject to  p_i·t >= 0 for all i,  |t_j| <= 1
-//! ```
-//!
-//! has optimum 0 (Farkas: a positive optimum is a twist every unisense wrench repels and none
-//! resists, a strict escape). The certificates:
-//! * not closure: an escape direction `y` with `b·y = 0` for every bisense and `u·y >= 0` for
-//!   every unisense wrench, returned as the twist `t` with `w ⊙ t = w·y` (see [`crate::screw`]);
-//! * closure: an internal force `f`, grip matrix `· f = 0`, every unisense entry `> 0`, built as
-//!   `f_i = ε + α_i` from the convex weights α of `-ε Σ p_i` in conv{p_i} (found by Wolfe's
-//!   algorithm, halving ε until it lies inside), and the bisense entries by least squares.
+//! Should the LP's certificate fail numerically (a grasp on the boundary of closure), ε is
+//! halved until `-ε c` lies in conv{p_i} by Wolfe's algorithm.
 
-use crate::distance::nearest_point;
+use crate::distance::nearest_point_of;
 use crate::linalg::{dot, least_squares, lift, norm, project_rows, rows, span_split};
-use crate::lp::{maximize, LpOutcome};
+use crate::ray::{ray_dual, tight_weights};
 use crate::screw::twist_from_wrench_direction;
-use crate::support::PointHull;
 use crate::tol;
 use crate::wrench::WrenchSystem;
-
-/// Seed of the LP's constraint order: fixed, so results are reproducible.
-const LP_SEED: u64 = 0x0067_7261_7370;
 
 /// The closure decision and its certificate.
 #[derive(Debug, Clone, PartialEq)]
@@ -65,23 +61,46 @@ pub fn closure(ws: &WrenchSystem) -> Closure {
     let free = split.complement; // rows: orthonormal basis of L^⊥
     let dp = d - split.rank;
     if dp == 0 {
-        return closed_with(ws, &[], 0, &[]);
+        return closed_with(ws, vec![1.0; ws.n_unisense()]);
     }
     let p = project_rows(ws.unisense(), d, &free);
-    let own = span_split(&p, dp, scale, tol::RANK);
-    if own.rank < dp {
-        // Some direction of L^⊥ is orthogonal to every projected unisense wrench.
-        let t = &own.complement[..dp];
-        return Closure::open(lift(t, &free, d));
+    if !clearly_full_rank(&p, dp) {
+        let own = span_split(&p, dp, scale, tol::RANK);
+        if own.rank < dp {
+            // Some direction of L^⊥ is orthogonal to every projected unisense wrench.
+            let t = &own.complement[..dp];
+            return Closure::open(lift(t, &free, d));
+        }
     }
     let c: Vec<f64> = (0..dp).map(|j| rows(&p, dp).map(|r| r[j]).sum()).collect();
-    let a: Vec<f64> = p.iter().map(|x| -x).collect();
-    let b = vec![0.0; p.len() / dp];
-    let total: f64 = rows(&p, dp).map(norm).sum();
-    if let LpOutcome::Optimal { x, value } = maximize(&c, &a, &b, 1.0, LP_SEED) {
-        if value > 1e3 * tol::LP * total {
-            let y = lift(&x, &free, d);
-            // Accept the escape only if it is a certificate: no unisense wrench resists it.
+    let cn = norm(&c);
+    if cn <= 1e-14 * rows(&p, dp).map(norm).sum::<f64>() {
+        // Σ p_i = 0 with full rank: f = 1 is a strictly positive internal force.
+        return closed_with(ws, vec![1.0; p.len() / dp]);
+    }
+    // Ray shooting from the origin along -Σ p_i: closure iff the ray gets a positive length.
+    let q: Vec<f64> = p.iter().map(|x| x / scale).collect();
+    let b: Vec<f64> = c.iter().map(|x| -x / cn).collect();
+    if let Some(dual) = ray_dual(&q, dp, &b) {
+        if dual.bounded && dual.s > tol::RADIUS {
+            // -s b·cn... : Σ α_i q_i = s b = -(s/cn) Σ q_i, so f_i = s/cn + α_i > 0.
+            let f = match tight_weights(&q, dp, &b, &dual) {
+                Some(w) => {
+                    let mut f = vec![dual.s / cn * scale; q.len() / dp];
+                    for (i, wi) in w {
+                        f[i] += wi;
+                    }
+                    Some(f)
+                }
+                None => strictly_positive_combination(&p, dp, &c),
+            };
+            if let Some(f) = f {
+                return closed_with(ws, f);
+            }
+        } else {
+            // max_i a*·q_i = s* <= 0: every projected unisense wrench repels -a*.
+            let t: Vec<f64> = dual.a.iter().map(|x| -x).collect();
+            let y = lift(&t, &free, d);
             let worst = rows(ws.unisense(), d)
                 .map(|u| dot(u, &y) / norm(&y))
                 .fold(f64::INFINITY, f64::min);
@@ -90,21 +109,40 @@ pub fn closure(ws: &WrenchSystem) -> Closure {
             }
         }
     }
-    closed_with(ws, &p, dp, &c)
-}
-
-/// The closure result with an internal force. `p` are the projected unisense wrenches (rows of
-/// length `dp`) and `c` their sum.
-fn closed_with(ws: &WrenchSystem, p: &[f64], dp: usize, c: &[f64]) -> Closure {
-    let n = ws.n_unisense();
-    let k = ws.n_bisense();
-    let d = ws.dim();
-    let mut f_uni = vec![1.0; n];
-    if n > 0 && dp > 0 && norm(c) > 0.0 {
-        if let Some(f) = strictly_positive_combination(p, dp, c) {
-            f_uni = f;
+    match strictly_positive_combination(&p, dp, &c) {
+        Some(f) => closed_with(ws, f),
+        None => {
+            // Neither certificate could be built numerically: the grasp is on the boundary of
+            // closure; report it open with the weakest direction of the projected set.
+            let own_weak = crate::distance::nearest_point_of(&p, dp).0.point;
+            let y = if norm(&own_weak) > 0.0 {
+                lift(&own_weak.iter().map(|x| -x).collect::<Vec<_>>(), &free, d)
+            } else {
+                lift(&c.iter().map(|x| -x).collect::<Vec<_>>(), &free, d)
+            };
+            Closure::open(y)
         }
     }
+}
+
+/// A fast sufficient test of full rank: the Gram matrix's smallest eigenvalue is far above its
+/// rounding error (σ_min > 1e-6 σ_max). Borderline sets go to the SVD of [`span_split`].
+fn clearly_full_rank(p: &[f64], dp: usize) -> bool {
+    let n = p.len() / dp;
+    if n < dp {
+        return false;
+    }
+    let m = nalgebra::DMatrix::from_row_slice(n, dp, p);
+    let gram = m.transpose() * &m;
+    let eig = gram.symmetric_eigenvalues();
+    let max = eig.max();
+    max > 0.0 && eig.min() > 1e-12 * max
+}
+
+/// The closure result with the internal force whose unisense entries are `f_uni` (> 0).
+fn closed_with(ws: &WrenchSystem, f_uni: Vec<f64>) -> Closure {
+    let k = ws.n_bisense();
+    let d = ws.dim();
     // Bisense entries cancel what the unisense forces leave in span(bisense).
     let mut r = vec![0.0; d];
     for (u, f) in rows(ws.unisense(), d).zip(&f_uni) {
@@ -130,10 +168,22 @@ fn closed_with(ws: &WrenchSystem, p: &[f64], dp: usize, c: &[f64]) -> Closure {
     }
 }
 
-/// Coefficients `ε + α_i > 0` with `Σ (ε + α_i) p_i = 0`, where α are convex weights of the
-/// point `-ε Σ p_i` of conv{p_i}; ε is halved until that point lies inside.
+/// Coefficients `f_i > 0` with `Σ f_i p_i = 0`. Ray shooting from the origin along `-c`
+/// (`c = Σ p_i`) reaches `-λ* c = Σ α_i p_i` with λ* > 0 for a closure grasp, so
+/// `f_i = λ* + α_i` works; if the ray's certificate fails numerically, ε is halved until
+/// `-ε c` lies in conv{p_i} by Wolfe's algorithm.
 fn strictly_positive_combination(p: &[f64], dp: usize, c: &[f64]) -> Option<Vec<f64>> {
     let n = p.len() / dp;
+    let minus_c: Vec<f64> = c.iter().map(|x| -x).collect();
+    if let Ok(Some(hit)) = crate::ray::ray_shoot(p, dp, &minus_c) {
+        if hit.lambda > 0.0 {
+            let mut f = vec![hit.lambda; n];
+            for (&i, &w) in hit.support.iter().zip(&hit.weights) {
+                f[i] += w;
+            }
+            return Some(f);
+        }
+    }
     let scale = tol::scale(p, dp);
     let mut eps = 1.0 / n as f64;
     for _ in 0..80 {
@@ -146,19 +196,10 @@ fn strictly_positive_combination(p: &[f64], dp: usize, c: &[f64]) -> Option<Vec<
                     .collect::<Vec<_>>()
             })
             .collect();
-        let hull = PointHull::new(&shifted, dp);
-        let np = nearest_point(&hull);
-        if np.distance <= 1e-11 * scale.max(hull_scale(&shifted, dp)) {
+        let (np, weights) = nearest_point_of(&shifted, dp);
+        if np.distance <= 1e-11 * scale.max(tol::scale(&shifted, dp)) {
             let mut f = vec![eps; n];
-            for (q, w) in np.corral.iter().zip(&np.weights) {
-                // Each corral point is one of the shifted rows: find which.
-                let (i, _) = hull.argmax(q);
-                let exact = &shifted[i * dp..(i + 1) * dp];
-                let i = if exact == q.as_slice() {
-                    i
-                } else {
-                    rows(&shifted, dp).position(|r| r == q.as_slice())?
-                };
+            for (i, w) in weights {
                 f[i] += w;
             }
             return Some(f);
@@ -166,10 +207,6 @@ fn strictly_positive_combination(p: &[f64], dp: usize, c: &[f64]) -> Option<Vec<
         eps *= 0.5;
     }
     None
-}
-
-fn hull_scale(p: &[f64], dp: usize) -> f64 {
-    tol::scale(p, dp)
 }
 
 #[cfg(test)]

@@ -133,11 +133,80 @@ fn affine_minimizer(corral: &[Vec<f64>], _scale: f64) -> Vec<f64> {
         }
     }
     let rhs: Vec<f64> = corral[0].iter().map(|x| -x).collect();
-    let lambda = least_squares(&a, d, m - 1, &rhs);
+    let lambda =
+        normal_equations(&a, d, m - 1, &rhs).unwrap_or_else(|| least_squares(&a, d, m - 1, &rhs));
     let mut v = Vec::with_capacity(m);
     v.push(1.0 - lambda.iter().sum::<f64>());
     v.extend(lambda);
     v
+}
+
+/// Solves `min |A λ - r|` through the normal equations by Cholesky, for the small, well
+/// conditioned systems of Wolfe's corral (affinely independent by construction); `None` when
+/// the Gram matrix is not safely positive definite, so that the caller falls back to the SVD.
+fn normal_equations(a: &[f64], rows_n: usize, cols: usize, r: &[f64]) -> Option<Vec<f64>> {
+    let mut g = vec![0.0; cols * cols];
+    let mut rhs = vec![0.0; cols];
+    for i in 0..cols {
+        for j in 0..=i {
+            let v: f64 = (0..rows_n).map(|k| a[k * cols + i] * a[k * cols + j]).sum();
+            g[i * cols + j] = v;
+            g[j * cols + i] = v;
+        }
+        rhs[i] = (0..rows_n).map(|k| a[k * cols + i] * r[k]).sum();
+    }
+    let max_diag = (0..cols).map(|i| g[i * cols + i]).fold(0.0f64, f64::max);
+    // Cholesky G = L Lᵀ in place (lower triangle).
+    for j in 0..cols {
+        let mut diag = g[j * cols + j];
+        for k in 0..j {
+            diag -= g[j * cols + k] * g[j * cols + k];
+        }
+        if diag <= 1e-6 * max_diag {
+            return None;
+        }
+        let l = diag.sqrt();
+        g[j * cols + j] = l;
+        for i in (j + 1)..cols {
+            let mut v = g[i * cols + j];
+            for k in 0..j {
+                v -= g[i * cols + k] * g[j * cols + k];
+            }
+            g[i * cols + j] = v / l;
+        }
+    }
+    for i in 0..cols {
+        let s: f64 = (0..i).map(|k| g[i * cols + k] * rhs[k]).sum();
+        rhs[i] = (rhs[i] - s) / g[i * cols + i];
+    }
+    for i in (0..cols).rev() {
+        let s: f64 = ((i + 1)..cols).map(|k| g[k * cols + i] * rhs[k]).sum();
+        rhs[i] = (rhs[i] - s) / g[i * cols + i];
+    }
+    Some(rhs)
+}
+
+/// The nearest point of conv(points) (row-major, `dim` columns) to the origin, with the convex
+/// weights as `(index, weight)` pairs over the input rows.
+pub fn nearest_point_of(points: &[f64], dim: usize) -> (NearestPoint, Vec<(usize, f64)>) {
+    let hull = crate::support::PointHull::new(points, dim);
+    let np = nearest_point(&hull);
+    let mut weights = Vec::with_capacity(np.corral.len());
+    for (q, &w) in np.corral.iter().zip(&np.weights) {
+        // Every corral point is a copy of an input row; the support query that produced it
+        // picks it again along its own direction unless it is a duplicate.
+        let (i, _) = hull.argmax(q);
+        let i = if &points[i * dim..(i + 1) * dim] == q.as_slice() {
+            i
+        } else {
+            match crate::linalg::rows(points, dim).position(|r| r == q.as_slice()) {
+                Some(j) => j,
+                None => continue,
+            }
+        };
+        weights.push((i, w));
+    }
+    (np, weights)
 }
 
 #[cfg(test)]

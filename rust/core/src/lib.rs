@@ -19,6 +19,7 @@ pub mod lp;
 pub mod metrics;
 pub mod null;
 pub mod planar;
+pub mod ray;
 pub mod screw;
 pub mod support;
 pub mod support_sets;

@@ -218,6 +218,25 @@ pub fn singular_values(a: &[f64], rows_n: usize, cols: usize) -> Vec<f64> {
     sv
 }
 
+/// An orthonormal basis (`dim - 1` rows) of the orthogonal complement of the unit vector `b`,
+/// from the Householder reflection that maps `b` to a multiple of `e_0`.
+pub fn complement_of_unit(b: &[f64]) -> Vec<f64> {
+    let d = b.len();
+    let sign = if b[0] >= 0.0 { 1.0 } else { -1.0 };
+    let mut v = b.to_vec();
+    v[0] += sign;
+    let vv = dot(&v, &v);
+    let mut out = Vec::with_capacity(d.saturating_sub(1) * d);
+    for i in 1..d {
+        // Row i of H = I - 2 v vᵀ / vᵀv.
+        for (j, vj) in v.iter().enumerate() {
+            let e = if i == j { 1.0 } else { 0.0 };
+            out.push(e - 2.0 * v[i] * vj / vv);
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,6 +1,15 @@
-//! Fixed-dimension linear programming (paper, section 7.2): Seidel's randomized incremental
-//! algorithm, expected O(d! · m) for m constraints in d variables — linear in m for the small,
-//! fixed dimensions of grasp analysis (d <= 7).
+//! Fixed-dimension linear programming (paper, section 7.2) for the small dimensions of grasp
+//! analysis (d <= 7): `maximize c·x subject to a_i·x <= b_i, |x_j| <= bound`.
+//!
+//! Two solvers:
+//! * [`maximize`], the production solver: a dual simplex on vertices. The box's vertex in the
+//!   objective's orthant is dual feasible, so no phase 1 is needed; each pivot brings in a
+//!   violated constraint and drops an active one by the dual ratio test, O(m·d + d³) a pivot.
+//!   Most-violated entering first, Bland's rule after `2 (m + d)` pivots (no cycling).
+//! * [`maximize_seidel`]: Seidel's randomized incremental algorithm, expected O(d! · m) — linear
+//!   in m, but its constant (about 5·10³ at d = 6) makes it 10–100× slower here; it is kept as
+//!   the independent reference the tests compare the simplex with, and as the fallback should
+//!   the simplex hit its pivot cap.
 //!
 //! The program is `maximize c·x subject to a_i·x <= b_i, |x_j| <= bound`. The box keeps every
 //! subproblem bounded; callers choose `bound` so that it does not cut the optimum they need.
@@ -50,9 +59,215 @@ impl SplitMix {
 }
 
 /// Maximises `c·x` subject to `a x <= b` (`a` row-major `(m, d)`, `d = c.len()`) and
-/// `|x_j| <= bound`. The constraint order is shuffled with `seed`; the result is deterministic
-/// for a given seed.
+/// `|x_j| <= bound`, by the dual simplex; Seidel's algorithm (with `seed`) if it hits its pivot
+/// cap. Deterministic.
 pub fn maximize(c: &[f64], a: &[f64], b: &[f64], bound: f64, seed: u64) -> LpOutcome {
+    match dual_simplex(c, a, b, bound) {
+        Some(outcome) => outcome,
+        None => maximize_seidel(c, a, b, bound, seed),
+    }
+}
+
+/// The dual simplex of [`maximize`]; `None` when the pivot cap is reached.
+fn dual_simplex(c: &[f64], a: &[f64], b: &[f64], bound: f64) -> Option<LpOutcome> {
+    let d = c.len();
+    if d == 0 {
+        return Some(if b.iter().all(|&bi| bi >= -tol::LP * bound) {
+            LpOutcome::Optimal {
+                x: Vec::new(),
+                value: 0.0,
+            }
+        } else {
+            LpOutcome::Infeasible
+        });
+    }
+    let eps = tol::LP * bound;
+    // Rows: the m general constraints (normalised), then the 2d box faces.
+    let mut rows_a: Vec<f64> = Vec::with_capacity((b.len() + 2 * d) * d);
+    let mut rows_b: Vec<f64> = Vec::with_capacity(b.len() + 2 * d);
+    for (row, &bi) in a.chunks_exact(d).zip(b) {
+        let n = crate::linalg::norm(row);
+        if n <= 1e-14 * (1.0 + bi.abs()) {
+            if bi < -eps {
+                return Some(LpOutcome::Infeasible);
+            }
+            continue;
+        }
+        rows_a.extend(row.iter().map(|x| x / n));
+        rows_b.push(bi / n);
+    }
+    let general = rows_b.len();
+    for j in 0..d {
+        for sign in [1.0, -1.0] {
+            let mut e = vec![0.0; d];
+            e[j] = sign;
+            rows_a.extend_from_slice(&e);
+            rows_b.push(bound);
+        }
+    }
+    // Start: the box vertex the objective prefers (dual feasible: y_j = |c_j| >= 0).
+    let mut active: Vec<usize> = (0..d)
+        .map(|j| general + 2 * j + usize::from(c[j] < 0.0))
+        .collect();
+    let total = rows_b.len();
+    let cap = 50 * (total + d);
+    let bland_after = 2 * (total + d);
+    let mut lu = Lu::new(d);
+    let mut x = vec![0.0; d];
+    let mut y = vec![0.0; d];
+    let mut w = vec![0.0; d];
+    for iter in 0..cap {
+        for (k, &i) in active.iter().enumerate() {
+            lu.a[k * d..(k + 1) * d].copy_from_slice(&rows_a[i * d..(i + 1) * d]);
+            x[k] = rows_b[i];
+        }
+        if !lu.factor() {
+            return None;
+        }
+        lu.solve(&mut x);
+        // Entering: a violated constraint (the most violated, or the first under Bland's rule).
+        let mut entering = None;
+        let mut worst = eps;
+        for (i, (r, &bi)) in rows_a.chunks_exact(d).zip(&rows_b).enumerate() {
+            let v = crate::linalg::dot(r, &x) - bi;
+            if v > worst {
+                entering = Some(i);
+                if iter >= bland_after {
+                    break;
+                }
+                worst = v;
+            }
+        }
+        let Some(e) = entering else {
+            let value = crate::linalg::dot(c, &x);
+            return Some(LpOutcome::Optimal { x, value });
+        };
+        // Dual multipliers y (A_Bᵀ y = c) and the entering row in the basis (A_Bᵀ w = a_e).
+        y.copy_from_slice(c);
+        lu.solve_transposed(&mut y);
+        w.copy_from_slice(&rows_a[e * d..(e + 1) * d]);
+        lu.solve_transposed(&mut w);
+        let mut leave: Option<(usize, f64)> = None;
+        for k in 0..d {
+            if w[k] > 1e-12 {
+                let ratio = y[k].max(0.0) / w[k];
+                let better = match leave {
+                    None => true,
+                    Some((l, r)) => {
+                        ratio < r - 1e-15 || (ratio <= r + 1e-15 && active[k] < active[l])
+                    }
+                };
+                if better {
+                    leave = Some((k, ratio));
+                }
+            }
+        }
+        match leave {
+            None => return Some(LpOutcome::Infeasible),
+            Some((k, _)) => active[k] = e,
+        }
+    }
+    None
+}
+
+/// An LU factorisation with partial pivoting of a small `d x d` row-major matrix, reused across
+/// pivots without allocation.
+struct Lu {
+    d: usize,
+    a: Vec<f64>,
+    perm: Vec<usize>,
+    scratch: Vec<f64>,
+}
+
+impl Lu {
+    fn new(d: usize) -> Self {
+        Lu {
+            d,
+            a: vec![0.0; d * d],
+            perm: (0..d).collect(),
+            scratch: vec![0.0; d],
+        }
+    }
+
+    /// Factors `a` in place (P A = L U, unit L); false when singular.
+    fn factor(&mut self) -> bool {
+        let d = self.d;
+        let a = &mut self.a;
+        for (k, p) in self.perm.iter_mut().enumerate() {
+            *p = k;
+        }
+        for k in 0..d {
+            let mut p = k;
+            for i in (k + 1)..d {
+                if a[i * d + k].abs() > a[p * d + k].abs() {
+                    p = i;
+                }
+            }
+            if a[p * d + k].abs() < 1e-14 {
+                return false;
+            }
+            if p != k {
+                for j in 0..d {
+                    a.swap(k * d + j, p * d + j);
+                }
+                self.perm.swap(k, p);
+            }
+            let piv = a[k * d + k];
+            for i in (k + 1)..d {
+                let f = a[i * d + k] / piv;
+                a[i * d + k] = f;
+                if f != 0.0 {
+                    for j in (k + 1)..d {
+                        a[i * d + j] -= f * a[k * d + j];
+                    }
+                }
+            }
+        }
+        true
+    }
+
+    /// `x <- A⁻¹ x`.
+    fn solve(&mut self, x: &mut [f64]) {
+        let d = self.d;
+        let a = &self.a;
+        for (k, &p) in self.perm.iter().enumerate() {
+            self.scratch[k] = x[p];
+        }
+        let v = &mut self.scratch;
+        for i in 0..d {
+            let s: f64 = (0..i).map(|j| a[i * d + j] * v[j]).sum();
+            v[i] -= s;
+        }
+        for i in (0..d).rev() {
+            let s: f64 = ((i + 1)..d).map(|j| a[i * d + j] * v[j]).sum();
+            v[i] = (v[i] - s) / a[i * d + i];
+        }
+        x.copy_from_slice(v);
+    }
+
+    /// `x <- A⁻ᵀ x`: with P A = L U, Aᵀ = Uᵀ Lᵀ P.
+    fn solve_transposed(&mut self, x: &mut [f64]) {
+        let d = self.d;
+        let a = &self.a;
+        let v = &mut self.scratch;
+        v.copy_from_slice(x);
+        for i in 0..d {
+            let s: f64 = (0..i).map(|j| a[j * d + i] * v[j]).sum();
+            v[i] = (v[i] - s) / a[i * d + i];
+        }
+        for i in (0..d).rev() {
+            let s: f64 = ((i + 1)..d).map(|j| a[j * d + i] * v[j]).sum();
+            v[i] -= s;
+        }
+        for (k, &p) in self.perm.iter().enumerate() {
+            x[p] = v[k];
+        }
+    }
+}
+
+/// Seidel's algorithm for the program of [`maximize`]. The constraint order is shuffled with
+/// `seed`; the result is deterministic for a given seed.
+pub fn maximize_seidel(c: &[f64], a: &[f64], b: &[f64], bound: f64, seed: u64) -> LpOutcome {
     let d = c.len();
     let eps = tol::LP * bound;
     let mut cons = Vec::with_capacity(b.len());
@@ -225,6 +440,22 @@ fn solve_1d(c: f64, cons: &[Constraint], bound: f64, eps: f64) -> Option<Vec<f64
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn simplex_and_seidel_agree_on_degenerate_cones() {
+        // Many constraints through the origin (the closure LP's shape).
+        let mut rng = SplitMix::new(9);
+        for _ in 0..200 {
+            let d = 2 + rng.below(5);
+            let m = d + rng.below(30);
+            let a: Vec<f64> = (0..m * d).map(|_| rng.unit() - 0.5).collect();
+            let b = vec![0.0; m];
+            let c: Vec<f64> = (0..d).map(|_| rng.unit() - 0.5).collect();
+            let s = value(&maximize(&c, &a, &b, 1.0, 1));
+            let z = value(&maximize_seidel(&c, &a, &b, 1.0, 1));
+            assert!((s - z).abs() < 1e-9, "{s} vs {z}");
+        }
+    }
 
     fn value(o: &LpOutcome) -> f64 {
         match o {

@@ -194,6 +194,33 @@ pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
             ));
         }
     }
+    // The support-function metrics are positively homogeneous (r(λW) = λ r(W), 2.2): compute at
+    // unit scale, so that neither 1e-300 nor 1e300 wrenches underflow or overflow when squared.
+    let scale = ws.scale();
+    let homogeneous = matches!(
+        req.metric,
+        Metric::L1 | Metric::Linf | Metric::Hybrid | Metric::L2
+    );
+    if homogeneous && scale > 0.0 && scale != 1.0 {
+        let unit = |v: &[f64]| v.iter().map(|x| x / scale).collect::<Vec<f64>>();
+        let scaled = WrenchSystem::new(d, unit(ws.bisense()), unit(ws.unisense()))?;
+        let task = req.task.map(unit);
+        let inner = Request {
+            task: task.as_deref(),
+            ..*req
+        };
+        let mut q = quality_at_scale(&scaled, &inner)?;
+        q.value *= scale;
+        q.signed *= scale;
+        q.bounds = (q.bounds.0 * scale, q.bounds.1 * scale);
+        return Ok(q);
+    }
+    quality_at_scale(ws, req)
+}
+
+/// [`quality`] without the rescaling, for validated requests.
+fn quality_at_scale(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
+    let d = ws.dim();
     let single_task = req.task.filter(|t| t.len() == d);
     let many_task = req.task.is_some() && single_task.is_none();
     let mut q = match (req.metric, req.method) {

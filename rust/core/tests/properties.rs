@@ -2,7 +2,7 @@
 //! enumeration, closure against the hull enumeration, and the metric desiderata.
 
 use graspcore_core::linalg::dot;
-use graspcore_core::lp::{maximize, LpOutcome};
+use graspcore_core::lp::{maximize, maximize_seidel, LpOutcome};
 use graspcore_core::metrics::{l1_brute, linf_brute};
 use graspcore_core::{closure, WrenchSystem};
 use nalgebra::{DMatrix, DVector};
@@ -59,7 +59,7 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
 
     #[test]
-    fn seidel_matches_vertex_enumeration(
+    fn simplex_and_seidel_match_vertex_enumeration(
         d in 2usize..4,
         m in 1usize..9,
         seed in any::<u64>(),
@@ -69,7 +69,8 @@ proptest! {
         let a: Vec<f64> = raw[d..d + m * d].to_vec();
         let b: Vec<f64> = raw[d + m * d..d + m * d + m].iter().map(|x| x.abs() - 1.0).collect();
         let reference = lp_by_vertices(&c, &a, &b, 10.0);
-        match maximize(&c, &a, &b, 10.0, seed) {
+        for outcome in [maximize(&c, &a, &b, 10.0, seed), maximize_seidel(&c, &a, &b, 10.0, seed)] {
+        match outcome {
             LpOutcome::Optimal { value, x } => {
                 let r = reference.expect("vertex enumeration finds the optimum");
                 prop_assert!((value - r).abs() <= 1e-6 * (1.0 + r.abs()), "{value} vs {r}");
@@ -78,6 +79,7 @@ proptest! {
                 }
             }
             LpOutcome::Infeasible => prop_assert!(reference.is_none()),
+        }
         }
     }
 

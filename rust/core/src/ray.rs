@@ -1,0 +1,176 @@
+//! Ray shooting (paper, section 7.2): the largest λ with `λ·b ∈ conv X`, and the at most d
+//! points of X whose hull holds `λ·b`.
+//!
+//! The LP `max λ : Σ α_i x_i = λ b, α >= 0, Σ α_i = 1` has n variables; its dual
+//! `min_{a·b = 1} max_i a·x_i` has d. Writing `a = b/|b|² + Z z` with Z an orthonormal basis of
+//! `b^⊥` turns the dual into a fixed-dimension LP in `(z, s)`:
+//! `min s subject to (Z x_i)·z - s <= -x_i·b/|b|²`, solved by Seidel's algorithm
+//! ([`crate::lp`]). By complementary slackness the points with `a*·x_i = s*` carry the primal
+//! weights, which Wolfe's algorithm recovers on that small set.
+
+use crate::distance::nearest_point_of;
+use crate::error::{invalid, Result};
+use crate::linalg::{dot, norm, rows};
+use crate::lp::{maximize, LpOutcome};
+use crate::tol;
+
+/// The far end of a ray inside a convex hull.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RayHit {
+    /// The largest λ with `λ·direction ∈ conv(points)`.
+    pub lambda: f64,
+    /// Indices of the points whose convex combination is `λ·direction`.
+    pub support: Vec<usize>,
+    /// Their convex weights (summing to 1).
+    pub weights: Vec<f64>,
+}
+
+const RAY_SEED: u64 = 0x7261_7973;
+
+/// The dual LP of ray shooting for points `q` of norm <= 1 and a unit direction `b`: its value
+/// `s* = min_{a·b = 1} max_i a·q_i` (the primal λ when the line meets the hull) and the optimal
+/// `a*`. `bounded` is false when the optimum sits on the LP's box, which happens exactly when
+/// the line misses the hull (then the dual is unbounded below).
+pub(crate) struct RayDual {
+    pub s: f64,
+    pub a: Vec<f64>,
+    pub bounded: bool,
+}
+
+pub(crate) fn ray_dual(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDual> {
+    let z_basis = crate::linalg::complement_of_unit(b);
+    let m = dim - 1;
+    let n = q.len() / dim;
+    let mut a = Vec::with_capacity(n * dim);
+    let mut rhs = Vec::with_capacity(n);
+    for x in rows(q, dim) {
+        a.extend(rows(&z_basis, dim).map(|zr| dot(zr, x)));
+        a.push(-1.0);
+        rhs.push(-dot(x, b));
+    }
+    let mut c = vec![0.0; m + 1];
+    c[m] = -1.0; // maximise -s
+    let mut bound = 1e3;
+    loop {
+        let LpOutcome::Optimal { x, .. } = maximize(&c, &a, &rhs, bound, RAY_SEED) else {
+            return None;
+        };
+        let inside = x.iter().all(|v| v.abs() < 0.5 * bound);
+        if inside || bound >= 1e12 {
+            // a* = b + Zᵀ z*
+            let mut astar = b.to_vec();
+            for (zj, zr) in x[..m].iter().zip(rows(&z_basis, dim)) {
+                astar.iter_mut().zip(zr).for_each(|(ai, zi)| *ai += zj * zi);
+            }
+            return Some(RayDual {
+                s: x[m],
+                a: astar,
+                bounded: inside,
+            });
+        }
+        bound *= 1e3;
+    }
+}
+
+/// The convex weights of `s·b` over the points of `q` tight for `a`: `(index, weight)` pairs,
+/// or `None` when Wolfe's algorithm cannot place `s·b` in their hull.
+pub(crate) fn tight_weights(
+    q: &[f64],
+    dim: usize,
+    b: &[f64],
+    dual: &RayDual,
+) -> Option<Vec<(usize, f64)>> {
+    let slack = 1e-9 * (1.0 + norm(&dual.a));
+    let tight: Vec<usize> = rows(q, dim)
+        .enumerate()
+        .filter(|(_, x)| dot(x, &dual.a) >= dual.s - slack)
+        .map(|(i, _)| i)
+        .collect();
+    // Σ α_i q_i = s b  <=>  the origin is in conv{q_i - s b : i tight}.
+    let shifted: Vec<f64> = tight
+        .iter()
+        .flat_map(|&i| {
+            q[i * dim..(i + 1) * dim]
+                .iter()
+                .zip(b)
+                .map(|(x, bj)| x - dual.s * bj)
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    let (np, w) = nearest_point_of(&shifted, dim);
+    if np.distance > 1e-9 {
+        return None;
+    }
+    Some(w.into_iter().map(|(j, wj)| (tight[j], wj)).collect())
+}
+
+/// Shoots the ray `{λ·direction : λ real}` through conv(points): `None` when the line misses
+/// the hull (or the hull is empty).
+pub fn ray_shoot(points: &[f64], dim: usize, direction: &[f64]) -> Result<Option<RayHit>> {
+    if dim == 0 || direction.len() != dim {
+        return Err(invalid("direction", "must have the points' dimension"));
+    }
+    if points.len() % dim != 0 {
+        return Err(invalid(
+            "points",
+            "length is not a multiple of the dimension",
+        ));
+    }
+    if points.iter().chain(direction).any(|x| !x.is_finite()) {
+        return Err(invalid("points", "points and direction must be finite"));
+    }
+    let bn = norm(direction);
+    if bn == 0.0 {
+        return Err(invalid("direction", "must not be zero"));
+    }
+    let scale = tol::scale(points, dim);
+    if points.is_empty() {
+        return Ok(None);
+    }
+    if scale == 0.0 {
+        return Ok(Some(RayHit {
+            lambda: 0.0,
+            support: vec![0],
+            weights: vec![1.0],
+        }));
+    }
+    // Unit direction and points of norm <= 1: the LP's tolerances are then absolute.
+    let b: Vec<f64> = direction.iter().map(|x| x / bn).collect();
+    let q: Vec<f64> = points.iter().map(|x| x / scale).collect();
+    let Some(dual) = ray_dual(&q, dim, &b) else {
+        return Ok(None);
+    };
+    if !dual.bounded {
+        return Ok(None);
+    }
+    let Some(w) = tight_weights(&q, dim, &b, &dual) else {
+        return Ok(None);
+    };
+    let (support, weights) = w.into_iter().unzip();
+    Ok(Some(RayHit {
+        lambda: dual.s * scale / bn,
+        support,
+        weights,
+    }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn square_along_a_diagonal() {
+        let pts = [1.0, 1.0, 1.0, -1.0, -1.0, 1.0, -1.0, -1.0];
+        let hit = ray_shoot(&pts, 2, &[1.0, 0.0]).unwrap().unwrap();
+        assert!((hit.lambda - 1.0).abs() < 1e-12);
+        let hit = ray_shoot(&pts, 2, &[2.0, 2.0]).unwrap().unwrap();
+        assert!((hit.lambda - 0.5).abs() < 1e-12);
+        assert_eq!(hit.support, vec![0]);
+    }
+
+    #[test]
+    fn missing_line() {
+        let pts = [1.0, 1.0, 2.0, 1.0, 1.0, 2.0];
+        assert!(ray_shoot(&pts, 2, &[1.0, -1.0]).unwrap().is_none());
+    }
+}
