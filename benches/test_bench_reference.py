@@ -56,6 +56,31 @@ def test_l1_graspcore_brute(benchmark, size):
     assert q.closed
 
 
+ENGINE_SIZES = {"4x8": (4, 8), "20x16": (20, 16)}
+
+
+@pytest.mark.parametrize("size", list(ENGINE_SIZES))
+@pytest.mark.benchmark(group="l1-engine")
+def test_l1_engine_scipy_convexhull(benchmark, size):
+    ws = fibonacci_grasp(*ENGINE_SIZES[size])
+    benchmark(scipy_l1, ws)
+
+
+@pytest.mark.parametrize("size", list(ENGINE_SIZES))
+@pytest.mark.benchmark(group="l1-engine")
+def test_l1_engine_graspcore_auto(benchmark, size):
+    ws = fibonacci_grasp(*ENGINE_SIZES[size])
+    q = benchmark(gc.quality, ws, "l1")
+    assert q.value == pytest.approx(scipy_l1(ws), rel=1e-9)
+
+
+@pytest.mark.parametrize("metric", ["linf", "hybrid", "l2", "null"])
+@pytest.mark.benchmark(group="metrics-4x8")
+def test_metric_graspcore_4x8(benchmark, metric):
+    ws = fibonacci_grasp(4, 8)
+    assert benchmark(gc.quality, ws, metric).closed
+
+
 @pytest.mark.benchmark(group="linf")
 def test_linf_graspcore_brute_4x4(benchmark):
     ws = fibonacci_grasp(4, 4)

@@ -16,6 +16,7 @@ from .quality import (
     null_bound,
     quality,
     quality_batch,
+    ray_shoot,
     residual_radius,
 )
 from .wrench import WrenchSystem, contact_wrenches
@@ -33,6 +34,7 @@ __all__ = [
     "residual_radius",
     "exact_cone_quality",
     "null_bound",
+    "ray_shoot",
     "screw",
     "examples",
     "planar",

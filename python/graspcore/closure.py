@@ -41,7 +41,8 @@ def _require_system(ws: object) -> WrenchSystem:
 
 
 def closure(ws: WrenchSystem) -> Closure:
-    """Decides force/torque closure of ``ws`` exactly, by a fixed-dimension LP (Seidel)."""
+    """Decides force/torque closure of ``ws`` exactly, by one fixed-dimension LP: ray shooting
+    from the origin along minus the sum of the (projected) unisense wrenches."""
     ws = _require_system(ws)
     closed, force, twist = _native.closure(ws.unisense, ws.bisense)
     for a in (force, twist):

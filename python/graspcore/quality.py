@@ -34,6 +34,7 @@ __all__ = [
     "residual_radius",
     "exact_cone_quality",
     "null_bound",
+    "ray_shoot",
     "METRICS",
     "METHODS",
 ]
@@ -281,3 +282,17 @@ def null_bound(ws: WrenchSystem) -> tuple[float, float]:
     ws = _require_system(ws)
     dstar, bound = _native.null_bound(ws.unisense, ws.bisense)
     return float(dstar), float(bound)
+
+
+def ray_shoot(points: Any, direction: Any) -> tuple[float, np.ndarray]:
+    """Ray shooting (section 7.2): the largest ``lam`` with ``lam * direction`` in conv(points),
+    and the indices of the (at most d) points whose hull holds that point. Solved as the
+    d-variable dual LP; ``lam`` may be negative when the origin is outside the hull, and is
+    ``-inf`` (with no support) when the line through the origin misses the hull."""
+    pts = as_matrix(points, "points", allow_empty=False)
+    b = as_vector(direction, "direction", length=pts.shape[1])
+    if not np.any(b):
+        raise GraspError("direction: must not be zero")
+    lam, support, _weights = _native.ray_shoot(pts, [float(x) for x in b])
+    support.setflags(write=False)
+    return float(lam), support

@@ -308,6 +308,24 @@ fn quality_batch_ragged<'py>(
     Ok(values.into_pyarray(py))
 }
 
+/// Ray shooting: (max λ with λ·direction in conv(points), support indices, weights); λ = -inf
+/// with empty support when the line misses the hull.
+#[pyfunction]
+fn ray_shoot<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArray2<'py, f64>,
+    direction: Vec<f64>,
+) -> PyResult<(f64, Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<f64>>)> {
+    let (_, d, p) = rows_of(&points);
+    let hit = detached(py, || core::ray::ray_shoot(&p, d, &direction))?;
+    let (lam, support, weights) = match hit {
+        Some(h) => (h.lambda, h.support, h.weights),
+        None => (f64::NEG_INFINITY, Vec::new(), Vec::new()),
+    };
+    let support: Vec<i64> = support.iter().map(|&i| i as i64).collect();
+    Ok((lam, support.into_pyarray(py), weights.into_pyarray(py)))
+}
+
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
@@ -318,6 +336,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(quality_batch_ragged, m)?)?;
     m.add_function(wrap_pyfunction!(exact_cone_quality, m)?)?;
     m.add_function(wrap_pyfunction!(null_bound, m)?)?;
+    m.add_function(wrap_pyfunction!(ray_shoot, m)?)?;
     screw::register(m)?;
     planar::register(m)?;
     Ok(())

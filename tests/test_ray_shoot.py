@@ -1,0 +1,55 @@
+"""Ray shooting (7.2) against scipy's linprog on the primal (n-variable) LP."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.optimize import linprog
+
+import graspcore as gc
+
+
+def linprog_ray(points: np.ndarray, b: np.ndarray) -> float:
+    """max lam s.t. sum alpha_i x_i = lam b, alpha >= 0, sum alpha = 1."""
+    n, d = points.shape
+    c = np.zeros(n + 1)
+    c[-1] = -1.0
+    a_eq = np.zeros((d + 1, n + 1))
+    a_eq[:d, :n] = points.T
+    a_eq[:d, -1] = -b
+    a_eq[d, :n] = 1.0
+    b_eq = np.zeros(d + 1)
+    b_eq[d] = 1.0
+    res = linprog(c, A_eq=a_eq, b_eq=b_eq, bounds=[(0, None)] * n + [(None, None)], method="highs")
+    return float(-res.fun) if res.status == 0 else -np.inf
+
+
+@pytest.mark.parametrize("d", [2, 3, 6])
+def test_ray_shoot_equals_linprog(d):
+    rng = np.random.default_rng(d)
+    for i in range(80):
+        pts = rng.normal(size=(int(rng.integers(d + 1, 40)), d))
+        if i % 4 == 0:
+            pts += rng.normal(size=d) * 2  # origin often outside
+        b = rng.normal(size=d)
+        lam, support = gc.ray_shoot(pts, b)
+        ref = linprog_ray(pts, b)
+        if np.isinf(ref):
+            assert lam == -np.inf and support.size == 0
+            continue
+        assert lam == pytest.approx(ref, rel=1e-9, abs=1e-9)
+        assert 1 <= support.size <= d
+        # The support's hull holds lam * b: check with an independent LP restricted to it.
+        assert linprog_ray(pts[support], b) == pytest.approx(lam, rel=1e-9, abs=1e-9)
+
+
+def test_ray_shoot_square_and_errors():
+    sq = np.array([[1.0, 1], [1, -1], [-1, 1], [-1, -1]])
+    lam, support = gc.ray_shoot(sq, [2.0, 2.0])
+    assert lam == pytest.approx(0.5) and support.tolist() == [0]
+    with pytest.raises(ValueError, match="direction"):
+        gc.ray_shoot(sq, [0.0, 0.0])
+    with pytest.raises(ValueError, match="direction"):
+        gc.ray_shoot(sq, [1.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match="points"):
+        gc.ray_shoot([[np.nan, 1.0]], [1.0, 0.0])
