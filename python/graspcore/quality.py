@@ -174,7 +174,9 @@ def quality_batch(
     ``"hybrid"``: default one group per wrench), or a sequence of :class:`WrenchSystem`
     (ragged sizes allowed; ``"hybrid"`` groups by each system's ``contact``). Returns
     ``(B,)`` float64 values, 0.0 for non-closure. ``workers=None`` uses all cores; results do
-    not depend on it. ``progress=True`` shows a tqdm bar (scored in chunks).
+    not depend on it. ``progress=True`` shows a tqdm bar (scored in chunks). Memory: the input
+    is read in place; beyond it, the batch needs the ``(B,)`` result and one wrench system per
+    worker.
     """
     metric = as_choice(metric, "metric", METRICS)
     if groups is not None and metric != "hybrid":
@@ -196,8 +198,6 @@ def quality_batch(
     arr = np.asarray(wrenches, dtype=np.float64)
     if arr.ndim != 3:
         raise GraspError(f"wrenches: must be a (B, n, d) array, got shape {arr.shape}")
-    if not np.all(np.isfinite(arr)):
-        raise GraspError("wrenches: contains NaN or inf")
     arr = np.ascontiguousarray(arr)
     if bisense is None:
         bi = np.zeros((arr.shape[0], 0, arr.shape[2]))
@@ -207,8 +207,6 @@ def quality_batch(
             raise GraspError(
                 f"bisense: must be a (B, k, d) array matching wrenches {arr.shape}, got {bi.shape}"
             )
-        if not np.all(np.isfinite(bi)):
-            raise GraspError("bisense: contains NaN or inf")
     g = _groups(groups, metric, None, arr.shape[1] + bi.shape[1])
     return _chunked(
         arr.shape[0],

@@ -63,6 +63,13 @@ pub fn quality_dense(
     if batch.bisense.len() != expect_b {
         return Err(invalid("bisense", "length does not match (B, k, d)"));
     }
+    // Checked here, in place: a numpy-side isfinite would allocate a byte per input element.
+    if batch.unisense.iter().any(|x| !x.is_finite()) {
+        return Err(invalid("wrenches", "contains NaN or inf"));
+    }
+    if batch.bisense.iter().any(|x| !x.is_finite()) {
+        return Err(invalid("bisense", "contains NaN or inf"));
+    }
     map_indexed(batch.count, workers, |i| {
         Ok(quality(&batch.system(i)?, req)?.value)
     })
