@@ -1,31 +1,12 @@
 //! Criterion benches of the core: closure and the reference metrics on friction-cone grasps.
 use criterion::{criterion_group, criterion_main, Criterion};
-use graspcore_core::{closure, contact_wrenches, quality, ContactModel, Method, Metric, Request};
+use graspcore_core::{closure, quality, Method, Metric, Request};
 use std::hint::black_box;
 
-/// `m` contacts spread over the unit sphere with inward normals (a Fibonacci lattice).
+mod common;
+
 fn sphere_grasp(m: usize, edges: usize) -> graspcore_core::WrenchSystem {
-    let mut pts = Vec::new();
-    let mut nrm = Vec::new();
-    let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
-    for i in 0..m {
-        let z = 1.0 - 2.0 * (i as f64 + 0.5) / m as f64;
-        let r = (1.0 - z * z).sqrt();
-        let phi = golden * i as f64;
-        let p = [r * phi.cos(), r * phi.sin(), z];
-        pts.extend(p);
-        nrm.extend(p.iter().map(|x| -x));
-    }
-    contact_wrenches(
-        &pts,
-        &nrm,
-        3,
-        ContactModel::Friction { mu: 0.5, edges },
-        &[0.0; 3],
-        1.0,
-    )
-    .unwrap()
-    .system
+    common::sphere_grasp(m, edges).system
 }
 
 fn benches(c: &mut Criterion) {

@@ -63,21 +63,23 @@ pub struct ContactWrenches {
     pub contact: Vec<usize>,
 }
 
-/// Wrenches of contacts at `points` with inward `normals` (row-major `(m, s)`, `s` = 2 or 3).
-/// Normals are normalised; a zero normal is an error. `center` has length `s`.
-pub fn contact_wrenches(
+/// Checks the arrays shared by every contact model: `(m, s)` points and normals (s = 2 or 3,
+/// m >= 1), a torque origin of length s, a positive torque scale, all finite.
+pub fn validate_contacts(
     points: &[f64],
     normals: &[f64],
     space_dim: usize,
-    model: ContactModel,
     center: &[f64],
     torque_scale: f64,
-) -> Result<ContactWrenches> {
+) -> Result<()> {
     if space_dim != 2 && space_dim != 3 {
         return Err(invalid("points", "must have 2 or 3 columns"));
     }
-    if points.len() % space_dim != 0 || points.len() != normals.len() {
-        return Err(invalid("normals", "must have the same shape as points"));
+    if points.is_empty() || points.len() % space_dim != 0 || points.len() != normals.len() {
+        return Err(invalid(
+            "normals",
+            "must have the same non-empty shape as points",
+        ));
     }
     if center.len() != space_dim {
         return Err(invalid("center", format!("must have length {space_dim}")));
@@ -96,6 +98,20 @@ pub fn contact_wrenches(
             "points, normals and center must be finite",
         ));
     }
+    Ok(())
+}
+
+/// Wrenches of contacts at `points` with inward `normals` (row-major `(m, s)`, `s` = 2 or 3).
+/// Normals are normalised; a zero normal is an error. `center` has length `s`.
+pub fn contact_wrenches(
+    points: &[f64],
+    normals: &[f64],
+    space_dim: usize,
+    model: ContactModel,
+    center: &[f64],
+    torque_scale: f64,
+) -> Result<ContactWrenches> {
+    validate_contacts(points, normals, space_dim, center, torque_scale)?;
     let planar = space_dim == 2;
     model.validate(planar)?;
     let m = points.len() / space_dim;

@@ -247,34 +247,9 @@ impl CoulombCones {
         torque_scale: f64,
         slice: ConeSlice,
     ) -> Result<Self> {
-        if space_dim != 2 && space_dim != 3 {
-            return Err(invalid("points", "must have 2 or 3 columns"));
-        }
-        if points.len() % space_dim != 0 || points.len() != normals.len() || points.is_empty() {
-            return Err(invalid(
-                "normals",
-                "must have the same non-empty shape as points",
-            ));
-        }
-        if center.len() != space_dim {
-            return Err(invalid("center", format!("must have length {space_dim}")));
-        }
+        crate::contact::validate_contacts(points, normals, space_dim, center, torque_scale)?;
         if !mu.is_finite() || mu < 0.0 {
             return Err(invalid("mu", format!("must be finite and >= 0, got {mu}")));
-        }
-        if !torque_scale.is_finite() || torque_scale <= 0.0 {
-            return Err(invalid("torque_scale", "must be finite and > 0"));
-        }
-        if points
-            .iter()
-            .chain(normals)
-            .chain(center)
-            .any(|x| !x.is_finite())
-        {
-            return Err(invalid(
-                "points",
-                "points, normals and center must be finite",
-            ));
         }
         let mut arms = Vec::with_capacity(points.len());
         let mut units = Vec::with_capacity(normals.len());
