@@ -28,6 +28,7 @@ def quality(
     method: str,
     task: Array | None = None,
     groups: Sequence[int] | None = None,
+    ball: Array | None = None,
 ) -> tuple[float, float, bool, Array, IntArray, tuple[float, float]]: ...
 def exact_cone_quality(
     points: Array,

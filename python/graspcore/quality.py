@@ -83,6 +83,7 @@ def quality(
     groups: Any = None,
     offset: Any = None,
     task: Any = None,
+    ball: Any = None,
 ) -> Quality:
     """The quality of the grasp ``ws`` under ``metric`` (see the module table).
 
@@ -95,6 +96,10 @@ def quality(
     task wrenches: ``l1``/``linf`` by the reference enumeration). With ``task``, ``signed`` is
     the smallest facet margin (negative when the task leaves G) and ``closed`` still reports
     force closure. ``"l2"`` is a smooth set: ``bounds`` bracket its radius to 1e-9 relative.
+    ``ball`` (2.4 (3)): measure the largest ``r·A·Ball`` instead of ``r·Ball``, with ``A`` a
+    symmetric positive semi-definite ``(d, d)`` matrix (an ellipsoid or a weighted norm), or
+    ``"force"`` / ``"torque"``: the radius of the force-only or torque-only section (d = 6 or
+    3; singular shapes use the reference enumeration, ``l1``/``linf``).
     """
     ws = _require_system(ws)
     metric = as_choice(metric, "metric", METRICS)
@@ -108,8 +113,9 @@ def quality(
         t = -as_vector(offset, "offset", length=d).reshape(1, d)
     elif task is not None:
         t = as_matrix(task, "task", cols=d, allow_empty=False)
+    a = _ball(ball, d)
     value, signed, closed, direction, support, bounds = _native.quality(
-        ws.unisense, ws.bisense, metric, method, t, g
+        ws.unisense, ws.bisense, metric, method, t, g, a
     )
     return Quality(
         float(value),
@@ -120,6 +126,26 @@ def quality(
         _frozen(support),
         (float(bounds[0]), float(bounds[1])),
     )
+
+
+def _ball(ball: Any, d: int) -> np.ndarray | None:
+    """The ball's shape matrix: None, a (d, d) array, or the force/torque projector."""
+    if ball is None:
+        return None
+    if isinstance(ball, str):
+        split = {6: 3, 3: 2}.get(d)
+        if ball not in ("force", "torque") or split is None:
+            raise GraspError(
+                "ball: must be a (d, d) matrix, or 'force' / 'torque' for d = 6 or 3, "
+                f"got {ball!r} with d = {d}"
+            )
+        diag = np.zeros(d)
+        if ball == "force":
+            diag[:split] = 1.0
+        else:
+            diag[split:] = 1.0
+        return np.diag(diag)
+    return as_matrix(ball, "ball", cols=d)
 
 
 def _groups(groups: Any, metric: str, ws: WrenchSystem | None, count: int | None = None):

@@ -173,7 +173,8 @@ fn quality_out(py: Python<'_>, q: core::Quality) -> QualityOut<'_> {
 
 /// Quality of one wrench system: (value, signed, closed, direction, support, bounds).
 #[pyfunction]
-#[pyo3(signature = (unisense, bisense, metric, method, task=None, groups=None))]
+#[pyo3(signature = (unisense, bisense, metric, method, task=None, groups=None, ball=None))]
+#[allow(clippy::too_many_arguments)]
 fn quality<'py>(
     py: Python<'py>,
     unisense: PyReadonlyArray2<'py, f64>,
@@ -182,7 +183,9 @@ fn quality<'py>(
     method: &str,
     task: Option<PyReadonlyArray2<'py, f64>>,
     groups: Option<Vec<usize>>,
+    ball: Option<PyReadonlyArray2<'py, f64>>,
 ) -> PyResult<QualityOut<'py>> {
+    let ball = ball.map(|b| rows_of(&b).2);
     let ws = system(&unisense, &bisense)?;
     let (metric, method) = metric_and_method(metric, method)?;
     let task = task.map(|t| rows_of(&t).2);
@@ -193,6 +196,9 @@ fn quality<'py>(
         }
         if let Some(g) = groups.as_deref() {
             req = req.groups(g);
+        }
+        if let Some(a) = ball.as_deref() {
+            req = req.shape(a);
         }
         core::quality(&ws, &req)
     })?;
@@ -308,6 +314,8 @@ fn quality_batch_ragged<'py>(
     Ok(values.into_pyarray(py))
 }
 
+type RayOut<'py> = (f64, Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<f64>>);
+
 /// Ray shooting: (max λ with λ·direction in conv(points), support indices, weights); λ = -inf
 /// with empty support when the line misses the hull.
 #[pyfunction]
@@ -315,7 +323,7 @@ fn ray_shoot<'py>(
     py: Python<'py>,
     points: PyReadonlyArray2<'py, f64>,
     direction: Vec<f64>,
-) -> PyResult<(f64, Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<f64>>)> {
+) -> PyResult<RayOut<'py>> {
     let (_, d, p) = rows_of(&points);
     let hit = detached(py, || core::ray::ray_shoot(&p, d, &direction))?;
     let (lam, support, weights) = match hit {

@@ -30,6 +30,38 @@ pub struct Facet {
     pub margin: f64,
 }
 
+/// What a facet's margin is measured against: a task set T (default {0}) and the shape A of
+/// the ball (default the unit ball): the facet `{n·x <= c}` admits `T ⊕ r·A·B` exactly when
+/// `r <= (c - max_T n·t) / |A n|` (A symmetric; `|A n| = 0` puts no limit on r).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Target<'a> {
+    pub task: Option<&'a [f64]>,
+    /// `(d, d)` row-major, symmetric positive semi-definite.
+    pub shape: Option<&'a [f64]>,
+}
+
+impl Target<'_> {
+    /// The facet's margin `(offset - h_T(normal)) / |A normal|`.
+    pub fn margin(&self, offset: f64, normal: &[f64]) -> f64 {
+        let m = offset - task_support(self.task, normal);
+        match self.shape {
+            None => m,
+            Some(a) => {
+                let an = crate::linalg::norm(
+                    &rows(a, normal.len())
+                        .map(|r| dot(r, normal))
+                        .collect::<Vec<f64>>(),
+                );
+                if an <= 1e-12 {
+                    f64::INFINITY
+                } else {
+                    m / an
+                }
+            }
+        }
+    }
+}
+
 /// `max_{t in task} u·t`, or 0 without a task (the origin).
 pub fn task_support(task: Option<&[f64]>, u: &[f64]) -> f64 {
     match task {
@@ -118,6 +150,15 @@ fn extend(idx: &mut Vec<usize>, rest: usize, n: usize, f: &mut dyn FnMut(&[usize
 /// Since G is the intersection of its facet half-spaces, `T ⊕ r·Ball ⊆ G` exactly when `r` is
 /// at most every facet's margin.
 pub fn min_offset_facet(points: &[f64], dim: usize, task: Option<&[f64]>) -> Result<Option<Facet>> {
+    min_offset_facet_for(points, dim, &Target { task, shape: None })
+}
+
+/// [`min_offset_facet`] with margins measured against a [`Target`].
+pub fn min_offset_facet_for(
+    points: &[f64],
+    dim: usize,
+    target: &Target<'_>,
+) -> Result<Option<Facet>> {
     let n = points.len() / dim;
     let scale = tol::scale(points, dim);
     if n < dim || scale == 0.0 {
@@ -144,7 +185,7 @@ pub fn min_offset_facet(points: &[f64], dim: usize, task: Option<&[f64]>) -> Res
         } else {
             (-offset, normal.iter().map(|x| -x).collect())
         };
-        let margin = offset - task_support(task, &normal);
+        let margin = target.margin(offset, &normal);
         Some((margin, (offset, normal)))
     });
     Ok(best.map(|(margin, (offset, normal))| Facet {
@@ -164,6 +205,16 @@ pub fn min_zonotope_support(
     dim: usize,
     task: Option<&[f64]>,
 ) -> Result<Option<Facet>> {
+    min_zonotope_support_for(unisense, bisense, dim, &Target { task, shape: None })
+}
+
+/// [`min_zonotope_support`] with margins measured against a [`Target`].
+pub fn min_zonotope_support_for(
+    unisense: &[f64],
+    bisense: &[f64],
+    dim: usize,
+    target: &Target<'_>,
+) -> Result<Option<Facet>> {
     let mut gens = bisense.to_vec();
     gens.extend_from_slice(unisense);
     let n = gens.len() / dim;
@@ -177,7 +228,7 @@ pub fn min_zonotope_support(
     let zono = Zonotope::new(unisense, bisense, dim);
     let facet = |normal: Vec<f64>| -> (f64, Facet) {
         let offset = zono.support_value(&normal);
-        let margin = offset - task_support(task, &normal);
+        let margin = target.margin(offset, &normal);
         (
             margin,
             Facet {

@@ -16,7 +16,10 @@
 //! negative number; the zonotope always holds the origin (zero forces are feasible), so its
 //! signed value of a non-closure grasp is 0.
 
-use crate::brute::{min_offset_facet, min_zonotope_support, task_support};
+use crate::brute::{
+    min_offset_facet, min_offset_facet_for, min_zonotope_support, min_zonotope_support_for,
+    task_support, Target,
+};
 use crate::closure::closure;
 use crate::distance::nearest_point;
 use crate::error::{invalid, Result};
@@ -110,6 +113,10 @@ pub struct Request<'a> {
     /// The group of every wrench (grip-matrix order) for [`Metric::Hybrid`]; default: one
     /// group per wrench.
     pub groups: Option<&'a [usize]>,
+    /// `(d, d)` symmetric positive semi-definite A: measure the largest `r·A·Ball` instead of
+    /// `r·Ball` (paper 2.4 (3): ellipsoids, weighted norms, and with a projector A the
+    /// force-only or torque-only subspace radius).
+    pub shape: Option<&'a [f64]>,
 }
 
 impl Request<'static> {
@@ -120,6 +127,7 @@ impl Request<'static> {
             method: Method::Auto,
             task: None,
             groups: None,
+            shape: None,
         }
     }
 }
@@ -137,6 +145,12 @@ impl<'a> Request<'a> {
     pub fn groups(self, groups: &'a [usize]) -> Request<'a> {
         Request {
             groups: Some(groups),
+            ..self
+        }
+    }
+    pub fn shape(self, shape: &'a [f64]) -> Request<'a> {
+        Request {
+            shape: Some(shape),
             ..self
         }
     }
@@ -194,6 +208,9 @@ pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
             ));
         }
     }
+    if let Some(a) = req.shape {
+        return quality_in_shape(ws, req, a);
+    }
     // The support-function metrics are positively homogeneous (r(λW) = λ r(W), 2.2): compute at
     // unit scale, so that neither 1e-300 nor 1e300 wrenches underflow or overflow when squared.
     let scale = ws.scale();
@@ -216,6 +233,125 @@ pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
         return Ok(q);
     }
     quality_at_scale(ws, req)
+}
+
+/// The largest `r` with `task ⊕ r·A·Ball ⊆ G`. An invertible A maps the problem to the unit
+/// ball (`r·A·B ⊆ G - t  <=>  r·B ⊆ A⁻¹(G - t)`, a linear image of the same kind of set, so
+/// every engine applies); a singular A (a subspace) is measured facet by facet in the
+/// reference enumeration, `r = min_f (c_f - h_T(n_f)) / |A n_f|`.
+fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Quality> {
+    let d = ws.dim();
+    if a.len() != d * d || a.iter().any(|x| !x.is_finite()) {
+        return Err(invalid(
+            "ball",
+            format!("must be a finite ({d}, {d}) matrix"),
+        ));
+    }
+    let sym = (0..d).all(|i| {
+        (0..d).all(|j| (a[i * d + j] - a[j * d + i]).abs() <= 1e-12 * (1.0 + a[i * d + j].abs()))
+    });
+    if !sym {
+        return Err(invalid("ball", "must be symmetric"));
+    }
+    let eig = nalgebra::DMatrix::from_row_slice(d, d, a).symmetric_eigenvalues();
+    let (lo, hi) = (eig.min(), eig.max());
+    if hi <= 0.0 || lo < -1e-12 * hi {
+        return Err(invalid(
+            "ball",
+            "must be positive semi-definite and not zero",
+        ));
+    }
+    if !matches!(
+        req.metric,
+        Metric::L1 | Metric::Linf | Metric::Hybrid | Metric::L2
+    ) {
+        return Err(invalid(
+            "ball",
+            format!("is not defined for metric '{}'", req.metric.name()),
+        ));
+    }
+    let inner = Request {
+        shape: None,
+        ..*req
+    };
+    if lo > 1e-9 * hi {
+        let inv = nalgebra::DMatrix::from_row_slice(d, d, a)
+            .try_inverse()
+            .ok_or_else(|| invalid("ball", "is singular"))?;
+        let map = |v: &[f64]| -> Vec<f64> {
+            rows(v, d)
+                .flat_map(|x| {
+                    (0..d)
+                        .map(|i| (0..d).map(|j| inv[(i, j)] * x[j]).sum::<f64>())
+                        .collect::<Vec<_>>()
+                })
+                .collect()
+        };
+        let mapped = WrenchSystem::new(d, map(ws.bisense()), map(ws.unisense()))?;
+        let task = req.task.map(map);
+        let inner = Request {
+            task: task.as_deref(),
+            ..inner
+        };
+        let mut q = quality(&mapped, &inner)?;
+        // A facet u·y <= c of A⁻¹G is (A⁻¹u)·x <= c in wrench coordinates (A symmetric).
+        let back: Vec<f64> = (0..d)
+            .map(|i| (0..d).map(|j| inv[(i, j)] * q.direction[j]).sum())
+            .collect();
+        let n = crate::linalg::norm(&back);
+        if n > 0.0 {
+            q.direction = back.iter().map(|x| x / n).collect();
+        }
+        return Ok(q);
+    }
+    let target = Target {
+        task: req.task,
+        shape: Some(a),
+    };
+    let mut q = match req.metric {
+        Metric::L1 => {
+            let (pts, origin) = ws.hull_points();
+            let scale = tol::scale(&pts, d);
+            match min_offset_facet_for(&pts, d, &target)? {
+                Some(f) if f.margin.is_finite() => {
+                    let side = tol::SIDE * scale.max(f64::MIN_POSITIVE);
+                    let support = dedup_sorted(
+                        rows(&pts, d)
+                            .zip(&origin)
+                            .filter(|(p, _)| (dot(p, &f.normal) - f.offset).abs() <= side)
+                            .map(|(_, &o)| o)
+                            .collect(),
+                    );
+                    let v = f.margin.max(0.0);
+                    Quality::exact(v, f.margin, f.normal, support)
+                }
+                _ => Quality::exact(0.0, 0.0, orthogonal_direction(&pts, d, scale), Vec::new()),
+            }
+        }
+        Metric::Linf => {
+            let all = ws.all_rows();
+            let scale = tol::scale(&all, d);
+            match min_zonotope_support_for(ws.unisense(), ws.bisense(), d, &target)? {
+                Some(f) if f.margin.is_finite() => {
+                    let v = f.margin.max(0.0);
+                    Quality::exact(v, f.margin, f.normal, Vec::new())
+                }
+                _ => Quality::exact(0.0, 0.0, orthogonal_direction(&all, d, scale), Vec::new()),
+            }
+        }
+        _ => {
+            return Err(invalid(
+                "ball",
+                "a singular ball (a subspace) is supported for 'l1' and 'linf'",
+            ))
+        }
+    };
+    q.closed = closure(ws).closed;
+    if !q.closed {
+        q.value = 0.0;
+        q.bounds = (0.0, 0.0);
+    }
+    Ok(q)
 }
 
 /// [`quality`] without the rescaling, for validated requests.
