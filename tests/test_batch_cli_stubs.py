@@ -53,3 +53,23 @@ def test_stubs_match_native_module():
 def test_native_errors_are_value_errors():
     with pytest.raises(ValueError):
         _native.quality(np.zeros((3, 2)), np.zeros((1, 5)), "l1", "auto", None)
+
+
+def test_score_contacts_and_wrenches(tmp_path, capsys):
+    f = tmp_path / "grasp.txt"
+    f.write_text("# x y z nx ny nz\n0 0 1 0 0 -1\n0 0 -1 0 0 1\n1 0 0 -1 0 0\n-1 0 0 1 0 0\n")
+    assert main(["score", str(f), "--metric", "l1,linf,null"]) == 0
+    out = capsys.readouterr().out
+    assert "force closure yes" in out and "null" in out
+    assert main(["score", str(f), "--model", "frictionless", "--json"]) == 0
+    import json
+
+    data = json.loads(capsys.readouterr().out)
+    assert data["closed"] is False and len(data["escape_twist"]) == 6
+    w = tmp_path / "w.npy"
+    np.save(w, np.vstack([np.eye(3), -np.eye(3)]))
+    assert main(["score", str(w), "--wrenches"]) == 0
+    assert "0.57735" in capsys.readouterr().out
+    bad = tmp_path / "bad.txt"
+    bad.write_text("1 2 x\n")
+    assert main(["score", str(bad)]) == 2

@@ -10,6 +10,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
+import graspcore as gc
+
 from . import __version__, _cli_planar, examples
 from .closure import closure
 from .quality import quality_batch
@@ -67,6 +69,73 @@ def _demo(args: argparse.Namespace) -> int:
     return 0
 
 
+def _load_rows(path: str) -> np.ndarray:
+    """A 2-D float array from a .npy file or a text file (whitespace or commas, '#' comments)."""
+    if path.endswith(".npy"):
+        return np.load(path, allow_pickle=False)
+    with open(path) as f:
+        lines = [ln.split("#", 1)[0].replace(",", " ").split() for ln in f]
+    rows = [ln for ln in lines if ln]
+    if not rows:
+        raise ValueError(f"file: {path} holds no rows")
+    try:
+        return np.array([[float(x) for x in r] for r in rows])
+    except ValueError:
+        raise ValueError(f"file: {path} has a row that is not all numbers") from None
+
+
+def _score(args: argparse.Namespace) -> int:
+    data = _load_rows(args.file)
+    if args.wrenches:
+        ws = gc.WrenchSystem(data)
+        what = f"{data.shape[0]} unisense wrenches in R^{data.shape[1]}"
+    else:
+        if data.ndim != 2 or data.shape[1] not in (4, 6):
+            raise ValueError(
+                "file: contact rows must be 'x y z nx ny nz' (or 'x y nx ny' for planar parts)"
+            )
+        s = data.shape[1] // 2
+        center = None if args.center is None else [float(x) for x in args.center.split(",")]
+        ws = gc.contact_wrenches(
+            data[:, :s],
+            data[:, s:],
+            model=args.model,
+            mu=args.mu,
+            edges=args.edges,
+            torsion=args.torsion,
+            center=center,
+            torque_scale=args.torque_scale,
+        )
+        what = f"{data.shape[0]} {args.model} contacts ({len(ws)} wrenches in R^{ws.dim})"
+    c = gc.closure(ws)
+    metrics = args.metric.split(",")
+    results = {m: gc.quality(ws, m) for m in metrics}
+    if args.json:
+        import json
+
+        out = {
+            "closed": c.closed,
+            "escape_twist": None if c.escape_twist is None else c.escape_twist.tolist(),
+        }
+        for m, q in results.items():
+            out[m] = {
+                "value": q.value,
+                "signed": q.signed,
+                "bounds": list(q.bounds),
+                "direction": q.direction.tolist(),
+            }
+        print(json.dumps(out))
+        return 0
+    print(f"{what}: force closure {'yes' if c.closed else 'no'}")
+    if not c.closed:
+        print("  escape twist (omega, v): " + " ".join(f"{x:+.4f}" for x in c.escape_twist))
+    for m, q in results.items():
+        lo, hi = q.bounds
+        bracket = "" if lo == hi else f"  bounds [{lo:.6g}, {hi:.6g}]"
+        print(f"  {m:>9} = {q.value:.6g}  (signed {q.signed:+.6g}){bracket}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="graspcore", description="Exact, fast grasp analysis (closure and grasp metrics)."
@@ -83,6 +152,30 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--seed", type=int, default=0)
     demo.add_argument("--workers", type=int, default=None)
     demo.set_defaults(run=_demo)
+    score = sub.add_parser(
+        "score",
+        help="closure and quality of one grasp from a file",
+        description=(
+            "Score one grasp. The file (text or .npy) has one contact per row, 'x y z nx ny nz' "
+            "(inward normals; 'x y nx ny' for planar parts), or with --wrenches one unisense "
+            "wrench per row."
+        ),
+    )
+    score.add_argument("file")
+    score.add_argument("--wrenches", action="store_true", help="rows are wrenches, not contacts")
+    score.add_argument(
+        "--metric",
+        default="l1",
+        help="comma-separated metrics (l1, linf, hybrid, l2, sigma_min, null)",
+    )
+    score.add_argument("--model", default="friction", choices=["frictionless", "friction", "soft"])
+    score.add_argument("--mu", type=float, default=0.5)
+    score.add_argument("--edges", type=int, default=8)
+    score.add_argument("--torsion", type=float, default=0.0)
+    score.add_argument("--center", default=None, help="torque origin 'x,y,z'")
+    score.add_argument("--torque-scale", type=float, default=1.0)
+    score.add_argument("--json", action="store_true")
+    score.set_defaults(run=_score)
     _cli_planar.add_parser(sub).set_defaults(run=_cli_planar.run)
     return parser
 
