@@ -18,6 +18,17 @@ from .quality import quality_batch
 from .wrench import contact_wrenches
 
 
+def _progress(count: int) -> bool:
+    """Long runs show a progress bar when tqdm is installed (the 'progress' extra)."""
+    if count < 20_000:
+        return False
+    try:
+        import tqdm  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
 def _demo(args: argparse.Namespace) -> int:
     obj = examples.primitive(args.object)
     rng = np.random.default_rng(args.seed)
@@ -42,7 +53,7 @@ def _demo(args: argparse.Namespace) -> int:
     built = time.perf_counter()
     closed = np.array([closure(ws).closed for ws in systems])
     closed_t = time.perf_counter()
-    values = quality_batch(systems, "l1", workers=args.workers)
+    values = quality_batch(systems, "l1", workers=args.workers, progress=_progress(args.grasps))
     end = time.perf_counter()
     print(f"graspcore {__version__} demo")
     print(
