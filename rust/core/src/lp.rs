@@ -63,38 +63,67 @@ impl SplitMix {
 /// cap. Deterministic.
 pub fn maximize(c: &[f64], a: &[f64], b: &[f64], bound: f64, seed: u64) -> LpOutcome {
     match dual_simplex(c, a, b, bound) {
-        Some(outcome) => outcome,
+        Some((outcome, _)) => outcome,
         None => maximize_seidel(c, a, b, bound, seed),
     }
 }
 
-/// The dual simplex of [`maximize`]; `None` when the pivot cap is reached.
-fn dual_simplex(c: &[f64], a: &[f64], b: &[f64], bound: f64) -> Option<LpOutcome> {
+/// The optimum of [`maximize_with_duals`]: x, c·x, and the multipliers y_i >= 0 of the active
+/// general constraints (`c = Σ y_i a_i` over them plus the box faces), as (row, y_i) pairs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Vertex {
+    pub x: Vec<f64>,
+    pub value: f64,
+    pub duals: Vec<(usize, f64)>,
+}
+
+/// [`maximize`] with the optimal dual multipliers, from the dual simplex alone: `None` when it
+/// could not finish (pivot cap or a singular basis) or the program is infeasible.
+pub fn maximize_with_duals(c: &[f64], a: &[f64], b: &[f64], bound: f64) -> Option<Vertex> {
+    match dual_simplex(c, a, b, bound)? {
+        (LpOutcome::Optimal { x, value }, duals) => Some(Vertex { x, value, duals }),
+        (LpOutcome::Infeasible, _) => None,
+    }
+}
+
+/// The dual simplex of [`maximize`] with the multipliers of the optimal basis' general rows;
+/// `None` when the pivot cap is reached.
+fn dual_simplex(
+    c: &[f64],
+    a: &[f64],
+    b: &[f64],
+    bound: f64,
+) -> Option<(LpOutcome, Vec<(usize, f64)>)> {
     let d = c.len();
     if d == 0 {
-        return Some(if b.iter().all(|&bi| bi >= -tol::LP * bound) {
+        let outcome = if b.iter().all(|&bi| bi >= -tol::LP * bound) {
             LpOutcome::Optimal {
                 x: Vec::new(),
                 value: 0.0,
             }
         } else {
             LpOutcome::Infeasible
-        });
+        };
+        return Some((outcome, Vec::new()));
     }
     let eps = tol::LP * bound;
+    let mut origin: Vec<usize> = Vec::with_capacity(b.len());
+    let mut norms: Vec<f64> = Vec::with_capacity(b.len());
     // Rows: the m general constraints (normalised), then the 2d box faces.
     let mut rows_a: Vec<f64> = Vec::with_capacity((b.len() + 2 * d) * d);
     let mut rows_b: Vec<f64> = Vec::with_capacity(b.len() + 2 * d);
-    for (row, &bi) in a.chunks_exact(d).zip(b) {
+    for (i, (row, &bi)) in a.chunks_exact(d).zip(b).enumerate() {
         let n = crate::linalg::norm(row);
         if n <= 1e-14 * (1.0 + bi.abs()) {
             if bi < -eps {
-                return Some(LpOutcome::Infeasible);
+                return Some((LpOutcome::Infeasible, Vec::new()));
             }
             continue;
         }
         rows_a.extend(row.iter().map(|x| x / n));
         rows_b.push(bi / n);
+        origin.push(i);
+        norms.push(n);
     }
     let general = rows_b.len();
     for j in 0..d {
@@ -140,7 +169,16 @@ fn dual_simplex(c: &[f64], a: &[f64], b: &[f64], bound: f64) -> Option<LpOutcome
         }
         let Some(e) = entering else {
             let value = crate::linalg::dot(c, &x);
-            return Some(LpOutcome::Optimal { x, value });
+            // Multipliers of the normalised rows, returned for the caller's rows (a_i / n_i).
+            y.copy_from_slice(c);
+            lu.solve_transposed(&mut y);
+            let duals = active
+                .iter()
+                .zip(&y)
+                .filter(|(&i, _)| i < general)
+                .map(|(&i, &yi)| (origin[i], yi.max(0.0) / norms[i]))
+                .collect();
+            return Some((LpOutcome::Optimal { x, value }, duals));
         };
         // Dual multipliers y (A_Bᵀ y = c) and the entering row in the basis (A_Bᵀ w = a_e).
         y.copy_from_slice(c);
@@ -163,7 +201,7 @@ fn dual_simplex(c: &[f64], a: &[f64], b: &[f64], bound: f64) -> Option<LpOutcome
             }
         }
         match leave {
-            None => return Some(LpOutcome::Infeasible),
+            None => return Some((LpOutcome::Infeasible, Vec::new())),
             Some((k, _)) => active[k] = e,
         }
     }

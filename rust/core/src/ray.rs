@@ -11,7 +11,7 @@
 use crate::distance::nearest_point_of;
 use crate::error::{invalid, Result};
 use crate::linalg::{dot, norm, rows};
-use crate::lp::{maximize, LpOutcome};
+use crate::lp::{maximize, maximize_with_duals, LpOutcome};
 use crate::tol;
 
 /// The far end of a ray inside a convex hull.
@@ -35,6 +35,9 @@ pub(crate) struct RayDual {
     pub s: f64,
     pub a: Vec<f64>,
     pub bounded: bool,
+    /// The primal convex weights `(index, α_i)` when the LP's own multipliers give them: by
+    /// complementary slackness they are the dual simplex's multipliers of the point rows.
+    pub weights: Option<Vec<(usize, f64)>>,
 }
 
 pub(crate) fn ray_dual(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDual> {
@@ -52,8 +55,12 @@ pub(crate) fn ray_dual(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDual> {
     c[m] = -1.0; // maximise -s
     let mut bound = 1e3;
     loop {
-        let LpOutcome::Optimal { x, .. } = maximize(&c, &a, &rhs, bound, RAY_SEED) else {
-            return None;
+        let (x, duals) = match maximize_with_duals(&c, &a, &rhs, bound) {
+            Some(v) => (v.x, Some(v.duals)),
+            None => match maximize(&c, &a, &rhs, bound, RAY_SEED) {
+                LpOutcome::Optimal { x, .. } => (x, None),
+                LpOutcome::Infeasible => return None,
+            },
         };
         let inside = x.iter().all(|v| v.abs() < 0.5 * bound);
         if inside || bound >= 1e12 {
@@ -62,24 +69,46 @@ pub(crate) fn ray_dual(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDual> {
             for (zj, zr) in x[..m].iter().zip(rows(&z_basis, dim)) {
                 astar.iter_mut().zip(zr).for_each(|(ai, zi)| *ai += zj * zi);
             }
+            // Σ y_i = 1 and Σ y_i q_i = s* b at the optimum (stationarity in s and z).
+            let weights = duals.filter(|w| {
+                let total: f64 = w.iter().map(|(_, y)| y).sum();
+                let mut sum = vec![0.0; dim];
+                for &(i, y) in w {
+                    sum.iter_mut()
+                        .zip(&q[i * dim..(i + 1) * dim])
+                        .for_each(|(acc, qi)| *acc += y * qi);
+                }
+                let resid: f64 = sum
+                    .iter()
+                    .zip(b)
+                    .map(|(v, bj)| (v - x[m] * bj).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                inside && (total - 1.0).abs() <= 1e-9 && resid <= 1e-9
+            });
             return Some(RayDual {
                 s: x[m],
                 a: astar,
                 bounded: inside,
+                weights,
             });
         }
         bound *= 1e3;
     }
 }
 
-/// The convex weights of `s·b` over the points of `q` tight for `a`: `(index, weight)` pairs,
-/// or `None` when Wolfe's algorithm cannot place `s·b` in their hull.
+/// The convex weights of `s·b` over the points of `q` tight for `a`: `(index, weight)` pairs —
+/// the LP's multipliers when it returned them, else by Wolfe's algorithm on the tight points
+/// (`None` when it cannot place `s·b` in their hull).
 pub(crate) fn tight_weights(
     q: &[f64],
     dim: usize,
     b: &[f64],
     dual: &RayDual,
 ) -> Option<Vec<(usize, f64)>> {
+    if let Some(w) = &dual.weights {
+        return Some(w.iter().copied().filter(|&(_, y)| y > 0.0).collect());
+    }
     let slack = 1e-9 * (1.0 + norm(&dual.a));
     let tight: Vec<usize> = rows(q, dim)
         .enumerate()
