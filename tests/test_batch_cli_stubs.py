@@ -45,7 +45,7 @@ def test_cli_reports_bad_arguments(capsys):
 def test_stubs_match_native_module():
     stub = pathlib.Path(gc.__file__).with_name("_native.pyi")
     tree = ast.parse(stub.read_text())
-    stubbed = {n.name for n in tree.body if isinstance(n, ast.FunctionDef)}
+    stubbed = {n.name for n in tree.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
     native = {n for n in dir(_native) if not n.startswith("_") and callable(getattr(_native, n))}
     assert stubbed == native
 

@@ -6,10 +6,12 @@ B. Mishra, "Grasp Metrics: Optimality and Complexity" (1995). See ``graspcore de
 
 from __future__ import annotations
 
-from . import examples, planar, screw
+from . import examples, planar, qst, screw, synthesis
 from ._native import __version__
 from ._validate import GraspError
 from .closure import Closure, closure
+from .control import ForceTargets
+from .objects import Object
 from .quality import (
     Quality,
     exact_cone_quality,
@@ -38,4 +40,8 @@ __all__ = [
     "screw",
     "examples",
     "planar",
+    "Object",
+    "ForceTargets",
+    "qst",
+    "synthesis",
 ]

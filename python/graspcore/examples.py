@@ -1,5 +1,13 @@
-"""Embedded example objects, made in code: analytic primitives with exact area-weighted surface
-sampling and inward normals, for demos and tests."""
+"""Embedded example objects, made in code.
+
+* :func:`primitive`: analytic primitives (box, cube, cylinder) with exact area-weighted surface
+  sampling and inward normals, for demos and tests; the analytic cylinder is a true surface of
+  revolution (exceptional in the sense of the paper's 2.7).
+* :func:`object`: closed triangle meshes as :class:`graspcore.Object` (box, skinny box, faceted
+  cylinder, L-block, tetrahedron, torus). A faceted cylinder or torus is *not* a surface of
+  revolution, only close to one.
+* :func:`polygon`: the planar example polygons of :mod:`graspcore.planar`.
+"""
 
 from __future__ import annotations
 
@@ -9,7 +17,15 @@ import numpy as np
 
 from ._validate import GraspError, as_positive_int
 
-__all__ = ["Primitive", "primitive", "primitive_names"]
+__all__ = [
+    "Primitive",
+    "primitive",
+    "primitive_names",
+    "object",
+    "names",
+    "polygon",
+    "polygon_names",
+]
 
 
 @dataclass(frozen=True)
@@ -92,3 +108,120 @@ def primitive(name: str) -> Primitive:
     if name not in _PRIMITIVES:
         raise GraspError(f"name: unknown object {name!r}; expected one of {primitive_names()}")
     return _PRIMITIVES[name]
+
+
+# -- meshes made in code ------------------------------------------------------------------
+
+
+def _voxels(cells: list[tuple[int, int, int]], scale, offset) -> tuple[np.ndarray, np.ndarray]:
+    """The boundary of a union of unit cubes, as outward triangles (shared grid vertices)."""
+    filled = set(cells)
+    index: dict[tuple[int, int, int], int] = {}
+    faces: list[tuple[int, int, int]] = []
+
+    def vid(p: tuple[int, int, int]) -> int:
+        return index.setdefault(p, len(index))
+
+    for c in cells:
+        for k in range(3):
+            i, j = (k + 1) % 3, (k + 2) % 3
+            for side in (0, 1):
+                nb = list(c)
+                nb[k] += 1 if side else -1
+                if tuple(nb) in filled:
+                    continue
+                base = list(c)
+                base[k] += side
+                corners = []
+                for di, dj in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                    q = list(base)
+                    q[i] += di
+                    q[j] += dj
+                    corners.append(vid(tuple(q)))
+                if not side:
+                    corners.reverse()
+                a, b, cc, d = corners
+                faces += [(a, b, cc), (a, cc, d)]
+    grid = np.array(sorted(index, key=index.get), dtype=float)
+    return grid * np.asarray(scale) + np.asarray(offset), np.array(faces)
+
+
+def _box_mesh(h) -> tuple[np.ndarray, np.ndarray]:
+    h = np.asarray(h, dtype=float)
+    return _voxels([(0, 0, 0)], 2 * h, -h)
+
+
+def _cylinder_mesh(r: float, hh: float, segments: int = 48) -> tuple[np.ndarray, np.ndarray]:
+    t = 2 * np.pi * np.arange(segments) / segments
+    ring = np.stack([r * np.cos(t), r * np.sin(t)], axis=1)
+    bottom = np.hstack([ring, np.full((segments, 1), -hh)])
+    top = np.hstack([ring, np.full((segments, 1), hh)])
+    v = np.vstack([bottom, top, [[0, 0, -hh], [0, 0, hh]]])
+    cb, ct = 2 * segments, 2 * segments + 1
+    faces = []
+    for i in range(segments):
+        j = (i + 1) % segments
+        faces += [(i, j, segments + j), (i, segments + j, segments + i)]
+        faces += [(cb, j, i), (ct, segments + i, segments + j)]
+    return v, np.array(faces)
+
+
+def _torus_mesh(big: float, small: float, nu: int = 32, nv: int = 16):
+    u = 2 * np.pi * np.arange(nu) / nu
+    w = 2 * np.pi * np.arange(nv) / nv
+    uu, ww = np.meshgrid(u, w, indexing="ij")
+    rad = big + small * np.cos(ww)
+    v = np.stack([rad * np.cos(uu), rad * np.sin(uu), small * np.sin(ww)], axis=-1).reshape(-1, 3)
+    faces = []
+    for i in range(nu):
+        for j in range(nv):
+            a, b = i * nv + j, ((i + 1) % nu) * nv + j
+            c, d = ((i + 1) % nu) * nv + (j + 1) % nv, i * nv + (j + 1) % nv
+            faces += [(a, b, c), (a, c, d)]
+    return v, np.array(faces)
+
+
+def _tetrahedron_mesh(s: float) -> tuple[np.ndarray, np.ndarray]:
+    v = s * np.array([[1.0, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]])
+    return v, np.array([(0, 1, 2), (0, 3, 1), (0, 2, 3), (1, 3, 2)])
+
+
+_OBJECTS = {
+    "box": lambda: _box_mesh((0.05, 0.03, 0.02)),
+    "skinny_box": lambda: _box_mesh((0.06, 0.004, 0.004)),
+    "cylinder": lambda: _cylinder_mesh(0.03, 0.06),
+    "l_block": lambda: _voxels([(0, 0, 0), (1, 0, 0), (2, 0, 0), (0, 1, 0)], (0.02,) * 3, (0,) * 3),
+    "tetrahedron": lambda: _tetrahedron_mesh(0.03),
+    "torus": lambda: _torus_mesh(0.04, 0.012),
+}
+
+
+def names() -> list[str]:
+    """Names of the embedded mesh objects (see :func:`object`)."""
+    return sorted(_OBJECTS)
+
+
+def object(name: str):  # noqa: A001 - the API's name
+    """The embedded mesh object ``name`` as a :class:`graspcore.Object`."""
+    from .objects import Object
+
+    if not isinstance(name, str) or name not in _OBJECTS:
+        raise GraspError(f"name: unknown object {name!r}; expected one of {names()}")
+    v, f = _OBJECTS[name]()
+    return Object(v, f)
+
+
+def polygon_names() -> list[str]:
+    """Names of the embedded planar polygons."""
+    from . import _planar_examples
+
+    return _planar_examples.names()
+
+
+def polygon(name: str) -> np.ndarray:
+    """The vertices ``(n, 2)`` of the embedded polygon ``name``."""
+    from . import _planar_examples
+
+    if not isinstance(name, str) or name not in _planar_examples.EXAMPLES:
+        raise GraspError(f"name: unknown polygon {name!r}; expected one of {polygon_names()}")
+    return _planar_examples.example(name)

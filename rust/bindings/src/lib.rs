@@ -11,6 +11,7 @@ use pyo3::prelude::*;
 
 use graspcore_core as core;
 
+mod objects;
 mod planar;
 mod screw;
 
@@ -339,5 +340,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(ray_shoot, m)?)?;
     screw::register(m)?;
     planar::register(m)?;
+    objects::register(m)?;
     Ok(())
 }

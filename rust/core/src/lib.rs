@@ -5,7 +5,8 @@
 //! [`screw`] (A.2), [`wrench`] and [`contact`] (2), [`lp`] (fixed-dimension LP, 7.2),
 //! [`closure`] (2.1, 2.5), [`support`] (support functions of feasible wrench sets, 2.3),
 //! [`distance`] (nearest point of a convex set), [`brute`] (the enumerations of 7.1),
-//! [`metrics`] (2.3–2.5).
+//! [`metrics`] (2.3–2.5), [`object`] (meshes of the body B, 2.7), [`qst`] (Steinitz
+//! selection, 2.7 and 3).
 
 pub mod batch;
 pub mod brute;
@@ -18,7 +19,9 @@ pub mod linalg;
 pub mod lp;
 pub mod metrics;
 pub mod null;
+pub mod object;
 pub mod planar;
+pub mod qst;
 pub mod ray;
 pub mod screw;
 pub mod support;

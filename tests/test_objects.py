@@ -1,0 +1,203 @@
+"""Objects: mesh validation, mass properties against analytic formulas and scipy's ConvexHull,
+surface sampling, the OBJ reader and the embedded examples."""
+
+from __future__ import annotations
+
+import pathlib
+import pickle
+
+import numpy as np
+import pytest
+from scipy.spatial import ConvexHull
+
+import graspcore as gc
+from graspcore import examples
+from graspcore._obj import read_obj
+
+DATA = pathlib.Path(__file__).with_name("data")
+MESHES = sorted(p.name for p in DATA.glob("random_*.obj")) + ["duck_vhacd.obj"]
+
+
+def box(h, c=(0.0, 0.0, 0.0)):
+    """Vertices and outward triangles of an axis-aligned box (independent of the library)."""
+    h, c = np.asarray(h, float), np.asarray(c, float)
+    v = np.array([[(i >> k) & 1 for k in range(3)] for i in range(8)], float) * 2 - 1
+    quads = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]]
+    f = [t for q in quads for t in ([q[0], q[1], q[2]], [q[0], q[2], q[3]])]
+    return v * h + c, np.array(f)
+
+
+def test_box_mass_properties_are_analytic():
+    h, c = np.array([0.5, 0.3, 0.2]), np.array([1.0, -2.0, 3.0])
+    obj = gc.Object(*box(h, c))
+    vol = 8 * h.prod()
+    assert obj.volume == pytest.approx(vol, rel=1e-12)
+    np.testing.assert_allclose(obj.center_of_mass, c, atol=1e-12)
+    want = vol / 3 * np.diag([h[1] ** 2 + h[2] ** 2, h[0] ** 2 + h[2] ** 2, h[0] ** 2 + h[1] ** 2])
+    np.testing.assert_allclose(obj.inertia, want, atol=1e-12)
+    assert obj.characteristic_length == pytest.approx(np.linalg.norm(h))
+    assert obj.exact and not obj.flipped
+    assert obj.area == pytest.approx(8 * (h[0] * h[1] + h[1] * h[2] + h[0] * h[2]))
+
+
+def test_inward_mesh_is_flipped():
+    v, f = box([1, 2, 3])
+    obj = gc.Object(v, f[:, ::-1])
+    assert obj.flipped and obj.volume == pytest.approx(48.0)
+    pts, nrm = obj.sample_surface(200, seed=3)
+    # inward normals point towards the centre for a box
+    assert np.all(np.einsum("ij,ij->i", nrm, -pts) > 0)
+
+
+@pytest.mark.parametrize("name", ["box", "skinny_box", "tetrahedron", "cylinder"])
+def test_convex_examples_match_scipy_hull(name):
+    obj = examples.object(name)
+    hull = ConvexHull(obj.vertices)
+    assert obj.volume == pytest.approx(hull.volume, rel=1e-9)
+    assert obj.area == pytest.approx(hull.area, rel=1e-9)
+
+
+def test_nonconvex_examples():
+    lb = examples.object("l_block")
+    assert lb.volume == pytest.approx(4 * 0.02**3)
+    np.testing.assert_allclose(lb.center_of_mass, [0.025, 0.015, 0.01], atol=1e-12)
+    torus = examples.object("torus")
+    # a faceted torus is a little smaller than 2 pi^2 R r^2
+    exact = 2 * np.pi**2 * 0.04 * 0.012**2
+    assert 0.9 * exact < torus.volume < exact
+    np.testing.assert_allclose(torus.center_of_mass, 0, atol=1e-12)
+    assert sorted(examples.names()) == [
+        "box",
+        "cylinder",
+        "l_block",
+        "skinny_box",
+        "tetrahedron",
+        "torus",
+    ]
+    with pytest.raises(ValueError, match="name"):
+        examples.object("teapot")
+    assert examples.primitive("box").kind == "box"  # the analytic API stays
+    assert examples.polygon("square").shape[1] == 2
+
+
+def test_samples_are_seeded_on_the_surface_and_area_weighted():
+    v, f = box([1.0, 2.0, 3.0])
+    obj = gc.Object(v, f)
+    p1, n1 = obj.sample_surface(4000, seed=5)
+    p2, _ = obj.sample_surface(4000, seed=5)
+    np.testing.assert_array_equal(p1, p2)
+    assert not np.array_equal(p1, obj.sample_surface(4000, seed=6)[0])
+    on = np.isclose(np.abs(p1), [1.0, 2.0, 3.0], atol=1e-12)
+    assert np.all(on.any(axis=1))
+    np.testing.assert_allclose(np.linalg.norm(n1, axis=1), 1.0)
+    axis = on.argmax(axis=1)
+    # face areas: x-faces 2*3, y-faces 1*3, z-faces 1*2 (relative 6 : 3 : 2)
+    frac = np.bincount(axis, minlength=3) / len(axis)
+    np.testing.assert_allclose(frac, np.array([6, 3, 2]) / 11, atol=0.03)
+
+
+def test_validation_names_the_argument():
+    v, f = box([1, 1, 1])
+    with pytest.raises(ValueError, match="faces.*not closed"):
+        gc.Object(v, f[:-1])
+    bad = f.copy()
+    bad[0] = bad[0][::-1]
+    with pytest.raises(ValueError, match="faces"):
+        gc.Object(v, bad)
+    with pytest.raises(ValueError, match="faces.*outside"):
+        gc.Object(v, np.where(f == 0, 8, f))
+    with pytest.raises(ValueError, match="vertices.*NaN"):
+        gc.Object(np.where(v == v[0], np.nan, v), f)
+    with pytest.raises(ValueError, match="vertices"):
+        gc.Object(v[:3], f[:1])
+    with pytest.raises(ValueError, match="faces"):
+        gc.Object(v, f.astype(float) + 0.5)
+    with pytest.raises(ValueError, match="faces"):
+        gc.Object(v, f[:, :2])
+    with pytest.raises(ValueError, match="pieces"):
+        gc.Object(v, f, pieces="glue")
+    flat = v.copy()
+    flat[:, 2] = 0.0
+    with pytest.raises(ValueError, match="faces"):
+        gc.Object(flat, f)
+    two = np.vstack([v, v + 5]), np.vstack([f, f + 8])
+    with pytest.raises(ValueError, match="faces.*2 separate closed pieces"):
+        gc.Object(*two)
+    with pytest.raises(ValueError, match="n"):
+        gc.Object(v, f).sample_surface(0)
+
+
+def test_obj_reader(tmp_path):
+    path = tmp_path / "quad_cube.obj"
+    v, _ = box([1, 1, 1])
+    quads = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]]
+    lines = ["# cube with quads", "o cube"] + [f"v {a} {b} {c}" for a, b, c in v]
+    lines += ["vt 0 0", "vn 0 0 1"]
+    lines += ["f " + " ".join(f"{i + 1}/1/1" for i in q) for q in quads[:3]]
+    lines += ["f " + " ".join(str(i - 8) for i in q) for q in quads[3:]]  # relative indices
+    path.write_text("\n".join(lines) + "\n")
+    rv, rf = read_obj(path)
+    assert rv.shape == (8, 3) and rf.shape == (12, 3)
+    obj = gc.Object.from_obj(path)
+    assert obj.volume == pytest.approx(8.0)
+    with pytest.raises(ValueError, match="path"):
+        gc.Object.from_obj(tmp_path / "missing.obj")
+    (tmp_path / "bad.obj").write_text("v 0 0 0\nf 1 2 x\n")
+    with pytest.raises(ValueError, match="path"):
+        read_obj(tmp_path / "bad.obj")
+
+
+def test_fixture_cube_is_a_unit_cube():
+    obj = gc.Object.from_obj(DATA / "cube.obj")
+    assert obj.volume == pytest.approx(1.0)
+    np.testing.assert_allclose(obj.center_of_mass, 0, atol=1e-12)
+    np.testing.assert_allclose(obj.inertia, np.eye(3) / 6, atol=1e-12)
+
+
+@pytest.mark.parametrize("name", MESHES)
+def test_fixture_meshes_are_unions_of_convex_pieces(name):
+    with pytest.raises(ValueError, match="separate closed pieces"):
+        gc.Object.from_obj(DATA / name)
+    obj = gc.Object.from_obj(DATA / name, pieces="union")
+    assert not obj.exact
+    hulls = [ConvexHull(v) for v, _ in obj.pieces]
+    for (v, f), h in zip(obj.pieces, hulls):
+        # each piece is convex: its exact volume is its hull's (scipy oracle)
+        assert gc.Object(v, f).volume == pytest.approx(h.volume, rel=1e-9)
+    pieces_volume = sum(h.volume for h in hulls)
+    assert obj.volume <= pieces_volume * 1.02
+    # Monte Carlo oracle of the union's volume and centre of mass (scipy hull equations)
+    rng = np.random.default_rng(1)
+    lo, hi = obj.vertices.min(axis=0), obj.vertices.max(axis=0)
+    q = rng.uniform(lo, hi, size=(30000, 3))
+    inside = np.zeros(len(q), bool)
+    for h in hulls:
+        inside |= np.all(q @ h.equations[:, :3].T + h.equations[:, 3] <= 0, axis=1)
+    mc_vol = inside.mean() * np.prod(hi - lo)
+    assert obj.volume == pytest.approx(mc_vol, rel=0.05)
+    mc_com = q[inside].mean(axis=0)
+    assert np.linalg.norm(obj.center_of_mass - mc_com) < 0.03 * obj.characteristic_length
+    # samples lie on a piece's boundary and inside no other piece
+    pts, nrm = obj.sample_surface(300, seed=2)
+    off = np.stack([np.max(pts @ h.equations[:, :3].T + h.equations[:, 3], axis=1) for h in hulls])
+    scale = obj.characteristic_length
+    assert np.all(np.min(np.abs(off), axis=0) < 1e-6 * scale)
+    assert np.all(np.max(off, axis=0) > -1e-6 * scale)
+    np.testing.assert_allclose(np.linalg.norm(nrm, axis=1), 1.0)
+
+
+def test_hull_mode_and_pickle():
+    obj = gc.Object.from_obj(DATA / "duck_vhacd.obj", pieces="hull")
+    hull = ConvexHull(read_obj(DATA / "duck_vhacd.obj")[0])
+    assert obj.volume == pytest.approx(hull.volume, rel=1e-9)
+    again = pickle.loads(pickle.dumps(obj))
+    assert again.volume == obj.volume
+    assert "Object(" in repr(again)
+
+
+def test_from_trimesh():
+    trimesh = pytest.importorskip("trimesh")
+    mesh = trimesh.creation.box(extents=(2.0, 1.0, 0.5))
+    obj = gc.Object.from_trimesh(mesh)
+    assert obj.volume == pytest.approx(1.0)
+    np.testing.assert_allclose(obj.inertia, mesh.moment_inertia, atol=1e-12)

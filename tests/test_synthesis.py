@@ -1,0 +1,176 @@
+"""Synthesis: the wrench map, exceptional objects, Steinitz selection, closure grasps on real
+meshes (verified by scipy's linprog) and the paper's Q.S.T. bounds."""
+
+from __future__ import annotations
+
+import math
+import pathlib
+
+import numpy as np
+import pytest
+from scipy.spatial import ConvexHull
+
+import graspcore as gc
+from graspcore import examples, qst, synthesis
+from oracles import lp_closure
+
+DATA = pathlib.Path(__file__).with_name("data")
+MESHES = sorted(p.name for p in DATA.glob("random_*.obj")) + ["duck_vhacd.obj"]
+
+
+def _on_surface(obj, pts, tol=1e-6):
+    """Each point lies on the boundary of some convex piece and inside no other (scipy)."""
+    hulls = [ConvexHull(v) for v, _ in obj.pieces]
+    off = np.stack([np.max(pts @ h.equations[:, :3].T + h.equations[:, 3], axis=1) for h in hulls])
+    scale = obj.characteristic_length
+    return bool(
+        np.all(np.min(np.abs(off), axis=0) < tol * scale)
+        and np.all(np.max(off, axis=0) > -tol * scale)
+    )
+
+
+def test_wrench_map_is_n_and_p_cross_n_over_l():
+    obj = examples.object("l_block")
+    wm = synthesis.wrench_map(obj, 50, seed=1)
+    r = wm.points - obj.center_of_mass
+    np.testing.assert_allclose(wm.wrenches[:, :3], wm.normals)
+    np.testing.assert_allclose(
+        wm.wrenches[:, 3:], np.cross(r, wm.normals) / obj.characteristic_length, atol=1e-15
+    )
+    # Gauss: the area-weighted mean of Γ over ∂B tends to 0 (paper 2.7, Step 1)
+    big = synthesis.wrench_map(obj, 20000, seed=2)
+    assert np.linalg.norm(big.wrenches.mean(axis=0)) < 0.03
+
+
+def test_cylinder_of_revolution_is_exceptional_with_the_axial_twist():
+    cyl = examples.primitive("cylinder")
+    e = synthesis.is_exceptional(cyl)
+    assert e.exceptional and bool(e)
+    t = e.escape_twist
+    np.testing.assert_allclose(np.abs(t), [0, 0, 1, 0, 0, 0], atol=1e-9)
+    g = synthesis.closure_grasp(cyl)
+    assert not g.closed and g.fingers == 0
+    np.testing.assert_allclose(np.abs(g.escape_twist), [0, 0, 1, 0, 0, 0], atol=1e-9)
+    # the twist is resisted by no sampled wrench: virtual coefficient >= 0 for all
+    wm = synthesis.wrench_map(cyl, 500, seed=4)
+    vc = gc.screw.wrench_on_twist(wm.wrenches, t)
+    assert np.all(vc >= -1e-12)
+
+
+@pytest.mark.parametrize("name", ["box", "skinny_box", "l_block", "tetrahedron", "torus"])
+def test_examples_are_not_exceptional_and_have_closure_grasps(name):
+    obj = examples.object(name)
+    assert not synthesis.is_exceptional(obj)
+    g = synthesis.closure_grasp(obj, seed=3)
+    assert g.closed and 7 <= g.fingers <= 12
+    ws = g.wrench_system
+    assert lp_closure(ws.unisense, ws.bisense)
+    gf = synthesis.closure_grasp(obj, model="friction", seed=3)
+    assert gf.closed and gf.fingers <= 4
+    assert lp_closure(gf.wrench_system.unisense, gf.wrench_system.bisense)
+
+
+@pytest.mark.parametrize("name", MESHES + ["cube.obj"])
+def test_closure_grasp_on_real_meshes(name):
+    pieces = "single" if name == "cube.obj" else "union"
+    obj = gc.Object.from_obj(DATA / name, pieces=pieces)
+    g = synthesis.closure_grasp(obj, seed=0)
+    assert g.closed and g.fingers <= 12
+    assert _on_surface(obj, g.contacts)
+    ws = gc.contact_wrenches(
+        g.contacts,
+        g.normals,
+        center=obj.center_of_mass,
+        torque_scale=obj.characteristic_length,
+    )
+    np.testing.assert_allclose(ws.unisense, g.wrench_system.unisense)
+    assert lp_closure(ws.unisense, ws.bisense)  # independent LP (scipy highs)
+    # closure does not depend on the torque origin or scale (paper 2.6)
+    raw = gc.contact_wrenches(g.contacts, g.normals)
+    assert lp_closure(raw.unisense, raw.bisense)
+    gf = synthesis.closure_grasp(obj, model="friction", mu=0.5, seed=0, candidates=500)
+    assert gf.closed and gf.fingers < g.fingers
+    assert lp_closure(gf.wrench_system.unisense, gf.wrench_system.bisense)
+
+
+def test_closure_grasp_pruning_and_arguments():
+    obj = examples.object("box")
+    g = synthesis.closure_grasp(obj, prune=True)
+    assert g.closed and g.fingers == 7  # Reuleaux/Somoff: seven frictionless fingers in 3-D
+    small = synthesis.closure_grasp(obj, max_fingers=5)
+    assert small.fingers <= 5 and not small.closed
+    for bad in (
+        {"model": "sticky"},
+        {"max_fingers": 0},
+        {"candidates": -1},
+        {"mu": -0.1},
+        {"prune": "yes"},
+    ):
+        with pytest.raises(ValueError, match=next(iter(bad))):
+            synthesis.closure_grasp(obj, **bad)
+    with pytest.raises(ValueError, match="obj"):
+        synthesis.closure_grasp(np.zeros(3))
+    assert "ClosureGrasp(" in repr(g)
+
+
+@pytest.mark.parametrize("d", [3, 6])
+def test_steinitz_on_random_sets(d):
+    rng = np.random.default_rng(d)
+    done = 0
+    for trial in range(25):
+        n = int(rng.integers(2 * d + 1, 400))
+        x = rng.normal(size=(n, d)) + rng.uniform(-0.4, 0.4, size=d)
+        if not lp_closure(x, np.zeros((0, d))):
+            with pytest.raises(ValueError, match="points"):
+                qst.steinitz(x)
+            continue
+        idx = qst.steinitz(x, seed=trial)
+        assert len(idx) <= 2 * d and len(set(idx.tolist())) == len(idx)
+        assert lp_closure(x[idx], np.zeros((0, d)))
+        done += 1
+    assert done >= 10
+
+
+def test_steinitz_on_the_cross_polytope_needs_all_2d():
+    for d in (2, 3, 6):
+        x = np.vstack([np.eye(d), -np.eye(d), 0.1 * np.ones((1, d))])
+        idx = qst.steinitz(x)
+        assert lp_closure(x[idx], np.zeros((0, d)))
+        assert len(idx) <= 2 * d
+    with pytest.raises(ValueError, match="points"):
+        qst.steinitz(np.array([[1.0, 0.0], [2.0, 1.0], [1.0, 2.0]]))
+    with pytest.raises(ValueError, match="points"):
+        qst.steinitz(np.array([[np.nan, 0.0]]))
+
+
+def test_bounds_match_the_paper():
+    # Lemma 3.4, Lemma 3.5 and the Θ = π/5 variant, as written
+    for d in (2, 3, 6):
+        m_low = math.ceil(13**d * d ** ((d + 3) / 2))
+        for m in (m_low, 10 * m_low):
+            e = (2 * d * d / m) ** (2 / (d - 1))
+            assert qst.lemma_3_4(d, m) == pytest.approx(1 - 3 * d * e)
+            assert qst.lemma_3_5(d, m) == pytest.approx(1 - e / 17)
+            lo, hi = qst.bounds(d, m)
+            assert lo == pytest.approx(1 - 3 * d * e) and lo < hi
+            assert hi == pytest.approx(min(1 - e / 17, 1 - 15 / 512 * (d / m) ** (2 / (d - 1))))
+            # Theorem 3.6: 1/17 e <= 1 - r_d(m) <= 3 d e
+            assert e / 17 <= 1 - hi + 1e-15 and 1 - lo <= 3 * d * e + 1e-15
+        assert qst.lemma_3_4(d, m_low - 1) is None
+        assert qst.lemma_3_5(d, 3**d * d * d - 1) is None
+        assert qst.bounds(d, 2 * d - 1) == (0.0, 0.0)
+        lo, hi = qst.bounds(d, 2 * d)
+        assert lo == pytest.approx(d ** (-2 * d)) and hi < 1
+    assert qst.bounds(1, 2) == (1.0, 1.0)
+    # the paper's numeric claims in the proof of Lemma 3.5
+    assert math.cos(2 * math.pi / 53) < 1 - 1 / (17 * 9)
+    assert 1 - math.tan(4 * math.pi / 53) ** 2 > 16 / 17
+    assert math.cos(math.pi / 10) < 1 - 15 / 512 and 1 - math.tan(math.pi / 5) ** 2 > 15 / 32
+    # Lemma 3.4's proof: 1 - 97d/(48(k-1)^2) > 1 - 3d/(k+1)^2 once k > 11 sqrt(d)
+    for d in (2, 3, 6):
+        k = math.ceil(11 * math.sqrt(d)) + 1
+        assert 97 / (48 * (k - 1) ** 2) < 3 / (k + 1) ** 2
+    with pytest.raises(ValueError, match="d"):
+        qst.bounds(0, 5)
+    with pytest.raises(ValueError, match="m"):
+        qst.bounds(3, 0)

@@ -1,0 +1,65 @@
+"""Force targets (paper 2.1): grip · f = w with unisense entries >= 0 for random w."""
+
+from __future__ import annotations
+
+import pickle
+
+import numpy as np
+import pytest
+
+import graspcore as gc
+from graspcore import examples, synthesis
+from oracles import sphere_grasp
+
+
+def _systems(rng):
+    box = synthesis.closure_grasp(examples.object("box")).wrench_system
+    fr = synthesis.closure_grasp(examples.object("l_block"), model="friction").wrench_system
+    sph = sphere_grasp(rng, 4, 6)
+    # a mixed system: sticky contacts give bisense wrenches (planar, d = 3)
+    mixed = gc.WrenchSystem(rng.normal(size=(5, 3)) + [0, 0, 0], bisense=rng.normal(size=(1, 3)))
+    return [box, fr, sph, mixed]
+
+
+def test_force_targets_generate_w_with_nonnegative_unisense(rng):
+    for ws in _systems(rng):
+        if not gc.closure(ws).closed:
+            with pytest.raises(ValueError, match="ws"):
+                gc.ForceTargets(ws)
+            continue
+        ft = gc.ForceTargets(ws)
+        grip = ws.grip_matrix()
+        k = ws.bisense.shape[0]
+        fh = ft.internal_force
+        np.testing.assert_allclose(grip @ fh, 0, atol=1e-9)
+        assert np.all(fh[k:] > 0)
+        for i in range(50):
+            w = rng.normal(size=ws.dim) * 10.0 ** rng.uniform(-3, 3)
+            f = ft.solve(w) if i % 2 else ft.update(w)
+            scale = max(1.0, float(np.abs(f).max()))
+            np.testing.assert_allclose(grip @ f, w, atol=1e-9 * scale)
+            assert np.all(f[k:] >= 0)
+            basis, cp, lam = ft.coefficients(w)
+            assert lam >= 0 and len(basis) == ws.dim
+            g = lam * fh
+            g[basis] += cp
+            np.testing.assert_allclose(g, f, atol=1e-9 * scale)
+        np.testing.assert_allclose(ft.solve(np.zeros(ws.dim)), 0, atol=1e-15)
+
+
+def test_force_targets_errors_and_pickle(rng):
+    open_ws = gc.WrenchSystem(np.eye(3))
+    with pytest.raises(ValueError, match="ws"):
+        gc.ForceTargets(open_ws)
+    with pytest.raises(ValueError, match="ws"):
+        gc.ForceTargets(np.eye(3))
+    ws = synthesis.closure_grasp(examples.object("box")).wrench_system
+    ft = gc.ForceTargets(ws)
+    with pytest.raises(ValueError, match="w"):
+        ft.solve(np.zeros(5))
+    with pytest.raises(ValueError, match="w"):
+        ft.update([np.nan] * 6)
+    again = pickle.loads(pickle.dumps(ft))
+    w = rng.normal(size=6)
+    np.testing.assert_allclose(again.solve(w), ft.solve(w))
+    assert "ForceTargets(" in repr(ft)
