@@ -174,3 +174,39 @@ def test_bounds_match_the_paper():
         qst.bounds(0, 5)
     with pytest.raises(ValueError, match="m"):
         qst.bounds(3, 0)
+
+
+def test_select_radii_equal_an_independent_hull():
+    from itertools import combinations
+
+    from oracles import hull_radius
+
+    rng = np.random.default_rng(3)
+    x = rng.normal(size=(11, 3))
+    x /= np.linalg.norm(x, axis=1, keepdims=True)
+    r_x = hull_radius(x)
+    assert r_x > 0
+    brute = max(hull_radius(x[list(c)]) for c in combinations(range(11), 6))
+    ex = qst.select(x, 6, method="exhaustive")
+    assert len(ex.indices) == 6
+    assert ex.radius == pytest.approx(brute, rel=1e-9)
+    assert ex.radius == pytest.approx(hull_radius(x[ex.indices]), rel=1e-9)
+    assert ex.ratio == pytest.approx(ex.radius / r_x, rel=1e-9)
+    gr = qst.select(x, 6, method="greedy")
+    assert len(gr.indices) <= 6 and gr.radius <= ex.radius + 1e-12
+    assert gr.radius == pytest.approx(hull_radius(x[gr.indices]), abs=1e-12)
+    big = rng.normal(size=(400, 3))
+    big /= np.linalg.norm(big, axis=1, keepdims=True)
+    for method, m in (("greedy", 40), ("kmy", 72)):
+        s = qst.select(big, m, method=method)
+        assert len(s.indices) <= m and 0 < s.ratio <= 1 + 1e-12
+        assert s.radius == pytest.approx(hull_radius(big[s.indices]), rel=1e-9)
+        assert s.bound == qst.bounds(3, m)[0]
+    with pytest.raises(ValueError, match="m"):
+        qst.select(big, 20, method="kmy")
+    with pytest.raises(ValueError, match="m"):
+        qst.select(big, 7, method="exhaustive")
+    with pytest.raises(ValueError, match="points"):
+        qst.select(np.abs(big), 7)
+    with pytest.raises(ValueError, match="method"):
+        qst.select(big, 7, method="magic")
