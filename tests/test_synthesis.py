@@ -210,3 +210,61 @@ def test_select_radii_equal_an_independent_hull():
         qst.select(np.abs(big), 7)
     with pytest.raises(ValueError, match="method"):
         qst.select(big, 7, method="magic")
+
+
+def test_nasty_finger_equals_linprog():
+    from scipy.optimize import linprog
+
+    obj = examples.object("box")
+    g = synthesis.closure_grasp(obj, seed=1)
+    wm = synthesis.wrench_map(obj, 15, seed=9)
+    lam = gc.nasty(g.wrench_system, wm.wrenches)
+    w = g.wrench_system.unisense
+    want = np.inf
+    for b in wm.wrenches:
+        # max λ : Σ α_i w_i = λ b, α >= 0, Σ α = 1
+        n = w.shape[0]
+        c = np.zeros(n + 1)
+        c[-1] = -1.0
+        a_eq = np.vstack([np.hstack([w.T, -b[:, None]]), np.append(np.ones(n), 0.0)])
+        b_eq = np.append(np.zeros(6), 1.0)
+        res = linprog(c, A_eq=a_eq, b_eq=b_eq, bounds=[(0, None)] * n + [(None, None)])
+        assert res.status == 0
+        want = min(want, -res.fun)
+    assert lam == pytest.approx(want, rel=1e-7)
+    assert 0 < lam < 1
+    open_ws = gc.WrenchSystem(np.eye(6))
+    assert gc.nasty(open_ws, wm.wrenches) == 0.0
+    with pytest.raises(ValueError, match="boundary_wrenches"):
+        gc.nasty(g.wrench_system, np.zeros((3, 5)))
+    with pytest.raises(ValueError, match="ws"):
+        gc.nasty(np.eye(6), wm.wrenches)
+
+
+def test_optimal_grasp_exhaustive_is_the_optimum():
+    from itertools import combinations
+
+    from oracles import hull_radius
+
+    obj = examples.object("box")
+    ex = synthesis.optimal_grasp(obj, 7, method="exhaustive", candidates=18, seed=5)
+    wm = synthesis.wrench_map(obj, 18, seed=5)  # the same seeded candidates
+    np.testing.assert_allclose(ex.contacts, wm.points[ex.indices])
+    assert ex.value == pytest.approx(hull_radius(wm.wrenches[ex.indices]), rel=1e-9)
+    rng = np.random.default_rng(0)
+    sample = [sorted(rng.choice(18, 7, replace=False)) for _ in range(300)]
+    assert all(hull_radius(wm.wrenches[s]) <= ex.value + 1e-12 for s in sample)
+    small = synthesis.optimal_grasp(obj, 7, method="exhaustive", candidates=11, seed=5)
+    wm11 = synthesis.wrench_map(obj, 11, seed=5)
+    brute = max(hull_radius(wm11.wrenches[list(c)]) for c in combinations(range(11), 7))
+    assert small.value == pytest.approx(brute, rel=1e-9, abs=1e-12)
+    gr = synthesis.optimal_grasp(obj, 7, method="greedy", candidates=18, seed=5)
+    assert gr.fingers == 7 and gr.value <= ex.value + 1e-12
+    assert gr.value == pytest.approx(gc.quality(gr.wrench_system).value, rel=1e-9)
+    fr = synthesis.optimal_grasp(obj, 2, model="friction", metric="linf", candidates=12)
+    assert fr.value == pytest.approx(gc.quality(fr.wrench_system, "linf").value, rel=1e-9)
+    with pytest.raises(ValueError, match="fingers"):
+        synthesis.optimal_grasp(obj, 7, candidates=200)
+    with pytest.raises(ValueError, match="method"):
+        synthesis.optimal_grasp(obj, 7, method="kmy", metric="linf")
+    assert "OptimalGrasp(" in repr(ex)

@@ -21,6 +21,7 @@ from .quality import (
     ray_shoot,
     residual_radius,
 )
+from .synthesis import nasty
 from .wrench import WrenchSystem, contact_wrenches
 
 __all__ = [
@@ -42,6 +43,7 @@ __all__ = [
     "planar",
     "Object",
     "ForceTargets",
+    "nasty",
     "qst",
     "synthesis",
 ]

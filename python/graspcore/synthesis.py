@@ -10,6 +10,11 @@ closure grasps with at most 2d = 12 frictionless fingers (Theorem 2.1).
   surface of revolution, e.g. the rotation about a cylinder's axis). The decision is about the
   samples: a true surface of revolution is exceptional for every sample; a faceted cylinder
   mesh is not exceptional (only nearly so).
+* :func:`optimal_grasp` (7.2): the best m-finger grasp among sampled candidates under any
+  metric of :func:`graspcore.quality`: ``"exhaustive"`` (every m-subset, batch scored: the exact
+  optimum over the candidates), ``"greedy"`` (Steinitz seed, then the contact that raises the
+  metric most, one batch per step) or ``"kmy"`` (``l1`` frictionless only: the K.M.Y. grid on
+  the candidate wrenches, :func:`graspcore.qst.select`).
 * :func:`closure_grasp`: sample candidates, Steinitz-select at most 12 of their wrenches
   (Theorem 2.2, :func:`graspcore.qst.steinitz`), verify closure with the core's closure LP and
   optionally drop contacts while closure holds. With friction, the selection runs on the cone
@@ -32,12 +37,15 @@ from .qst import steinitz
 from .wrench import WrenchSystem, contact_wrenches
 
 __all__ = [
+    "nasty",
     "WrenchMap",
     "Exceptional",
     "ClosureGrasp",
     "wrench_map",
     "is_exceptional",
     "closure_grasp",
+    "OptimalGrasp",
+    "optimal_grasp",
 ]
 
 
@@ -193,3 +201,158 @@ def closure_grasp(
     ws = build(keep)
     c = closure(ws)
     return ClosureGrasp(_frozen(pts[keep]), _frozen(nrm[keep]), ws, c.closed, c.escape_twist, model)
+
+
+def nasty(ws: WrenchSystem, boundary_wrenches: Any) -> float:
+    """The nasty-finger metric (paper, 2.4 (5) and 5): the largest λ with
+    λ · conv Γ(∂B) ⊆ G, G = conv(±bisense ∪ unisense) (the χ_con feasible set), i.e. the
+    weakest ratio between what the grasp resists and what an adversarial frictionless finger
+    anywhere on ∂B can push. ``boundary_wrenches`` ``(t, d)``: samples of Γ(∂B), e.g.
+    :func:`wrench_map`'s ``wrenches`` (with the grasp built about the same centre and scale).
+    Each sample costs one ray-shooting LP; 0.0 when ``ws`` is not closure."""
+    from .quality import ray_shoot
+
+    if not isinstance(ws, WrenchSystem):
+        raise GraspError(f"ws: must be a WrenchSystem, got {type(ws).__name__}")
+    b = np.asarray(boundary_wrenches, dtype=float) if boundary_wrenches is not None else None
+    if b is None or b.ndim != 2 or b.shape[1] != ws.dim or b.shape[0] == 0:
+        shape = None if b is None else b.shape
+        raise GraspError(f"boundary_wrenches: must have shape (t, {ws.dim}), got {shape}")
+    if not np.all(np.isfinite(b)):
+        raise GraspError("boundary_wrenches: contains NaN or inf")
+    if not closure(ws).closed:
+        return 0.0
+    pts = np.vstack([ws.unisense, ws.bisense, -ws.bisense])
+    best = np.inf
+    for row in b:
+        if not np.any(row):
+            continue
+        lam, _ = ray_shoot(pts, row)
+        best = min(best, float(lam))
+    return float(best) if np.isfinite(best) else 0.0
+
+
+@dataclass(frozen=True, eq=False)
+class OptimalGrasp:
+    """Result of :func:`optimal_grasp`: ``contacts``/``normals`` ``(m, 3)``, their
+    ``wrench_system``, the metric ``value`` (0.0 when no candidate subset is closure) and the
+    ``indices`` of the chosen candidates."""
+
+    contacts: np.ndarray
+    normals: np.ndarray
+    wrench_system: WrenchSystem
+    value: float
+    metric: str
+    method: str
+    indices: np.ndarray
+
+    @property
+    def fingers(self) -> int:
+        return int(self.contacts.shape[0])
+
+    def __repr__(self) -> str:
+        return (
+            f"OptimalGrasp(fingers={self.fingers}, {self.metric}={self.value:.6g}, "
+            f"method={self.method!r})"
+        )
+
+
+def optimal_grasp(
+    obj: Any,
+    fingers: int,
+    *,
+    metric: str = "l1",
+    method: str = "exhaustive",
+    candidates: int = 200,
+    seed: int = 0,
+    model: str = "frictionless",
+    mu: float = 0.5,
+    edges: int = 8,
+) -> OptimalGrasp:
+    """The best ``fingers``-contact grasp of ``obj`` among ``candidates`` sampled contacts."""
+    from .qst import select
+    from .quality import METRICS, quality_batch
+
+    _require_object(obj)
+    fingers = as_positive_int(fingers, "fingers")
+    candidates = as_positive_int(candidates, "candidates")
+    metric = as_choice(metric, "metric", METRICS)
+    method = as_choice(method, "method", ("exhaustive", "greedy", "kmy"))
+    model = as_choice(model, "model", ("frictionless", "friction"))
+    seed = as_positive_int(seed, "seed", minimum=0)
+    if fingers > candidates and method != "kmy":
+        raise GraspError(f"fingers: {fingers} exceeds the {candidates} candidates")
+    pts, nrm = obj.sample_surface(candidates, seed=seed)
+    center = np.asarray(obj.center_of_mass, dtype=float)
+    scale = float(obj.characteristic_length)
+    ws_all = contact_wrenches(
+        pts, nrm, model=model, mu=mu, edges=edges, center=center, torque_scale=scale
+    )
+    per = ws_all.unisense.shape[0] // candidates
+    blocks = ws_all.unisense.reshape(candidates, per, ws_all.dim)
+
+    def score(subsets: np.ndarray) -> np.ndarray:
+        b, m = subsets.shape
+        w = blocks[subsets].reshape(b, m * per, ws_all.dim)
+        groups = np.repeat(np.arange(m), per) if metric == "hybrid" else None
+        return quality_batch(w, metric, groups=groups)
+
+    if method == "kmy":
+        if metric != "l1" or model != "frictionless":
+            raise GraspError("method: 'kmy' needs metric='l1' and model='frictionless'")
+        chosen = select(blocks[:, 0, :], fingers, method="kmy").indices.tolist()
+    elif method == "exhaustive":
+        chosen = _exhaustive(score, candidates, fingers)
+    else:
+        chosen = _greedy_contacts(score, blocks, fingers)
+    idx = np.asarray(sorted(chosen), dtype=np.int64)
+    value = float(score(idx[None, :])[0])
+    ws = contact_wrenches(
+        pts[idx], nrm[idx], model=model, mu=mu, edges=edges, center=center, torque_scale=scale
+    )
+    return OptimalGrasp(_frozen(pts[idx]), _frozen(nrm[idx]), ws, value, metric, method, idx)
+
+
+def _exhaustive(score, n: int, m: int) -> list[int]:
+    import itertools
+    import math
+
+    from .qst import EXHAUSTIVE_LIMIT
+
+    count = math.comb(n, m)
+    if count > EXHAUSTIVE_LIMIT:
+        raise GraspError(
+            f"fingers: {count} subsets exceed the exhaustive limit {EXHAUSTIVE_LIMIT}; "
+            "use fewer candidates or method='greedy'"
+        )
+    combos = itertools.combinations(range(n), m)
+    best, best_v = list(range(m)), -1.0
+    while True:
+        chunk = list(itertools.islice(combos, 4096))
+        if not chunk:
+            return best
+        vals = score(np.asarray(chunk))
+        j = int(np.argmax(vals))
+        if vals[j] > best_v:
+            best, best_v = list(chunk[j]), float(vals[j])
+
+
+def _greedy_contacts(score, blocks: np.ndarray, m: int) -> list[int]:
+    n = blocks.shape[0]
+    flat = blocks.reshape(-1, blocks.shape[2])
+    owner = np.repeat(np.arange(n), blocks.shape[1])
+    try:
+        seed_set = sorted({int(c) for c in owner[steinitz(flat)]})
+    except ValueError:
+        seed_set = []
+    if len(seed_set) > m:
+        pool = np.asarray(seed_set, dtype=np.int64)
+        best = _exhaustive(lambda sub: score(pool[sub]), len(pool), m)
+        seed_set = pool[best].tolist()
+    chosen = list(seed_set)
+    while len(chosen) < m:
+        rest = np.setdiff1d(np.arange(n), chosen)
+        trial = np.hstack([np.tile(chosen, (rest.size, 1)), rest[:, None]]).astype(np.int64)
+        vals = score(trial)
+        chosen.append(int(rest[int(np.argmax(vals))]))
+    return chosen

@@ -359,14 +359,14 @@ impl Body {
     }
 
     /// The union of closed convex pieces. Errors name `faces` when a piece is not convex.
-    pub fn union(pieces: Vec<Mesh>) -> Result<Self> {
+    pub fn union(mut pieces: Vec<Mesh>) -> Result<Self> {
         if pieces.is_empty() {
             return Err(invalid("faces", "no pieces"));
         }
         if pieces.len() == 1 {
-            return Ok(Self::single(
-                pieces.into_iter().next().unwrap_or_else(|| unreachable!()),
-            ));
+            if let Some(only) = pieces.pop() {
+                return Ok(Self::single(only));
+            }
         }
         let all: Vec<[f64; 3]> = pieces.iter().flat_map(|m| m.vertices().to_vec()).collect();
         let (lo, hi) = aabb(&all);
