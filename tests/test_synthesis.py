@@ -268,3 +268,19 @@ def test_optimal_grasp_exhaustive_is_the_optimum():
     with pytest.raises(ValueError, match="method"):
         synthesis.optimal_grasp(obj, 7, method="kmy", metric="linf")
     assert "OptimalGrasp(" in repr(ex)
+
+
+def test_synth_command(capsys):
+    from graspcore.cli import main
+
+    assert main(["synth", "--example", "box"]) == 0
+    assert "closure grasp: 12 frictionless contacts" in capsys.readouterr().out
+    duck = str(DATA / "duck_vhacd.obj")
+    assert main(["synth", duck, "--pieces", "union", "--model", "friction"]) == 0
+    assert "friction contacts" in capsys.readouterr().out
+    assert main(["synth", "--example", "l_block", "--fingers", "7", "--candidates", "60"]) == 0
+    assert "best 7-finger grasp" in capsys.readouterr().out
+    assert main(["synth", duck]) == 2
+    assert "pieces" in capsys.readouterr().err
+    assert main(["synth"]) == 2
+    assert "mesh" in capsys.readouterr().err

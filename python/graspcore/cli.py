@@ -10,7 +10,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from . import __version__, _cli_planar, examples
+from . import __version__, _cli_planar, _cli_synth, examples
 from .closure import closure
 from .quality import quality_batch
 from .wrench import contact_wrenches
@@ -84,6 +84,7 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--workers", type=int, default=None)
     demo.set_defaults(run=_demo)
     _cli_planar.add_parser(sub).set_defaults(run=_cli_planar.run)
+    _cli_synth.add_parser(sub).set_defaults(run=_cli_synth.run)
     return parser
 
 
