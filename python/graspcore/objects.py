@@ -161,3 +161,12 @@ class Object:
         seed = as_positive_int(seed, "seed", minimum=0)
         pts, nrm, _ = self._native.sample_surface(n, seed % (1 << 64))
         return pts, nrm
+
+    def antipodal_pairs(self, n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+        """Antipodal candidate pairs by ray casting (parry for a single mesh, exact convex
+        intervals for a union): from each of ``n`` seeded surface samples, the ray along its
+        inward normal to the point where it leaves the solid. Returns ``points`` and inward
+        ``normals`` ``(k, 2, 3)``, ``k <= n`` (rays grazing an edge are dropped)."""
+        n = as_positive_int(n, "n")
+        seed = as_positive_int(seed, "seed", minimum=0)
+        return self._native.antipodal_pairs(n, seed % (1 << 64))

@@ -1,7 +1,7 @@
 //! Bindings of the core's `object` and `qst` modules (paper, sections 2.7 and 3): conversion
 //! only. A mesh crosses the boundary as a handle class holding the validated core mesh.
 
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
@@ -21,6 +21,8 @@ type SampleOut<'py> = (
     Bound<'py, PyArray2<f64>>,
     Bound<'py, PyArray1<i64>>,
 );
+
+type PairOut<'py> = (Bound<'py, PyArray3<f64>>, Bound<'py, PyArray3<f64>>);
 
 type MeshOut<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<i64>>);
 
@@ -103,6 +105,16 @@ impl NativeBody {
             b.pieces().iter().any(|m| m.flipped()),
             b.exact(),
         )
+    }
+
+    /// Antipodal pairs by ray casting: (points (k, 2, 3), inward normals (k, 2, 3)).
+    fn antipodal_pairs<'py>(&self, py: Python<'py>, n: usize, seed: u64) -> PyResult<PairOut<'py>> {
+        let (p, nr) = detached(py, || self.body.antipodal_pairs(n, seed))?;
+        let k = p.len() / 6;
+        Ok((
+            p.into_pyarray(py).reshape([k, 2, 3])?,
+            nr.into_pyarray(py).reshape([k, 2, 3])?,
+        ))
     }
 
     /// (points, inward normals, piece index) of `n` seeded area-weighted samples.

@@ -580,6 +580,116 @@ impl Body {
         self.exact
     }
 
+    /// Antipodal candidate pairs by ray casting: for each of `n` seeded surface samples p with
+    /// inward normal n, the point q where the ray p + t n (t > 0) leaves the solid, with its
+    /// inward normal. Row-major `(k, 2, 3)` points and normals, `k <= n` (a ray grazing an edge
+    /// of the mesh may miss and is dropped).
+    pub fn antipodal_pairs(&self, n: usize, seed: u64) -> Result<(Vec<f64>, Vec<f64>)> {
+        let (pts, nrm, _) = self.sample_surface(n, seed)?;
+        let mut out_p = Vec::with_capacity(6 * n);
+        let mut out_n = Vec::with_capacity(6 * n);
+        let mesh = if self.pieces.len() == 1 {
+            let m = &self.pieces[0];
+            let v: Vec<Vector> = m
+                .vertices()
+                .iter()
+                .map(|v| Vector::new(v[0], v[1], v[2]))
+                .collect();
+            let tri = parry3d_f64::shape::TriMesh::new(v, m.faces().to_vec())
+                .map_err(|e| invalid("faces", format!("cannot build a ray-cast mesh: {e:?}")))?;
+            Some(tri)
+        } else {
+            None
+        };
+        let reach = 4.0 * self.length.max(f64::MIN_POSITIVE);
+        for (p, d) in pts.chunks_exact(3).zip(nrm.chunks_exact(3)) {
+            let p = [p[0], p[1], p[2]];
+            let d = [d[0], d[1], d[2]];
+            let hit = match &mesh {
+                Some(tri) => self.cast_mesh(tri, &p, &d, reach),
+                None => self.cast_union(&p, &d),
+            };
+            if let Some((q, nq)) = hit {
+                out_p.extend(p.iter().chain(q.iter()));
+                out_n.extend(d.iter().chain(nq.iter()));
+            }
+        }
+        Ok((out_p, out_n))
+    }
+
+    fn cast_mesh(
+        &self,
+        tri: &parry3d_f64::shape::TriMesh,
+        p: &[f64; 3],
+        d: &[f64; 3],
+        reach: f64,
+    ) -> Option<([f64; 3], [f64; 3])> {
+        use parry3d_f64::query::{Ray, RayCast};
+        let m = &self.pieces[0];
+        // Start just inside, so the ray does not hit its own face.
+        let eps = 1e-9 * self.length;
+        let origin = Vector::new(p[0] + eps * d[0], p[1] + eps * d[1], p[2] + eps * d[2]);
+        let ray = Ray::new(origin, Vector::new(d[0], d[1], d[2]));
+        let hit = tri.cast_local_ray_and_get_normal(&ray, reach, false)?;
+        let face = hit.subshape as usize;
+        if face >= m.faces().len() {
+            return None;
+        }
+        let out = m.normals[face];
+        if out[0] * d[0] + out[1] * d[1] + out[2] * d[2] <= 0.0 {
+            return None; // entered another part of the surface from outside: not an exit
+        }
+        let t = hit.time_of_impact + eps;
+        let q = [p[0] + t * d[0], p[1] + t * d[1], p[2] + t * d[2]];
+        Some((q, out.map(|x| -x)))
+    }
+
+    /// Exit of the ray from the union of convex pieces: merge the pieces' exact intervals.
+    fn cast_union(&self, p: &[f64; 3], d: &[f64; 3]) -> Option<([f64; 3], [f64; 3])> {
+        let mut spans: Vec<(f64, f64, [f64; 3])> = Vec::new();
+        for q in 0..self.pieces.len() {
+            let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
+            let mut exit = [0.0; 3];
+            for (n, off) in &self.planes[q] {
+                let nd = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+                let gap = off - (n[0] * p[0] + n[1] * p[1] + n[2] * p[2]);
+                if nd > 1e-12 {
+                    let t = gap / nd;
+                    if t < t1 {
+                        t1 = t;
+                        exit = *n;
+                    }
+                } else if nd < -1e-12 {
+                    t0 = t0.max(gap / nd);
+                } else if gap < -self.tol {
+                    t1 = f64::NEG_INFINITY;
+                }
+            }
+            if t1 > t0 && t1 > self.tol {
+                spans.push((t0, t1, exit));
+            }
+        }
+        let mut end = 0.0_f64;
+        let mut normal: Option<[f64; 3]> = None;
+        // Extend the reach from t = 0 through overlapping intervals (at most one pass each).
+        for _ in 0..spans.len() {
+            let mut grew = false;
+            for &(t0, t1, n) in &spans {
+                if t0 <= end + self.tol && t1 > end + self.tol {
+                    end = t1;
+                    normal = Some(n);
+                    grew = true;
+                }
+            }
+            if !grew {
+                break;
+            }
+        }
+        let n = normal?;
+        let q = [p[0] + end * d[0], p[1] + end * d[1], p[2] + end * d[2]];
+        Some((q, n.map(|x| -x)))
+    }
+
     /// `n` seeded samples uniform by area on ∂B with inward unit normals, and the piece of each.
     /// Errors when a union exposes (almost) no surface.
     pub fn sample_surface(&self, n: usize, seed: u64) -> Result<(Vec<f64>, Vec<f64>, Vec<usize>)> {
@@ -854,6 +964,22 @@ mod tests {
             let in_b = q[0] > e && q[0] < 1.0 - e && q[1] > e && q[1] < 2.0 - e;
             assert!(!(inner_z && (in_a || in_b)), "{q:?}");
             assert!(!(q[0] > 1.0 + 1e-9 && q[1] > 1.0 + 1e-9));
+        }
+    }
+
+    #[test]
+    fn antipodal_pairs_of_a_box_are_opposite() {
+        let (v, f) = box_mesh([1.0, 2.0, 3.0], [0.0; 3]);
+        let body = Body::single(Mesh::new(&v, &f).unwrap());
+        let (p, n) = body.antipodal_pairs(200, 3).unwrap();
+        assert!(p.len() >= 6 * 190);
+        for (pp, nn) in p.chunks_exact(6).zip(n.chunks_exact(6)) {
+            for k in 0..3 {
+                assert!((nn[k] + nn[3 + k]).abs() < 1e-12);
+                // the segment runs along the first normal
+                let t = (0..3).map(|j| (pp[3 + j] - pp[j]) * nn[j]).sum::<f64>();
+                assert!((pp[3 + k] - pp[k] - t * nn[k]).abs() < 1e-9);
+            }
         }
     }
 
