@@ -201,3 +201,28 @@ def test_from_trimesh():
     obj = gc.Object.from_trimesh(mesh)
     assert obj.volume == pytest.approx(1.0)
     np.testing.assert_allclose(obj.inertia, mesh.moment_inertia, atol=1e-12)
+
+
+def test_garbage_meshes_raise_value_errors_only():
+    from hypothesis import given
+    from hypothesis import strategies as st
+
+    @given(
+        st.integers(0, 12),
+        st.lists(st.tuples(*[st.integers(-2, 13)] * 3), max_size=30),
+        st.sampled_from([1.0, 1e-300, 1e300]),
+        st.sampled_from(["single", "union", "hull"]),
+    )
+    def check(nv, faces, scale, pieces):
+        rng = np.random.default_rng(nv + len(faces))
+        v = rng.normal(size=(nv, 3)) * scale
+        f = np.array(faces, dtype=np.int64).reshape(-1, 3)
+        try:
+            obj = gc.Object(v, f, pieces=pieces)
+        except ValueError:
+            return
+        assert obj.volume > 0
+        pts, nrm = obj.sample_surface(5)
+        assert np.all(np.isfinite(pts))
+
+    check()

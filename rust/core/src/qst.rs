@@ -56,6 +56,15 @@ pub fn steinitz(points: &[f64], dim: usize, seed: u64) -> Result<Vec<usize>> {
     if points.iter().any(|x| !x.is_finite()) {
         return Err(invalid("points", "contains NaN or inf"));
     }
+    // The selection is invariant under positive scaling: work at unit scale.
+    let scale = points.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let scaled: Vec<f64>;
+    let points = if scale > 0.0 && scale.is_finite() {
+        scaled = points.iter().map(|x| x / scale).collect();
+        &scaled[..]
+    } else {
+        points
+    };
     let n = points.len() / dim;
     let all: Vec<usize> = (0..n).collect();
     if n == 0 || !interior(points, dim, &all)? {
@@ -109,6 +118,21 @@ mod tests {
                 assert!(idx.len() <= 2 * d);
                 assert!(interior(&pts, d, &idx).unwrap());
             }
+        }
+    }
+
+    #[test]
+    fn extreme_scales() {
+        for s in [1e-200, 1e200] {
+            let mut pts = Vec::new();
+            for k in 0..4 {
+                for sign in [1.0, -1.0] {
+                    let mut e = [0.0; 4];
+                    e[k] = sign * s;
+                    pts.extend(e);
+                }
+            }
+            assert_eq!(steinitz(&pts, 4, 0).unwrap().len(), 8);
         }
     }
 
