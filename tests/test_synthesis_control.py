@@ -63,3 +63,34 @@ def test_force_targets_errors_and_pickle(rng):
     w = rng.normal(size=6)
     np.testing.assert_allclose(again.solve(w), ft.solve(w))
     assert "ForceTargets(" in repr(ft)
+
+
+def test_minimal_force_distribution_equals_linprog(rng):
+    from scipy.optimize import linprog
+
+    systems = [
+        synthesis.closure_grasp(examples.object("box")).wrench_system,
+        sphere_grasp(rng, 4, 6),
+        gc.WrenchSystem(
+            np.vstack([np.eye(3), -np.ones((1, 3))]) + 0.1 * rng.normal(size=(4, 3)),
+            bisense=rng.normal(size=(1, 3)),
+        ),
+    ]
+    for ws in systems:
+        if not gc.closure(ws).closed:
+            continue
+        ft = gc.ForceTargets(ws)
+        grip = ws.grip_matrix()
+        k = ws.bisense.shape[0]
+        n = grip.shape[1]
+        for _ in range(10):
+            w = rng.normal(size=ws.dim)
+            f = ft.minimal(w)
+            np.testing.assert_allclose(grip @ f, w, atol=1e-9)
+            assert np.all(f[k:] >= -1e-12)
+            # oracle: min Σ|f| with f = f+ - f- on bisense (split), f >= 0 on unisense
+            a_eq = np.hstack([grip[:, :k], -grip[:, :k], grip[:, k:]])
+            res = linprog(np.ones(n + k), A_eq=a_eq, b_eq=w, bounds=[(0, None)] * (n + k))
+            assert res.status == 0
+            assert np.abs(f).sum() == pytest.approx(res.fun, rel=1e-7)
+        np.testing.assert_array_equal(ft.minimal(np.zeros(ws.dim)), 0.0)
