@@ -138,7 +138,7 @@ def is_exceptional(obj: Any, *, samples: int = 2000, seed: int = 0) -> Exception
     return Exceptional(not c.closed, c.escape_twist, wm.wrenches.shape[0])
 
 
-def _prune(pts, nrm, keep: list[int], limit: int, build) -> list[int]:
+def _prune(keep: list[int], limit: int, build) -> list[int]:
     """Greedily drops contacts while the rest stays closure (least-needed first)."""
     order = list(keep)
     for c in list(order):
@@ -197,7 +197,7 @@ def closure_grasp(
     owner = everything.contact[everything.bisense.shape[0] :]
     keep = sorted({int(c) for c in owner[chosen]})
     if prune or (prune is None and model == "friction") or len(keep) > max_fingers:
-        keep = _prune(pts, nrm, keep, max_fingers, build)
+        keep = _prune(keep, max_fingers, build)
     ws = build(keep)
     c = closure(ws)
     return ClosureGrasp(_frozen(pts[keep]), _frozen(nrm[keep]), ws, c.closed, c.escape_twist, model)
