@@ -226,3 +226,13 @@ def test_garbage_meshes_raise_value_errors_only():
         assert np.all(np.isfinite(pts))
 
     check()
+
+
+def test_sample_count_is_bounded():
+    obj = examples.object("box")
+    with pytest.raises(ValueError, match="n"):
+        obj.sample_surface(10**12)
+    with pytest.raises(ValueError, match="n"):
+        obj.antipodal_pairs(10**12)
+    with pytest.raises(ValueError, match="n"):
+        obj.sample_surface(10**30)

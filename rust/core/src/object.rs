@@ -303,6 +303,9 @@ impl Mesh {
     }
 }
 
+/// The most surface samples one call may ask for (memory guard: 2.4 GB of output).
+pub const MAX_SAMPLES: usize = 50_000_000;
+
 /// Grid cells along the longest side of the bounding box when integrating a union of pieces.
 const UNION_GRID: usize = 160;
 
@@ -693,6 +696,11 @@ impl Body {
     /// `n` seeded samples uniform by area on ∂B with inward unit normals, and the piece of each.
     /// Errors when a union exposes (almost) no surface.
     pub fn sample_surface(&self, n: usize, seed: u64) -> Result<(Vec<f64>, Vec<f64>, Vec<usize>)> {
+        if n > MAX_SAMPLES {
+            return Err(crate::Error::TooLarge(format!(
+                "n: {n} samples exceed the limit of {MAX_SAMPLES}"
+            )));
+        }
         if self.pieces.len() == 1 {
             let (p, nr, _) = self.pieces[0].sample_surface(n, seed);
             return Ok((p, nr, vec![0; n]));
