@@ -205,6 +205,8 @@ def test_select_radii_equal_an_independent_hull():
     with pytest.raises(ValueError, match="m"):
         qst.select(big, 20, method="kmy")
     with pytest.raises(ValueError, match="m"):
+        qst.select(big, 10**12, method="kmy")
+    with pytest.raises(ValueError, match="m"):
         qst.select(big, 7, method="exhaustive")
     with pytest.raises(ValueError, match="points"):
         qst.select(np.abs(big), 7)

@@ -144,6 +144,7 @@ class Selection:
 
 
 EXHAUSTIVE_LIMIT = 200_000
+KMY_RAY_LIMIT = 200_000
 
 
 def _radius(points: np.ndarray) -> float:
@@ -201,6 +202,9 @@ def _kmy(p: np.ndarray, m: int) -> list[int]:
     if d > 1 and k < 2:
         need = 2 * d * d * 2 ** (d - 1)
         raise GraspError(f"m: the K.M.Y. grid needs m >= 2 d^2 2^(d-1) = {need} for d = {d}")
+    rays = 2 * d * max(k, 2) ** (d - 1)
+    if rays > KMY_RAY_LIMIT:
+        raise GraspError(f"m: the K.M.Y. grid would shoot {rays} rays (limit {KMY_RAY_LIMIT})")
     ticks = np.linspace(-1.0, 1.0, max(k, 2))
     chosen: set[int] = set()
     for axis in range(d):
