@@ -45,7 +45,11 @@ def test_wrench_map_is_n_and_p_cross_n_over_l():
 def test_cylinder_of_revolution_is_exceptional_with_the_axial_twist():
     cyl = examples.primitive("cylinder")
     e = synthesis.is_exceptional(cyl)
-    assert e.exceptional and bool(e)
+    assert e.exceptional and bool(e) and e.radius == 0.0
+    # a faceted cylinder is not exceptional, only nearly so
+    faceted = synthesis.is_exceptional(examples.object("cylinder"))
+    box = synthesis.is_exceptional(examples.object("box"))
+    assert not faceted and 0 < faceted.radius < box.radius / 5
     t = e.escape_twist
     np.testing.assert_allclose(np.abs(t), [0, 0, 1, 0, 0, 0], atol=1e-9)
     g = synthesis.closure_grasp(cyl)

@@ -83,17 +83,23 @@ class Exceptional:
     """Result of :func:`is_exceptional`: ``exceptional`` when 0 is not interior to conv Γ(∂B)
     (no frictionless closure grasp exists); then ``escape_twist`` is a unit twist
     ``(omega, v)`` about the centre of mass, in the scaled wrench coordinates, with
-    ``Γ(p) ⊙ t >= 0`` for every sample."""
+    ``Γ(p) ⊙ t >= 0`` for every sample. ``radius``: the residual radius of conv of the sampled
+    Γ(∂B) (torques scaled by the characteristic length): how far from exceptional the object is
+    (a faceted cylinder is not exceptional but has a small radius)."""
 
     exceptional: bool
     escape_twist: np.ndarray | None
     samples: int
+    radius: float = 0.0
 
     def __bool__(self) -> bool:
         return self.exceptional
 
     def __repr__(self) -> str:
-        return f"Exceptional(exceptional={self.exceptional}, samples={self.samples})"
+        return (
+            f"Exceptional(exceptional={self.exceptional}, radius={self.radius:.4g}, "
+            f"samples={self.samples})"
+        )
 
 
 @dataclass(frozen=True, eq=False)
@@ -134,8 +140,11 @@ def wrench_map(obj: Any, n: int = 2000, seed: int = 0) -> WrenchMap:
 def is_exceptional(obj: Any, *, samples: int = 2000, seed: int = 0) -> Exceptional:
     """Whether the origin fails to be interior to conv of ``samples`` sampled Γ(∂B) points."""
     wm = wrench_map(obj, samples, seed)
+    from .quality import residual_radius
+
     c = closure(WrenchSystem(wm.wrenches))
-    return Exceptional(not c.closed, c.escape_twist, wm.wrenches.shape[0])
+    radius = residual_radius(wm.wrenches) if c.closed else 0.0
+    return Exceptional(not c.closed, c.escape_twist, wm.wrenches.shape[0], radius)
 
 
 def _prune(keep: list[int], limit: int, build) -> list[int]:
