@@ -330,6 +330,8 @@ pub struct Body {
     inertia: [[f64; 3]; 3],
     length: f64,
     exact: bool,
+    /// Ray-cast acceleration structure of a single mesh, built on first use.
+    caster: std::sync::OnceLock<Option<parry3d_f64::shape::TriMesh>>,
 }
 
 fn aabb(v: &[[f64; 3]]) -> ([f64; 3], [f64; 3]) {
@@ -357,6 +359,7 @@ impl Body {
             planes: vec![Vec::new()],
             aabbs: vec![box_],
             tol: 0.0,
+            caster: std::sync::OnceLock::new(),
             pieces: vec![mesh],
         }
     }
@@ -414,6 +417,7 @@ impl Body {
             inertia: [[0.0; 3]; 3],
             length: 0.0,
             exact: false,
+            caster: std::sync::OnceLock::new(),
         };
         body.integrate(lo, hi);
         body.length = all
@@ -592,15 +596,19 @@ impl Body {
         let mut out_p = Vec::with_capacity(6 * n);
         let mut out_n = Vec::with_capacity(6 * n);
         let mesh = if self.pieces.len() == 1 {
-            let m = &self.pieces[0];
-            let v: Vec<Vector> = m
-                .vertices()
-                .iter()
-                .map(|v| Vector::new(v[0], v[1], v[2]))
-                .collect();
-            let tri = parry3d_f64::shape::TriMesh::new(v, m.faces().to_vec())
-                .map_err(|e| invalid("faces", format!("cannot build a ray-cast mesh: {e:?}")))?;
-            Some(tri)
+            let built = self.caster.get_or_init(|| {
+                let m = &self.pieces[0];
+                let v: Vec<Vector> = m
+                    .vertices()
+                    .iter()
+                    .map(|v| Vector::new(v[0], v[1], v[2]))
+                    .collect();
+                parry3d_f64::shape::TriMesh::new(v, m.faces().to_vec()).ok()
+            });
+            match built {
+                Some(tri) => Some(tri),
+                None => return Err(invalid("faces", "cannot build a ray-cast mesh")),
+            }
         } else {
             None
         };
@@ -608,7 +616,7 @@ impl Body {
         for (p, d) in pts.chunks_exact(3).zip(nrm.chunks_exact(3)) {
             let p = [p[0], p[1], p[2]];
             let d = [d[0], d[1], d[2]];
-            let hit = match &mesh {
+            let hit = match mesh {
                 Some(tri) => self.cast_mesh(tri, &p, &d, reach),
                 None => self.cast_union(&p, &d),
             };
