@@ -6,10 +6,12 @@ B. Mishra, "Grasp Metrics: Optimality and Complexity" (1995). See ``graspcore de
 
 from __future__ import annotations
 
-from . import examples, planar, screw
+from . import examples, planar, qst, screw, synthesis
 from ._native import __version__
 from ._validate import GraspError
 from .closure import Closure, closure
+from .control import ForceTargets
+from .objects import Object
 from .quality import (
     Quality,
     exact_cone_quality,
@@ -19,6 +21,7 @@ from .quality import (
     ray_shoot,
     residual_radius,
 )
+from .synthesis import nasty
 from .wrench import WrenchSystem, contact_wrenches
 
 __all__ = [
@@ -38,4 +41,9 @@ __all__ = [
     "screw",
     "examples",
     "planar",
+    "Object",
+    "ForceTargets",
+    "nasty",
+    "qst",
+    "synthesis",
 ]

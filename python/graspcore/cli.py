@@ -12,7 +12,7 @@ import numpy as np
 
 import graspcore as gc
 
-from . import __version__, _cli_planar, examples
+from . import __version__, _cli_planar, _cli_synth, examples
 from .closure import closure
 from .quality import quality_batch
 from .wrench import contact_wrenches
@@ -188,6 +188,7 @@ def build_parser() -> argparse.ArgumentParser:
     score.add_argument("--json", action="store_true")
     score.set_defaults(run=_score)
     _cli_planar.add_parser(sub).set_defaults(run=_cli_planar.run)
+    _cli_synth.add_parser(sub).set_defaults(run=_cli_synth.run)
     return parser
 
 
