@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import ConvexHull
 
+from graspcore._planar_examples import _comb
 from graspcore.planar import PlanarGrasp
 
 
@@ -30,14 +31,8 @@ def random_walk(rng: np.random.Generator, n: int) -> np.ndarray:
 
 
 def comb(teeth: int) -> np.ndarray:
-    w = 2 * teeth - 1
-    pts = [[0.0, 0.0], [float(w), 0.0]]
-    for k in range(teeth - 1, -1, -1):
-        x = 2.0 * k
-        pts += [[x + 1.0, 3.0], [x, 3.0]]
-        if k > 0:
-            pts += [[x, 1.0], [x - 1.0, 1.0]]
-    return np.array(pts)
+    """The embedded comb polygon with ``teeth`` teeth (axis-parallel edges only)."""
+    return _comb(teeth)
 
 
 def rotate(p: np.ndarray, angle: float, shift=(0.0, 0.0)) -> np.ndarray:

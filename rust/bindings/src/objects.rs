@@ -26,6 +26,22 @@ type PairOut<'py> = (Bound<'py, PyArray3<f64>>, Bound<'py, PyArray3<f64>>);
 
 type MeshOut<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<i64>>);
 
+/// `(n, 3)` vertices and `(m, 3)` triangle indices as flat vectors.
+fn mesh_arrays(
+    vertices: &PyReadonlyArray2<'_, f64>,
+    faces: &PyReadonlyArray2<'_, i64>,
+) -> PyResult<(Vec<f64>, Vec<i64>)> {
+    let (_, vc, v) = rows_of(vertices);
+    if vc != 3 {
+        return Err(PyValueError::new_err("vertices: must have shape (n, 3)"));
+    }
+    let fv = faces.as_array();
+    if fv.dim().1 != 3 {
+        return Err(PyValueError::new_err("faces: must have shape (m, 3)"));
+    }
+    Ok((v, fv.iter().copied().collect()))
+}
+
 #[pymethods]
 impl NativeBody {
     #[new]
@@ -34,15 +50,7 @@ impl NativeBody {
         vertices: PyReadonlyArray2<'_, f64>,
         faces: PyReadonlyArray2<'_, i64>,
     ) -> PyResult<Self> {
-        let (_, vc, v) = rows_of(&vertices);
-        if vc != 3 {
-            return Err(PyValueError::new_err("vertices: must have shape (n, 3)"));
-        }
-        let fv = faces.as_array();
-        if fv.dim().1 != 3 {
-            return Err(PyValueError::new_err("faces: must have shape (m, 3)"));
-        }
-        let f: Vec<i64> = fv.iter().copied().collect();
+        let (v, f) = mesh_arrays(&vertices, &faces)?;
         let body = detached(py, || Mesh::new(&v, &f).map(Body::single))?;
         Ok(Self { body })
     }
@@ -54,15 +62,7 @@ impl NativeBody {
         vertices: PyReadonlyArray2<'_, f64>,
         faces: PyReadonlyArray2<'_, i64>,
     ) -> PyResult<Self> {
-        let (_, vc, v) = rows_of(&vertices);
-        if vc != 3 {
-            return Err(PyValueError::new_err("vertices: must have shape (n, 3)"));
-        }
-        let fv = faces.as_array();
-        if fv.dim().1 != 3 {
-            return Err(PyValueError::new_err("faces: must have shape (m, 3)"));
-        }
-        let f: Vec<i64> = fv.iter().copied().collect();
+        let (v, f) = mesh_arrays(&vertices, &faces)?;
         let body = detached(py, || Body::union_of_components(&v, &f))?;
         Ok(Self { body })
     }
