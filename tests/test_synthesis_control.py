@@ -94,3 +94,41 @@ def test_minimal_force_distribution_equals_linprog(rng):
             assert res.status == 0
             assert np.abs(f).sum() == pytest.approx(res.fun, rel=1e-7)
         np.testing.assert_array_equal(ft.minimal(np.zeros(ws.dim)), 0.0)
+
+
+def test_least_max_force_distribution_equals_linprog():
+    from scipy.optimize import linprog
+
+    rng = np.random.default_rng(77)
+    checked = 0
+    for _ in range(30):
+        p = rng.normal(size=(4, 3))
+        p /= np.linalg.norm(p, axis=1, keepdims=True)
+        ws = gc.contact_wrenches(p, -p, model="friction", mu=0.6, edges=4)
+        if not gc.closure(ws).closed:
+            continue
+        checked += 1
+        ft = gc.ForceTargets(ws)
+        w = rng.normal(size=6)
+        f = ft.minimal(w, metric="linf")
+        grip = ws.grip_matrix()
+        np.testing.assert_allclose(grip @ f, w, atol=1e-7 * np.abs(f).max())
+        assert np.all(f >= 0)
+        n = grip.shape[1]
+        c = np.zeros(n + 1)
+        c[-1] = 1.0  # min t
+        a_ub = np.hstack([np.eye(n), -np.ones((n, 1))])  # f_i <= t
+        res = linprog(
+            c,
+            A_ub=a_ub,
+            b_ub=np.zeros(n),
+            A_eq=np.hstack([grip, np.zeros((6, 1))]),
+            b_eq=w,
+            bounds=[(0, None)] * (n + 1),
+            method="highs",
+        )
+        assert res.status == 0
+        assert np.abs(f).max() == pytest.approx(res.fun, rel=1e-7)
+        # The l1-minimal distribution has no larger total force.
+        assert np.abs(ft.minimal(w)).sum() <= np.abs(f).sum() * (1 + 1e-9)
+    assert checked > 5

@@ -14,8 +14,10 @@ f_p can be negative, so λ costs O(d)). Each :meth:`ForceTargets.update` therefo
 fixed d × d product and a scan of the d basis entries (O(1) in n), plus O(n) to write f out;
 :meth:`ForceTargets.coefficients` returns the O(1) representation without writing f.
 
-:meth:`ForceTargets.minimal` gives instead the force distribution of least total magnitude
-(the χ_con norm Σ|f_i|, paper 2.3) by one ray-shooting LP (7.2): with G = conv(±bisense ∪
+:meth:`ForceTargets.minimal` gives instead the force distribution of least norm: with
+``metric="linf"`` the least largest finger force (χ_max, an (n + 1)-variable LP in the core),
+and by default the least total magnitude (the χ_con norm Σ|f_i|, paper 2.3) by one
+ray-shooting LP (7.2): with G = conv(±bisense ∪
 unisense), the largest λ with λ w ∈ G gives min Σ|f| = 1/λ, and the convex weights of the at
 most d support points, divided by λ, are the forces.
 
@@ -132,10 +134,19 @@ class ForceTargets:
         f[uni] = np.maximum(f[uni], 0.0)
         return f
 
-    def minimal(self, w: Any) -> np.ndarray:
-        """Forces ``f`` with ``grip · f = w``, unisense entries ``>= 0`` and the least total
-        magnitude ``Σ|f_i|`` (χ_con); at most d non-zero entries."""
+    def minimal(self, w: Any, metric: str = "l1") -> np.ndarray:
+        """Forces ``f`` with ``grip · f = w`` and unisense entries ``>= 0`` of least norm:
+        ``metric="l1"``, the total magnitude ``Σ|f_i|`` (χ_con; at most d non-zero entries, by
+        one ray-shooting LP); ``metric="linf"``, the largest finger force ``max |f_i|``
+        (χ_max; an LP in n + 1 variables in the core)."""
+        from . import _native
+        from ._validate import as_choice
+
+        metric = as_choice(metric, "metric", ("l1", "linf"))
         w = as_vector(w, "w", length=self._ws.dim)
+        if metric == "linf":
+            f, _ = _native.min_max_forces(self._ws.unisense, self._ws.bisense, w.tolist())
+            return f
         n_total = self._fh.shape[0]
         f = np.zeros(n_total)
         if not np.any(w):

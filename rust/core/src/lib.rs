@@ -12,6 +12,7 @@ pub mod batch;
 pub mod brute;
 pub mod closure;
 pub mod contact;
+pub mod control;
 pub mod distance;
 pub mod error;
 pub mod expand;
