@@ -232,3 +232,14 @@ fn grasp(
 
 #[cfg(test)]
 mod tests;
+
+/// An L-shaped hexagon (non-convex, axis-parallel edges), shared by the module's tests.
+#[cfg(test)]
+pub(crate) const L_SHAPE: [[f64; 2]; 6] = [
+    [0.0, 0.0],
+    [2.0, 0.0],
+    [2.0, 1.0],
+    [1.0, 1.0],
+    [1.0, 2.0],
+    [0.0, 2.0],
+];

@@ -350,14 +350,7 @@ mod tests {
 
     #[test]
     fn nonconvex_simple_is_accepted() {
-        let l = [
-            [0.0, 0.0],
-            [2.0, 0.0],
-            [2.0, 1.0],
-            [1.0, 1.0],
-            [1.0, 2.0],
-            [0.0, 2.0],
-        ];
+        let l = crate::planar::L_SHAPE;
         let p = Polygon::new(&l).unwrap();
         assert!(!p.convex);
     }

@@ -105,14 +105,7 @@ fn triangle_is_grasped_at_its_normals() {
 #[test]
 fn rectangles_l_and_combs_have_no_closure() {
     let rect = [[0.0, 0.0], [3.0, 0.0], [3.0, 1.0], [0.0, 1.0]];
-    let l = [
-        [0.0, 0.0],
-        [2.0, 0.0],
-        [2.0, 1.0],
-        [1.0, 1.0],
-        [1.0, 2.0],
-        [0.0, 2.0],
-    ];
+    let l = crate::planar::L_SHAPE;
     let mut comb = vec![[0.0, 0.0], [7.0, 0.0], [7.0, 3.0]];
     for k in (0..3).rev() {
         let x = 2.0 * k as f64 + 1.0;
@@ -181,14 +174,7 @@ fn circular_and_center_match_restricted_brute() {
             assert!((g.center[0] - 0.3).abs() < 1e-12 && (g.center[1] + 0.2).abs() < 1e-12);
         }
     }
-    let l = [
-        [0.0, 0.0],
-        [2.0, 0.0],
-        [2.0, 1.0],
-        [1.0, 1.0],
-        [1.0, 2.0],
-        [0.0, 2.0],
-    ];
+    let l = crate::planar::L_SHAPE;
     assert!(optimal_three_finger(&l, &opts(PlanarMethod::Circular)).is_err());
 }
 
