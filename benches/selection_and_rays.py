@@ -50,12 +50,13 @@ def main() -> None:
         s = best_of(lambda pts=pts, b=b: linprog_ray(pts, b), number=5 if n < 1000 else 1, repeat=3)
         print(f"| n = {n}, d = {d} | {g * 1e6:.1f} µs | {s * 1e6:.0f} µs | {s / g:.0f}× |")
     print()
-    print("| selection | d | n | m | radius ratio r(Y)/r(X) | time |")
-    print("|---|---|---|---|---|---|")
+    print("| selection | d | n | m | radius ratio r(Y)/r(X) | guaranteed | time |")
+    print("|---|---|---|---|---|---|---|")
     for d, n, m, methods in [
-        (3, 16, 6, ("exhaustive", "greedy")),
+        (3, 16, 6, ("exhaustive", "greedy", "bkp")),
         (3, 400, 72, ("kmy", "greedy")),
-        (6, 400, 12, ("greedy",)),
+        (6, 400, 12, ("greedy", "bkp")),
+        (6, 5000, 2304, ("kmy", "greedy")),
     ]:
         pts = rng.normal(size=(n, d))
         for method in methods:
@@ -67,7 +68,7 @@ def main() -> None:
             )
             print(
                 f"| {method} | {d} | {n} | {m} | {sel.ratio:.3f} ({len(sel.indices)} points) "
-                f"| {t * 1e3:.1f} ms |"
+                f"| {sel.bound:.3g} | {t * 1e3:.1f} ms |"
             )
 
 

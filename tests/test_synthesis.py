@@ -61,6 +61,24 @@ def test_cylinder_of_revolution_is_exceptional_with_the_axial_twist():
     assert np.all(vc >= -1e-12)
 
 
+@pytest.mark.parametrize("name", ["box", "l_block", "torus", "cylinder"])
+def test_exact_wrench_map_of_a_mesh_holds_every_sample(name):
+    """conv Γ(∂B) of one closed mesh is the hull of Γ at the face corners: every sample's
+    support value is at most the corners' (Γ is affine on a face), and the decision is exact."""
+    obj = examples.object(name)
+    e = synthesis.is_exceptional(obj)
+    assert e.exact and not e.exceptional
+    corners = obj._native.face_corner_wrenches()
+    assert corners.shape == (e.samples, 6) and len(np.unique(corners, axis=0)) == e.samples
+    wm = synthesis.wrench_map(obj, 3000, seed=1)
+    u = np.random.default_rng(0).normal(size=(200, 6))
+    assert np.all((wm.wrenches @ u.T).max(axis=0) <= (corners @ u.T).max(axis=0) + 1e-12)
+    sampled = gc.residual_radius(wm.wrenches)
+    assert sampled <= e.radius + 1e-12 and sampled > 0.5 * e.radius
+    union = gc.Object.from_obj(DATA / "duck_vhacd.obj", pieces="union")
+    assert not synthesis.is_exceptional(union).exact
+
+
 @pytest.mark.parametrize("name", ["box", "skinny_box", "l_block", "tetrahedron", "torus"])
 def test_examples_are_not_exceptional_and_have_closure_grasps(name):
     obj = examples.object(name)
@@ -201,11 +219,17 @@ def test_select_radii_equal_an_independent_hull():
     assert gr.radius == pytest.approx(hull_radius(x[gr.indices]), abs=1e-12)
     big = rng.normal(size=(400, 3))
     big /= np.linalg.norm(big, axis=1, keepdims=True)
-    for method, m in (("greedy", 40), ("kmy", 72)):
+    for method, m in (("greedy", 40), ("kmy", 72), ("kmy", 500), ("bkp", 6), ("bkp", 40)):
         s = qst.select(big, m, method=method)
-        assert len(s.indices) <= m and 0 < s.ratio <= 1 + 1e-12
+        assert len(s.indices) <= (6 if method == "bkp" else m) and 0 < s.ratio <= 1 + 1e-12
         assert s.radius == pytest.approx(hull_radius(big[s.indices]), rel=1e-9)
-        assert s.bound == qst.bounds(3, m)[0]
+        assert s.bound == qst.guaranteed_ratio(method, 3, m)
+        assert s.ratio >= s.bound * (1 - 1e-9)
+    assert qst.select(big, 72).method == "kmy"
+    assert qst.guaranteed_ratio("kmy", 3, 72) == pytest.approx(3**-0.5)
+    assert qst.guaranteed_ratio("greedy", 3, 72) == 0.0
+    with pytest.raises(ValueError, match="m"):
+        qst.select(big, 5, method="bkp")
     with pytest.raises(ValueError, match="m"):
         qst.select(big, 20, method="kmy")
     with pytest.raises(ValueError, match="m"):

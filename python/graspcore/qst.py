@@ -8,23 +8,29 @@
   closure LP), verified by the exact closure LP before it is returned.
 * :func:`bounds` (section 3): the paper's bounds on r_d(m), the worst case over X with
   r(X) >= 1 of the best residual radius of m points of X.
-* :func:`select` (sections 3 and 7.2): m points of X with a large residual radius r(Y):
-  ``"greedy"`` (start from the Steinitz set, repeatedly add the point of X farthest along the
-  normal of the facet of conv Y nearest the origin), ``"exhaustive"`` (every m-subset, scored
-  in a parallel batch: the exact optimum r_d(m, X), small inputs only) and ``"kmy"`` (the
-  K.M.Y. construction of Lemma 3.4: one ray-shooting LP through each point of a k^(d-1) grid on
-  every face of the cube [-1, 1]^d, keeping the at most d points holding each hit).
+* :func:`select` (sections 3 and 7.2): at most m points of X with a large residual radius
+  r(Y), each method in the Rust core's ``selection`` module (which documents the proofs):
+  ``"kmy"`` (Lemma 3.4's construction: one ray-shooting LP through each point of a k^(d-1)
+  grid on every face of the cube [-1, 1]^d, keeping the at most d points holding each far end;
+  needs m >= 2 d² 2^(d-1), 2304 for d = 6), ``"bkp"`` (Theorem 3.3's construction: at most
+  2d points from d + 1 simplex rays, the facet of their hull with the largest inscribed cap and
+  one more ray), ``"greedy"`` (the Steinitz set, then repeatedly the point of X farthest along
+  the normal of the facet of conv Y nearest the origin) and ``"exhaustive"`` (every m-subset,
+  scored in parallel: the exact optimum r_d(m, X), small inputs only).
 
-The guarantee ``bound`` is the paper's lower bound on r_d(m) from :func:`bounds` (so
-``r(Y) >= bound * r(X)`` holds for the *optimal* Y); it is meaningful only where Lemma 3.4
-applies (m >= 13^d d^((d+3)/2): about 1.5e10 for d = 6, far beyond any grasp) or for m >= 2d
-through Theorem 3.3's d^(-2d) (2e-10 for d = 6). For grasp-sized m the bounds say little, which
-is the paper's own conclusion ("highly pessimistic for moderately small number of fingers").
+``Selection.bound`` is the ratio r(Y) >= bound · r(X) guaranteed for the returned Y:
+``"kmy"`` 1/√d for every admissible m (its grid holds the 2^d cube vertices, whose far ends
+span a cube of inradius r(X)/√d; the core's docs prove it) or Lemma 3.4's bound where that is
+larger (m >= 13^d d^((d+3)/2), about 1.5e10 for d = 6, far beyond any grasp); ``"bkp"``
+Theorem 3.3's d^(-2d) (2e-10 for d = 6); ``"exhaustive"`` the largest of these that applies to
+m, as the optimum beats every construction (with :func:`bounds`' lower bound on r_d(m));
+``"greedy"`` 0.0 (no guarantee beyond keeping 0 interior). For grasp-sized m the paper's
+bounds say little, which is its own conclusion ("highly pessimistic for moderately small
+number of fingers"); the measured ratios are in BENCHMARKS.md.
 """
 
 from __future__ import annotations
 
-import itertools
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -41,7 +47,10 @@ __all__ = [
     "lemma_3_5",
     "lemma_3_5_all_m",
     "bkp_bound",
+    "axis_bound",
     "kmy_threshold",
+    "kmy_minimum",
+    "guaranteed_ratio",
     "Selection",
     "select",
 ]
@@ -92,12 +101,23 @@ def bkp_bound(d: int) -> float:
     return float(d ** (-2.0 * d))
 
 
+def axis_bound(d: int) -> float:
+    """1/√d: r_d(m) >= 1/√d for m >= 2d² (a remark of graspcore, not of the paper). Shoot the
+    2d rays ±e_i from 0: each far end ±λ_i e_i (λ_i >= r(X)) is held by at most d points of X,
+    so at most 2d² points Y hold all of them; conv Y contains 0 (the midpoints of opposite
+    ends' segments) and hence every ±r(X) e_i, i.e. the cross-polytope of circumradius r(X),
+    whose inradius is r(X)/√d. The K.M.Y. grid's 2^d cube-vertex rays give the same 1/√d."""
+    d = as_positive_int(d, "d")
+    return 1.0 / math.sqrt(d)
+
+
 def bounds(d: int, m: int) -> tuple[float, float]:
     """``(lower, upper)`` bounds on r_d(m) from the paper.
 
     * m < 2d: r_d(m) = 0 (the cross-polytope {±e_i} loses its interior point with any point
       removed, so Steinitz's 2d is tight); d = 1: r_1(m) = 1 for m >= 2 (the two extreme points);
-    * lower: Theorem 3.3's d^(-2d) for m >= 2d, Lemma 3.4 where it applies (r_d is monotone in m);
+    * lower: Theorem 3.3's d^(-2d) for m >= 2d, Lemma 3.4 where it applies (r_d is monotone in m),
+      and 1/√d for m >= 2d² (not in the paper; :func:`axis_bound` has the construction);
     * upper: 1, Lemma 3.5 where it applies and the all-m variant with Θ = π/5.
 
     Theorem 3.6 is Lemmas 3.4 and 3.5 together for m > 13^d d^((d+3)/2).
@@ -108,6 +128,8 @@ def bounds(d: int, m: int) -> tuple[float, float]:
     if d == 1:
         return 1.0, 1.0
     lower = bkp_bound(d)
+    if m >= 2 * d * d:
+        lower = max(lower, axis_bound(d))
     upper = 1.0
     for lo in (lemma_3_4(d, m),):
         if lo is not None:
@@ -127,8 +149,8 @@ def kmy_threshold(d: int) -> float:
 @dataclass(frozen=True, eq=False)
 class Selection:
     """Result of :func:`select`: sorted ``indices`` of the chosen points, their residual
-    ``radius`` r(Y), ``ratio`` r(Y) / r(X) and the paper's guaranteed ratio ``bound`` (the lower
-    bound of :func:`bounds`, ``0.0`` where the paper gives nothing)."""
+    ``radius`` r(Y), ``ratio`` r(Y) / r(X) and the guaranteed ratio ``bound`` of the method
+    (:func:`guaranteed_ratio`: r(Y) >= bound · r(X); ``0.0`` where nothing is guaranteed)."""
 
     indices: np.ndarray
     radius: float
@@ -144,98 +166,56 @@ class Selection:
 
 
 EXHAUSTIVE_LIMIT = 200_000
-KMY_RAY_LIMIT = 200_000
+
+METHODS = ("kmy", "bkp", "greedy", "exhaustive")
+
+
+def kmy_minimum(d: int) -> int:
+    """The smallest m the K.M.Y. grid accepts: 2 d² 2^(d-1) (2 for d = 1)."""
+    d = as_positive_int(d, "d")
+    return 2 if d == 1 else 2 * d * d * 2 ** (d - 1)
+
+
+def guaranteed_ratio(method: str, d: int, m: int) -> float:
+    """The ratio r(Y) / r(X) that ``select(points, m, method=method)`` guarantees in d
+    dimensions (module docs); 0.0 where nothing is guaranteed."""
+    method = as_choice(method, "method", METHODS)
+    d, m = _check(d, m)
+    kmy = max(axis_bound(d), lemma_3_4(d, m) or 0.0) if m >= kmy_minimum(d) else 0.0
+    if method == "kmy":
+        return kmy
+    if method == "bkp":
+        return bkp_bound(d)
+    if method == "exhaustive":
+        return max(kmy, bounds(d, m)[0])
+    return 0.0
+
+
+def select(points: Any, m: int, *, method: str = "kmy", seed: int = 0) -> Selection:
+    """At most ``m`` points of ``points`` ``(n, d)`` (0 interior to their hull) with a large
+    residual radius; see the module docs for the methods. ``"kmy"`` (the default, as in the
+    paper's section 7.2) uses the largest grid with 2 d² k^(d-1) <= m, so it never returns more
+    than m points; it needs k >= 2, i.e. m >= :func:`kmy_minimum` (``ValueError`` naming ``m``
+    below it: use ``"greedy"`` or ``"bkp"`` for fewer points). ``"bkp"`` returns at most 2d
+    points whatever ``m`` is and needs m >= 2d. ``seed`` drives the Steinitz start of
+    ``"greedy"``."""
+    p = as_matrix(points, "points", allow_empty=False)
+    m = as_positive_int(m, "m")
+    method = as_choice(method, "method", METHODS)
+    seed = as_positive_int(seed, "seed", minimum=0)
+    d = p.shape[1]
+    if method == "bkp" and m < 2 * d:
+        raise GraspError(f"m: the B.K.P. construction chooses up to 2d = {2 * d} points")
+    r_x = _radius(p)
+    if r_x <= 0.0:
+        raise GraspError("points: the origin is not in the interior of their convex hull")
+    idx, _alpha = _native.qst_select(p, m, method, seed % (1 << 64))
+    idx_arr = np.asarray(idx, dtype=np.int64)
+    r_y = _radius(p[idx_arr])
+    return Selection(idx_arr, r_y, r_y / r_x, guaranteed_ratio(method, d, m), method)
 
 
 def _radius(points: np.ndarray) -> float:
     from .quality import residual_radius
 
     return residual_radius(points) if points.shape[0] else 0.0
-
-
-def _greedy(p: np.ndarray, m: int, seed: int) -> list[int]:
-    from .quality import quality
-    from .wrench import WrenchSystem
-
-    chosen = steinitz(p, seed=seed).tolist()
-    if len(chosen) > m:
-        return _best_subset(p, chosen, m)
-    while len(chosen) < m:
-        q = quality(WrenchSystem(p[chosen]))
-        u = np.asarray(q.direction)
-        scores = p @ u
-        scores[chosen] = -np.inf
-        j = int(np.argmax(scores))
-        if not np.isfinite(scores[j]) or scores[j] <= q.value * (1 + 1e-12):
-            break  # nothing beyond the weakest facet: r(Y) = r(X) already
-        chosen.append(j)
-    return chosen
-
-
-def _best_subset(p: np.ndarray, pool: list[int], m: int) -> list[int]:
-    from .quality import quality_batch
-
-    count = math.comb(len(pool), m)
-    if count > EXHAUSTIVE_LIMIT:
-        raise GraspError(
-            f"m: {count} subsets of size {m} exceed the exhaustive limit {EXHAUSTIVE_LIMIT}"
-        )
-    best, best_r = list(pool[:m]), -1.0
-    combos = itertools.combinations(pool, m)
-    while True:
-        chunk = list(itertools.islice(combos, 4096))
-        if not chunk:
-            break
-        idx = np.asarray(chunk)
-        vals = quality_batch(p[idx])
-        j = int(np.argmax(vals))
-        if vals[j] > best_r:
-            best, best_r = chunk[j], float(vals[j])
-    return list(best)
-
-
-def _kmy(p: np.ndarray, m: int) -> list[int]:
-    from .quality import ray_shoot
-
-    d = p.shape[1]
-    k = int(math.floor((m / (2 * d * d)) ** (1 / (d - 1)))) if d > 1 else 1
-    if d > 1 and k < 2:
-        need = 2 * d * d * 2 ** (d - 1)
-        raise GraspError(f"m: the K.M.Y. grid needs m >= 2 d^2 2^(d-1) = {need} for d = {d}")
-    rays = 2 * d * max(k, 2) ** (d - 1)
-    if rays > KMY_RAY_LIMIT:
-        raise GraspError(f"m: the K.M.Y. grid would shoot {rays} rays (limit {KMY_RAY_LIMIT})")
-    ticks = np.linspace(-1.0, 1.0, max(k, 2))
-    chosen: set[int] = set()
-    for axis in range(d):
-        others = [ticks] * (d - 1)
-        for sign in (-1.0, 1.0):
-            for coords in itertools.product(*others):
-                b = np.insert(np.asarray(coords, dtype=float), axis, sign)
-                lam, support = ray_shoot(p, b)
-                chosen.update(int(i) for i in support)
-    return sorted(chosen)
-
-
-def select(points: Any, m: int, *, method: str = "greedy", seed: int = 0) -> Selection:
-    """At most ``m`` points of ``points`` ``(n, d)`` (0 interior to their hull) with a large
-    residual radius; see the module docs for the methods. ``"kmy"`` uses the largest grid
-    with 2 d² k^(d-1) <= m (2d faces, k^(d-1) rays each, at most d points per ray), so it never
-    returns more than m points; it needs k >= 2."""
-    p = as_matrix(points, "points", allow_empty=False)
-    m = as_positive_int(m, "m")
-    method = as_choice(method, "method", ("greedy", "exhaustive", "kmy"))
-    seed = as_positive_int(seed, "seed", minimum=0)
-    n, d = p.shape
-    r_x = _radius(p)
-    if r_x <= 0.0:
-        raise GraspError("points: the origin is not in the interior of their convex hull")
-    if method == "exhaustive":
-        idx = _best_subset(p, list(range(n)), min(m, n))
-    elif method == "kmy":
-        idx = _kmy(p, m)
-    else:
-        idx = _greedy(p, min(m, n), seed)
-    idx_arr = np.asarray(sorted(idx), dtype=np.int64)
-    r_y = _radius(p[idx_arr])
-    return Selection(idx_arr, r_y, r_y / r_x, bounds(d, m)[0], method)

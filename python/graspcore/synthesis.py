@@ -83,14 +83,16 @@ class Exceptional:
     """Result of :func:`is_exceptional`: ``exceptional`` when 0 is not interior to conv Γ(∂B)
     (no frictionless closure grasp exists); then ``escape_twist`` is a unit twist
     ``(omega, v)`` about the centre of mass, in the scaled wrench coordinates, with
-    ``Γ(p) ⊙ t >= 0`` for every sample. ``radius``: the residual radius of conv of the sampled
-    Γ(∂B) (torques scaled by the characteristic length): how far from exceptional the object is
-    (a faceted cylinder is not exceptional but has a small radius)."""
+    ``Γ(p) ⊙ t >= 0`` for every wrench used. ``radius``: the residual radius of conv Γ(∂B)
+    (torques scaled by the characteristic length): how far from exceptional the object is (a
+    faceted cylinder is not exceptional but has a small radius). ``exact``: decided on the
+    exact conv Γ(∂B) (one closed mesh) rather than on ``samples`` samples."""
 
     exceptional: bool
     escape_twist: np.ndarray | None
     samples: int
     radius: float = 0.0
+    exact: bool = False
 
     def __bool__(self) -> bool:
         return self.exceptional
@@ -138,13 +140,24 @@ def wrench_map(obj: Any, n: int = 2000, seed: int = 0) -> WrenchMap:
 
 
 def is_exceptional(obj: Any, *, samples: int = 2000, seed: int = 0) -> Exceptional:
-    """Whether the origin fails to be interior to conv of ``samples`` sampled Γ(∂B) points."""
-    wm = wrench_map(obj, samples, seed)
+    """Whether the origin fails to be interior to conv Γ(∂B) (paper 2.7).
+
+    For an :class:`~graspcore.Object` of one closed mesh the answer is exact: Γ is affine on
+    each face, so conv Γ(∂B) is the hull of Γ at the face corners (``exact=True``,
+    ``samples`` = the number of distinct corner wrenches). For a union of convex pieces and for
+    analytic objects (:func:`graspcore.examples.primitive`) it is decided on ``samples`` seeded
+    samples of Γ(∂B) (``exact=False``)."""
     from .quality import residual_radius
 
-    c = closure(WrenchSystem(wm.wrenches))
-    radius = residual_radius(wm.wrenches) if c.closed else 0.0
-    return Exceptional(not c.closed, c.escape_twist, wm.wrenches.shape[0], radius)
+    native = getattr(obj, "_native", None)
+    corners = native.face_corner_wrenches() if native is not None else None
+    if corners is not None:
+        wrenches, exact = corners, True
+    else:
+        wrenches, exact = wrench_map(obj, samples, seed).wrenches, False
+    c = closure(WrenchSystem(wrenches))
+    radius = residual_radius(wrenches) if c.closed else 0.0
+    return Exceptional(not c.closed, c.escape_twist, wrenches.shape[0], radius, exact)
 
 
 def _prune(keep: list[int], limit: int, build) -> list[int]:

@@ -6,7 +6,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use graspcore_core::object::{Body, Mesh};
-use graspcore_core::qst;
+use graspcore_core::{qst, selection};
 
 use crate::{detached, matrix, rows_of};
 
@@ -117,6 +117,17 @@ impl NativeBody {
         ))
     }
 
+    /// Γ at the corners of every face, `(k, 6)`, or `None` for a union (core docs).
+    fn face_corner_wrenches<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<Option<Bound<'py, PyArray2<f64>>>> {
+        self.body
+            .face_corner_wrenches()
+            .map(|w| matrix(py, w, 6))
+            .transpose()
+    }
+
     /// (points, inward normals, piece index) of `n` seeded area-weighted samples.
     fn sample_surface<'py>(
         &self,
@@ -144,9 +155,36 @@ fn qst_steinitz<'py>(
     Ok(idx.into_pyarray(py))
 }
 
+/// A quantitative Steinitz selection (core `selection`): sorted indices and, for `"bkp"`, the
+/// angular radius α of its cap (`None` for the other methods).
+#[pyfunction]
+#[pyo3(signature = (points, m, method, seed=0))]
+fn qst_select<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArray2<'py, f64>,
+    m: usize,
+    method: &str,
+    seed: u64,
+) -> PyResult<(Bound<'py, PyArray1<i64>>, Option<f64>)> {
+    let (_, d, p) = rows_of(&points);
+    let (idx, alpha) = detached(py, || match method {
+        "bkp" => selection::bkp(&p, d).map(|s| (s.indices, Some(s.alpha))),
+        "kmy" => selection::kmy(&p, d, m).map(|i| (i, None)),
+        "greedy" => selection::greedy(&p, d, m, seed).map(|i| (i, None)),
+        "exhaustive" => selection::exhaustive(&p, d, m).map(|i| (i, None)),
+        _ => Err(graspcore_core::error::invalid(
+            "method",
+            "must be 'kmy', 'bkp', 'greedy' or 'exhaustive'",
+        )),
+    })?;
+    let idx: Vec<i64> = idx.iter().map(|&i| i as i64).collect();
+    Ok((idx.into_pyarray(py), alpha))
+}
+
 /// Registers the object and selection functions on the native module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<NativeBody>()?;
     m.add_function(wrap_pyfunction!(qst_steinitz, m)?)?;
+    m.add_function(wrap_pyfunction!(qst_select, m)?)?;
     Ok(())
 }

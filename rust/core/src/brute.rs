@@ -257,18 +257,7 @@ pub fn min_zonotope_support_for(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn cross_polytope(d: usize) -> Vec<f64> {
-        let mut pts = Vec::new();
-        for i in 0..d {
-            for s in [1.0, -1.0] {
-                let mut p = vec![0.0; d];
-                p[i] = s;
-                pts.extend(p);
-            }
-        }
-        pts
-    }
+    use crate::fixtures::cross_polytope;
 
     #[test]
     fn cross_polytope_radius() {

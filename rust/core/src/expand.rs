@@ -45,6 +45,7 @@ use std::collections::BinaryHeap;
 use crate::distance::nearest_point;
 use crate::error::{invalid, Error, Result};
 use crate::linalg::{dot, norm};
+use crate::support::PointHull;
 use crate::support::SupportSet;
 use crate::tol;
 
@@ -198,6 +199,92 @@ fn expand<const D: usize>(
             });
         }
     }
+}
+
+/// The facets of conv(points) (row-major `(n, dim)`), each as the indices of its `dim` vertices:
+/// a triangulation of the boundary where facets are not simplices. The same beneath–beyond
+/// complex as the expansion, but a final facet is kept instead of ending the run, so the loop
+/// ends when every facet of the inner polytope is a facet of the hull (section 3.1's B.K.P.
+/// construction needs them all). `None` when the hull is not full-dimensional; an error when
+/// it has more than `max_facets` facets or an insertion fails its consistency checks.
+pub fn hull_facets(
+    points: &[f64],
+    dim: usize,
+    max_facets: usize,
+) -> Result<Option<Vec<Vec<usize>>>> {
+    if dim == 0 || points.len() % dim != 0 || points.is_empty() {
+        return Err(invalid("points", "must have shape (n, d) with n, d >= 1"));
+    }
+    if points.iter().any(|x| !x.is_finite()) {
+        return Err(invalid("points", "contains NaN or inf"));
+    }
+    let set = PointHull::new(points, dim);
+    let eps = tol::SIDE * set.scale();
+    let mut oracle = Oracle {
+        set: &set,
+        calls: 0,
+    };
+    let simplex = match initial_simplex(&mut oracle, dim, eps)? {
+        Start::Flat(_) => return Ok(None),
+        Start::Full(points) => points,
+    };
+    macro_rules! dispatch {
+        ($($n:literal)*) => {
+            match dim {
+                $($n => full_hull::<$n>(&set, simplex, eps, max_facets),)*
+                _ => Err(invalid("points", format!("dimension {dim} is above the engine's limit of {MAX_DIM}"))),
+            }
+        };
+    }
+    dispatch!(1 2 3 4 5 6 7 8 9 10 11 12).map(Some)
+}
+
+fn full_hull<const D: usize>(
+    set: &PointHull,
+    simplex: Vec<f64>,
+    eps: f64,
+    max_facets: usize,
+) -> Result<Vec<Vec<usize>>> {
+    let mut poly = Polytope::<D>::new(&simplex, eps)
+        .ok_or_else(|| Error::Numerical("degenerate initial simplex".into()))?;
+    while let Some((offset, f)) = poly.pop() {
+        let normal = *poly.normal(f);
+        let (i, h) = set.argmax(&normal);
+        if h <= offset + eps {
+            continue; // a facet of the hull: it stays, nothing can see it
+        }
+        if poly.n_facets() >= max_facets {
+            return Err(invalid(
+                "points",
+                format!("the hull has more than {max_facets} facets"),
+            ));
+        }
+        let pi = poly.add_point(&set.points[i * D..(i + 1) * D]);
+        if !poly.insert(pi, f, f64::INFINITY) {
+            return Err(Error::Numerical(
+                "hull: an insertion failed its consistency checks".into(),
+            ));
+        }
+    }
+    // Map the complex's points back to input rows (the support points are copies of them).
+    let index: std::collections::HashMap<[u64; D], usize> = set
+        .points
+        .chunks_exact(D)
+        .enumerate()
+        .rev()
+        .map(|(i, p)| (std::array::from_fn(|k| p[k].to_bits()), i))
+        .collect();
+    let row_of = |v: u32| {
+        let key: [u64; D] = std::array::from_fn(|k| poly.pts[v as usize][k].to_bits());
+        index
+            .get(&key)
+            .copied()
+            .ok_or_else(|| Error::Numerical("hull: a vertex is not an input point".into()))
+    };
+    (0..poly.n_facets())
+        .filter(|&f| poly.alive[f])
+        .map(|f| poly.verts[f].iter().map(|&v| row_of(v)).collect())
+        .collect()
 }
 
 /// `e_i` in R^d.
@@ -842,14 +929,7 @@ mod tests {
     #[test]
     fn cross_polytope() {
         for d in 1..=6 {
-            let mut pts = Vec::new();
-            for i in 0..d {
-                for s in [1.0, -1.0] {
-                    let mut p = vec![0.0; d];
-                    p[i] = s;
-                    pts.extend(p);
-                }
-            }
+            let pts = crate::fixtures::cross_polytope(d);
             let e = residual_radius(&PointHull::new(&pts, d), &ExpandOptions::default()).unwrap();
             assert!(e.exact, "d={d}");
             assert!(
@@ -865,6 +945,112 @@ mod tests {
         let e = residual_radius(&PointHull::new(&pts, 2), &ExpandOptions::default()).unwrap();
         assert_eq!(e.upper, 0.0);
         assert!((e.signed + 1.0).abs() < 1e-12);
+    }
+
+    /// Outward hyperplanes `(unit normal, offset)` of the facets of conv(pts), by trying every
+    /// d-subset (the reference enumeration of 7.1).
+    fn brute_hyperplanes(pts: &[f64], d: usize) -> Vec<(Vec<f64>, f64)> {
+        let n = pts.len() / d;
+        let mut out: Vec<(Vec<f64>, f64)> = Vec::new();
+        let mut idx: Vec<usize> = (0..d).collect();
+        loop {
+            if let Some(h) = outward(pts, d, &idx) {
+                if !out.iter().any(|g| same(g, &h)) {
+                    out.push(h);
+                }
+            }
+            // next d-subset in lexicographic order
+            let Some(i) = (0..d).rev().find(|&i| idx[i] < n - d + i) else {
+                break;
+            };
+            idx[i] += 1;
+            for j in i + 1..d {
+                idx[j] = idx[j - 1] + 1;
+            }
+        }
+        out
+    }
+
+    /// The supporting hyperplane through the listed points with every point on its inner side.
+    fn outward(pts: &[f64], d: usize, idx: &[usize]) -> Option<(Vec<f64>, f64)> {
+        let rows: Vec<&[f64]> = idx.iter().map(|&i| &pts[i * d..(i + 1) * d]).collect();
+        let mut u = crate::linalg::hyperplane_normal(&rows, d, 1.0)?;
+        let mut c = dot(&u, rows[0]);
+        let (lo, hi) = pts
+            .chunks_exact(d)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
+                let v = dot(&u, p) - c;
+                (l.min(v), h.max(v))
+            });
+        if hi <= 1e-9 {
+        } else if lo >= -1e-9 {
+            u.iter_mut().for_each(|x| *x = -*x);
+            c = -c;
+        } else {
+            return None;
+        }
+        Some((u, c))
+    }
+
+    fn same(a: &(Vec<f64>, f64), b: &(Vec<f64>, f64)) -> bool {
+        (a.1 - b.1).abs() < 1e-7 && a.0.iter().zip(&b.0).all(|(x, y)| (x - y).abs() < 1e-7)
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(300))]
+        /// Every facet of `hull_facets` supports the hull, every ridge is shared by exactly two
+        /// facets (a closed triangulated boundary), and the facet hyperplanes are exactly those
+        /// of the brute-force enumeration — on integer grids (coplanar, repeated points) and
+        /// generic points alike.
+        #[test]
+        fn hull_facets_match_the_enumeration(
+            d in 2usize..=4,
+            grid in proptest::bool::ANY,
+            raw in proptest::collection::vec(-1.0f64..1.0, 8 * 4..=14 * 4),
+        ) {
+            let n = raw.len() / 4;
+            let pts: Vec<f64> = raw
+                .chunks_exact(4)
+                .take(n)
+                .flat_map(|r| r[..d].to_vec())
+                .map(|x| if grid { (2.0 * x).round() } else { x })
+                .collect();
+            let Some(facets) = hull_facets(&pts, d, 100_000).unwrap() else {
+                // flat: the differences to the first point do not span R^d
+                let diffs: Vec<f64> = pts.chunks_exact(d).flat_map(|p| (0..d).map(move |k| p[k])).zip(pts[..d].iter().cycle()).map(|(x, y)| x - y).collect();
+                let sv = crate::linalg::singular_values(&diffs, pts.len() / d, d);
+                proptest::prop_assert!(sv.iter().copied().fold(f64::INFINITY, f64::min) < 1e-9);
+                return Ok(());
+            };
+            let mut planes: Vec<(Vec<f64>, f64)> = Vec::new();
+            let mut ridges: std::collections::HashMap<Vec<usize>, usize> = Default::default();
+            for f in &facets {
+                let h = outward(&pts, d, f);
+                proptest::prop_assert!(h.is_some(), "facet {f:?} does not support the hull");
+                let h = h.unwrap();
+                if !planes.iter().any(|g| same(g, &h)) {
+                    planes.push(h);
+                }
+                for skip in 0..d {
+                    let mut r: Vec<usize> = f.iter().enumerate().filter(|&(k, _)| k != skip).map(|(_, &v)| v).collect();
+                    r.sort_unstable();
+                    *ridges.entry(r).or_default() += 1;
+                }
+            }
+            proptest::prop_assert!(ridges.values().all(|&c| c == 2));
+            let brute = brute_hyperplanes(&pts, d);
+            proptest::prop_assert_eq!(planes.len(), brute.len());
+            proptest::prop_assert!(brute.iter().all(|h| planes.iter().any(|g| same(g, h))));
+        }
+    }
+
+    #[test]
+    fn hull_facets_of_the_cube_and_cross_polytope() {
+        let cube = crate::fixtures::cube(3);
+        assert_eq!(hull_facets(&cube, 3, 1000).unwrap().unwrap().len(), 12); // 6 squares, 2 triangles each
+        let cross = crate::fixtures::cross_polytope(6);
+        assert_eq!(hull_facets(&cross, 6, 1000).unwrap().unwrap().len(), 64);
+        assert!(hull_facets(&[0.0, 1.0, 2.0], 3, 10).unwrap().is_none());
     }
 
     #[test]

@@ -6,7 +6,7 @@
 //! [`closure`] (2.1, 2.5), [`support`] (support functions of feasible wrench sets, 2.3),
 //! [`distance`] (nearest point of a convex set), [`brute`] (the enumerations of 7.1),
 //! [`metrics`] (2.3–2.5), [`object`] (meshes of the body B, 2.7), [`qst`] (Steinitz
-//! selection, 2.7 and 3).
+//! selection, 2.7 and 3), [`selection`] (quantitative Steinitz: B.K.P., K.M.Y., 3 and 7.2).
 
 pub mod batch;
 pub mod brute;
@@ -16,6 +16,8 @@ pub mod control;
 pub mod distance;
 pub mod error;
 pub mod expand;
+#[cfg(test)]
+mod fixtures;
 pub mod linalg;
 pub mod lp;
 pub mod metrics;
@@ -25,6 +27,7 @@ pub mod planar;
 pub mod qst;
 pub mod ray;
 pub mod screw;
+pub mod selection;
 pub mod support;
 pub mod support_sets;
 pub mod tol;

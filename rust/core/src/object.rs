@@ -587,6 +587,33 @@ impl Body {
         self.exact
     }
 
+    /// The frictionless wrench map Γ(p) = (n, (p − c) × n / L) (inward unit normal n, centre of
+    /// mass c, characteristic length L; paper 2.7) at the three corners of every face, without
+    /// repeats, row-major `(k, 6)`. Γ is affine on a face (n is constant and p × n linear in p),
+    /// so for one closed mesh conv Γ(∂B) is exactly the hull of these wrenches. `None` for a
+    /// union of pieces, whose boundary is not made of whole faces.
+    pub fn face_corner_wrenches(&self) -> Option<Vec<f64>> {
+        let [mesh] = &self.pieces[..] else {
+            return None;
+        };
+        let (c, l) = (self.com, self.length.max(f64::MIN_POSITIVE));
+        let mut seen = std::collections::HashSet::new();
+        let mut out = Vec::with_capacity(18 * mesh.faces.len());
+        for (face, outward) in mesh.faces.iter().zip(&mesh.normals) {
+            let n = outward.map(|x| -x);
+            for &v in face {
+                let p = mesh.vertices[v as usize];
+                let t = cross(&[p[0] - c[0], p[1] - c[1], p[2] - c[2]], &n);
+                // `+ 0.0` folds -0.0 into 0.0, so equal wrenches have equal bits.
+                let w = [n[0], n[1], n[2], t[0] / l, t[1] / l, t[2] / l].map(|x| x + 0.0);
+                if seen.insert(w.map(f64::to_bits)) {
+                    out.extend(w);
+                }
+            }
+        }
+        Some(out)
+    }
+
     /// Antipodal candidate pairs by ray casting: for each of `n` seeded surface samples p with
     /// inward normal n, the point q where the ray p + t n (t > 0) leaves the solid, with its
     /// inward normal. Row-major `(k, 2, 3)` points and normals, `k <= n` (a ray grazing an edge

@@ -31,7 +31,7 @@ use crate::wrench::WrenchSystem;
 const ATTEMPTS: usize = 64;
 
 /// Whether 0 is interior to conv of the listed rows of `points`.
-fn interior(points: &[f64], dim: usize, idx: &[usize]) -> Result<bool> {
+pub(crate) fn interior(points: &[f64], dim: usize, idx: &[usize]) -> Result<bool> {
     let sub: Vec<f64> = idx
         .iter()
         .flat_map(|&i| points[i * dim..(i + 1) * dim].iter().copied())
@@ -40,39 +40,45 @@ fn interior(points: &[f64], dim: usize, idx: &[usize]) -> Result<bool> {
 }
 
 /// A standard normal deviate (Box–Muller).
-fn gaussian(rng: &mut SplitMix) -> f64 {
+pub(crate) fn gaussian(rng: &mut SplitMix) -> f64 {
     let u1 = rng.unit().max(f64::MIN_POSITIVE);
     let u2 = rng.unit();
     (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
 }
 
-/// At most `2 * dim` sorted indices of rows of `points` (row-major `(n, dim)`) whose convex hull
-/// has the origin in its interior. Errors name `points` when the origin is not interior to
-/// conv(points).
-pub fn steinitz(points: &[f64], dim: usize, seed: u64) -> Result<Vec<usize>> {
+/// `points` (row-major `(n, dim)`) divided by their largest absolute coordinate (every selection
+/// here is invariant under positive scaling), after checking that they are finite and that the
+/// origin is interior to their hull; errors name `points`.
+pub(crate) fn unit_scaled_interior(points: &[f64], dim: usize) -> Result<Vec<f64>> {
     if dim == 0 || points.len() % dim != 0 {
         return Err(invalid("points", "must have shape (n, d) with d >= 1"));
     }
     if points.iter().any(|x| !x.is_finite()) {
         return Err(invalid("points", "contains NaN or inf"));
     }
-    // The selection is invariant under positive scaling: work at unit scale.
     let scale = points.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    let scaled: Vec<f64>;
-    let points = if scale > 0.0 && scale.is_finite() {
-        scaled = points.iter().map(|x| x / scale).collect();
-        &scaled[..]
+    let scaled: Vec<f64> = if scale > 0.0 && scale.is_finite() {
+        points.iter().map(|x| x / scale).collect()
     } else {
-        points
+        points.to_vec()
     };
-    let n = points.len() / dim;
-    let all: Vec<usize> = (0..n).collect();
-    if n == 0 || !interior(points, dim, &all)? {
+    let all: Vec<usize> = (0..scaled.len() / dim).collect();
+    if all.is_empty() || !interior(&scaled, dim, &all)? {
         return Err(invalid(
             "points",
             "the origin is not in the interior of their convex hull",
         ));
     }
+    Ok(scaled)
+}
+
+/// At most `2 * dim` sorted indices of rows of `points` (row-major `(n, dim)`) whose convex hull
+/// has the origin in its interior. Errors name `points` when the origin is not interior to
+/// conv(points).
+pub fn steinitz(points: &[f64], dim: usize, seed: u64) -> Result<Vec<usize>> {
+    let points = &unit_scaled_interior(points, dim)?[..];
+    let n = points.len() / dim;
+    let all: Vec<usize> = (0..n).collect();
     if n <= 2 * dim {
         return Ok(all);
     }
