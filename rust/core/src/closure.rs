@@ -63,7 +63,12 @@ pub fn closure(ws: &WrenchSystem) -> Closure {
     if dp == 0 {
         return closed_with(ws, vec![1.0; ws.n_unisense()]);
     }
-    let p = project_rows(ws.unisense(), d, &free);
+    // Without bisense wrenches L^⊥ = R^d and `free` is the identity: skip the projection.
+    let p = if ws.n_bisense() == 0 {
+        ws.unisense().to_vec()
+    } else {
+        project_rows(ws.unisense(), d, &free)
+    };
     if !clearly_full_rank(&p, dp) {
         let own = span_split(&p, dp, scale, tol::RANK);
         if own.rank < dp {

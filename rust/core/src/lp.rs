@@ -142,36 +142,36 @@ fn dual_simplex(
     let cap = 50 * (total + d);
     let bland_after = 2 * (total + d);
     let mut lu = Lu::new(d);
+    // The basis inverse M = A_B⁻¹ (row-major, column k for basis position k), updated by one
+    // rank-one pivot per iteration (O(d²)) and refactored from scratch every REFRESH pivots,
+    // on a small pivot element, and before an optimum is accepted.
+    let mut inv = vec![0.0; d * d];
+    for (j, &i) in active.iter().enumerate() {
+        inv[j * d + j] = rows_a[i * d + j]; // the start basis is diag(±1): its own inverse
+    }
+    let mut since_refresh = 0usize;
     let mut x = vec![0.0; d];
     let mut y = vec![0.0; d];
     let mut w = vec![0.0; d];
     for iter in 0..cap {
-        for (k, &i) in active.iter().enumerate() {
-            lu.a[k * d..(k + 1) * d].copy_from_slice(&rows_a[i * d..(i + 1) * d]);
-            x[k] = rows_b[i];
+        for (r, xr) in x.iter_mut().enumerate() {
+            let row = &inv[r * d..(r + 1) * d];
+            *xr = active.iter().zip(row).map(|(&i, m)| m * rows_b[i]).sum();
         }
-        if !lu.factor() {
-            return None;
-        }
-        lu.solve(&mut x);
-        // Entering: a violated constraint (the most violated, or the first under Bland's rule).
-        let mut entering = None;
-        let mut worst = eps;
-        for (i, (r, &bi)) in rows_a.chunks_exact(d).zip(&rows_b).enumerate() {
-            let v = crate::linalg::dot(r, &x) - bi;
-            if v > worst {
-                entering = Some(i);
-                if iter >= bland_after {
-                    break;
-                }
-                worst = v;
+        let entering = price(&rows_a, &rows_b, &x, eps, iter >= bland_after);
+        if entering.is_none() && since_refresh > 0 {
+            // Confirm the optimum on a fresh inverse (rank-one updates accumulate rounding).
+            if !refresh(&mut lu, &mut inv, &active, &rows_a) {
+                return None;
             }
+            since_refresh = 0;
+            continue;
         }
+        // Dual multipliers y = M^T c (A_Bᵀ y = c).
+        transposed_product(&inv, c, &mut y);
         let Some(e) = entering else {
             let value = crate::linalg::dot(c, &x);
             // Multipliers of the normalised rows, returned for the caller's rows (a_i / n_i).
-            y.copy_from_slice(c);
-            lu.solve_transposed(&mut y);
             let duals = active
                 .iter()
                 .zip(&y)
@@ -180,11 +180,8 @@ fn dual_simplex(
                 .collect();
             return Some((LpOutcome::Optimal { x, value }, duals));
         };
-        // Dual multipliers y (A_Bᵀ y = c) and the entering row in the basis (A_Bᵀ w = a_e).
-        y.copy_from_slice(c);
-        lu.solve_transposed(&mut y);
-        w.copy_from_slice(&rows_a[e * d..(e + 1) * d]);
-        lu.solve_transposed(&mut w);
+        // The entering row in the basis: w = M^T a_e (A_Bᵀ w = a_e).
+        transposed_product(&inv, &rows_a[e * d..(e + 1) * d], &mut w);
         let mut leave: Option<(usize, f64)> = None;
         for k in 0..d {
             if w[k] > 1e-12 {
@@ -200,12 +197,120 @@ fn dual_simplex(
                 }
             }
         }
-        match leave {
-            None => return Some((LpOutcome::Infeasible, Vec::new())),
-            Some((k, _)) => active[k] = e,
+        let Some((k, _)) = leave else {
+            return Some((LpOutcome::Infeasible, Vec::new()));
+        };
+        active[k] = e;
+        since_refresh += 1;
+        if w[k] < 1e-6 || since_refresh >= REFRESH {
+            if !refresh(&mut lu, &mut inv, &active, &rows_a) {
+                return None;
+            }
+            since_refresh = 0;
+        } else {
+            // Row k of A_B becomes a_e: column k of M is divided by w_k and every other column j
+            // loses w_j / w_k of it (Sherman–Morrison, with a_e·M e_j = w_j).
+            let wk = w[k];
+            for r in 0..d {
+                let row = &mut inv[r * d..(r + 1) * d];
+                let mk = row[k] / wk;
+                for (j, m) in row.iter_mut().enumerate() {
+                    *m -= mk * w[j];
+                }
+                row[k] = mk;
+            }
         }
     }
     None
+}
+
+/// The entering row: a violated constraint (`a_i·x - b_i > eps`), the most violated one, or
+/// under Bland's rule the first. The scan is most of an iteration's cost, so the common
+/// dimensions get a loop over fixed-size rows that the compiler unrolls.
+fn price(rows_a: &[f64], rows_b: &[f64], x: &[f64], eps: f64, bland: bool) -> Option<usize> {
+    fn scan(
+        rows: std::slice::ChunksExact<'_, f64>,
+        rows_b: &[f64],
+        dot: impl Fn(&[f64]) -> f64,
+        eps: f64,
+        bland: bool,
+    ) -> Option<usize> {
+        let mut entering = None;
+        let mut worst = eps;
+        for (i, (r, &bi)) in rows.zip(rows_b).enumerate() {
+            let v = dot(r) - bi;
+            if v > worst {
+                entering = Some(i);
+                if bland {
+                    break;
+                }
+                worst = v;
+            }
+        }
+        entering
+    }
+    fn fixed<const D: usize>(
+        rows_a: &[f64],
+        rows_b: &[f64],
+        x: &[f64],
+        eps: f64,
+        bland: bool,
+    ) -> Option<usize> {
+        let x: [f64; D] = x.try_into().ok()?;
+        let dot = |r: &[f64]| (0..D).map(|k| r[k] * x[k]).sum::<f64>();
+        scan(rows_a.chunks_exact(D), rows_b, dot, eps, bland)
+    }
+    match x.len() {
+        2 => fixed::<2>(rows_a, rows_b, x, eps, bland),
+        3 => fixed::<3>(rows_a, rows_b, x, eps, bland),
+        4 => fixed::<4>(rows_a, rows_b, x, eps, bland),
+        5 => fixed::<5>(rows_a, rows_b, x, eps, bland),
+        6 => fixed::<6>(rows_a, rows_b, x, eps, bland),
+        7 => fixed::<7>(rows_a, rows_b, x, eps, bland),
+        d => scan(
+            rows_a.chunks_exact(d),
+            rows_b,
+            |r| crate::linalg::dot(r, x),
+            eps,
+            bland,
+        ),
+    }
+}
+
+/// Pivots between two refactorisations of the basis inverse.
+const REFRESH: usize = 24;
+
+/// `out = Mᵀ v` for the row-major `d × d` matrix M.
+fn transposed_product(m: &[f64], v: &[f64], out: &mut [f64]) {
+    let d = v.len();
+    out.iter_mut().for_each(|o| *o = 0.0);
+    for (r, &vr) in v.iter().enumerate() {
+        for (o, &mrk) in out.iter_mut().zip(&m[r * d..(r + 1) * d]) {
+            *o += mrk * vr;
+        }
+    }
+}
+
+/// Recomputes the basis inverse from the active rows by LU; false when the basis is singular.
+fn refresh(lu: &mut Lu, inv: &mut [f64], active: &[usize], rows_a: &[f64]) -> bool {
+    let d = lu.d;
+    for (k, &i) in active.iter().enumerate() {
+        lu.a[k * d..(k + 1) * d].copy_from_slice(&rows_a[i * d..(i + 1) * d]);
+    }
+    if !lu.factor() {
+        return false;
+    }
+    let mut col = vec![0.0; d];
+    for j in 0..d {
+        col.iter_mut()
+            .enumerate()
+            .for_each(|(r, c)| *c = f64::from(r == j));
+        lu.solve(&mut col);
+        for (r, &v) in col.iter().enumerate() {
+            inv[r * d + j] = v;
+        }
+    }
+    true
 }
 
 /// An LU factorisation with partial pivoting of a small `d x d` row-major matrix, reused across
@@ -281,25 +386,6 @@ impl Lu {
             v[i] = (v[i] - s) / a[i * d + i];
         }
         x.copy_from_slice(v);
-    }
-
-    /// `x <- A⁻ᵀ x`: with P A = L U, Aᵀ = Uᵀ Lᵀ P.
-    fn solve_transposed(&mut self, x: &mut [f64]) {
-        let d = self.d;
-        let a = &self.a;
-        let v = &mut self.scratch;
-        v.copy_from_slice(x);
-        for i in 0..d {
-            let s: f64 = (0..i).map(|j| a[j * d + i] * v[j]).sum();
-            v[i] = (v[i] - s) / a[i * d + i];
-        }
-        for i in (0..d).rev() {
-            let s: f64 = ((i + 1)..d).map(|j| a[j * d + i] * v[j]).sum();
-            v[i] -= s;
-        }
-        for (k, &p) in self.perm.iter().enumerate() {
-            x[p] = v[k];
-        }
     }
 }
 
