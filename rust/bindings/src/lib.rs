@@ -1,7 +1,8 @@
 //! PyO3 bindings of graspcore-core. No algorithm lives here: each function extracts read-only
 //! numpy arrays, runs the core with the GIL released (`py.detach`) inside a panic guard, and
-//! converts the core's error enum into Python exceptions. Validation with argument names
-//! happens in the Python package; the core re-checks what it relies on.
+//! converts the core's error enum into Python exceptions. The O(d²) queries of a handle class
+//! (`NativeForceTargets`) hold the GIL: releasing it would cost more than the work. Validation
+//! with argument names happens in the Python package; the core re-checks what it relies on.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -11,12 +12,13 @@ use pyo3::prelude::*;
 
 use graspcore_core as core;
 
+mod control;
 mod objects;
 mod planar;
 mod screw;
 
 /// Converts a core error into a Python exception.
-fn to_py(err: core::Error) -> PyErr {
+pub(crate) fn to_py(err: core::Error) -> PyErr {
     match err {
         core::Error::InvalidInput { .. } | core::Error::TooLarge(_) => {
             PyValueError::new_err(err.to_string())
@@ -70,7 +72,7 @@ fn metric_and_method(metric: &str, method: &str) -> PyResult<(core::Metric, core
     ))
 }
 
-fn system(
+pub(crate) fn system(
     unisense: &PyReadonlyArray2<'_, f64>,
     bisense: &PyReadonlyArray2<'_, f64>,
 ) -> PyResult<core::WrenchSystem> {
@@ -363,5 +365,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     screw::register(m)?;
     planar::register(m)?;
     objects::register(m)?;
+    control::register(m)?;
     Ok(())
 }

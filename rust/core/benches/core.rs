@@ -1,5 +1,7 @@
-//! Criterion benches of the core: closure and the reference metrics on friction-cone grasps.
+//! Criterion benches of the core: closure, the reference metrics and force targets on
+//! friction-cone grasps.
 use criterion::{criterion_group, criterion_main, Criterion};
+use graspcore_core::control::ForceTargets;
 use graspcore_core::{closure, quality, Method, Metric, Request};
 use std::hint::black_box;
 
@@ -35,6 +37,14 @@ fn benches(c: &mut Criterion) {
             .unwrap()
         })
     });
+    for m in [10, 100, 1000] {
+        // O(d²) in the number of wrenches: flat in m.
+        let ft = ForceTargets::new(&sphere_grasp(m, 8)).expect("closure grasp");
+        let w = [0.3, -0.2, 0.9, 0.05, 0.1, -0.4];
+        c.bench_function(&format!("force targets coefficients {m}x8"), |b| {
+            b.iter(|| ft.coefficients(black_box(&w)).unwrap())
+        });
+    }
     c.bench_function("sigma_min 4x8", |b| {
         b.iter(|| quality(black_box(&g48), &Request::new(Metric::SigmaMin)).unwrap())
     });

@@ -1,30 +1,199 @@
 //! Force distributions (paper, section 2.1 with the norms of 2.3): finger forces `f` with
-//! `grip · f = w` and unisense entries `>= 0`, chosen to minimise the largest finger force
-//! (the χ_max norm `max_i |f_i|`).
+//! `grip · f = w` and unisense entries `>= 0`, for a force-closure grasp.
+//!
+//! # Force targets, updated in O(1) ([`ForceTargets`], paper 2.1)
+//!
+//! A linear basis Ŵ = W ∪ W' of R^d made of columns of the grip matrix (bisense columns W
+//! first, then unisense W'; chosen once by pivoted Gram–Schmidt, O(n d²)), factored once (its
+//! d × d inverse), and a strictly positive internal force f_h (`grip · f_h = 0`, unisense
+//! entries > 0) from the closure LP ([`crate::closure`]). For a wrench w, `f_p` has the
+//! coordinates of w in Ŵ at the basis positions and zeros elsewhere, and
+//!
+//! ```text
+//! f = f_p + λ f_h,   λ = max(0, max_{j ∈ W'} -f_p[j] / f_h[j]),
+//! ```
+//!
+//! the smallest λ >= 0 making every unisense entry non-negative (only the d basis entries of
+//! `f_p` can be negative, so λ costs O(d)). [`ForceTargets::coefficients`] therefore costs a
+//! fixed d × d product and a scan of the d basis entries, independent of n;
+//! [`ForceTargets::solve`] adds O(n) to write f out.
+//!
+//! # Least total force ([`min_sum_forces`], paper 2.3 and 7.2)
+//!
+//! The distribution of least total magnitude `Σ|f_i|` (the χ_con norm) by one ray-shooting LP
+//! ([`crate::ray`]): with G = conv(±bisense ∪ unisense), the largest λ with `λ w ∈ G` gives
+//! `min Σ|f| = 1/λ`, and the convex weights of the at most d support points, divided by λ, are
+//! the forces.
+//!
+//! # Least largest force ([`min_max_forces`], the χ_max norm `max_i |f_i|`)
 //!
 //! The program `min t : W f = w, |f_i| <= t (bisense), 0 <= f_i <= t (unisense)` has `n + 1`
 //! variables; its optimum is `t* = 1/λ*` with λ* the largest λ such that `λ w` lies in the
 //! χ_max zonotope (the dual is `max { y·w : h_Z(y) <= 1 }`). It is solved by the dual simplex of
 //! [`crate::lp`], which works in any dimension, with the equalities as pairs of inequalities;
 //! the result is checked (`|W f - w|` and signs) before it is returned.
+//!
+//! Sign convention: `w` is the wrench the fingers must *apply*; to balance an external wrench
+//! `w_ext` (gravity, a task load), pass `w = -w_ext`.
 
+use crate::closure::closure;
 use crate::error::{invalid, Error, Result};
-use crate::linalg::{norm, rows};
+use crate::linalg::{dot, inverse, norm, pivoted_rows, rows};
 use crate::lp::{maximize, LpOutcome};
+use crate::ray::ray_shoot;
 use crate::wrench::WrenchSystem;
 
 const CONTROL_SEED: u64 = 0x6d61_7866;
+
+/// Residual (relative to the largest wrench) below which a grip-matrix column counts as
+/// dependent on the basis columns already chosen.
+const BASIS_RANK: f64 = 1e-9;
+
+/// Force targets of a force-closure wrench system (paper 2.1): a factored basis of grip-matrix
+/// columns and a strictly positive internal force, so that each new wrench costs O(d²)
+/// independently of the number of wrenches (see the module documentation).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ForceTargets {
+    dim: usize,
+    /// Grip-matrix columns of the basis Ŵ, bisense first.
+    basis: Vec<usize>,
+    /// The inverse of the basis matrix `grip[:, basis]`, row-major `d x d`.
+    inverse: Vec<f64>,
+    /// f_h, normalised to max |entry| = 1.
+    internal: Vec<f64>,
+    /// `(position in the basis, f_h entry)` of each unisense basis column.
+    unisense_at: Vec<(usize, f64)>,
+}
+
+impl ForceTargets {
+    /// Chooses and factors the basis (O(n d²)) and takes f_h from the closure LP. Errors name
+    /// `ws` when the system is not force closure or does not span R^d.
+    pub fn new(ws: &WrenchSystem) -> Result<Self> {
+        let c = closure(ws);
+        let fh = match c.internal_force {
+            Some(f) if c.closed => f,
+            _ => {
+                return Err(invalid(
+                    "ws",
+                    "not a force-closure grasp, so no internal force with positive unisense \
+                     entries exists and some wrenches cannot be generated",
+                ))
+            }
+        };
+        let not_spanning = || invalid("ws", "the wrenches do not span the wrench space");
+        let d = ws.dim();
+        let k = ws.n_bisense();
+        let basis = pivoted_rows(&ws.all_rows(), d, &[0..k, k..ws.len()], BASIS_RANK);
+        if basis.len() < d {
+            return Err(not_spanning());
+        }
+        // The unit-scale basis matrix grip[:, basis] / scale, inverted, then rescaled.
+        let scale = ws.scale();
+        let mut unit = vec![0.0; d * d];
+        for (col, &j) in basis.iter().enumerate() {
+            for (r, x) in ws.wrench(j).iter().enumerate() {
+                unit[r * d + col] = x / scale;
+            }
+        }
+        let mut inv = inverse(&unit, d).ok_or_else(not_spanning)?;
+        inv.iter_mut().for_each(|x| *x /= scale);
+        let top = fh.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let internal: Vec<f64> = if top > 0.0 {
+            fh.iter().map(|x| x / top).collect()
+        } else {
+            fh // only bisense wrenches: f_h = 0 and λ is always 0
+        };
+        let unisense_at = basis
+            .iter()
+            .enumerate()
+            .filter(|&(_, &j)| j >= k)
+            .map(|(p, &j)| (p, internal[j]))
+            .collect();
+        Ok(Self {
+            dim: d,
+            basis,
+            inverse: inv,
+            internal,
+            unisense_at,
+        })
+    }
+
+    /// The wrench dimension d.
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+
+    /// The grip-matrix columns of the basis Ŵ (bisense first).
+    pub fn basis(&self) -> &[usize] {
+        &self.basis
+    }
+
+    /// The internal force f_h (`grip · f_h = 0`, unisense entries > 0, max |entry| = 1), in
+    /// grip-matrix order.
+    pub fn internal_force(&self) -> &[f64] {
+        &self.internal
+    }
+
+    /// `(f_p at the basis, λ)` with `f = f_p + λ f_h`: one d × d product and a scan of the d
+    /// basis entries, O(d²) independently of n. Errors name `w` unless it is a finite wrench
+    /// of length d.
+    pub fn coefficients(&self, w: &[f64]) -> Result<(Vec<f64>, f64)> {
+        check_wrench(w, self.dim)?;
+        let cp: Vec<f64> = rows(&self.inverse, self.dim).map(|r| dot(r, w)).collect();
+        let lambda = self
+            .unisense_at
+            .iter()
+            .map(|&(p, h)| -cp[p] / h)
+            .fold(0.0, f64::max);
+        Ok((cp, lambda))
+    }
+
+    /// Forces `f` (grip-matrix order, bisense first) with `grip · f = w` and every unisense
+    /// entry `>= 0`: [`Self::coefficients`] and O(n) to write f out.
+    pub fn solve(&self, w: &[f64]) -> Result<Vec<f64>> {
+        let (cp, lambda) = self.coefficients(w)?;
+        let mut f: Vec<f64> = self.internal.iter().map(|h| lambda * h).collect();
+        for (&j, c) in self.basis.iter().zip(&cp) {
+            f[j] += c;
+        }
+        // Entries driven to zero by λ may carry rounding of either sign.
+        for &(p, _) in &self.unisense_at {
+            let j = self.basis[p];
+            f[j] = f[j].max(0.0);
+        }
+        Ok(f)
+    }
+}
+
+/// Forces `f` (grip-matrix order, bisense first) generating `w` with the least total magnitude
+/// `Σ|f_i|` (at most d non-zero entries), by one ray-shooting LP on `±bisense ∪ unisense`. An
+/// error naming `w` when the grasp cannot generate it.
+pub fn min_sum_forces(ws: &WrenchSystem, w: &[f64]) -> Result<Vec<f64>> {
+    let d = ws.dim();
+    check_wrench(w, d)?;
+    let k = ws.n_bisense();
+    let mut f = vec![0.0; ws.len()];
+    if w.iter().all(|&x| x == 0.0) {
+        return Ok(f);
+    }
+    // Points +b_0, -b_0, +b_1, -b_1, ..., then the unisense wrenches.
+    let (points, origin) = ws.hull_points();
+    let hit = ray_shoot(&points, d, w)?
+        .filter(|h| h.lambda > 0.0 && h.lambda.is_finite())
+        .ok_or_else(|| invalid("w", "cannot be generated by this grasp"))?;
+    for (&i, &a) in hit.support.iter().zip(&hit.weights) {
+        let sign = if i < 2 * k && i % 2 == 1 { -1.0 } else { 1.0 };
+        f[origin[i]] += sign * a / hit.lambda;
+    }
+    check(ws, w, &f, k, "least-sum")?;
+    Ok(f)
+}
 
 /// Forces `f` (grip-matrix order, bisense first) generating `w` with the least largest
 /// magnitude, and that magnitude. An error when the grasp cannot generate `w`.
 pub fn min_max_forces(ws: &WrenchSystem, w: &[f64]) -> Result<(Vec<f64>, f64)> {
     let d = ws.dim();
-    if w.len() != d || w.iter().any(|x| !x.is_finite()) {
-        return Err(invalid(
-            "w",
-            format!("must be a finite wrench of length {d}"),
-        ));
-    }
+    check_wrench(w, d)?;
     let k = ws.n_bisense();
     let n = ws.n_unisense();
     let total = k + n;
@@ -70,7 +239,7 @@ pub fn min_max_forces(ws: &WrenchSystem, w: &[f64]) -> Result<(Vec<f64>, f64)> {
                 let factor = wn / scale;
                 let mut f: Vec<f64> = x[..total].iter().map(|v| v * factor).collect();
                 let t = x[total] * factor;
-                check(ws, w, &f, k)?;
+                check(ws, w, &f, k, "least-max")?;
                 // Within the checked tolerance; make the sign constraint exact.
                 f[k..].iter_mut().for_each(|v| *v = v.max(0.0));
                 return Ok((f, t));
@@ -86,8 +255,20 @@ pub fn min_max_forces(ws: &WrenchSystem, w: &[f64]) -> Result<(Vec<f64>, f64)> {
     }
 }
 
-/// `grip · f = w` within 1e-8 relative, unisense entries `>= 0`.
-fn check(ws: &WrenchSystem, w: &[f64], f: &[f64], k: usize) -> Result<()> {
+/// `w` is a finite wrench of length `d`.
+fn check_wrench(w: &[f64], d: usize) -> Result<()> {
+    if w.len() != d || w.iter().any(|x| !x.is_finite()) {
+        return Err(invalid(
+            "w",
+            format!("must be a finite wrench of length {d}"),
+        ));
+    }
+    Ok(())
+}
+
+/// `grip · f = w` within 1e-8 relative, unisense entries `>= 0`; `what` names the
+/// distribution in the error.
+fn check(ws: &WrenchSystem, w: &[f64], f: &[f64], k: usize, what: &str) -> Result<()> {
     let d = ws.dim();
     let mut r: Vec<f64> = w.iter().map(|x| -x).collect();
     for (i, fi) in f.iter().enumerate() {
@@ -98,9 +279,218 @@ fn check(ws: &WrenchSystem, w: &[f64], f: &[f64], k: usize) -> Result<()> {
     let fmax = f.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let tol = 1e-8 * (norm(w) + fmax * ws.scale() * (d as f64).sqrt());
     if norm(&r) > tol || f[k..].iter().any(|&x| x < -tol) {
-        return Err(Error::Numerical(
-            "the least-max force distribution did not verify".into(),
-        ));
+        return Err(Error::Numerical(format!(
+            "the {what} force distribution did not verify"
+        )));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::{contact_wrenches, ContactModel};
+    use crate::lp::SplitMix;
+    use proptest::prelude::*;
+
+    fn gaussian(rng: &mut SplitMix) -> f64 {
+        let u1 = rng.unit().max(f64::MIN_POSITIVE);
+        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * rng.unit()).cos()
+    }
+
+    /// A random closure system in R^d: `m >= d` Gaussian unisense wrenches, their negated sum
+    /// (so `Σ u_i = 0` with full rank: closure), and `k` Gaussian bisense wrenches, all scaled
+    /// by `scale`.
+    fn random_closure(seed: u64, d: usize, m: usize, k: usize, scale: f64) -> WrenchSystem {
+        let mut rng = SplitMix::new(seed);
+        let mut uni: Vec<f64> = (0..m * d).map(|_| gaussian(&mut rng) * scale).collect();
+        let sum: Vec<f64> = (0..d)
+            .map(|j| -rows(&uni, d).map(|r| r[j]).sum::<f64>())
+            .collect();
+        uni.extend(sum);
+        let bi: Vec<f64> = (0..k * d).map(|_| gaussian(&mut rng) * scale).collect();
+        WrenchSystem::new(d, bi, uni).unwrap()
+    }
+
+    /// Friction contacts at random points of the unit sphere, inward normals.
+    fn sphere_grasp(seed: u64, m: usize) -> WrenchSystem {
+        let mut rng = SplitMix::new(seed);
+        let mut pts = Vec::new();
+        for _ in 0..m {
+            let p: Vec<f64> = (0..3).map(|_| gaussian(&mut rng)).collect();
+            let n = norm(&p);
+            pts.extend(p.iter().map(|x| x / n));
+        }
+        let nrm: Vec<f64> = pts.iter().map(|x| -x).collect();
+        let model = ContactModel::Friction { mu: 0.5, edges: 6 };
+        contact_wrenches(&pts, &nrm, 3, model, &[0.0; 3], 1.0)
+            .unwrap()
+            .system
+    }
+
+    fn residual(ws: &WrenchSystem, f: &[f64], w: &[f64]) -> f64 {
+        let mut r: Vec<f64> = w.iter().map(|x| -x).collect();
+        for (i, fi) in f.iter().enumerate() {
+            r.iter_mut()
+                .zip(ws.wrench(i))
+                .for_each(|(a, b)| *a += fi * b);
+        }
+        norm(&r)
+    }
+
+    fn random_wrench(rng: &mut SplitMix, d: usize) -> Vec<f64> {
+        let mag = 10f64.powf(6.0 * rng.unit() - 3.0);
+        (0..d).map(|_| gaussian(rng) * mag).collect()
+    }
+
+    /// grip · f = w, unisense f >= 0, and f = f_p + λ f_h from the coefficients.
+    fn check_targets(ws: &WrenchSystem, seed: u64) {
+        let ft = ForceTargets::new(ws).unwrap();
+        let (d, k) = (ws.dim(), ws.n_bisense());
+        assert_eq!(ft.basis().len(), d);
+        let fh = ft.internal_force();
+        assert!(residual(ws, fh, &vec![0.0; d]) < 1e-9 * ws.scale());
+        assert!(fh[k..].iter().all(|&x| x > 0.0));
+        assert!((fh.iter().fold(0.0f64, |m, x| m.max(x.abs())) - 1.0).abs() < 1e-15);
+        let mut rng = SplitMix::new(seed);
+        for _ in 0..20 {
+            let w = random_wrench(&mut rng, d);
+            let f = ft.solve(&w).unwrap();
+            let fmax = f.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let tol = 1e-9 * (norm(&w) + fmax * ws.scale());
+            assert!(
+                residual(ws, &f, &w) <= tol,
+                "residual {}",
+                residual(ws, &f, &w)
+            );
+            assert!(f[k..].iter().all(|&x| x >= 0.0));
+            let (cp, lambda) = ft.coefficients(&w).unwrap();
+            assert!(lambda >= 0.0 && cp.len() == d);
+            let mut g: Vec<f64> = fh.iter().map(|h| lambda * h).collect();
+            ft.basis().iter().zip(&cp).for_each(|(&j, c)| g[j] += c);
+            for (a, b) in g.iter().zip(&f) {
+                assert!((a - b).abs() <= tol);
+            }
+        }
+        assert!(ft.solve(&vec![0.0; d]).unwrap().iter().all(|&x| x == 0.0));
+    }
+
+    /// min Σ α over the basic solutions α = X_S⁻¹ w >= 0 of `Σ α x = w` on d-subsets S of the
+    /// points: the vertex enumeration of the least-sum LP.
+    fn least_sum_by_vertices(points: &[f64], d: usize, w: &[f64]) -> Option<f64> {
+        let m = points.len() / d;
+        let mut best: Option<f64> = None;
+        let mut idx: Vec<usize> = (0..d).collect();
+        loop {
+            let mut a = vec![0.0; d * d];
+            for (c, &i) in idx.iter().enumerate() {
+                for r in 0..d {
+                    a[r * d + c] = points[i * d + r];
+                }
+            }
+            if let Some(inv) = inverse(&a, d) {
+                let alpha: Vec<f64> = rows(&inv, d).map(|r| dot(r, w)).collect();
+                if alpha.iter().all(|&x| x >= -1e-12) {
+                    let s: f64 = alpha.iter().sum();
+                    best = Some(best.map_or(s, |b: f64| b.min(s)));
+                }
+            }
+            let mut i = d;
+            loop {
+                if i == 0 {
+                    return best;
+                }
+                i -= 1;
+                if idx[i] < m - d + i {
+                    idx[i] += 1;
+                    for j in i + 1..d {
+                        idx[j] = idx[j - 1] + 1;
+                    }
+                    break;
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn force_targets_on_sphere_grasps_and_mixed_systems() {
+        let mut closed = 0;
+        for seed in 0..12u64 {
+            let ws = sphere_grasp(seed, 4 + (seed as usize % 3));
+            if closure(&ws).closed {
+                check_targets(&ws, seed);
+                closed += 1;
+            } else {
+                let err = ForceTargets::new(&ws).unwrap_err();
+                assert!(matches!(err, Error::InvalidInput { name: "ws", .. }));
+            }
+        }
+        assert!(closed >= 4, "only {closed} closure grasps");
+        check_targets(&random_closure(1, 6, 6, 2, 1e3), 1);
+        check_targets(&random_closure(2, 3, 4, 1, 1e-4), 2);
+    }
+
+    #[test]
+    fn force_targets_errors() {
+        let open = WrenchSystem::unisense_only(3, crate::linalg::identity(3)).unwrap();
+        let err = ForceTargets::new(&open).unwrap_err();
+        assert!(matches!(err, Error::InvalidInput { name: "ws", .. }));
+        let ws = random_closure(3, 3, 3, 0, 1.0);
+        let ft = ForceTargets::new(&ws).unwrap();
+        for bad in [vec![0.0; 2], vec![f64::NAN, 0.0, 0.0]] {
+            for err in [
+                ft.solve(&bad).unwrap_err(),
+                ft.coefficients(&bad).unwrap_err(),
+                min_sum_forces(&ws, &bad).unwrap_err(),
+            ] {
+                assert!(matches!(err, Error::InvalidInput { name: "w", .. }));
+            }
+        }
+        assert_eq!(min_sum_forces(&ws, &[0.0; 3]).unwrap(), vec![0.0; 4]);
+        // A half-space system cannot generate -e_0.
+        let half = WrenchSystem::unisense_only(2, vec![1.0, 0.0, 1.0, 1.0, 1.0, -1.0]).unwrap();
+        let err = min_sum_forces(&half, &[-1.0, 0.0]).unwrap_err();
+        assert!(matches!(err, Error::InvalidInput { name: "w", .. }));
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+
+        #[test]
+        fn targets_generate_w_with_nonnegative_unisense(
+            seed in any::<u64>(),
+            d in 2usize..=6,
+            extra in 0usize..8,
+            k in 0usize..3,
+            log_scale in -3.0f64..3.0,
+        ) {
+            let ws = random_closure(seed, d, d + extra, k, 10f64.powf(log_scale));
+            check_targets(&ws, seed ^ 1);
+        }
+
+        #[test]
+        fn least_sum_matches_vertex_enumeration(
+            seed in any::<u64>(),
+            extra in 0usize..4,
+            k in 0usize..2,
+        ) {
+            let d = 3;
+            let ws = random_closure(seed, d, d + extra, k, 1.0);
+            let mut rng = SplitMix::new(seed ^ 2);
+            let w = random_wrench(&mut rng, d);
+            let f = min_sum_forces(&ws, &w).unwrap();
+            let total: f64 = f.iter().map(|x| x.abs()).sum();
+            prop_assert!(residual(&ws, &f, &w) <= 1e-9 * (norm(&w) + total * ws.scale()));
+            prop_assert!(f[k..].iter().all(|&x| x >= 0.0));
+            // 1/λ of the ray through conv(±bisense ∪ unisense) and the vertex enumeration.
+            let (points, _) = ws.hull_points();
+            let hit = ray_shoot(&points, d, &w).unwrap().unwrap();
+            prop_assert!((total - 1.0 / hit.lambda).abs() <= 1e-9 * total);
+            let best = least_sum_by_vertices(&points, d, &w).unwrap();
+            prop_assert!((total - best).abs() <= 1e-7 * best, "{} vs {}", total, best);
+            // No more than the force targets' distribution.
+            let g = ForceTargets::new(&ws).unwrap().solve(&w).unwrap();
+            prop_assert!(total <= g.iter().map(|x| x.abs()).sum::<f64>() * (1.0 + 1e-9));
+        }
+    }
 }

@@ -1,5 +1,6 @@
 //! Small dense linear algebra shared by the algorithms: dot products, rank and orthonormal
-//! bases of spans and their complements, and hyperplanes through d points.
+//! bases of spans and their complements, hyperplanes through d points, pivoted choices of
+//! independent rows and small inverses.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -207,6 +208,60 @@ pub fn least_squares(a: &[f64], rows_n: usize, cols: usize, b: &[f64]) -> Vec<f6
     }
 }
 
+/// The inverse of a row-major `n x n` matrix by LU with partial pivoting, or `None` when it
+/// is singular or the inverse is not finite.
+pub fn inverse(a: &[f64], n: usize) -> Option<Vec<f64>> {
+    if n == 0 || a.len() != n * n {
+        return None;
+    }
+    let inv = DMatrix::from_row_slice(n, n, a).lu().try_inverse()?;
+    let out: Vec<f64> = inv.transpose().iter().copied().collect();
+    out.iter().all(|x| x.is_finite()).then_some(out)
+}
+
+/// At most `dim` indices of rows of `data` (row-major `(len / dim, dim)`) that are linearly
+/// independent, chosen by Gram–Schmidt with pivoting: the groups (ranges of row indices) are
+/// taken in order, and within a group each step takes the row with the largest residual after
+/// projecting out the rows already chosen, until the residuals fall to `rel_tol` times the
+/// largest row norm. O(len · dim) per step, so O(len · dim²) in all.
+pub fn pivoted_rows(
+    data: &[f64],
+    dim: usize,
+    groups: &[std::ops::Range<usize>],
+    rel_tol: f64,
+) -> Vec<usize> {
+    let scale = crate::tol::scale(data, dim);
+    let mut chosen = Vec::with_capacity(dim);
+    if scale == 0.0 {
+        return chosen;
+    }
+    // Unit-scale residuals, so that the cut-off is absolute.
+    let mut res: Vec<f64> = data.iter().map(|x| x / scale).collect();
+    for group in groups {
+        while chosen.len() < dim {
+            // The first of equally long residuals wins (symmetric friction cones tie).
+            let (j, rn) = group
+                .clone()
+                .filter(|j| !chosen.contains(j))
+                .map(|j| (j, norm(&res[j * dim..(j + 1) * dim])))
+                .fold(
+                    (usize::MAX, 0.0),
+                    |best, c| if c.1 > best.1 { c } else { best },
+                );
+            if j == usize::MAX || rn <= rel_tol {
+                break;
+            }
+            let q: Vec<f64> = res[j * dim..(j + 1) * dim].iter().map(|x| x / rn).collect();
+            for r in res.chunks_exact_mut(dim) {
+                let c = dot(&q, r);
+                r.iter_mut().zip(&q).for_each(|(x, qi)| *x -= c * qi);
+            }
+            chosen.push(j);
+        }
+    }
+    chosen
+}
+
 /// Singular values of a row-major `rows x cols` matrix, largest first.
 pub fn singular_values(a: &[f64], rows_n: usize, cols: usize) -> Vec<f64> {
     if rows_n == 0 || cols == 0 {
@@ -265,6 +320,26 @@ mod tests {
         ];
         let refs: Vec<&[f64]> = p.iter().map(|v| v.as_slice()).collect();
         assert!(hyperplane_normal(&refs, 3, 3.0).is_none());
+    }
+
+    #[test]
+    fn pivoted_rows_take_groups_in_order_and_skip_dependent_rows() {
+        // Rows: e0, 2 e0 (dependent), e1 | 5 e2, e0 + e1 + e2.
+        let data = [
+            1.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 5.0, 1.0, 1.0, 1.0,
+        ];
+        let chosen = pivoted_rows(&data, 3, &[0..3, 3..5], 1e-9);
+        assert_eq!(chosen, vec![1, 2, 3]);
+        // An empty second group changes nothing.
+        assert_eq!(pivoted_rows(&data, 3, &[0..2, 2..2], 1e-9), vec![1]);
+    }
+
+    #[test]
+    fn inverse_of_a_small_matrix() {
+        let a = [2.0, 1.0, 0.0, 1.0];
+        let inv = inverse(&a, 2).unwrap();
+        assert_eq!(inv, vec![0.5, -0.5, 0.0, 1.0]);
+        assert!(inverse(&[1.0, 2.0, 2.0, 4.0], 2).is_none());
     }
 
     #[test]
