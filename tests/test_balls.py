@@ -69,3 +69,40 @@ def test_ball_rejects_bad_shapes():
         gc.quality(gc.WrenchSystem(np.eye(4)), "l1", ball="force")
     planar = gc.quality(ws, "l1", ball="force")  # d = 3: (fx, fy) section
     assert planar.value == pytest.approx(1 / np.sqrt(2), rel=1e-12)
+
+
+def norm_ball_radius(points: np.ndarray, dual: int | float) -> float:
+    """Independent: largest r with r·B_p inside conv(points) from Qhull's facets, where
+    h_B(n) = |n|_dual (``dual=1`` for the cube, ``np.inf`` for the cross-polytope)."""
+    eq = ConvexHull(points).equations
+    return float(np.min(-eq[:, -1] / np.linalg.norm(eq[:, :-1], ord=dual, axis=1)))
+
+
+def test_box_and_cross_balls_equal_qhull(rng):
+    from test_engine import minkowski_vertices
+
+    seen = 0
+    for _ in range(40):
+        ws = sphere_grasp(rng, 4, int(rng.integers(3, 5)))
+        if not gc.closure(ws).closed:
+            assert gc.quality(ws, "l1", ball="box").value == 0.0
+            continue
+        seen += 1
+        for ball, dual in (("box", 1), ("cross", np.inf)):
+            q = gc.quality(ws, "l1", ball=ball)
+            assert q.value == pytest.approx(norm_ball_radius(ws.unisense, dual), rel=1e-9)
+            h = gc.quality(ws, "hybrid", ball=ball)
+            ref = norm_ball_radius(minkowski_vertices(ws, ws.contact), dual)
+            assert h.value == pytest.approx(ref, rel=1e-9)
+        # the cube r·[-1,1]^6 has its 64 vertices in G: ray shooting reaches past each
+        r_box = gc.quality(ws, "l1", ball="box").value
+        signs = np.array(np.meshgrid(*[[-1.0, 1.0]] * 6)).reshape(6, -1).T
+        lam = [gc.ray_shoot(ws.unisense, s)[0] for s in signs]
+        assert min(lam) == pytest.approx(r_box, rel=1e-9)
+        # B_1 ⊆ B_2 ⊆ B_∞ with the same r: r_cross >= r_l2 >= r_box
+        l2 = gc.quality(ws, "l1").value
+        r_cross = gc.quality(ws, "l1", ball="cross").value
+        assert r_cross >= l2 * (1 - 1e-12) and l2 >= r_box * (1 - 1e-12)
+    assert seen > 5
+    with pytest.raises(ValueError, match="ball"):
+        gc.quality(ws, "sigma_min", ball="box")

@@ -318,3 +318,28 @@ def test_batch_is_bit_identical_across_workers(rng):
     np.testing.assert_array_equal(
         h, [gc.quality(gc.WrenchSystem(x, contact=groups), "hybrid").value for x in arr]
     )
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_task_sets_for_every_metric(seed):
+    """conv(T) ⊕ r·B ⊆ G: the engine's task radius equals the smallest Qhull radius of G - t
+    (hybrid: the Minkowski-sum vertices; l1/linf also against the reference enumeration),
+    and l2's bracket holds it between those of the offsets."""
+    rng = np.random.default_rng(700 + seed)
+    for _ in range(12):
+        ws = sphere_grasp(rng, int(rng.integers(3, 5)), int(rng.integers(3, 5)))
+        g = hull_radius(hull_points(ws))
+        task = rng.normal(size=(int(rng.integers(2, 6)), ws.dim)) * 0.3 * g
+        verts = minkowski_vertices(ws, ws.contact)
+        q = gc.quality(ws, "hybrid", task=task)
+        ref = max(0.0, min(hull_radius(verts - t) for t in task))
+        assert q.value == pytest.approx(ref, rel=1e-9, abs=1e-12)
+        assert q.closed == gc.closure(ws).closed
+        for metric in ("l1", "linf"):
+            auto = gc.quality(ws, metric, task=task)
+            brute = gc.quality(ws, metric, task=task, method="brute")
+            assert auto.value == pytest.approx(brute.value, rel=1e-9, abs=1e-12)
+        l2 = gc.quality(ws, "l2", task=task)
+        each = [gc.quality(ws, "l2", offset=-t) for t in task]
+        assert l2.value == pytest.approx(min(e.value for e in each), rel=1e-12, abs=1e-15)
+        assert l2.bounds[0] <= l2.value <= l2.bounds[1] + 1e-15

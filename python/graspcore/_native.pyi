@@ -29,6 +29,7 @@ def quality(
     task: Array | None = None,
     groups: Sequence[int] | None = None,
     ball: Array | None = None,
+    norm: str = "l2",
 ) -> tuple[float, float, bool, Array, IntArray, tuple[float, float]]: ...
 def exact_cone_quality(
     points: Array,

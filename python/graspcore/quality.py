@@ -92,14 +92,18 @@ def quality(
     inputs only). ``groups``: for ``"hybrid"``, the group of every wrench (bisense first);
     default ``ws.contact``, the per-finger limit. ``offset``: a wrench ``w`` the grasp must
     also hold (for example gravity): the radius of the largest ball centred at ``-w`` inside G.
-    ``task``: ``(t, d)`` task wrenches: the largest ``r`` with ``task ⊕ r·Ball ⊆ G`` (several
-    task wrenches: ``l1``/``linf`` by the reference enumeration). With ``task``, ``signed`` is
-    the smallest facet margin (negative when the task leaves G) and ``closed`` still reports
-    force closure. ``"l2"`` is a smooth set: ``bounds`` bracket its radius to 1e-9 relative.
+    ``task``: ``(t, d)`` task wrenches: the largest ``r`` with ``conv(task) ⊕ r·Ball ⊆ G``, for
+    every support-function metric: r is the smallest of the offset radii of the task wrenches
+    (one expansion each). With ``task``, ``signed`` is negative when the task leaves G and
+    ``closed`` still reports force closure. ``"l2"`` is a smooth set: ``bounds`` bracket its
+    radius to 1e-9 relative.
     ``ball`` (2.4 (3)): measure the largest ``r·A·Ball`` instead of ``r·Ball``, with ``A`` a
-    symmetric positive semi-definite ``(d, d)`` matrix (an ellipsoid or a weighted norm), or
+    symmetric positive semi-definite ``(d, d)`` matrix (an ellipsoid or a weighted norm),
     ``"force"`` / ``"torque"``: the radius of the force-only or torque-only section (d = 6 or
-    3; singular shapes use the reference enumeration, ``l1``/``linf``).
+    3; singular shapes use the reference enumeration, ``l1``/``linf``), or a ball of another
+    norm: ``"box"`` (the largest cube ``r·[-1, 1]^d``, the L∞ ball: every wrench with all
+    components ``<= r`` in magnitude) or ``"cross"`` (the largest cross-polytope
+    ``r·conv{±e_i}``, the L1 ball), by the expansion for every support-function metric.
     """
     ws = _require_system(ws)
     metric = as_choice(metric, "metric", METRICS)
@@ -113,9 +117,10 @@ def quality(
         t = -as_vector(offset, "offset", length=d).reshape(1, d)
     elif task is not None:
         t = as_matrix(task, "task", cols=d, allow_empty=False)
-    a = _ball(ball, d)
+    norm = ball if isinstance(ball, str) and ball in ("box", "cross") else "l2"
+    a = None if norm != "l2" else _ball(ball, d)
     value, signed, closed, direction, support, bounds = _native.quality(
-        ws.unisense, ws.bisense, metric, method, t, g, a
+        ws.unisense, ws.bisense, metric, method, t, g, a, norm
     )
     return Quality(
         float(value),
@@ -136,8 +141,8 @@ def _ball(ball: Any, d: int) -> np.ndarray | None:
         split = {6: 3, 3: 2}.get(d)
         if ball not in ("force", "torque") or split is None:
             raise GraspError(
-                "ball: must be a (d, d) matrix, or 'force' / 'torque' for d = 6 or 3, "
-                f"got {ball!r} with d = {d}"
+                "ball: must be a (d, d) matrix, 'box', 'cross', or 'force' / 'torque' for "
+                f"d = 6 or 3, got {ball!r} with d = {d}"
             )
         diag = np.zeros(d)
         if ball == "force":

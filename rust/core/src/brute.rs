@@ -13,6 +13,7 @@
 use rayon::prelude::*;
 
 use crate::error::{Error, Result};
+use crate::expand::BallNorm;
 use crate::linalg::{dot, hyperplane_normal, orthogonal_normal, rows, span_split};
 use crate::support::{SupportSet, Zonotope};
 use crate::tol;
@@ -38,6 +39,8 @@ pub struct Target<'a> {
     pub task: Option<&'a [f64]>,
     /// `(d, d)` row-major, symmetric positive semi-definite.
     pub shape: Option<&'a [f64]>,
+    /// The ball B when there is no `shape`: the margin is divided by `h_B(normal)`.
+    pub ball: BallNorm,
 }
 
 impl Target<'_> {
@@ -45,7 +48,7 @@ impl Target<'_> {
     pub fn margin(&self, offset: f64, normal: &[f64]) -> f64 {
         let m = offset - task_support(self.task, normal);
         match self.shape {
-            None => m,
+            None => m / self.ball.support(normal),
             Some(a) => {
                 let an = crate::linalg::norm(
                     &rows(a, normal.len())
@@ -150,7 +153,14 @@ fn extend(idx: &mut Vec<usize>, rest: usize, n: usize, f: &mut dyn FnMut(&[usize
 /// Since G is the intersection of its facet half-spaces, `T ⊕ r·Ball ⊆ G` exactly when `r` is
 /// at most every facet's margin.
 pub fn min_offset_facet(points: &[f64], dim: usize, task: Option<&[f64]>) -> Result<Option<Facet>> {
-    min_offset_facet_for(points, dim, &Target { task, shape: None })
+    min_offset_facet_for(
+        points,
+        dim,
+        &Target {
+            task,
+            ..Default::default()
+        },
+    )
 }
 
 /// [`min_offset_facet`] with margins measured against a [`Target`].
@@ -205,7 +215,15 @@ pub fn min_zonotope_support(
     dim: usize,
     task: Option<&[f64]>,
 ) -> Result<Option<Facet>> {
-    min_zonotope_support_for(unisense, bisense, dim, &Target { task, shape: None })
+    min_zonotope_support_for(
+        unisense,
+        bisense,
+        dim,
+        &Target {
+            task,
+            ..Default::default()
+        },
+    )
 }
 
 /// [`min_zonotope_support`] with margins measured against a [`Target`].

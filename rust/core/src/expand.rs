@@ -49,6 +49,32 @@ use crate::support::PointHull;
 use crate::support::SupportSet;
 use crate::tol;
 
+/// The ball whose largest multiple inside G is sought (paper 2.4 (3), other norms): facets are
+/// ranked by `offset / h_B(normal)`, the largest r with `r·B` on the inner side of the facet.
+/// The inner polytope P ⊆ G has `r_B(P) <= r_B(G) <= h_G(u) / h_B(u)` for every queried u,
+/// so the expansion's bracket and its exactness argument hold for any such ball.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum BallNorm {
+    /// The Euclidean unit ball (`h_B(u) = |u| = 1` on unit normals): the residual radius.
+    #[default]
+    Euclidean,
+    /// The cube `[-1, 1]^d` (the L∞ ball): `h_B(u) = |u|_1`.
+    Box,
+    /// The cross-polytope `conv{±e_i}` (the L1 ball): `h_B(u) = |u|_∞`.
+    Cross,
+}
+
+impl BallNorm {
+    /// `h_B(u)` for a unit vector u.
+    pub fn support(self, u: &[f64]) -> f64 {
+        match self {
+            BallNorm::Euclidean => 1.0,
+            BallNorm::Box => u.iter().map(|x| x.abs()).sum(),
+            BallNorm::Cross => u.iter().fold(0.0, |m, x| m.max(x.abs())),
+        }
+    }
+}
+
 /// Stopping rules of the expansion.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ExpandOptions {
@@ -59,6 +85,8 @@ pub struct ExpandOptions {
     pub max_iterations: usize,
     /// The most facets the inner polytope may allocate (bounds memory).
     pub max_facets: usize,
+    /// The ball measured (the Euclidean one: the residual radius).
+    pub ball: BallNorm,
 }
 
 impl Default for ExpandOptions {
@@ -67,6 +95,7 @@ impl Default for ExpandOptions {
             tolerance: 1e-9,
             max_iterations: 100_000,
             max_facets: 2_000_000,
+            ball: BallNorm::Euclidean,
         }
     }
 }
@@ -156,11 +185,12 @@ fn expand<const D: usize>(
     mut oracle: Oracle,
 ) -> Result<Expansion> {
     let d = D;
-    let mut poly = match Polytope::<D>::new(&simplex, eps) {
+    let mut poly = match Polytope::<D>::new(&simplex, eps, opts.ball) {
         Some(p) => p,
         None => return Err(Error::Numerical("degenerate initial simplex".into())),
     };
-    let mut best = (f64::INFINITY, unit_axis(d, 0));
+    // (h(u) / h_B(u), u, h(u)) of the best queried normal.
+    let mut best = (f64::INFINITY, unit_axis(d, 0), f64::INFINITY);
     let mut point = vec![0.0; d];
     loop {
         let Some((lower, f)) = poly.pop() else {
@@ -168,14 +198,15 @@ fn expand<const D: usize>(
         };
         let normal = poly.normal(f).to_vec();
         let h = oracle.support(&normal, &mut point)?;
-        if h < best.0 {
-            best = (h, normal.clone());
-        }
-        let upper = best.0;
-        if upper < -eps {
+        if h < -eps {
             return outside(set, oracle.calls);
         }
-        let final_facet = h <= lower + eps;
+        let ratio = h / opts.ball.support(&normal);
+        if ratio < best.0 {
+            best = (ratio, normal.clone(), h);
+        }
+        let upper = best.0;
+        let final_facet = h <= poly.offset(f) + eps;
         let converged = lower > 0.0 && upper - lower <= opts.tolerance * upper;
         let capped = oracle.calls >= opts.max_iterations || poly.n_facets() >= opts.max_facets;
         let stuck = !(final_facet || converged || capped) && {
@@ -192,7 +223,7 @@ fn expand<const D: usize>(
                 lower: lower.max(0.0).min(upper),
                 upper,
                 signed: upper,
-                support_points: poly.points_on(&best.1, upper),
+                support_points: poly.points_on(&best.1, best.2),
                 direction: best.1,
                 iterations: oracle.calls,
                 exact,
@@ -245,7 +276,7 @@ fn full_hull<const D: usize>(
     eps: f64,
     max_facets: usize,
 ) -> Result<Vec<Vec<usize>>> {
-    let mut poly = Polytope::<D>::new(&simplex, eps)
+    let mut poly = Polytope::<D>::new(&simplex, eps, BallNorm::Euclidean)
         .ok_or_else(|| Error::Numerical("degenerate initial simplex".into()))?;
     while let Some((offset, f)) = poly.pop() {
         let normal = *poly.normal(f);
@@ -477,6 +508,8 @@ fn dot_d<const D: usize>(a: &[f64; D], b: &[f64; D]) -> f64 {
 /// vertices `verts[f]`; `nbrs[f][s]` is the facet across the ridge opposite vertex slot `s`.
 struct Polytope<const D: usize> {
     eps: f64,
+    /// Facets are queued by `offset / ball.support(normal)`.
+    ball: BallNorm,
     /// An interior point (the initial simplex's centroid) that orients every facet.
     center: [f64; D],
     pts: Vec<[f64; D]>,
@@ -501,7 +534,7 @@ struct Polytope<const D: usize> {
 
 impl<const D: usize> Polytope<D> {
     /// The simplex on D + 1 points (row-major); `None` if a facet is degenerate.
-    fn new(simplex: &[f64], eps: f64) -> Option<Self> {
+    fn new(simplex: &[f64], eps: f64, ball: BallNorm) -> Option<Self> {
         let mut pts = Vec::with_capacity(64);
         let mut center = [0.0; D];
         for p in simplex.chunks_exact(D) {
@@ -515,6 +548,7 @@ impl<const D: usize> Polytope<D> {
         let cap = 64 * D;
         let mut poly = Polytope {
             eps,
+            ball,
             center,
             pts,
             verts: Vec::with_capacity(cap),
@@ -565,9 +599,23 @@ impl<const D: usize> Polytope<D> {
 
     fn push(&mut self, f: u32) {
         self.heap.push(Entry {
-            offset: self.offsets[f as usize],
+            offset: self.key(f),
             id: f,
         });
+    }
+
+    /// The facet's queue key: the largest r with `r·B` beneath it.
+    #[inline]
+    fn key(&self, f: u32) -> f64 {
+        let f = f as usize;
+        match self.ball {
+            BallNorm::Euclidean => self.offsets[f],
+            ball => self.offsets[f] / ball.support(&self.normals[f]),
+        }
+    }
+
+    fn offset(&self, f: u32) -> f64 {
+        self.offsets[f as usize]
     }
 
     /// The alive facet of smallest offset, removed from the queue.
@@ -876,7 +924,7 @@ impl<const D: usize> Polytope<D> {
                 self.alive[f as usize] = false;
             }
             for &(id, _, _) in &created {
-                if self.offsets[id as usize] <= upper + self.eps {
+                if self.key(id) <= upper + self.eps {
                     self.push(id);
                 }
             }

@@ -16,14 +16,11 @@
 //! negative number; the zonotope always holds the origin (zero forces are feasible), so its
 //! signed value of a non-closure grasp is 0.
 
-use crate::brute::{
-    min_offset_facet, min_offset_facet_for, min_zonotope_support, min_zonotope_support_for,
-    task_support, Target,
-};
+use crate::brute::{min_offset_facet_for, min_zonotope_support_for, task_support, Target};
 use crate::closure::closure;
 use crate::distance::nearest_point;
 use crate::error::{invalid, Result};
-use crate::expand::{self, ExpandOptions};
+use crate::expand::{self, BallNorm, ExpandOptions};
 use crate::linalg::{dot, rows, span_split};
 pub use crate::null::null_metric;
 use crate::support::{PointHull, SupportSet, Zonotope};
@@ -117,6 +114,9 @@ pub struct Request<'a> {
     /// `r·Ball` (paper 2.4 (3): ellipsoids, weighted norms, and with a projector A the
     /// force-only or torque-only subspace radius).
     pub shape: Option<&'a [f64]>,
+    /// The ball measured when there is no `shape` (paper 2.4 (3), other norms): the Euclidean
+    /// ball (the residual radius), the cube `[-1, 1]^d` or the cross-polytope `conv{±e_i}`.
+    pub ball: BallNorm,
 }
 
 impl Request<'static> {
@@ -128,6 +128,7 @@ impl Request<'static> {
             task: None,
             groups: None,
             shape: None,
+            ball: BallNorm::Euclidean,
         }
     }
 }
@@ -147,6 +148,9 @@ impl<'a> Request<'a> {
             groups: Some(groups),
             ..self
         }
+    }
+    pub fn ball(self, ball: BallNorm) -> Request<'a> {
+        Request { ball, ..self }
     }
     pub fn shape(self, shape: &'a [f64]) -> Request<'a> {
         Request {
@@ -307,6 +311,7 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
     let target = Target {
         task: req.task,
         shape: Some(a),
+        ..Default::default()
     };
     let mut q = match req.metric {
         Metric::L1 => {
@@ -359,6 +364,16 @@ fn quality_at_scale(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
     let d = ws.dim();
     let single_task = req.task.filter(|t| t.len() == d);
     let many_task = req.task.is_some() && single_task.is_none();
+    let target = Target {
+        task: req.task,
+        ball: req.ball,
+        ..Default::default()
+    };
+    let engine = Engine {
+        metric: req.metric,
+        groups: req.groups,
+        ball: req.ball,
+    };
     let mut q = match (req.metric, req.method) {
         (Metric::SigmaMin | Metric::Null, _) if req.task.is_some() => {
             return Err(invalid(
@@ -366,25 +381,24 @@ fn quality_at_scale(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
                 format!("is not defined for metric '{}'", req.metric.name()),
             ))
         }
+        (Metric::SigmaMin | Metric::Null, _) if req.ball != BallNorm::Euclidean => {
+            return Err(invalid(
+                "ball",
+                format!("is not defined for metric '{}'", req.metric.name()),
+            ))
+        }
         (Metric::SigmaMin, _) => sigma_min(ws),
         (Metric::Null, _) => null_metric(ws)?,
-        (Metric::L1, Method::Brute) => l1_brute(ws, req.task)?,
-        (Metric::Linf, Method::Brute) => linf_brute(ws, req.task)?,
+        (Metric::L1, Method::Brute) => l1_brute(ws, &target)?,
+        (Metric::Linf, Method::Brute) => linf_brute(ws, &target)?,
         (Metric::Hybrid | Metric::L2, Method::Brute) => {
             return Err(invalid(
                 "method",
                 "'brute' (the reference enumeration) exists for 'l1' and 'linf' only",
             ))
         }
-        (Metric::L1, Method::Auto) if many_task => l1_brute(ws, req.task)?,
-        (Metric::Linf, Method::Auto) if many_task => linf_brute(ws, req.task)?,
-        (_, Method::Auto | Method::Expand) if many_task => {
-            return Err(invalid(
-                "task",
-                "a task of several wrenches needs method 'brute' with 'l1' or 'linf'",
-            ))
-        }
-        (metric, _) => by_expansion(ws, metric, req.groups, single_task)?,
+        _ if many_task => by_expansion_of_task(ws, &engine, req.task)?,
+        _ => by_expansion(ws, &engine, single_task)?,
     };
     if req.task.is_some() {
         q.closed = closure(ws).closed;
@@ -392,14 +406,17 @@ fn quality_at_scale(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
     Ok(q)
 }
 
+/// What the expansion measures: the metric's set, the hybrid groups, the ball.
+struct Engine<'a> {
+    metric: Metric,
+    groups: Option<&'a [usize]>,
+    ball: BallNorm,
+}
+
 /// l1, linf, hybrid or l2 by the expanding polytope on the metric's support function, shifted
 /// by `-task` when a single task wrench (an offset) is given.
-fn by_expansion(
-    ws: &WrenchSystem,
-    metric: Metric,
-    groups: Option<&[usize]>,
-    task: Option<&[f64]>,
-) -> Result<Quality> {
+fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) -> Result<Quality> {
+    let (metric, groups) = (engine.metric, engine.groups);
     let d = ws.dim();
     let (pts, origin) = ws.hull_points();
     let singletons: Vec<usize>;
@@ -447,7 +464,11 @@ fn by_expansion(
         }
         None => set,
     };
-    let e = expand::residual_radius(set, &ExpandOptions::default())?;
+    let opts = ExpandOptions {
+        ball: engine.ball,
+        ..ExpandOptions::default()
+    };
+    let e = expand::residual_radius(set, &opts)?;
     let direction = e.direction.clone();
     let scale = set.scale().max(f64::MIN_POSITIVE);
     let side = tol::SIDE * scale;
@@ -495,6 +516,31 @@ fn by_expansion(
         };
         Ok(Quality::exact(0.0, signed, direction, support))
     }
+}
+
+/// A task T of several wrenches (2.4 (4)): `r = min_u (h_G(u) - max_t u·t)`, and the two
+/// minima commute, so r is the smallest of the offset radii `min_u (h_G(u) - u·t)` over the
+/// task wrenches t — one expansion each, for every support-function metric. The weakest task
+/// wrench gives the direction and support; the bounds are the minima of the bounds.
+fn by_expansion_of_task(
+    ws: &WrenchSystem,
+    engine: &Engine<'_>,
+    task: Option<&[f64]>,
+) -> Result<Quality> {
+    let d = ws.dim();
+    let mut weakest: Option<Quality> = None;
+    let (mut lower, mut upper) = (f64::INFINITY, f64::INFINITY);
+    for t in rows(task.unwrap_or_default(), d) {
+        let q = by_expansion(ws, engine, Some(t))?;
+        lower = lower.min(q.bounds.0);
+        upper = upper.min(q.bounds.1);
+        if weakest.as_ref().is_none_or(|w| q.signed < w.signed) {
+            weakest = Some(q);
+        }
+    }
+    let mut q = weakest.ok_or_else(|| invalid("task", "must be a non-empty (t, d) array"))?;
+    q.bounds = (lower, upper);
+    Ok(q)
 }
 
 /// `max_i p_i·u` over the hull points, shifted by `shift·u` when given.
@@ -547,9 +593,9 @@ fn dedup_sorted(mut v: Vec<usize>) -> Vec<usize> {
 }
 
 /// χ_con by the hyperplane enumeration of 7.1 (1).
-pub fn l1_brute(ws: &WrenchSystem, task: Option<&[f64]>) -> Result<Quality> {
+pub fn l1_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
     let (pts, origin) = ws.hull_points();
-    residual_radius_brute(&pts, &origin, ws.dim(), task)
+    residual_radius_brute(&pts, &origin, ws.dim(), target)
 }
 
 /// The residual radius of conv(points) by enumeration; `origin[i]` names the wrench behind
@@ -558,8 +604,9 @@ pub fn residual_radius_brute(
     pts: &[f64],
     origin: &[usize],
     d: usize,
-    task: Option<&[f64]>,
+    target: &Target<'_>,
 ) -> Result<Quality> {
+    let task = target.task;
     let scale = tol::scale(pts, d);
     if pts.is_empty() || scale == 0.0 {
         let mut e = vec![0.0; d];
@@ -575,7 +622,7 @@ pub fn residual_radius_brute(
     let facet = if flat {
         None
     } else {
-        min_offset_facet(pts, d, task)?
+        min_offset_facet_for(pts, d, target)?
     };
     let signed_outside = || -> f64 {
         let np = nearest_point(&PointHull::new(pts, d));
@@ -631,10 +678,11 @@ pub fn residual_radius_brute(
 }
 
 /// χ_max by the zonotope enumeration.
-pub fn linf_brute(ws: &WrenchSystem, task: Option<&[f64]>) -> Result<Quality> {
+pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
+    let task = target.task;
     let d = ws.dim();
     let scale = ws.scale();
-    let facet = min_zonotope_support(ws.unisense(), ws.bisense(), d, task)?;
+    let facet = min_zonotope_support_for(ws.unisense(), ws.bisense(), d, target)?;
     let all = ws.all_rows();
     let Some(facet) = facet else {
         return Ok(Quality::exact(

@@ -90,7 +90,8 @@ fn check_hull(pts: &[f64], d: usize) -> Expansion {
     let hull = PointHull::new(pts, d);
     let e = residual_radius(&hull, &opts()).unwrap();
     let n = pts.len() / d;
-    let q = residual_radius_brute(pts, &(0..n).collect::<Vec<_>>(), d, None).unwrap();
+    let q =
+        residual_radius_brute(pts, &(0..n).collect::<Vec<_>>(), d, &Default::default()).unwrap();
     let scale = hull.scale();
     assert!(e.exact, "not exact: {e:?}");
     assert!(
@@ -342,7 +343,7 @@ mod support_sets {
             let ws = WrenchSystem::new(d, b.clone(), w.clone()).unwrap();
             let mut pts = ws.hull_points().0;
             pts.extend(vec![0.0; d]);
-            let q = residual_radius_brute(&pts, &vec![0; pts.len() / d], d, None).unwrap();
+            let q = residual_radius_brute(&pts, &vec![0; pts.len() / d], d, &Default::default()).unwrap();
             prop_assert!(close(radius(&one).upper, q.value, one.scale()));
         }
 
@@ -477,5 +478,69 @@ mod support_sets {
                 checked += 1;
             }
         }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(60))]
+    /// Balls of other norms (2.4 (3)): the largest cube and cross-polytope inside G by the
+    /// expansion equal the reference enumeration's `min_f c_f / h_B(n_f)`, for l1 and linf,
+    /// with and without a task set.
+    #[test]
+    fn box_and_cross_balls_equal_the_enumeration(seed in any::<u64>(), planar in any::<bool>()) {
+        use graspcore_core::expand::BallNorm;
+        use graspcore_core::metrics::{quality, Method, Metric, Request};
+        let mut rng = Rng::new(seed);
+        let (m, e) = if planar { (rng.int(3, 5), 2) } else { (rng.int(3, 4), rng.int(3, 4)) };
+        let (pts, d) = friction_grasp(&mut rng, m, e, planar);
+        let ws = WrenchSystem::unisense_only(d, pts).unwrap();
+        let task: Vec<f64> = (0..2 * d).map(|_| 0.02 * rng.gauss()).collect();
+        for ball in [BallNorm::Box, BallNorm::Cross] {
+            for metric in [Metric::L1, Metric::Linf] {
+                for t in [None, Some(&task[..])] {
+                    let mut req = Request::new(metric).ball(ball);
+                    if let Some(t) = t {
+                        req = req.task(t);
+                    }
+                    let fast = quality(&ws, &req).unwrap();
+                    let slow = quality(&ws, &req.method(Method::Brute)).unwrap();
+                    prop_assert!(close(fast.value, slow.value, 1.0), "{ball:?} {metric:?}: {} vs {}", fast.value, slow.value);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn box_and_cross_balls_of_analytic_polytopes() {
+    use graspcore_core::expand::BallNorm;
+    use graspcore_core::metrics::{quality, Metric, Request};
+    for d in 2..=6usize {
+        let mut cross = Vec::new();
+        for i in 0..d {
+            for s in [1.0, -1.0] {
+                let mut p = vec![0.0; d];
+                p[i] = s;
+                cross.extend(p);
+            }
+        }
+        let cube: Vec<f64> = (0..1u32 << d)
+            .flat_map(|b| (0..d).map(move |k| if b >> k & 1 == 1 { 1.0 } else { -1.0 }))
+            .collect();
+        let r = |pts: &[f64], ball| {
+            let ws = WrenchSystem::unisense_only(d, pts.to_vec()).unwrap();
+            quality(&ws, &Request::new(Metric::L1).ball(ball))
+                .unwrap()
+                .value
+        };
+        // a cube [-r, r]^d fits in the cross-polytope for d·r <= 1; the other three are 1
+        assert!(
+            (r(&cross, BallNorm::Box) - 1.0 / d as f64).abs() < 1e-12,
+            "d={d}"
+        );
+        assert!((r(&cross, BallNorm::Cross) - 1.0).abs() < 1e-12);
+        assert!((r(&cube, BallNorm::Box) - 1.0).abs() < 1e-12);
+        assert!((r(&cube, BallNorm::Cross) - 1.0).abs() < 1e-12);
+        assert!((r(&cube, BallNorm::Euclidean) - 1.0).abs() < 1e-12);
     }
 }

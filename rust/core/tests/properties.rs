@@ -94,7 +94,7 @@ proptest! {
         let bi = raw[n * d..(n + k) * d].to_vec();
         let ws = WrenchSystem::new(d, bi, uni).unwrap();
         let c = closure(&ws);
-        let q = l1_brute(&ws, None).unwrap();
+        let q = l1_brute(&ws, &Default::default()).unwrap();
         prop_assert_eq!(c.closed, q.value > 0.0);
         if let Some(f) = c.internal_force {
             let mut r = vec![0.0; d];
@@ -105,7 +105,7 @@ proptest! {
             prop_assert!(f[k..].iter().all(|&x| x > 0.0));
         }
         // r_con <= r_max <= (k + n) r_con
-        let rmax = linf_brute(&ws, None).unwrap().value;
+        let rmax = linf_brute(&ws, &Default::default()).unwrap().value;
         prop_assert!(q.value <= rmax * (1.0 + 1e-9) + 1e-12);
         prop_assert!(rmax <= (n + k) as f64 * q.value * (1.0 + 1e-9) + 1e-9);
     }
@@ -114,8 +114,8 @@ proptest! {
     fn radius_scales_linearly(d in 2usize..4, n in 3usize..9, lam in 1e-6f64..1e6, raw in coords(40)) {
         let uni = raw[..n * d].to_vec();
         let scaled: Vec<f64> = uni.iter().map(|x| x * lam).collect();
-        let r = l1_brute(&WrenchSystem::unisense_only(d, uni).unwrap(), None).unwrap().value;
-        let rs = l1_brute(&WrenchSystem::unisense_only(d, scaled).unwrap(), None).unwrap().value;
+        let r = l1_brute(&WrenchSystem::unisense_only(d, uni).unwrap(), &Default::default()).unwrap().value;
+        let rs = l1_brute(&WrenchSystem::unisense_only(d, scaled).unwrap(), &Default::default()).unwrap().value;
         prop_assert!((rs - lam * r).abs() <= 1e-9 * lam * (1.0 + r));
     }
 }
