@@ -167,8 +167,9 @@ def test_metric_chain_and_smooth_brackets(rng):
         assert r["l2"] <= r["sigma_min"] * (1 + tol) + 1e-15
         q2 = gc.quality(ws, "l2")
         lo, hi = q2.bounds
-        # The bracket closes to the geometric tolerance, relative to the set's scale.
-        assert lo <= q2.value <= hi and (hi - lo) <= 1e-8 * np.linalg.norm(ws.unisense)
+        # The bracket closes to the requested 1e-9 relative (the smooth set's geometric
+        # tolerance is 1e-13 of its scale).
+        assert lo <= q2.value <= hi and (hi - lo) <= 1e-9 * hi + 1e-12 * np.linalg.norm(ws.unisense)
         if q2.closed:
             checked += 1
             # The radius is the minimum of h over unit directions: no direction goes below it.

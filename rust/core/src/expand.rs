@@ -26,7 +26,9 @@
 //! cones) it stops when the relative gap `(upper - lower) / upper` reaches
 //! [`ExpandOptions::tolerance`]; the gap cannot close below about `eps` (below), so a smooth set
 //! whose radius is tiny against its scale gets a bracket of width a few `eps` and
-//! `exact == false`.
+//! `exact == false`. χ_2 is strictly convex (its support points are in general position) and
+//! runs with `eps = 1e-13 · scale` ([`ExpandOptions::side`]), which lets its bracket reach 1e-9;
+//! the exact cones' flat discs need the polytope tolerance.
 //!
 //! # Degenerate geometry
 //! The friction cones of a grasp put all edges of one cone on a 2-plane, so the facets of G carry
@@ -87,6 +89,11 @@ pub struct ExpandOptions {
     pub max_facets: usize,
     /// The ball measured (the Euclidean one: the residual radius).
     pub ball: BallNorm,
+    /// The geometric tolerance relative to the set's scale: a point counts as beyond a facet
+    /// only by more than this ([`crate::tol::SIDE`] by default, which polytopes with coplanar
+    /// points need). A smooth set's bracket cannot close below a few times it, so smooth sets
+    /// may ask for less.
+    pub side: f64,
 }
 
 impl Default for ExpandOptions {
@@ -96,6 +103,7 @@ impl Default for ExpandOptions {
             max_iterations: 100_000,
             max_facets: 2_000_000,
             ball: BallNorm::Euclidean,
+            side: tol::SIDE,
         }
     }
 }
@@ -156,7 +164,10 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions) -> Result<Exp
             exact: true,
         });
     }
-    let eps = tol::SIDE * scale;
+    if !(opts.side > 0.0 && opts.side < 1e-3) {
+        return Err(invalid("side", "must be in (0, 1e-3)"));
+    }
+    let eps = opts.side * scale;
     let mut oracle = Oracle { set, calls: 0 };
     let simplex = match initial_simplex(&mut oracle, d, eps)? {
         Start::Flat(normal) => return flat(set, normal, oracle.calls),
@@ -510,6 +521,9 @@ struct Polytope<const D: usize> {
     eps: f64,
     /// Facets are queued by `offset / ball.support(normal)`.
     ball: BallNorm,
+    /// How far a facet's vertices may lie off its hyperplane: 1e-3 eps, but not below the
+    /// rounding of the plane computation at the points' scale.
+    flat: f64,
     /// An interior point (the initial simplex's centroid) that orients every facet.
     center: [f64; D],
     pts: Vec<[f64; D]>,
@@ -546,9 +560,11 @@ impl<const D: usize> Polytope<D> {
             pts.push(q);
         }
         let cap = 64 * D;
+        let size = pts.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
         let mut poly = Polytope {
             eps,
             ball,
+            flat: (1e-3 * eps).max(1e-14 * size),
             center,
             pts,
             verts: Vec::with_capacity(cap),
@@ -680,7 +696,7 @@ impl<const D: usize> Polytope<D> {
             sum += x;
         }
         let spread = hi - lo;
-        if spread.is_nan() || spread > 1e-3 * self.eps {
+        if spread.is_nan() || spread > self.flat {
             return None;
         }
         let mut offset = sum / D as f64;

@@ -466,6 +466,11 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     };
     let opts = ExpandOptions {
         ball: engine.ball,
+        side: if metric == Metric::L2 {
+            tol::SMOOTH_SIDE
+        } else {
+            tol::SIDE
+        },
         ..ExpandOptions::default()
     };
     let e = expand::residual_radius(set, &opts)?;

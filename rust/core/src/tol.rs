@@ -6,6 +6,10 @@
 /// Relative tolerance for "this point lies on that hyperplane" and "on the same side".
 pub const SIDE: f64 = 1e-10;
 
+/// [`SIDE`] for the expansion of a strictly convex set (χ_2), whose support points are in
+/// general position, so the bracket can close to the requested 1e-9.
+pub const SMOOTH_SIDE: f64 = 1e-13;
+
 /// Relative tolerance on singular values when deciding the rank of a set of vectors.
 pub const RANK: f64 = 1e-10;
 
