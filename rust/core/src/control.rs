@@ -6,7 +6,7 @@
 //! A linear basis Ŵ = W ∪ W' of R^d made of columns of the grip matrix (bisense columns W
 //! first, then unisense W'; chosen once by pivoted Gram–Schmidt, O(n d²)), factored once (its
 //! d × d inverse), and a strictly positive internal force f_h (`grip · f_h = 0`, unisense
-//! entries > 0) from the closure LP ([`crate::closure`]). For a wrench w, `f_p` has the
+//! entries > 0) from the closure LP ([`crate::closure()`]). For a wrench w, `f_p` has the
 //! coordinates of w in Ŵ at the basis positions and zeros elsewhere, and
 //!
 //! ```text

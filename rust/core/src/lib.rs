@@ -3,7 +3,7 @@
 //!
 //! One module per idea of the paper:
 //! [`screw`] (A.2), [`wrench`] and [`contact`] (2), [`lp`] (fixed-dimension LP, 7.2),
-//! [`closure`] (2.1, 2.5), [`support`] (support functions of feasible wrench sets, 2.3),
+//! [`closure`](mod@closure) (2.1, 2.5), [`support`] (support functions of feasible wrench sets, 2.3),
 //! [`distance`] (nearest point of a convex set), [`brute`] (the enumerations of 7.1),
 //! [`metrics`] (2.3–2.5), [`object`] (meshes of the body B, 2.7), [`qst`] (Steinitz
 //! selection, 2.7 and 3), [`selection`] (quantitative Steinitz: B.K.P., K.M.Y., 3 and 7.2).

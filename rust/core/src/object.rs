@@ -315,7 +315,7 @@ const UNION_GRID: usize = 160;
 /// For a union, the boundary ∂B is the part of each piece's surface outside every other piece:
 /// samples on a piece that fall inside or on another piece are rejected (exact, since the
 /// pieces are convex: a half-space test). Its mass properties are integrated over columns along
-/// z at the centres of an (x, y) grid ([`UNION_GRID`] cells along the longer side): exact along
+/// z at the centres of an (x, y) grid (160 cells along the longer side): exact along
 /// each column (the union of the pieces' z-intervals), midpoint rule across columns, so they
 /// are approximate; a single mesh has exact ones.
 #[derive(Debug, Clone)]

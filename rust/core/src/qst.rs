@@ -16,7 +16,7 @@
 //! image, inside conv(S+ ∪ S-), is therefore a neighbourhood of 0. □
 //!
 //! Non-generic directions (the ray through a lower-dimensional face) have probability zero;
-//! the result is verified by the exact closure LP ([`crate::closure`]) and another direction
+//! the result is verified by the exact closure LP ([`crate::closure()`]) and another direction
 //! is drawn if it fails. Cost: one closure LP on X and two ray-shooting LPs per attempt, each a
 //! fixed-dimension LP over |X| constraints: expected linear time in |X| for fixed d.
 
