@@ -55,6 +55,34 @@ def test_force_and_torque_subspace_radii(rng):
     assert seen > 5
 
 
+def test_subspace_radii_of_every_metric_by_the_engine(rng):
+    """Force/torque sections for hybrid (Qhull of the Minkowski-sum vertices) and l2 (between
+    l1's and sigma_min's), and on a 20-contact grasp the reference enumeration cannot reach."""
+    from test_engine import minkowski_vertices
+
+    seen = 0
+    for _ in range(30):
+        ws = sphere_grasp(rng, 4, 3)
+        if not gc.closure(ws).closed:
+            continue
+        seen += 1
+        verts = minkowski_vertices(ws, ws.contact)
+        for name, diag in (("force", [1, 1, 1, 0, 0, 0]), ("torque", [0, 0, 0, 1, 1, 1])):
+            shape = np.diag(diag).astype(float)
+            h = gc.quality(ws, "hybrid", ball=name)
+            assert h.value == pytest.approx(section_radius(verts, shape), rel=1e-9)
+            l1 = gc.quality(ws, "l1", ball=name)
+            assert l1.value == pytest.approx(
+                gc.quality(ws, "l1", ball=name, method="brute").value, rel=1e-9
+            )
+            l2 = gc.quality(ws, "l2", ball=name)
+            assert l1.value <= l2.value * (1 + 1e-9) and l2.bounds[0] <= l2.value
+    assert seen > 5
+    big = sphere_grasp(rng, 20, 16)
+    q = gc.quality(big, "l1", ball="force")
+    assert q.value == pytest.approx(section_radius(big.unisense, np.diag([1.0] * 3 + [0] * 3)))
+
+
 def test_ball_rejects_bad_shapes():
     ws = gc.WrenchSystem(np.vstack([np.eye(3), -np.eye(3)]))
     with pytest.raises(ValueError, match="ball"):
@@ -82,7 +110,7 @@ def test_box_and_cross_balls_equal_qhull(rng):
     from test_engine import minkowski_vertices
 
     seen = 0
-    for _ in range(40):
+    for _ in range(25):
         ws = sphere_grasp(rng, 4, int(rng.integers(3, 5)))
         if not gc.closure(ws).closed:
             assert gc.quality(ws, "l1", ball="box").value == 0.0

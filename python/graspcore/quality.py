@@ -100,7 +100,8 @@ def quality(
     ``ball`` (2.4 (3)): measure the largest ``r·A·Ball`` instead of ``r·Ball``, with ``A`` a
     symmetric positive semi-definite ``(d, d)`` matrix (an ellipsoid or a weighted norm),
     ``"force"`` / ``"torque"``: the radius of the force-only or torque-only section (d = 6 or
-    3; singular shapes use the reference enumeration, ``l1``/``linf``), or a ball of another
+    3; a singular A is a flat ellipsoid, measured by the expansion for every support-function
+    metric, or with ``method="brute"`` by the reference enumeration), or a ball of another
     norm: ``"box"`` (the largest cube ``r·[-1, 1]^d``, the L∞ ball: every wrench with all
     components ``<= r`` in magnitude) or ``"cross"`` (the largest cross-polytope
     ``r·conv{±e_i}``, the L1 ball), by the expansion for every support-function metric.

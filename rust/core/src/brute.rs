@@ -40,7 +40,7 @@ pub struct Target<'a> {
     /// `(d, d)` row-major, symmetric positive semi-definite.
     pub shape: Option<&'a [f64]>,
     /// The ball B when there is no `shape`: the margin is divided by `h_B(normal)`.
-    pub ball: BallNorm,
+    pub ball: BallNorm<'a>,
 }
 
 impl Target<'_> {

@@ -55,8 +55,8 @@ use crate::tol;
 /// ranked by `offset / h_B(normal)`, the largest r with `r·B` on the inner side of the facet.
 /// The inner polytope P ⊆ G has `r_B(P) <= r_B(G) <= h_G(u) / h_B(u)` for every queried u,
 /// so the expansion's bracket and its exactness argument hold for any such ball.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum BallNorm {
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum BallNorm<'a> {
     /// The Euclidean unit ball (`h_B(u) = |u| = 1` on unit normals): the residual radius.
     #[default]
     Euclidean,
@@ -64,22 +64,42 @@ pub enum BallNorm {
     Box,
     /// The cross-polytope `conv{±e_i}` (the L1 ball): `h_B(u) = |u|_∞`.
     Cross,
+    /// The image `A·B` of the Euclidean ball by a symmetric positive semi-definite `(d, d)`
+    /// row-major A: `h_B(u) = |A u|`. A singular A is a flat ellipsoid: with a projector, the
+    /// force-only or torque-only section radius (2.4 (3)); facets with `A n = 0` never limit.
+    Shape(&'a [f64]),
 }
 
-impl BallNorm {
+impl BallNorm<'_> {
     /// `h_B(u)` for a unit vector u.
     pub fn support(self, u: &[f64]) -> f64 {
         match self {
             BallNorm::Euclidean => 1.0,
             BallNorm::Box => u.iter().map(|x| x.abs()).sum(),
             BallNorm::Cross => u.iter().fold(0.0, |m, x| m.max(x.abs())),
+            BallNorm::Shape(a) => a
+                .chunks_exact(u.len())
+                .map(|row| dot(row, u).powi(2))
+                .sum::<f64>()
+                .sqrt(),
+        }
+    }
+
+    /// `offset / h_B(u)`: the largest r with `r·B` beneath the hyperplane; infinite when B is
+    /// flat along u (`h_B(u)` below 1e-12).
+    pub fn ratio(self, offset: f64, u: &[f64]) -> f64 {
+        let hb = self.support(u);
+        if hb > 1e-12 {
+            offset / hb
+        } else {
+            f64::INFINITY
         }
     }
 }
 
 /// Stopping rules of the expansion.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ExpandOptions {
+pub struct ExpandOptions<'a> {
     /// Relative gap `(upper - lower) / upper` at which a smooth set's expansion stops. Polytopes
     /// normally end exactly before the gap gets this small.
     pub tolerance: f64,
@@ -88,7 +108,7 @@ pub struct ExpandOptions {
     /// The most facets the inner polytope may allocate (bounds memory).
     pub max_facets: usize,
     /// The ball measured (the Euclidean one: the residual radius).
-    pub ball: BallNorm,
+    pub ball: BallNorm<'a>,
     /// The geometric tolerance relative to the set's scale: a point counts as beyond a facet
     /// only by more than this ([`crate::tol::SIDE`] by default, which polytopes with coplanar
     /// points need). A smooth set's bracket cannot close below a few times it, so smooth sets
@@ -96,7 +116,7 @@ pub struct ExpandOptions {
     pub side: f64,
 }
 
-impl Default for ExpandOptions {
+impl Default for ExpandOptions<'_> {
     fn default() -> Self {
         Self {
             tolerance: 1e-9,
@@ -140,7 +160,7 @@ impl Expansion {
 }
 
 /// The residual radius of `set` by the expanding polytope (module docs).
-pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions) -> Result<Expansion> {
+pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result<Expansion> {
     let d = set.dim();
     if d == 0 {
         return Err(invalid("set", "dimension must be at least 1"));
@@ -190,7 +210,7 @@ pub const MAX_DIM: usize = 12;
 /// Steps 2–3 of the module docs, monomorphised for the dimension `D`.
 fn expand<const D: usize>(
     set: &dyn SupportSet,
-    opts: &ExpandOptions,
+    opts: &ExpandOptions<'_>,
     simplex: Vec<f64>,
     eps: f64,
     mut oracle: Oracle,
@@ -212,7 +232,7 @@ fn expand<const D: usize>(
         if h < -eps {
             return outside(set, oracle.calls);
         }
-        let ratio = h / opts.ball.support(&normal);
+        let ratio = opts.ball.ratio(h, &normal);
         if ratio < best.0 {
             best = (ratio, normal.clone(), h);
         }
@@ -515,12 +535,38 @@ fn dot_d<const D: usize>(a: &[f64; D], b: &[f64; D]) -> f64 {
     s
 }
 
+/// A non-Euclidean ball, owned by the polytope.
+enum FacetKey {
+    Box,
+    Cross,
+    Shape(Box<[f64]>),
+}
+
+impl FacetKey {
+    fn new(ball: BallNorm<'_>) -> Option<Self> {
+        match ball {
+            BallNorm::Euclidean => None,
+            BallNorm::Box => Some(FacetKey::Box),
+            BallNorm::Cross => Some(FacetKey::Cross),
+            BallNorm::Shape(a) => Some(FacetKey::Shape(a.into())),
+        }
+    }
+
+    fn ball(&self) -> BallNorm<'_> {
+        match self {
+            FacetKey::Box => BallNorm::Box,
+            FacetKey::Cross => BallNorm::Cross,
+            FacetKey::Shape(m) => BallNorm::Shape(m),
+        }
+    }
+}
+
 /// The inner polytope: a simplicial complex of facets over support points. Facet `f` has
 /// vertices `verts[f]`; `nbrs[f][s]` is the facet across the ridge opposite vertex slot `s`.
 struct Polytope<const D: usize> {
     eps: f64,
-    /// Facets are queued by `offset / ball.support(normal)`.
-    ball: BallNorm,
+    /// Facets are queued by `offset / h_B(normal)` (`None`: the Euclidean ball, the offset).
+    ball: Option<FacetKey>,
     /// How far a facet's vertices may lie off its hyperplane: 1e-3 eps, but not below the
     /// rounding of the plane computation at the points' scale.
     flat: f64,
@@ -548,7 +594,7 @@ struct Polytope<const D: usize> {
 
 impl<const D: usize> Polytope<D> {
     /// The simplex on D + 1 points (row-major); `None` if a facet is degenerate.
-    fn new(simplex: &[f64], eps: f64, ball: BallNorm) -> Option<Self> {
+    fn new(simplex: &[f64], eps: f64, ball: BallNorm<'_>) -> Option<Self> {
         let mut pts = Vec::with_capacity(64);
         let mut center = [0.0; D];
         for p in simplex.chunks_exact(D) {
@@ -563,7 +609,7 @@ impl<const D: usize> Polytope<D> {
         let size = pts.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
         let mut poly = Polytope {
             eps,
-            ball,
+            ball: FacetKey::new(ball),
             flat: (1e-3 * eps).max(1e-14 * size),
             center,
             pts,
@@ -624,9 +670,9 @@ impl<const D: usize> Polytope<D> {
     #[inline]
     fn key(&self, f: u32) -> f64 {
         let f = f as usize;
-        match self.ball {
-            BallNorm::Euclidean => self.offsets[f],
-            ball => self.offsets[f] / ball.support(&self.normals[f]),
+        match &self.ball {
+            None => self.offsets[f],
+            Some(key) => key.ball().ratio(self.offsets[f], &self.normals[f]),
         }
     }
 

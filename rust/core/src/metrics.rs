@@ -116,7 +116,7 @@ pub struct Request<'a> {
     pub shape: Option<&'a [f64]>,
     /// The ball measured when there is no `shape` (paper 2.4 (3), other norms): the Euclidean
     /// ball (the residual radius), the cube `[-1, 1]^d` or the cross-polytope `conv{±e_i}`.
-    pub ball: BallNorm,
+    pub ball: BallNorm<'a>,
 }
 
 impl Request<'static> {
@@ -149,7 +149,7 @@ impl<'a> Request<'a> {
             ..self
         }
     }
-    pub fn ball(self, ball: BallNorm) -> Request<'a> {
+    pub fn ball(self, ball: BallNorm<'a>) -> Request<'a> {
         Request { ball, ..self }
     }
     pub fn shape(self, shape: &'a [f64]) -> Request<'a> {
@@ -241,8 +241,9 @@ pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
 
 /// The largest `r` with `task ⊕ r·A·Ball ⊆ G`. An invertible A maps the problem to the unit
 /// ball (`r·A·B ⊆ G - t  <=>  r·B ⊆ A⁻¹(G - t)`, a linear image of the same kind of set, so
-/// every engine applies); a singular A (a subspace) is measured facet by facet in the
-/// reference enumeration, `r = min_f (c_f - h_T(n_f)) / |A n_f|`.
+/// every engine applies); a singular A (a subspace) is `r = min_f (c_f - h_T(n_f)) / |A n_f|`,
+/// by the expansion with facets ranked by that ratio ([`BallNorm::Shape`]) or, with
+/// `method="brute"`, facet by facet in the reference enumeration.
 fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Quality> {
     let d = ws.dim();
     if a.len() != d * d || a.iter().any(|x| !x.is_finite()) {
@@ -308,6 +309,22 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
         }
         return Ok(q);
     }
+    if req.method != Method::Brute {
+        // A flat ellipsoid: the expansion ranks facets by `c_f / |A n_f|` (BallNorm::Shape).
+        let mut q = quality(
+            ws,
+            &Request {
+                ball: BallNorm::Shape(a),
+                ..inner
+            },
+        )?;
+        q.closed = closure(ws).closed;
+        if !q.closed {
+            q.value = 0.0;
+            q.bounds = (0.0, 0.0);
+        }
+        return Ok(q);
+    }
     let target = Target {
         task: req.task,
         shape: Some(a),
@@ -346,8 +363,8 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
         }
         _ => {
             return Err(invalid(
-                "ball",
-                "a singular ball (a subspace) is supported for 'l1' and 'linf'",
+                "method",
+                "'brute' (the reference enumeration) exists for 'l1' and 'linf' only",
             ))
         }
     };
@@ -410,7 +427,7 @@ fn quality_at_scale(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
 struct Engine<'a> {
     metric: Metric,
     groups: Option<&'a [usize]>,
-    ball: BallNorm,
+    ball: BallNorm<'a>,
 }
 
 /// l1, linf, hybrid or l2 by the expanding polytope on the metric's support function, shifted

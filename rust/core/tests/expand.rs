@@ -42,7 +42,7 @@ impl Rng {
     }
 }
 
-fn opts() -> ExpandOptions {
+fn opts() -> ExpandOptions<'static> {
     ExpandOptions::default()
 }
 
@@ -483,11 +483,11 @@ mod support_sets {
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(60))]
-    /// Balls of other norms (2.4 (3)): the largest cube and cross-polytope inside G by the
-    /// expansion equal the reference enumeration's `min_f c_f / h_B(n_f)`, for l1 and linf,
-    /// with and without a task set.
+    /// Balls of other norms and flat ellipsoids (2.4 (3)): the largest cube, cross-polytope
+    /// and force-section disc inside G by the expansion equal the reference enumeration's
+    /// `min_f c_f / h_B(n_f)`, for l1 and linf, with and without a task set.
     #[test]
-    fn box_and_cross_balls_equal_the_enumeration(seed in any::<u64>(), planar in any::<bool>()) {
+    fn box_cross_and_section_balls_equal_the_enumeration(seed in any::<u64>(), planar in any::<bool>()) {
         use graspcore_core::expand::BallNorm;
         use graspcore_core::metrics::{quality, Method, Metric, Request};
         let mut rng = Rng::new(seed);
@@ -495,10 +495,16 @@ proptest! {
         let (pts, d) = friction_grasp(&mut rng, m, e, planar);
         let ws = WrenchSystem::unisense_only(d, pts).unwrap();
         let task: Vec<f64> = (0..2 * d).map(|_| 0.02 * rng.gauss()).collect();
-        for ball in [BallNorm::Box, BallNorm::Cross] {
+        // the force-only section (a projector: a flat ellipsoid)
+        let mut force = vec![0.0; d * d];
+        (0..d / 2).for_each(|i| force[i * d + i] = 1.0);
+        for ball in [BallNorm::Box, BallNorm::Cross, BallNorm::Shape(&force)] {
             for metric in [Metric::L1, Metric::Linf] {
                 for t in [None, Some(&task[..])] {
-                    let mut req = Request::new(metric).ball(ball);
+                    let mut req = match ball {
+                        BallNorm::Shape(a) => Request::new(metric).shape(a),
+                        _ => Request::new(metric).ball(ball),
+                    };
                     if let Some(t) = t {
                         req = req.task(t);
                     }
