@@ -37,46 +37,34 @@ def test_ellipsoid_equals_qhull_and_mapped_engine(rng):
 
 
 def test_force_and_torque_subspace_radii(rng):
+    """Force/torque sections by the expansion: l1 against Qhull and the enumeration, hybrid
+    against Qhull of the Minkowski-sum vertices, l2 above l1; and on a 20-contact grasp that
+    the enumeration cannot reach."""
+    from test_engine import minkowski_vertices
+
     seen = 0
     for _ in range(40):
-        ws = sphere_grasp(rng, 4, 4)
+        ws = sphere_grasp(rng, 4, 3 + seen % 2)
         if not gc.closure(ws).closed:
             continue
         seen += 1
         full = gc.quality(ws, "l1").value
+        verts = minkowski_vertices(ws, ws.contact)
         for name, diag in (("force", [1, 1, 1, 0, 0, 0]), ("torque", [0, 0, 0, 1, 1, 1])):
+            shape = np.diag(diag).astype(float)
             q = gc.quality(ws, "l1", ball=name)
-            ref = section_radius(ws.unisense, np.diag(diag).astype(float))
+            ref = section_radius(ws.unisense, shape)
             assert q.value == pytest.approx(ref, rel=1e-9)
+            brute = gc.quality(ws, "l1", ball=name, method="brute").value
+            assert q.value == pytest.approx(brute, rel=1e-9)
+            h = gc.quality(ws, "hybrid", ball=name)
+            assert h.value == pytest.approx(section_radius(verts, shape), rel=1e-9)
+            l2 = gc.quality(ws, "l2", ball=name)
+            assert q.value <= l2.value * (1 + 1e-9) and l2.bounds[0] <= l2.value
             assert q.value >= full * (1 - 1e-9)  # a section's ball is at least the full one
         # A force of the section radius along the weakest force direction is resistible.
         qf = gc.quality(ws, "l1", ball="force")
         assert qf.value > 0
-    assert seen > 5
-
-
-def test_subspace_radii_of_every_metric_by_the_engine(rng):
-    """Force/torque sections for hybrid (Qhull of the Minkowski-sum vertices) and l2 (between
-    l1's and sigma_min's), and on a 20-contact grasp the reference enumeration cannot reach."""
-    from test_engine import minkowski_vertices
-
-    seen = 0
-    for _ in range(30):
-        ws = sphere_grasp(rng, 4, 3)
-        if not gc.closure(ws).closed:
-            continue
-        seen += 1
-        verts = minkowski_vertices(ws, ws.contact)
-        for name, diag in (("force", [1, 1, 1, 0, 0, 0]), ("torque", [0, 0, 0, 1, 1, 1])):
-            shape = np.diag(diag).astype(float)
-            h = gc.quality(ws, "hybrid", ball=name)
-            assert h.value == pytest.approx(section_radius(verts, shape), rel=1e-9)
-            l1 = gc.quality(ws, "l1", ball=name)
-            assert l1.value == pytest.approx(
-                gc.quality(ws, "l1", ball=name, method="brute").value, rel=1e-9
-            )
-            l2 = gc.quality(ws, "l2", ball=name)
-            assert l1.value <= l2.value * (1 + 1e-9) and l2.bounds[0] <= l2.value
     assert seen > 5
     big = sphere_grasp(rng, 20, 16)
     q = gc.quality(big, "l1", ball="force")
