@@ -122,3 +122,25 @@ def test_box_and_cross_balls_equal_qhull(rng):
     assert seen > 5
     with pytest.raises(ValueError, match="ball"):
         gc.quality(ws, "sigma_min", ball="box")
+
+
+def test_p_norm_balls_equal_qhull(rng):
+    """The unit ball of the p-norm (h_B(n) = |n|_q, 1/p + 1/q = 1), and its limits."""
+    seen = 0
+    for _ in range(25):
+        ws = sphere_grasp(rng, 4, 4)
+        if not gc.closure(ws).closed:
+            continue
+        seen += 1
+        for p in (1.5, 3.0, 7.0):
+            q = p / (p - 1)
+            r = gc.quality(ws, "l1", ball=p).value
+            assert r == pytest.approx(norm_ball_radius(ws.unisense, q), rel=1e-9)
+            lin = gc.quality(ws, "linf", ball=p)
+            assert lin.value >= r * (1 - 1e-9)
+        assert gc.quality(ws, "l1", ball=1).value == gc.quality(ws, "l1", ball="cross").value
+        assert gc.quality(ws, "l1", ball=np.inf).value == gc.quality(ws, "l1", ball="box").value
+        assert gc.quality(ws, "l1", ball=2).value == gc.quality(ws, "l1").value
+    assert seen > 5
+    with pytest.raises(ValueError, match="ball"):
+        gc.quality(ws, "l1", ball=0.5)

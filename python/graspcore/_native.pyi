@@ -30,6 +30,7 @@ def quality(
     groups: Sequence[int] | None = None,
     ball: Array | None = None,
     norm: str = "l2",
+    p: float = 2.0,
 ) -> tuple[float, float, bool, Array, IntArray, tuple[float, float]]: ...
 def exact_cone_quality(
     points: Array,

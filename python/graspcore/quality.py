@@ -16,6 +16,7 @@ coordinates, an orthogonal map.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -103,8 +104,9 @@ def quality(
     3; a singular A is a flat ellipsoid, measured by the expansion for every support-function
     metric, or with ``method="brute"`` by the reference enumeration), or a ball of another
     norm: ``"box"`` (the largest cube ``r·[-1, 1]^d``, the L∞ ball: every wrench with all
-    components ``<= r`` in magnitude) or ``"cross"`` (the largest cross-polytope
-    ``r·conv{±e_i}``, the L1 ball), by the expansion for every support-function metric.
+    components ``<= r`` in magnitude), ``"cross"`` (the largest cross-polytope
+    ``r·conv{±e_i}``, the L1 ball), or a number ``p >= 1`` (the unit ball of the p-norm;
+    ``math.inf`` is ``"box"``), by the expansion for every support-function metric.
     """
     ws = _require_system(ws)
     metric = as_choice(metric, "metric", METRICS)
@@ -118,10 +120,10 @@ def quality(
         t = -as_vector(offset, "offset", length=d).reshape(1, d)
     elif task is not None:
         t = as_matrix(task, "task", cols=d, allow_empty=False)
-    norm = ball if isinstance(ball, str) and ball in ("box", "cross") else "l2"
-    a = None if norm != "l2" else _ball(ball, d)
+    norm, p = _norm_ball(ball)
+    a = _ball(ball, d) if norm == "l2" and not _is_number(ball) else None
     value, signed, closed, direction, support, bounds = _native.quality(
-        ws.unisense, ws.bisense, metric, method, t, g, a, norm
+        ws.unisense, ws.bisense, metric, method, t, g, a, norm, p
     )
     return Quality(
         float(value),
@@ -132,6 +134,26 @@ def quality(
         _frozen(support),
         (float(bounds[0]), float(bounds[1])),
     )
+
+
+def _is_number(x: Any) -> bool:
+    return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, bool)
+
+
+def _norm_ball(ball: Any) -> tuple[str, float]:
+    """The p-norm ball named by ``ball``: ``("box" | "cross" | "lp" | "l2", p)``."""
+    if isinstance(ball, str) and ball in ("box", "cross"):
+        return ball, 2.0
+    if _is_number(ball):
+        p = float(ball)
+        if not (p >= 1.0):
+            raise GraspError(f"ball: a p-norm ball needs p >= 1, got {ball!r}")
+        if p == 1.0:
+            return "cross", 2.0
+        if p == math.inf:
+            return "box", 2.0
+        return ("l2", 2.0) if p == 2.0 else ("lp", p)
+    return "l2", 2.0
 
 
 def _ball(ball: Any, d: int) -> np.ndarray | None:

@@ -64,6 +64,9 @@ pub enum BallNorm<'a> {
     Box,
     /// The cross-polytope `conv{±e_i}` (the L1 ball): `h_B(u) = |u|_∞`.
     Cross,
+    /// The unit ball of the p-norm, `1 < p < ∞` (p = 1, 2, ∞ are `Cross`, `Euclidean`, `Box`):
+    /// `h_B(u) = |u|_q` with `1/p + 1/q = 1`.
+    Lp(f64),
     /// The image `A·B` of the Euclidean ball by a symmetric positive semi-definite `(d, d)`
     /// row-major A: `h_B(u) = |A u|`. A singular A is a flat ellipsoid: with a projector, the
     /// force-only or torque-only section radius (2.4 (3)); facets with `A n = 0` never limit.
@@ -77,6 +80,18 @@ impl BallNorm<'_> {
             BallNorm::Euclidean => 1.0,
             BallNorm::Box => u.iter().map(|x| x.abs()).sum(),
             BallNorm::Cross => u.iter().fold(0.0, |m, x| m.max(x.abs())),
+            BallNorm::Lp(p) => {
+                let q = p / (p - 1.0);
+                let m = u.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+                if m == 0.0 {
+                    return 0.0;
+                }
+                m * u
+                    .iter()
+                    .map(|x| (x.abs() / m).powf(q))
+                    .sum::<f64>()
+                    .powf(1.0 / q)
+            }
             BallNorm::Shape(a) => a
                 .chunks_exact(u.len())
                 .map(|row| dot(row, u).powi(2))
@@ -539,6 +554,7 @@ fn dot_d<const D: usize>(a: &[f64; D], b: &[f64; D]) -> f64 {
 enum FacetKey {
     Box,
     Cross,
+    Lp(f64),
     Shape(Box<[f64]>),
 }
 
@@ -548,6 +564,7 @@ impl FacetKey {
             BallNorm::Euclidean => None,
             BallNorm::Box => Some(FacetKey::Box),
             BallNorm::Cross => Some(FacetKey::Cross),
+            BallNorm::Lp(p) => Some(FacetKey::Lp(p)),
             BallNorm::Shape(a) => Some(FacetKey::Shape(a.into())),
         }
     }
@@ -556,6 +573,7 @@ impl FacetKey {
         match self {
             FacetKey::Box => BallNorm::Box,
             FacetKey::Cross => BallNorm::Cross,
+            FacetKey::Lp(p) => BallNorm::Lp(*p),
             FacetKey::Shape(m) => BallNorm::Shape(m),
         }
     }

@@ -498,7 +498,7 @@ proptest! {
         // the force-only section (a projector: a flat ellipsoid)
         let mut force = vec![0.0; d * d];
         (0..d / 2).for_each(|i| force[i * d + i] = 1.0);
-        for ball in [BallNorm::Box, BallNorm::Cross, BallNorm::Shape(&force)] {
+        for ball in [BallNorm::Box, BallNorm::Cross, BallNorm::Lp(3.0), BallNorm::Shape(&force)] {
             for metric in [Metric::L1, Metric::Linf] {
                 for t in [None, Some(&task[..])] {
                     let mut req = match ball {
