@@ -134,6 +134,20 @@ where
     results.into_iter().fold(None, better)
 }
 
+/// Advances the sorted index set `idx` (a k-subset of `0..n`) to the next one in
+/// lexicographic order; false after the last.
+pub fn next_subset(idx: &mut [usize], n: usize) -> bool {
+    let k = idx.len();
+    let Some(i) = (0..k).rev().find(|&i| idx[i] + k < n + i) else {
+        return false;
+    };
+    idx[i] += 1;
+    for j in i + 1..k {
+        idx[j] = idx[j - 1] + 1;
+    }
+    true
+}
+
 /// Extends `idx` by `rest` more increasing indices below `n` in every way, calling `f` on each.
 fn extend(idx: &mut Vec<usize>, rest: usize, n: usize, f: &mut dyn FnMut(&[usize])) {
     if rest == 0 {
@@ -303,5 +317,20 @@ mod tests {
         assert_eq!(binomial(5, 2), 10.0);
         assert_eq!(binomial(32, 6), 906192.0);
         assert_eq!(binomial(3, 5), 0.0);
+    }
+
+    #[test]
+    fn next_subset_visits_every_subset_once() {
+        for (n, k) in [(6, 3), (5, 5), (4, 1), (7, 0)] {
+            let mut idx: Vec<usize> = (0..k).collect();
+            let mut seen = vec![idx.clone()];
+            while next_subset(&mut idx, n) {
+                assert!(idx.windows(2).all(|w| w[0] < w[1]) && idx.iter().all(|&i| i < n));
+                seen.push(idx.clone());
+            }
+            assert_eq!(seen.len() as f64, binomial(n, k), "n={n} k={k}");
+            seen.dedup();
+            assert_eq!(seen.len() as f64, binomial(n, k));
+        }
     }
 }

@@ -395,19 +395,8 @@ mod tests {
                     best = Some(best.map_or(s, |b: f64| b.min(s)));
                 }
             }
-            let mut i = d;
-            loop {
-                if i == 0 {
-                    return best;
-                }
-                i -= 1;
-                if idx[i] < m - d + i {
-                    idx[i] += 1;
-                    for j in i + 1..d {
-                        idx[j] = idx[j - 1] + 1;
-                    }
-                    break;
-                }
+            if !crate::brute::next_subset(&mut idx, m) {
+                return best;
             }
         }
     }

@@ -1087,13 +1087,8 @@ mod tests {
                     out.push(h);
                 }
             }
-            // next d-subset in lexicographic order
-            let Some(i) = (0..d).rev().find(|&i| idx[i] < n - d + i) else {
+            if !crate::brute::next_subset(&mut idx, n) {
                 break;
-            };
-            idx[i] += 1;
-            for j in i + 1..d {
-                idx[j] = idx[j - 1] + 1;
             }
         }
         out

@@ -133,20 +133,8 @@ pub fn best_basis_measure(ws: &WrenchSystem) -> Result<f64> {
             let min = idx.iter().map(|&i| norms[i]).fold(f64::INFINITY, f64::min);
             best = best.max(det * min / prod);
         }
-        // Next d-subset in lexicographic order.
-        let mut i = d;
-        loop {
-            if i == 0 {
-                return Ok(best);
-            }
-            i -= 1;
-            if idx[i] < n - d + i {
-                idx[i] += 1;
-                for j in i + 1..d {
-                    idx[j] = idx[j - 1] + 1;
-                }
-                break;
-            }
+        if !crate::brute::next_subset(&mut idx, n) {
+            return Ok(best);
         }
     }
 }

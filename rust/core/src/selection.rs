@@ -279,12 +279,8 @@ fn exhaustive_among(p: &[f64], dim: usize, pool: &[usize], m: usize) -> Result<V
     let mut idx: Vec<usize> = (0..m).collect();
     loop {
         subsets.push(idx.iter().map(|&i| pool[i]).collect());
-        let Some(i) = (0..m).rev().find(|&i| idx[i] < pool.len() - m + i) else {
+        if !crate::brute::next_subset(&mut idx, pool.len()) {
             break;
-        };
-        idx[i] += 1;
-        for j in i + 1..m {
-            idx[j] = idx[j - 1] + 1;
         }
     }
     let radii: Vec<f64> = subsets

@@ -33,20 +33,8 @@ fn lp_by_vertices(c: &[f64], a: &[f64], b: &[f64], bound: f64) -> Option<f64> {
                 best = Some(best.map_or(v, |b: f64| b.max(v)));
             }
         }
-        // next combination
-        let mut i = d;
-        loop {
-            if i == 0 {
-                return best;
-            }
-            i -= 1;
-            if idx[i] < m - d + i {
-                idx[i] += 1;
-                for j in i + 1..d {
-                    idx[j] = idx[j - 1] + 1;
-                }
-                break;
-            }
+        if !graspcore_core::brute::next_subset(&mut idx, m) {
+            return best;
         }
     }
 }
