@@ -156,7 +156,11 @@ fn kmy_grid_size(d: usize, m: usize) -> usize {
             .try_fold(2 * d * d, |acc: usize, _| acc.checked_mul(k))
             .is_some_and(|c| c <= m)
     };
-    let mut k = 0;
+    // The float estimate, then exact steps around it (no loop over k itself: m may be huge).
+    let mut k = ((m as f64 / (2 * d * d) as f64).powf(1.0 / (d - 1) as f64)) as usize;
+    while k > 0 && !fits(k) {
+        k -= 1;
+    }
     while fits(k + 1) {
         k += 1;
     }
@@ -409,6 +413,9 @@ mod tests {
         assert_eq!(kmy_grid_size(3, 72), 2);
         assert_eq!(kmy_grid_size(3, 161), 2);
         assert_eq!(kmy_grid_size(3, 162), 3);
+        assert_eq!(kmy_grid_size(2, 8_000_000_000_000), 1_000_000_000_000);
+        assert_eq!(kmy_grid_size(6, usize::MAX), 3_031);
+        assert_eq!(kmy_grid_size(6, 2303), 1);
         let mut rng = SplitMix::new(1);
         let p = cloud(&mut rng, 50, 3);
         assert!(matches!(
