@@ -69,5 +69,8 @@ def test_method_errors_name_their_argument():
         qst.select(x, 12)
     assert len(qst.select(x, 12, method="bkp").indices) <= 12
     assert qst.kmy_minimum(6) == 2304 and qst.kmy_minimum(1) == 2
+    planar = np.random.default_rng(1).normal(size=(50, 2))
+    with pytest.raises(ValueError, match="m: the K.M.Y. grid would shoot"):
+        qst.select(planar, 10**15)  # answered at once, not by counting the grid up to m
     with pytest.raises(ValueError, match="method"):
         qst.guaranteed_ratio("magic", 3, 10)
