@@ -28,6 +28,19 @@ def test_batch_equals_single_and_ignores_workers(rng):
     np.testing.assert_array_equal(
         with_bi, [gc.quality(gc.WrenchSystem(a, b)).value for a, b in zip(arr, bi)]
     )
+    # a shared offset (gravity) in both batch forms equals quality(offset=) grasp by grasp
+    g = np.array([0.0, 0.0, -0.2])
+    np.testing.assert_array_equal(
+        gc.quality_batch(arr, offset=g, workers=2),
+        [gc.quality(gc.WrenchSystem(a), offset=g).value for a in arr],
+    )
+    g6 = np.array([0.0, 0.0, -0.2, 0.01, 0.0, 0.0])
+    np.testing.assert_array_equal(
+        gc.quality_batch(ragged, "hybrid", offset=g6),
+        [gc.quality(w, "hybrid", offset=g6).value for w in ragged],
+    )
+    with pytest.raises(ValueError, match="offset"):
+        gc.quality_batch(arr, offset=[1.0, 2.0])
 
 
 def test_demo_runs(capsys):

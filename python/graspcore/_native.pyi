@@ -52,12 +52,14 @@ def quality_batch_dense(
     method: str,
     workers: int | None = None,
     groups: Sequence[int] | None = None,
+    task: Sequence[float] | None = None,
 ) -> Array: ...
 def quality_batch_ragged(
     systems: Sequence[tuple[Array, Array, Sequence[int]]],
     metric: str,
     method: str,
     workers: int | None = None,
+    task: Sequence[float] | None = None,
 ) -> Array: ...
 def screw_pitch(s: Array) -> Array: ...
 def screw_magnitude(s: Array) -> Array: ...

@@ -220,6 +220,7 @@ def quality_batch(
     groups: Any = None,
     workers: Any = None,
     progress: bool = False,
+    offset: Any = None,
 ) -> np.ndarray:
     """Quality values of many grasps, in parallel with the GIL released.
 
@@ -228,7 +229,9 @@ def quality_batch(
     ``"hybrid"``: default one group per wrench), or a sequence of :class:`WrenchSystem`
     (ragged sizes allowed; ``"hybrid"`` groups by each system's ``contact``). Returns
     ``(B,)`` float64 values, 0.0 for non-closure. ``workers=None`` uses all cores; results do
-    not depend on it. ``progress=True`` shows a tqdm bar (scored in chunks). Memory: the input
+    not depend on it. ``progress=True`` shows a tqdm bar (scored in chunks). ``offset``: one
+    wrench every grasp must also hold (gravity, a constant load), as in :func:`quality`; the
+    values are then the offset radii (0.0 when the offset is not held). Memory: the input
     is read in place; beyond it, the batch needs the ``(B,)`` result and one wrench system per
     worker.
     """
@@ -244,9 +247,13 @@ def quality_batch(
         if groups is not None:
             raise GraspError("groups: a sequence of WrenchSystem uses each system's contact")
         systems = [(x.unisense, x.bisense, [int(c) for c in x.contact]) for x in wrenches]
+        dims = {x.dim for x in wrenches}
+        if offset is not None and len(dims) > 1:
+            raise GraspError("offset: the wrench systems have different dimensions")
+        task = _batch_task(offset, dims.pop() if dims else 0)
         return _chunked(
             len(systems),
-            lambda a, b: _native.quality_batch_ragged(systems[a:b], metric, "auto", w),
+            lambda a, b: _native.quality_batch_ragged(systems[a:b], metric, "auto", w, task),
             progress,
         )
     arr = np.asarray(wrenches, dtype=np.float64)
@@ -262,11 +269,19 @@ def quality_batch(
                 f"bisense: must be a (B, k, d) array matching wrenches {arr.shape}, got {bi.shape}"
             )
     g = _groups(groups, metric, None, arr.shape[1] + bi.shape[1])
+    task = _batch_task(offset, arr.shape[2])
     return _chunked(
         arr.shape[0],
-        lambda a, b: _native.quality_batch_dense(arr[a:b], bi[a:b], metric, "auto", w, g),
+        lambda a, b: _native.quality_batch_dense(arr[a:b], bi[a:b], metric, "auto", w, g, task),
         progress,
     )
+
+
+def _batch_task(offset: Any, d: int) -> list[float] | None:
+    """The task {-offset} of a batch, as the native call takes it."""
+    if offset is None:
+        return None
+    return (-as_vector(offset, "offset", length=d)).tolist()
 
 
 def _chunked(count: int, score: Any, progress: bool) -> np.ndarray:

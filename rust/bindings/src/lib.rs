@@ -263,7 +263,8 @@ fn null_bound(
 
 /// Quality values of a dense batch `(B, n, d)` with optional bisense `(B, k, d)`.
 #[pyfunction]
-#[pyo3(signature = (wrenches, bisense, metric, method, workers=None, groups=None))]
+#[pyo3(signature = (wrenches, bisense, metric, method, workers=None, groups=None, task=None))]
+#[allow(clippy::too_many_arguments)]
 fn quality_batch_dense<'py>(
     py: Python<'py>,
     wrenches: PyReadonlyArray3<'py, f64>,
@@ -272,6 +273,7 @@ fn quality_batch_dense<'py>(
     method: &str,
     workers: Option<usize>,
     groups: Option<Vec<usize>>,
+    task: Option<Vec<f64>>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let (metric, method) = metric_and_method(metric, method)?;
     let (count, n, dim) = wrenches.as_array().dim();
@@ -296,6 +298,10 @@ fn quality_batch_dense<'py>(
             Some(g) => req.groups(g),
             None => req,
         };
+        let req = match task.as_deref() {
+            Some(t) => req.task(t),
+            None => req,
+        };
         core::batch::quality_dense(&batch, &req, workers)
     })?;
     Ok(values.into_pyarray(py))
@@ -309,13 +315,14 @@ type RaggedSystem<'py> = (
 
 /// Quality values of a list of (unisense, bisense, groups) triples.
 #[pyfunction]
-#[pyo3(signature = (systems, metric, method, workers=None))]
+#[pyo3(signature = (systems, metric, method, workers=None, task=None))]
 fn quality_batch_ragged<'py>(
     py: Python<'py>,
     systems: Vec<RaggedSystem<'py>>,
     metric: &str,
     method: &str,
     workers: Option<usize>,
+    task: Option<Vec<f64>>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let (metric, method) = metric_and_method(metric, method)?;
     let groups: Vec<Vec<usize>> = systems.iter().map(|(_, _, g)| g.clone()).collect();
@@ -325,6 +332,10 @@ fn quality_batch_ragged<'py>(
         .collect::<PyResult<Vec<_>>>()?;
     let values = detached(py, || {
         let req = core::Request::new(metric).method(method);
+        let req = match task.as_deref() {
+            Some(t) => req.task(t),
+            None => req,
+        };
         core::batch::quality_many(&systems, Some(&groups), &req, workers)
     })?;
     Ok(values.into_pyarray(py))
