@@ -103,7 +103,7 @@ pub fn best_triple(segs: &[Segment]) -> Option<[usize; 3]> {
     let mut walk = Walk {
         count: vec![0u8; segs.len()],
         events: Vec::with_capacity(hps.len()),
-        active: ActiveSet::default(),
+        active: ActiveSet::new(&angles),
     };
     for line in &hps {
         walk.run(line, &hps, &angles, &mut best);
