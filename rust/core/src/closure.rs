@@ -130,18 +130,60 @@ pub fn closure(ws: &WrenchSystem) -> Closure {
     }
 }
 
-/// A fast sufficient test of full rank: the Gram matrix's smallest eigenvalue is far above its
-/// rounding error (σ_min > 1e-6 σ_max). Borderline sets go to the SVD of [`span_split`].
+/// A fast sufficient test of full rank: the Gram matrix G = PᵀP is far from singular,
+/// `1 / tr(G⁻¹) > 1e-12 tr(G)` (then λ_min >= 1/tr(G⁻¹) > 1e-12 tr(G) >= 1e-12 λ_max), from its
+/// Cholesky factor (`tr(G⁻¹) = |L⁻¹|²_F`), O(n d² + d³) without allocation beyond d². Borderline
+/// sets go to the SVD of [`span_split`].
 fn clearly_full_rank(p: &[f64], dp: usize) -> bool {
     let n = p.len() / dp;
     if n < dp {
         return false;
     }
-    let m = nalgebra::DMatrix::from_row_slice(n, dp, p);
-    let gram = m.transpose() * &m;
-    let eig = gram.symmetric_eigenvalues();
-    let max = eig.max();
-    max > 0.0 && eig.min() > 1e-12 * max
+    let mut g = vec![0.0; dp * dp];
+    for r in rows(p, dp) {
+        for i in 0..dp {
+            for j in 0..=i {
+                g[i * dp + j] += r[i] * r[j];
+            }
+        }
+    }
+    let trace: f64 = (0..dp).map(|i| g[i * dp + i]).sum();
+    if !(trace > 0.0 && trace.is_finite()) {
+        return false;
+    }
+    // In-place Cholesky G = L Lᵀ (lower triangle).
+    for j in 0..dp {
+        let mut d = g[j * dp + j];
+        for k in 0..j {
+            d -= g[j * dp + k] * g[j * dp + k];
+        }
+        if d.is_nan() || d <= 1e-300 {
+            return false;
+        }
+        let d = d.sqrt();
+        g[j * dp + j] = d;
+        for i in j + 1..dp {
+            let mut v = g[i * dp + j];
+            for k in 0..j {
+                v -= g[i * dp + k] * g[j * dp + k];
+            }
+            g[i * dp + j] = v / d;
+        }
+    }
+    // |L⁻¹|²_F column by column of the inverse (forward substitution on e_c).
+    let mut inv_trace = 0.0;
+    let mut x = vec![0.0; dp];
+    for c in 0..dp {
+        for i in 0..dp {
+            let mut v = if i == c { 1.0 } else { 0.0 };
+            for k in c..i {
+                v -= g[i * dp + k] * x[k];
+            }
+            x[i] = if i < c { 0.0 } else { v / g[i * dp + i] };
+        }
+        inv_trace += x[c..].iter().map(|v| v * v).sum::<f64>();
+    }
+    inv_trace.is_finite() && 1.0 / inv_trace > 1e-12 * trace
 }
 
 /// The closure result with the internal force whose unisense entries are `f_uni` (> 0).
@@ -217,6 +259,25 @@ fn strictly_positive_combination(p: &[f64], dp: usize, c: &[f64]) -> Option<Vec<
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_fast_rank_test_is_sufficient() {
+        let mut rng = crate::lp::SplitMix::new(9);
+        for d in 1..=6usize {
+            let full: Vec<f64> = (0..3 * d * d).map(|_| rng.unit() - 0.5).collect();
+            assert!(clearly_full_rank(&full, d), "d={d}");
+            // the same rows squeezed into a hyperplane (exactly, and to 1e-9) are rejected
+            let mut flat = full.clone();
+            flat.chunks_exact_mut(d).for_each(|r| r[d - 1] = 0.0);
+            assert!(!clearly_full_rank(&flat, d));
+            flat.chunks_exact_mut(d)
+                .for_each(|r| r[d - 1] = 1e-9 * r[0]);
+            assert!(!clearly_full_rank(&flat, d));
+            let eig = nalgebra::DMatrix::from_row_slice(3 * d, d, &full).singular_values();
+            assert!(eig.min() > 1e-6 * eig.max()); // agrees with the SVD on the full set
+        }
+        assert!(!clearly_full_rank(&[1.0, 0.0], 2)); // fewer rows than columns
+    }
 
     fn ws(dim: usize, bi: &[f64], uni: &[f64]) -> WrenchSystem {
         WrenchSystem::new(dim, bi.to_vec(), uni.to_vec()).unwrap()
