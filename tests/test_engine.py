@@ -344,3 +344,17 @@ def test_task_sets_for_every_metric(seed):
         each = [gc.quality(ws, "l2", offset=-t) for t in task]
         assert l2.value == pytest.approx(min(e.value for e in each), rel=1e-12, abs=1e-15)
         assert l2.bounds[0] <= l2.value <= l2.bounds[1] + 1e-15
+
+
+def test_grasps_whose_wolfe_point_stops_short_of_the_origin():
+    """Five random 4 x 8 grasps (origin well inside, r = 0.004..0.07) where Wolfe's algorithm
+    stops at |x| ~ 1e-7 instead of 0: the outside probe must not take them for open grasps."""
+    import pathlib
+
+    grasps = np.load(pathlib.Path(__file__).with_name("data") / "interior_origin_grasps.npy")
+    for w in grasps:
+        q = gc.quality(gc.WrenchSystem(w))
+        assert q.closed and q.value == pytest.approx(hull_radius(w), rel=1e-9)
+    np.testing.assert_allclose(
+        gc.quality_batch(grasps), [hull_radius(w) for w in grasps], rtol=1e-9
+    )

@@ -44,7 +44,7 @@
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use crate::distance::nearest_point;
+use crate::distance::{nearest_point, NearestPoint};
 use crate::error::{invalid, Error, Result};
 use crate::linalg::{dot, norm};
 use crate::support::PointHull;
@@ -129,6 +129,10 @@ pub struct ExpandOptions<'a> {
     /// points need). A smooth set's bracket cannot close below a few times it, so smooth sets
     /// may ask for less.
     pub side: f64,
+    /// Decide first whether the origin is outside G, by Wolfe's nearest point (a few µs): for
+    /// sets that need not hold the origin (a hull of wrenches, any shifted set) an outside
+    /// origin then costs no expansion at all. Sets that always hold it skip the probe.
+    pub probe_outside: bool,
 }
 
 impl Default for ExpandOptions<'_> {
@@ -139,6 +143,7 @@ impl Default for ExpandOptions<'_> {
             max_facets: 2_000_000,
             ball: BallNorm::Euclidean,
             side: tol::SIDE,
+            probe_outside: false,
         }
     }
 }
@@ -203,6 +208,18 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
         return Err(invalid("side", "must be in (0, 1e-3)"));
     }
     let eps = opts.side * scale;
+    if opts.probe_outside {
+        // Wolfe's point x is only a candidate (it stops within ~1e-6 of the scale); the
+        // certificate is the hyperplane: every point of G beyond x·u > 0 by more than eps,
+        // u = x/|x|, i.e. h(-u) < -eps, the same test the expansion applies to its normals.
+        let np = nearest_point(set);
+        if np.distance > tol::RADIUS * scale {
+            let u: Vec<f64> = np.point.iter().map(|x| -x / np.distance).collect();
+            if set.support_value(&u) < -eps {
+                return outside_at(set, np, 0);
+            }
+        }
+    }
     let mut oracle = Oracle { set, calls: 0 };
     let simplex = match initial_simplex(&mut oracle, d, eps)? {
         Start::Flat(normal) => return flat(set, normal, oracle.calls),
@@ -395,8 +412,12 @@ impl Oracle<'_> {
 /// The result when the origin is not interior: `r = 0`, `signed = -dist(0, G)` (0 when the
 /// distance is within the radius tolerance).
 fn outside(set: &dyn SupportSet, calls: usize) -> Result<Expansion> {
+    outside_at(set, nearest_point(set), calls)
+}
+
+/// [`outside`] with the nearest point already computed.
+fn outside_at(set: &dyn SupportSet, np: NearestPoint, calls: usize) -> Result<Expansion> {
     let d = set.dim();
-    let np = nearest_point(set);
     let scale = set.scale();
     let (signed, direction) = if np.distance > tol::RADIUS * scale {
         let u: Vec<f64> = np.point.iter().map(|x| -x / np.distance).collect();

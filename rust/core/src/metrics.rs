@@ -488,6 +488,8 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         } else {
             tol::SIDE
         },
+        // The other sets hold the origin (f = 0) unless shifted.
+        probe_outside: metric == Metric::L1 || shift.is_some(),
         ..ExpandOptions::default()
     };
     let e = expand::residual_radius(set, &opts)?;

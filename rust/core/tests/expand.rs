@@ -550,3 +550,30 @@ fn box_and_cross_balls_of_analytic_polytopes() {
         assert!((r(&cube, BallNorm::Euclidean) - 1.0).abs() < 1e-12);
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+    /// The outside probe (Wolfe's point, certified by a separating hyperplane) changes no
+    /// result: with and without it the expansion returns the same radius and signed value,
+    /// on friction grasps shifted so that the origin sits near, inside or outside the boundary.
+    #[test]
+    fn the_outside_probe_changes_no_result(seed in any::<u64>(), shift in -1.5f64..1.5) {
+        let mut rng = Rng::new(seed);
+        let (m, e) = (rng.int(3, 5), rng.int(3, 6));
+        let (mut pts, d) = friction_grasp(&mut rng, m, e, false);
+        let dir: Vec<f64> = (0..d).map(|_| rng.gauss()).collect();
+        let n = dir.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let r = residual_radius(&PointHull::new(&pts, d), &opts()).unwrap().upper.max(1e-3);
+        pts.chunks_exact_mut(d).for_each(|p| {
+            p.iter_mut().zip(&dir).for_each(|(x, v)| *x += shift * r * v / n);
+        });
+        let plain = residual_radius(&PointHull::new(&pts, d), &opts()).unwrap();
+        let probed = residual_radius(
+            &PointHull::new(&pts, d),
+            &ExpandOptions { probe_outside: true, ..opts() },
+        )
+        .unwrap();
+        prop_assert_eq!(plain.upper, probed.upper);
+        prop_assert!((plain.signed - probed.signed).abs() <= 1e-12 * (1.0 + plain.signed.abs()));
+    }
+}
