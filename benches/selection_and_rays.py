@@ -5,12 +5,16 @@ Usage: ``python benches/selection_and_rays.py`` (prints a Markdown table for BEN
 
 from __future__ import annotations
 
+import pathlib
+import sys
 import time
 
 import numpy as np
-from scipy.optimize import linprog
 
 import graspcore as gc
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "tests"))
+from oracles import linprog_ray  # noqa: E402
 
 
 def best_of(f, repeat: int = 5, number: int = 20) -> float:
@@ -22,21 +26,6 @@ def best_of(f, repeat: int = 5, number: int = 20) -> float:
             f()
         t.append((time.perf_counter() - s) / number)
     return min(t)
-
-
-def linprog_ray(points: np.ndarray, b: np.ndarray) -> float:
-    n, d = points.shape
-    c = np.zeros(n + 1)
-    c[-1] = -1.0
-    a_eq = np.zeros((d + 1, n + 1))
-    a_eq[:d, :n] = points.T
-    a_eq[:d, -1] = -b
-    a_eq[d, :n] = 1.0
-    b_eq = np.zeros(d + 1)
-    b_eq[d] = 1.0
-    return -linprog(
-        c, A_eq=a_eq, b_eq=b_eq, bounds=[(0, None)] * n + [(None, None)], method="highs"
-    ).fun
 
 
 def main() -> None:

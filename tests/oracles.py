@@ -50,3 +50,18 @@ def lp_closure(uni: np.ndarray, bi: np.ndarray) -> bool:
     )
     assert res.status == 0, res.message
     return bool(-res.fun > 1e-9)
+
+
+def linprog_ray(points: np.ndarray, b: np.ndarray) -> float:
+    """max lam s.t. sum alpha_i x_i = lam b, alpha >= 0, sum alpha = 1."""
+    n, d = points.shape
+    c = np.zeros(n + 1)
+    c[-1] = -1.0
+    a_eq = np.zeros((d + 1, n + 1))
+    a_eq[:d, :n] = points.T
+    a_eq[:d, -1] = -b
+    a_eq[d, :n] = 1.0
+    b_eq = np.zeros(d + 1)
+    b_eq[d] = 1.0
+    res = linprog(c, A_eq=a_eq, b_eq=b_eq, bounds=[(0, None)] * n + [(None, None)], method="highs")
+    return float(-res.fun) if res.status == 0 else -np.inf
