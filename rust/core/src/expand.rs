@@ -571,41 +571,12 @@ fn dot_d<const D: usize>(a: &[f64; D], b: &[f64; D]) -> f64 {
     s
 }
 
-/// A non-Euclidean ball, owned by the polytope.
-enum FacetKey {
-    Box,
-    Cross,
-    Lp(f64),
-    Shape(Box<[f64]>),
-}
-
-impl FacetKey {
-    fn new(ball: BallNorm<'_>) -> Option<Self> {
-        match ball {
-            BallNorm::Euclidean => None,
-            BallNorm::Box => Some(FacetKey::Box),
-            BallNorm::Cross => Some(FacetKey::Cross),
-            BallNorm::Lp(p) => Some(FacetKey::Lp(p)),
-            BallNorm::Shape(a) => Some(FacetKey::Shape(a.into())),
-        }
-    }
-
-    fn ball(&self) -> BallNorm<'_> {
-        match self {
-            FacetKey::Box => BallNorm::Box,
-            FacetKey::Cross => BallNorm::Cross,
-            FacetKey::Lp(p) => BallNorm::Lp(*p),
-            FacetKey::Shape(m) => BallNorm::Shape(m),
-        }
-    }
-}
-
 /// The inner polytope: a simplicial complex of facets over support points. Facet `f` has
 /// vertices `verts[f]`; `nbrs[f][s]` is the facet across the ridge opposite vertex slot `s`.
-struct Polytope<const D: usize> {
+struct Polytope<'b, const D: usize> {
     eps: f64,
-    /// Facets are queued by `offset / h_B(normal)` (`None`: the Euclidean ball, the offset).
-    ball: Option<FacetKey>,
+    /// Facets are queued by `offset / h_B(normal)` (the offset itself for the Euclidean ball).
+    ball: BallNorm<'b>,
     /// How far a facet's vertices may lie off its hyperplane: 1e-3 eps, but not below the
     /// rounding of the plane computation at the points' scale.
     flat: f64,
@@ -631,9 +602,9 @@ struct Polytope<const D: usize> {
     created: Vec<(u32, u32, usize)>,
 }
 
-impl<const D: usize> Polytope<D> {
+impl<'b, const D: usize> Polytope<'b, D> {
     /// The simplex on D + 1 points (row-major); `None` if a facet is degenerate.
-    fn new(simplex: &[f64], eps: f64, ball: BallNorm<'_>) -> Option<Self> {
+    fn new(simplex: &[f64], eps: f64, ball: BallNorm<'b>) -> Option<Self> {
         let mut pts = Vec::with_capacity(64);
         let mut center = [0.0; D];
         for p in simplex.chunks_exact(D) {
@@ -648,7 +619,7 @@ impl<const D: usize> Polytope<D> {
         let size = pts.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
         let mut poly = Polytope {
             eps,
-            ball: FacetKey::new(ball),
+            ball,
             flat: (1e-3 * eps).max(1e-14 * size),
             center,
             pts,
@@ -709,9 +680,9 @@ impl<const D: usize> Polytope<D> {
     #[inline]
     fn key(&self, f: u32) -> f64 {
         let f = f as usize;
-        match &self.ball {
-            None => self.offsets[f],
-            Some(key) => key.ball().ratio(self.offsets[f], &self.normals[f]),
+        match self.ball {
+            BallNorm::Euclidean => self.offsets[f],
+            ball => ball.ratio(self.offsets[f], &self.normals[f]),
         }
     }
 
