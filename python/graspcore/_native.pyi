@@ -29,7 +29,6 @@ def quality(
     task: Array | None = None,
     groups: Sequence[int] | None = None,
     ball: Array | None = None,
-    norm: str = "l2",
     p: float = 2.0,
 ) -> tuple[float, float, bool, Array, IntArray, tuple[float, float]]: ...
 def exact_cone_quality(

@@ -120,10 +120,10 @@ def quality(
         t = -as_vector(offset, "offset", length=d).reshape(1, d)
     elif task is not None:
         t = as_matrix(task, "task", cols=d, allow_empty=False)
-    norm, p = _norm_ball(ball)
-    a = _ball(ball, d) if norm == "l2" and not _is_number(ball) else None
+    p = _p_norm(ball)
+    a = None if p is not None else _ball(ball, d)
     value, signed, closed, direction, support, bounds = _native.quality(
-        ws.unisense, ws.bisense, metric, method, t, g, a, norm, p
+        ws.unisense, ws.bisense, metric, method, t, g, a, 2.0 if p is None else p
     )
     return Quality(
         float(value),
@@ -136,24 +136,13 @@ def quality(
     )
 
 
-def _is_number(x: Any) -> bool:
-    return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, bool)
-
-
-def _norm_ball(ball: Any) -> tuple[str, float]:
-    """The p-norm ball named by ``ball``: ``("box" | "cross" | "lp" | "l2", p)``."""
+def _p_norm(ball: Any) -> float | None:
+    """The p of a p-norm ball (``"box"``: ∞, ``"cross"``: 1, or a number), else ``None``."""
     if isinstance(ball, str) and ball in ("box", "cross"):
-        return ball, 2.0
-    if _is_number(ball):
-        p = float(ball)
-        if not (p >= 1.0):
-            raise GraspError(f"ball: a p-norm ball needs p >= 1, got {ball!r}")
-        if p == 1.0:
-            return "cross", 2.0
-        if p == math.inf:
-            return "box", 2.0
-        return ("l2", 2.0) if p == 2.0 else ("lp", p)
-    return "l2", 2.0
+        return math.inf if ball == "box" else 1.0
+    if isinstance(ball, (int, float, np.integer, np.floating)) and not isinstance(ball, bool):
+        return float(ball)
+    return None
 
 
 def _ball(ball: Any, d: int) -> np.ndarray | None:

@@ -176,7 +176,7 @@ fn quality_out(py: Python<'_>, q: core::Quality) -> QualityOut<'_> {
 
 /// Quality of one wrench system: (value, signed, closed, direction, support, bounds).
 #[pyfunction]
-#[pyo3(signature = (unisense, bisense, metric, method, task=None, groups=None, ball=None, norm="l2", p=2.0))]
+#[pyo3(signature = (unisense, bisense, metric, method, task=None, groups=None, ball=None, p=2.0))]
 #[allow(clippy::too_many_arguments)]
 fn quality<'py>(
     py: Python<'py>,
@@ -187,21 +187,10 @@ fn quality<'py>(
     task: Option<PyReadonlyArray2<'py, f64>>,
     groups: Option<Vec<usize>>,
     ball: Option<PyReadonlyArray2<'py, f64>>,
-    norm: &str,
     p: f64,
 ) -> PyResult<QualityOut<'py>> {
     let ball = ball.map(|b| rows_of(&b).2);
-    let norm = match norm {
-        "l2" => core::expand::BallNorm::Euclidean,
-        "box" => core::expand::BallNorm::Box,
-        "cross" => core::expand::BallNorm::Cross,
-        "lp" if p > 1.0 && p.is_finite() => core::expand::BallNorm::Lp(p),
-        other => {
-            return Err(PyValueError::new_err(format!(
-                "ball: unknown ball {other:?}; expected 'box' or 'cross'"
-            )))
-        }
-    };
+    let norm = core::expand::BallNorm::p_norm(p).map_err(to_py)?;
     let ws = system(&unisense, &bisense)?;
     let (metric, method) = metric_and_method(metric, method)?;
     let task = task.map(|t| rows_of(&t).2);

@@ -73,6 +73,26 @@ pub enum BallNorm<'a> {
     Shape(&'a [f64]),
 }
 
+impl BallNorm<'static> {
+    /// The unit ball of the p-norm, `1 <= p <= ∞`; errors name `ball`.
+    pub fn p_norm(p: f64) -> Result<Self> {
+        if p == 1.0 {
+            Ok(BallNorm::Cross)
+        } else if p == 2.0 {
+            Ok(BallNorm::Euclidean)
+        } else if p == f64::INFINITY {
+            Ok(BallNorm::Box)
+        } else if p > 1.0 {
+            Ok(BallNorm::Lp(p))
+        } else {
+            Err(invalid(
+                "ball",
+                format!("a p-norm ball needs p >= 1, got {p}"),
+            ))
+        }
+    }
+}
+
 impl BallNorm<'_> {
     /// `h_B(u)` for a unit vector u.
     pub fn support(self, u: &[f64]) -> f64 {
