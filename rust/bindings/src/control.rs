@@ -83,9 +83,23 @@ fn min_sum_forces<'py>(
     Ok(f.into_pyarray(py))
 }
 
+/// The least-max force distribution: (f, max |f_i|).
+#[pyfunction]
+fn min_max_forces<'py>(
+    py: Python<'py>,
+    unisense: PyReadonlyArray2<'py, f64>,
+    bisense: PyReadonlyArray2<'py, f64>,
+    w: Vec<f64>,
+) -> PyResult<(Bound<'py, PyArray1<f64>>, f64)> {
+    let ws = system(&unisense, &bisense)?;
+    let (f, t) = detached(py, || control::min_max_forces(&ws, &w))?;
+    Ok((f.into_pyarray(py), t))
+}
+
 /// Registers the force-target class and functions on the native module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<NativeForceTargets>()?;
     m.add_function(wrap_pyfunction!(min_sum_forces, m)?)?;
+    m.add_function(wrap_pyfunction!(min_max_forces, m)?)?;
     Ok(())
 }

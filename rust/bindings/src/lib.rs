@@ -330,19 +330,6 @@ fn quality_batch_ragged<'py>(
     Ok(values.into_pyarray(py))
 }
 
-/// The least-max force distribution: (f, max |f_i|).
-#[pyfunction]
-fn min_max_forces<'py>(
-    py: Python<'py>,
-    unisense: PyReadonlyArray2<'py, f64>,
-    bisense: PyReadonlyArray2<'py, f64>,
-    w: Vec<f64>,
-) -> PyResult<(Bound<'py, PyArray1<f64>>, f64)> {
-    let ws = system(&unisense, &bisense)?;
-    let (f, t) = detached(py, || core::control::min_max_forces(&ws, &w))?;
-    Ok((f.into_pyarray(py), t))
-}
-
 type RayOut<'py> = (f64, Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<f64>>);
 
 /// Ray shooting: (max λ with λ·direction in conv(points), support indices, weights); λ = -inf
@@ -374,7 +361,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(exact_cone_quality, m)?)?;
     m.add_function(wrap_pyfunction!(null_bound, m)?)?;
     m.add_function(wrap_pyfunction!(ray_shoot, m)?)?;
-    m.add_function(wrap_pyfunction!(min_max_forces, m)?)?;
     screw::register(m)?;
     planar::register(m)?;
     objects::register(m)?;
