@@ -76,7 +76,11 @@ pub(crate) fn unit_scaled_interior(points: &[f64], dim: usize) -> Result<Vec<f64
 /// has the origin in its interior. Errors name `points` when the origin is not interior to
 /// conv(points).
 pub fn steinitz(points: &[f64], dim: usize, seed: u64) -> Result<Vec<usize>> {
-    let points = &unit_scaled_interior(points, dim)?[..];
+    steinitz_of_interior(&unit_scaled_interior(points, dim)?, dim, seed)
+}
+
+/// [`steinitz`] on points already checked and scaled by [`unit_scaled_interior`].
+pub(crate) fn steinitz_of_interior(points: &[f64], dim: usize, seed: u64) -> Result<Vec<usize>> {
     let n = points.len() / dim;
     let all: Vec<usize> = (0..n).collect();
     if n <= 2 * dim {

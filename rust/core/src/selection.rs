@@ -34,7 +34,7 @@ use rayon::prelude::*;
 use crate::error::{invalid, Error, Result};
 use crate::expand::{hull_facets, residual_radius, ExpandOptions};
 use crate::linalg::{dot, norm};
-use crate::qst::{interior, steinitz, unit_scaled_interior};
+use crate::qst::{interior, steinitz_of_interior, unit_scaled_interior};
 use crate::ray::ray_shoot;
 use crate::support::PointHull;
 
@@ -239,7 +239,7 @@ fn radius_and_normal(p: &[f64], dim: usize, idx: &[usize]) -> Result<(f64, Vec<f
 pub fn greedy(points: &[f64], dim: usize, m: usize, seed: u64) -> Result<Vec<usize>> {
     let p = unit_scaled_interior(points, dim)?;
     let n = p.len() / dim;
-    let mut chosen = steinitz(&p, dim, seed)?;
+    let mut chosen = steinitz_of_interior(&p, dim, seed)?;
     if chosen.len() > m {
         return exhaustive_among(&p, dim, &chosen, m);
     }
@@ -401,7 +401,7 @@ mod tests {
             proptest::prop_assert!(idx.len() <= m);
             proptest::prop_assert!(m < 2 * d || interior(&p, d, &idx).unwrap());
             if m >= 2 * d {
-                let start = steinitz(&p, d, seed).unwrap();
+                let start = crate::qst::steinitz(&p, d, seed).unwrap();
                 proptest::prop_assert!(radius(&p, d, &idx) >= radius(&p, d, &start) * (1.0 - 1e-12));
             }
         }
