@@ -6,7 +6,7 @@ Usage::
     python benches/batch_throughput.py --memory   # peak RSS of a 1 000 000-grasp batch
 
 Grasps: 4 Coulomb contacts (mu = 0.5, 8-edge cones) at random points of the unit sphere with
-inward normals, torques about the centre: about a third are force closure.
+inward normals, torques about the centre: about 75 % are force closure.
 """
 
 from __future__ import annotations

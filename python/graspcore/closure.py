@@ -41,8 +41,11 @@ def _require_system(ws: object) -> WrenchSystem:
 
 
 def closure(ws: WrenchSystem) -> Closure:
-    """Decides force/torque closure of ``ws`` exactly, by one fixed-dimension LP: ray shooting
-    from the origin along minus the sum of the (projected) unisense wrenches."""
+    """Decides force/torque closure of ``ws`` exactly. Alternating projections between the
+    internal forces and ``{f >= 1}`` certify most clearly closed grasps (when the force they
+    find proves the origin at least 1e-6 of the scale inside); otherwise one fixed-dimension
+    LP decides: ray shooting from the origin along minus the sum of the (projected) unisense
+    wrenches."""
     ws = _require_system(ws)
     closed, force, twist = _native.closure(ws.unisense, ws.bisense)
     for a in (force, twist):
