@@ -160,7 +160,9 @@ def test_invalid_options():
     with pytest.raises(ValueError, match="feasible"):
         optimal_three_finger(tri, feasible=[(0, 0.6, 0.2)])
     with pytest.raises(ValueError, match="feasible"):
-        optimal_three_finger(tri, feasible=[(0, 0.5, 0.5)])
+        optimal_three_finger(tri, feasible=[(0, 0.5, float("nan"))])
+    with pytest.raises(ValueError, match="feasible"):
+        optimal_three_finger(tri, feasible=[(0, -0.1, 0.5)])
     with pytest.raises(ValueError, match="center"):
         optimal_three_finger(tri, center=[1.0])
     with pytest.raises(ValueError, match="polygon: is not circular"):

@@ -153,6 +153,100 @@ def test_feasible_matches_brute():
     assert closed > 20
 
 
+def _linprog_reference(p, feasible, metric="l1"):
+    """Point contacts (``t0 == t1``) and sub-segments by scipy's LP: a triple is feasible when
+    some point lies on every point contact's normal line and inside every open strip by more
+    than 1e-10 of the size (max s over x, with equalities for the lines)."""
+    from scipy.optimize import linprog
+
+    n = len(p)
+    area = 0.5 * np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1])
+    scale = np.ptp(p, axis=0).max()
+    data = []
+    for e, t0, t1 in feasible:
+        a, b = p[e], p[(e + 1) % n]
+        u = (b - a) / np.linalg.norm(b - a)
+        nrm = np.array([-u[1], u[0]]) * np.sign(area)
+        data.append((u, u @ (a + t0 * (b - a)), u @ (a + t1 * (b - a)), t0 == t1, nrm))
+    best = np.inf
+    for tri in itertools.combinations(data, 3):
+        ang = np.sort([np.arctan2(d[4][1], d[4][0]) % (2 * np.pi) for d in tri])
+        amax = np.diff(np.append(ang, ang[0] + 2 * np.pi)).max()
+        if amax > np.pi - 1e-10 or amax >= best:
+            continue
+        a_ub, b_ub, a_eq, b_eq = [], [], [], []
+        for u, lo, hi, point, _ in tri:
+            if point:
+                a_eq.append([u[0], u[1], 0.0])
+                b_eq.append(lo)
+            else:
+                a_ub += [[-u[0], -u[1], 1.0], [u[0], u[1], 1.0]]
+                b_ub += [-lo, hi]
+        res = linprog(
+            [0.0, 0.0, -1.0],
+            A_ub=np.array(a_ub) if a_ub else None,
+            b_ub=b_ub or None,
+            A_eq=np.array(a_eq) if a_eq else None,
+            b_eq=b_eq or None,
+            bounds=[(None, None), (None, None), (None, scale)],
+            method="highs",
+        )
+        if res.status == 0 and -res.fun > 1e-10 * scale:
+            best = amax
+    if not np.isfinite(best):
+        return 0.0
+    return np.cos(best / 2) if metric == "l1" else np.sin(best)
+
+
+def test_point_contacts_match_linprog():
+    """Point contacts (fixture locators) mixed with sub-segments; on regular polygons the
+    midpoints, whose normal lines all meet at the centre."""
+    rng = np.random.default_rng(11)
+    closed = with_point = 0
+    for trial in range(80):
+        on_regular = trial % 2 == 0
+        n = int(rng.integers(3, 9))
+        p = regular(n, 1.0, float(rng.uniform(0, 1))) if on_regular else some_polygon(rng, n)
+        feas = []
+        for e in range(len(p)):
+            kind = int(rng.integers(0, 3))
+            if kind == 0:
+                t = 0.5 if on_regular else float(rng.uniform(0.05, 0.95))
+                feas.append((e, t, t))
+            elif kind == 1:
+                t0, t1 = np.sort(rng.uniform(0, 1, 2))
+                if t1 - t0 > 1e-3:
+                    feas.append((e, float(t0), float(t1)))
+        if len(feas) < 3:
+            continue
+        for metric in ("l1", "linf"):
+            g = optimal_three_finger(p, feasible=feas, metric=metric)
+            gb = optimal_three_finger(p, feasible=feas, metric=metric, method="brute")
+            want = _linprog_reference(p, feas, metric=metric)
+            assert abs(g.rho - want) < 1e-9 and abs(gb.rho - want) < 1e-9, (p, feas)
+            if g.edges is not None:
+                check_grasp(p, g, feasible=feas)
+                closed += 1
+                points = {e for e, t0, t1 in feas if t0 == t1}
+                whole = {e for e, t0, t1 in feas if t0 < t1}
+                with_point += any(e in points and e not in whole for e in g.edges)
+    assert closed > 20 and with_point > 10
+
+
+def test_point_contacts_at_hexagon_midpoints_with_a_centre():
+    p = regular(6, 1.0, 0.0)
+    feas = [(0, 0.5, 0.5), (2, 0.5, 0.5), (4, 0.5, 0.5)]
+    for method in ("sweep", "brute"):
+        g = optimal_three_finger(p, feasible=feas, method=method)
+        assert g.rho == pytest.approx(0.5, abs=1e-12)
+        check_grasp(p, g, feasible=feas)
+    g = optimal_three_finger(p, feasible=feas, center=(0.0, 0.0))
+    assert g.rho == pytest.approx(0.5, abs=1e-12)
+    assert optimal_three_finger(p, feasible=feas, center=(0.1, 0.0)).edges is None
+    with pytest.raises(ValueError, match="feasible"):
+        optimal_three_finger(p, feasible=[(0, 0.6, 0.4)])
+
+
 def test_feasible_whole_edges_is_unrestricted():
     p = example("star")
     feas = [(e, 0.0, 1.0) for e in range(len(p))]

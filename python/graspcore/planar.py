@@ -105,8 +105,8 @@ def _as_feasible(feasible: Any, n: int) -> list[tuple[int, float, float]] | None
         if isinstance(e, bool) or not isinstance(e, (int, np.integer)) or not 0 <= e < n:
             raise ValueError(f"feasible: entry {k}: edge must be an integer in 0..{n - 1}")
         t0, t1 = float(t0), float(t1)
-        if not (np.isfinite(t0) and np.isfinite(t1) and 0.0 <= t0 < t1 <= 1.0):
-            raise ValueError(f"feasible: entry {k}: need 0 <= t0 < t1 <= 1, got ({t0}, {t1})")
+        if not (np.isfinite(t0) and np.isfinite(t1) and 0.0 <= t0 <= t1 <= 1.0):
+            raise ValueError(f"feasible: entry {k}: need 0 <= t0 <= t1 <= 1, got ({t0}, {t1})")
         out.append((int(e), t0, t1))
     return out
 
@@ -140,7 +140,9 @@ def optimal_three_finger(
         sin(alpha_max) (each force <= 1).
     method : ``"sweep"``, ``"brute"`` or ``"circular"``
     feasible : list of ``(edge, t0, t1)``, optional
-        Fingers only on these sub-segments of edges (0 <= t0 < t1 <= 1, from vertex ``edge``).
+        Fingers only on these sub-segments of edges (0 <= t0 <= t1 <= 1, from vertex
+        ``edge``). ``t0 == t1`` is a point contact: its normal line must pass through the
+        centre (within 1e-9 of the polygon's size).
     center : (2,) point, optional
         The three normal lines must meet at this point.
     all_optimal : bool

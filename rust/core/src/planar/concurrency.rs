@@ -7,15 +7,97 @@
 //! `max s : u·x − s >= lo, −u·x − s >= −hi` (6 constraints, 20 candidate vertices). Its margin
 //! `s` is the distance from each contact to the ends of its segment; the triple counts as
 //! feasible iff `s > FEAS_TOL` (the slabs are open).
+//!
+//! Point contacts (`feasible=` entries with `t0 == t1`) turn their slab into the normal line
+//! through the point: with one, c maximises the margin along that line (a 1-D LP over the other
+//! slabs' margins); with two or more, c is where two of the lines cross and every other line
+//! must pass within [`LINE_TOL`] of it.
 
-use super::polygon::Segment;
+use super::polygon::{dot, Segment, LINE_TOL};
 
 /// A triple of slabs meets iff their Chebyshev radius (local frame) exceeds this.
 pub const FEAS_TOL: f64 = 1e-10;
 
 /// The Chebyshev centre and radius of the intersection of the slabs of `segs`, or `None` if
-/// the intersection is unbounded (all segments parallel).
+/// the intersection is unbounded (all segments parallel) or the point contacts' lines miss
+/// each other. With point contacts the radius is the margin in the open slabs only (∞ when
+/// every segment is a point contact), negative when c misses a point contact's line.
 pub fn chebyshev(segs: &[&Segment]) -> Option<([f64; 2], f64)> {
+    let (points, open): (Vec<&Segment>, Vec<&Segment>) = segs.iter().partition(|s| s.is_point());
+    match points.len() {
+        0 => open_chebyshev(&open),
+        1 => Some(on_line(points[0], &open)),
+        _ => through_points(&points, &open),
+    }
+}
+
+/// The margin of `x` in the open slabs (∞ without any).
+fn margin(x: [f64; 2], open: &[&Segment]) -> f64 {
+    open.iter()
+        .map(|s| {
+            let v = dot(s.u, x);
+            (v - s.lo).min(s.hi - v)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The point of the point contact's normal line with the largest margin in the open slabs.
+/// Along `x(t) = a + t n` each margin is the minimum of linear functions of t; the maximum of
+/// their minimum is where two of them cross (or anywhere, if none has a slope: then t = 0).
+fn on_line(point: &Segment, open: &[&Segment]) -> ([f64; 2], f64) {
+    let (a, n) = (point.a, point.normal);
+    let at = |t: f64| [a[0] + t * n[0], a[1] + t * n[1]];
+    // f(t) = slope·t + value for each slab side: u·x(t) − lo and hi − u·x(t).
+    let mut lines: Vec<(f64, f64)> = Vec::with_capacity(2 * open.len());
+    for s in open {
+        let (slope, value) = (dot(s.u, n), dot(s.u, a));
+        lines.push((slope, value - s.lo));
+        lines.push((-slope, s.hi - value));
+    }
+    let mut best = (at(0.0), margin(at(0.0), open));
+    for (i, &(p, q)) in lines.iter().enumerate() {
+        for &(r, w) in &lines[i + 1..] {
+            if (p - r).abs() > 1e-14 {
+                let x = at((w - q) / (p - r));
+                let m = margin(x, open);
+                if m > best.1 {
+                    best = (x, m);
+                }
+            }
+        }
+    }
+    best
+}
+
+/// The crossing of the first two non-parallel point-contact lines, with its margin in the open
+/// slabs, or minus its distance to the farthest other point-contact line when that exceeds
+/// [`LINE_TOL`]. Coincident lines only: as [`on_line`]; parallel distinct ones: `None`.
+fn through_points(points: &[&Segment], open: &[&Segment]) -> Option<([f64; 2], f64)> {
+    let cross = |p: &Segment, q: &Segment| p.u[0] * q.u[1] - p.u[1] * q.u[0];
+    let first = points[0];
+    let Some(second) = points[1..].iter().find(|q| cross(first, q).abs() > 1e-12) else {
+        let same = points[1..]
+            .iter()
+            .all(|q| (dot(q.u, first.a) - q.lo).abs() <= LINE_TOL);
+        return same.then(|| on_line(first, open));
+    };
+    let det = cross(first, second);
+    let x = [
+        (first.lo * second.u[1] - second.lo * first.u[1]) / det,
+        (first.u[0] * second.lo - second.u[0] * first.lo) / det,
+    ];
+    let miss = points
+        .iter()
+        .map(|q| (dot(q.u, x) - q.lo).abs())
+        .fold(0.0, f64::max);
+    if miss > LINE_TOL {
+        return Some((x, -miss));
+    }
+    Some((x, margin(x, open)))
+}
+
+/// [`chebyshev`] when every segment is open: the best vertex of the 3-variable LP.
+fn open_chebyshev(segs: &[&Segment]) -> Option<([f64; 2], f64)> {
     // Constraint rows: a·x − s >= b.
     let mut rows: Vec<([f64; 2], f64)> = Vec::with_capacity(2 * segs.len());
     for s in segs {

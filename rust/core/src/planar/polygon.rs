@@ -5,7 +5,9 @@
 //! orientation is accepted; each edge gets its inner unit normal q(e) and its slab, the open
 //! strip of normal lines through interior points of the edge (section 6). With forbidden
 //! regions (6.2 (1)) a contact segment is a sub-segment of an edge, with the edge's normal and
-//! the narrower slab of the sub-segment.
+//! the narrower slab of the sub-segment. A sub-segment with `t0 == t1` is a point contact: its
+//! "slab" is the normal line through the point (`lo == hi`), which the concurrency point must
+//! lie on (within [`LINE_TOL`]).
 //!
 //! Everything downstream works in a normalised frame: the bounding box centred at the origin,
 //! its larger side scaled to 1, so that tolerances are absolute.
@@ -17,6 +19,10 @@ use crate::Result;
 /// Relative length below which an edge counts as zero-length, and the distance below which
 /// two polygon edges count as touching.
 pub const LENGTH_TOL: f64 = 1e-12;
+
+/// A point contact's normal line passes through x when their distance (local frame) is at most
+/// this: concurrency with a point contact is an equality, decided up to the input's rounding.
+pub const LINE_TOL: f64 = 1e-9;
 
 /// A sub-segment `[t0, t1]` of edge `edge` (from vertex `edge` to vertex `edge + 1`) on which
 /// fingers may be placed (section 6.2 (1)).
@@ -50,7 +56,8 @@ impl Frame {
 }
 
 /// A contact segment in the local frame: the open segment `(a, b)` of polygon edge `edge`.
-/// `u` is the unit direction from `a` to `b`; the slab is `lo < u·x < hi`.
+/// `u` is the unit direction from `a` to `b`; the slab is `lo < u·x < hi`. A point contact has
+/// `a == b` and `lo == hi`; its slab is the line `u·x = lo`.
 #[derive(Clone, Copy, Debug)]
 pub struct Segment {
     pub edge: usize,
@@ -64,10 +71,19 @@ pub struct Segment {
 }
 
 impl Segment {
-    /// Whether `x` lies in the open slab with margin `tol`.
+    /// Whether `x` lies in the open slab with margin `tol` (on the normal line within
+    /// [`LINE_TOL`] for a point contact).
     pub fn slab_contains(&self, x: [f64; 2], tol: f64) -> bool {
         let s = dot(self.u, x);
+        if self.is_point() {
+            return (s - self.lo).abs() <= LINE_TOL;
+        }
         s > self.lo + tol && s < self.hi - tol
+    }
+
+    /// Whether this is a point contact (`t0 == t1`).
+    pub fn is_point(&self) -> bool {
+        self.hi == self.lo
     }
 
     /// The foot of the normal from `x` onto the segment's line.
@@ -215,24 +231,25 @@ impl Polygon {
                             format!("entry {k}: edge {} out of range 0..{n}", f.edge),
                         ));
                     }
-                    if !(f.t0.is_finite() && f.t1.is_finite() && 0.0 <= f.t0 && f.t1 <= 1.0) {
+                    if !(f.t0.is_finite()
+                        && f.t1.is_finite()
+                        && 0.0 <= f.t0
+                        && f.t0 <= f.t1
+                        && f.t1 <= 1.0)
+                    {
                         return Err(invalid(
                             "feasible",
                             format!(
-                                "entry {k}: need 0 <= t0 < t1 <= 1, got ({}, {})",
+                                "entry {k}: need 0 <= t0 <= t1 <= 1, got ({}, {})",
                                 f.t0, f.t1
                             ),
                         ));
                     }
-                    let s = self.segment(f.edge, f.t0, f.t1);
+                    let mut s = self.segment(f.edge, f.t0, f.t1);
                     if s.hi - s.lo <= LENGTH_TOL {
-                        return Err(invalid(
-                            "feasible",
-                            format!(
-                                "entry {k}: need t0 < t1 (point contacts are not supported), got ({}, {})",
-                                f.t0, f.t1
-                            ),
-                        ));
+                        // A point contact (or a sub-segment shorter than rounding): exactly one.
+                        s.b = s.a;
+                        s.hi = s.lo;
                     }
                     out.push(s);
                 }

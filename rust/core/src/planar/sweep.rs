@@ -18,6 +18,13 @@
 //! every intermediate active set is a subset of the next cell's. Lines parallel to L (within
 //! `PARALLEL_TOL`) never cross it; coincident ones (within `GROUP_TOL`) are decided by the side.
 //!
+//! **Point contacts** (`feasible=` entries with `t0 == t1`) have a line for a slab. They take
+//! no part in the walks above (no open cell lies on a line); each gets its own walk along its
+//! line, where it is always active: the open intervals between crossings get the open slabs
+//! holding them, and a crossing with another point contact's line makes that one active at the
+//! crossing point alone (inserted, tested, removed, between the event's deletions and
+//! insertions). Lines that coincide with the walked one are active all along.
+//!
 //! **Best radius so far.** The possible optimal values are the pair separations (sorted once,
 //! [`super::residual::candidates`]); the sweep keeps the index of the best one reached. On each
 //! insertion of q it tests the next candidates in increasing radius with the leftmost/
@@ -82,8 +89,17 @@ pub fn best_triple(segs: &[Segment]) -> Option<[usize; 3]> {
         return None;
     }
     let mut hps = Vec::with_capacity(2 * segs.len());
+    let mut point_lines = Vec::new();
     for (i, s) in segs.iter().enumerate() {
         let seg = i as u32;
+        if s.is_point() {
+            point_lines.push(HalfPlane {
+                a: s.u,
+                b: s.lo,
+                seg,
+            });
+            continue;
+        }
         hps.push(HalfPlane {
             a: s.u,
             b: s.lo,
@@ -102,43 +118,115 @@ pub fn best_triple(segs: &[Segment]) -> Option<[usize; 3]> {
     };
     let mut walk = Walk {
         count: vec![0u8; segs.len()],
-        events: Vec::with_capacity(hps.len()),
+        events: Vec::with_capacity(hps.len() + point_lines.len()),
         active: ActiveSet::new(&angles),
     };
     for line in &hps {
-        walk.run(line, &hps, &angles, &mut best);
         if best.done() {
             break;
         }
+        walk.run(line, &hps, &angles, &mut best);
+    }
+    for line in &point_lines {
+        if best.done() {
+            break;
+        }
+        walk.run_on_point_line(line, &hps, &point_lines, &angles, &mut best);
     }
     best.triple
+}
+
+/// What a crossing along the walked line does to a segment's activity.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Crossing {
+    /// Into one of the segment's two half-planes.
+    Enter,
+    /// Out of one of them.
+    Leave,
+    /// A point contact's normal line: active at the crossing point only.
+    Instant,
 }
 
 /// Reusable buffers of one walk along a line.
 struct Walk {
     count: Vec<u8>,
-    events: Vec<(f64, u32, bool)>,
+    events: Vec<(f64, u32, Crossing)>,
     active: ActiveSet,
 }
 
+/// The walked line `a·x = b` as a direction with angle in [0, π), its left normal and a point.
+fn frame_of(line: &HalfPlane) -> ([f64; 2], [f64; 2], [f64; 2]) {
+    let mut d = [-line.a[1], line.a[0]];
+    if d[1] < 0.0 || (d[1] == 0.0 && d[0] < 0.0) {
+        d = [-d[0], -d[1]];
+    }
+    (d, [-d[1], d[0]], [line.a[0] * line.b, line.a[1] * line.b])
+}
+
 impl Walk {
+    /// The bounded cells on the left of `line`, a boundary line of an open slab.
     fn run(&mut self, line: &HalfPlane, hps: &[HalfPlane], angles: &[f64], best: &mut Best<'_>) {
-        // Direction of L with angle in [0, π); n is its left normal; p a point on L.
-        let mut d = [-line.a[1], line.a[0]];
-        if d[1] < 0.0 || (d[1] == 0.0 && d[0] < 0.0) {
-            d = [-d[0], -d[1]];
+        let (d, n, p) = frame_of(line);
+        self.reset();
+        // On the boundary of a parallel half-plane, the cells on the left decide.
+        self.crossings(hps, d, p, |h| dot(h.a, n) > 0.0);
+        self.activate_counted(angles);
+        self.sweep(hps, angles, best);
+    }
+
+    /// The cells on the normal line of a point contact (section 6.2 (1) with `t0 == t1`): the
+    /// open intervals between crossings, where the point contact is active with the open slabs
+    /// containing them, and the crossings with other point contacts' lines, where those are
+    /// active too. Open slabs whose boundary is this line never contain it.
+    fn run_on_point_line(
+        &mut self,
+        line: &HalfPlane,
+        hps: &[HalfPlane],
+        point_lines: &[HalfPlane],
+        angles: &[f64],
+        best: &mut Best<'_>,
+    ) {
+        let (d, _, p) = frame_of(line);
+        self.reset();
+        self.crossings(hps, d, p, |_| false);
+        self.activate_counted(angles);
+        let own = line.seg as usize;
+        self.active.insert(angles[own], line.seg);
+        for q in point_lines.iter().filter(|q| q.seg != line.seg) {
+            let ad = dot(q.a, d);
+            let g0 = dot(q.a, p) - q.b;
+            if ad.abs() > PARALLEL_TOL {
+                self.events.push((-g0 / ad, q.seg, Crossing::Instant));
+            } else if g0.abs() <= GROUP_TOL {
+                // The same normal line: active all along.
+                self.active.insert(angles[q.seg as usize], q.seg);
+            }
         }
-        let n = [-d[1], d[0]];
-        let p = [line.a[0] * line.b, line.a[1] * line.b];
+        self.sweep(hps, angles, best);
+    }
+
+    fn reset(&mut self) {
         self.count.iter_mut().for_each(|c| *c = 0);
         self.events.clear();
         self.active.clear();
+    }
+
+    /// Counts, for t → −∞ along `p + t d`, the half-planes of `hps` holding the walk, and
+    /// queues the crossings; `on_boundary` decides a parallel half-plane whose boundary is
+    /// the walked line.
+    fn crossings(
+        &mut self,
+        hps: &[HalfPlane],
+        d: [f64; 2],
+        p: [f64; 2],
+        on_boundary: impl Fn(&HalfPlane) -> bool,
+    ) {
         for (m, h) in hps.iter().enumerate() {
             let ad = dot(h.a, d);
             let g0 = dot(h.a, p) - h.b;
             if ad.abs() <= PARALLEL_TOL {
                 let inside = if g0.abs() <= GROUP_TOL {
-                    dot(h.a, n) > 0.0
+                    on_boundary(h)
                 } else {
                     g0 > 0.0
                 };
@@ -150,14 +238,30 @@ impl Walk {
                 if ad < 0.0 {
                     self.count[h.seg as usize] += 1;
                 }
-                self.events.push((-g0 / ad, m as u32, ad > 0.0));
+                let kind = if ad > 0.0 {
+                    Crossing::Enter
+                } else {
+                    Crossing::Leave
+                };
+                self.events.push((-g0 / ad, m as u32, kind));
             }
         }
+    }
+
+    /// Activates every segment inside both of its half-planes.
+    fn activate_counted(&mut self, angles: &[f64]) {
         for (s, &c) in self.count.iter().enumerate() {
             if c == 2 {
                 self.active.insert(angles[s], s as u32);
             }
         }
+    }
+
+    /// Processes the crossings in order. Within one event (crossings closer than `GROUP_TOL`)
+    /// deletions come first, then the point contacts active at the crossing point alone
+    /// (inserted, tested, removed), then the insertions: every intermediate active set is that
+    /// of a cell.
+    fn sweep(&mut self, hps: &[HalfPlane], angles: &[f64], best: &mut Best<'_>) {
         self.events.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
         let mut i = 0;
         while i < self.events.len() {
@@ -165,9 +269,8 @@ impl Walk {
             while j < self.events.len() && self.events[j].0 - self.events[j - 1].0 <= GROUP_TOL {
                 j += 1;
             }
-            // Deletions first.
-            for &(_, m, entering) in &self.events[i..j] {
-                if !entering {
+            for &(_, m, kind) in &self.events[i..j] {
+                if kind == Crossing::Leave {
                     let s = hps[m as usize].seg as usize;
                     if self.count[s] == 2 {
                         self.active.remove(angles[s], s as u32);
@@ -175,8 +278,19 @@ impl Walk {
                     self.count[s] -= 1;
                 }
             }
-            for &(_, m, entering) in &self.events[i..j] {
-                if entering {
+            for &(_, s, kind) in &self.events[i..j] {
+                if kind == Crossing::Instant {
+                    self.active.insert(angles[s as usize], s);
+                    best.improve(&self.active, s, angles[s as usize]);
+                }
+            }
+            for &(_, s, kind) in &self.events[i..j] {
+                if kind == Crossing::Instant {
+                    self.active.remove(angles[s as usize], s);
+                }
+            }
+            for &(_, m, kind) in &self.events[i..j] {
+                if kind == Crossing::Enter {
                     let s = hps[m as usize].seg as usize;
                     self.count[s] += 1;
                     if self.count[s] == 2 {

@@ -221,6 +221,91 @@ fn feasible_segments_restrict_the_brute_force() {
     check_valid(&p, &s, PlanarMetric::L1);
 }
 
+fn point(edge: usize, t: f64) -> FeasibleSegment {
+    FeasibleSegment { edge, t0: t, t1: t }
+}
+
+fn whole(edge: usize) -> FeasibleSegment {
+    FeasibleSegment {
+        edge,
+        t0: 0.0,
+        t1: 1.0,
+    }
+}
+
+/// Sweep and brute force with these feasible segments: the same rho, and contacts on point
+/// segments exactly at their points.
+fn compare_feasible(p: &[[f64; 2]], feasible: Vec<FeasibleSegment>) -> Option<PlanarGrasp> {
+    let mut o = opts(PlanarMethod::Sweep);
+    o.feasible = Some(feasible.clone());
+    let s = solve(p, &o);
+    o.method = PlanarMethod::Brute;
+    let b = solve(p, &o);
+    assert!((rho(&s) - rho(&b)).abs() < 1e-9, "sweep {s:?} brute {b:?}");
+    let n = p.len();
+    for g in s.iter().chain(&b) {
+        check_valid(p, g, PlanarMetric::L1);
+        for (e, c) in g.edges.iter().zip(&g.contacts) {
+            let pts: Vec<[f64; 2]> = feasible
+                .iter()
+                .filter(|f| f.edge == *e && f.t0 == f.t1)
+                .map(|f| {
+                    let (a, b) = (p[f.edge], p[(f.edge + 1) % n]);
+                    [a[0] + f.t0 * (b[0] - a[0]), a[1] + f.t0 * (b[1] - a[1])]
+                })
+                .collect();
+            let whole_edge = feasible.iter().any(|f| f.edge == *e && f.t0 < f.t1);
+            if !whole_edge && !pts.is_empty() {
+                assert!(
+                    pts.iter().any(|q| (q[0] - c[0]).hypot(q[1] - c[1]) < 1e-9),
+                    "contact {c:?} is not at a point contact of edge {e}"
+                );
+            }
+        }
+    }
+    s
+}
+
+#[test]
+fn point_contacts_at_the_midpoints_of_a_triangle() {
+    let p = regular(3, 1.0, 0.3);
+    let g = compare_feasible(&p, (0..3).map(|e| point(e, 0.5)).collect()).unwrap();
+    assert!((g.rho - 0.5).abs() < 1e-12); // normals 120° apart: cos 60°
+    assert!(g.center[0].hypot(g.center[1]) < 1e-12); // they meet at the centroid
+                                                     // Off the midpoints the three normal lines form a small triangle: no grasp.
+    assert!(compare_feasible(&p, (0..3).map(|e| point(e, 0.3)).collect()).is_none());
+    // One point contact off its midpoint, the other two edges whole: the normals still meet.
+    let g = compare_feasible(&p, vec![point(0, 0.3), whole(1), whole(2)]).unwrap();
+    assert!(g.rho > 0.0);
+}
+
+#[test]
+fn point_contacts_with_open_segments_on_a_hexagon() {
+    let p = regular(6, 1.0, 0.0);
+    // Midpoints of edges 0 and 2 (normal lines through the centre) and all of edge 4.
+    let g = compare_feasible(&p, vec![point(0, 0.5), point(2, 0.5), whole(4)]).unwrap();
+    assert!((g.rho - 0.5).abs() < 1e-12);
+    assert_eq!(g.edges.map(|e| e % 2), [0, 0, 0]);
+    // Two point contacts whose normal lines coincide (opposite midpoints) and one more.
+    let g = compare_feasible(&p, vec![point(0, 0.5), point(3, 0.5), point(1, 0.5)]);
+    assert!(g.is_none()); // normals at 0°, 60°, 180°: no closure
+    let g = compare_feasible(&p, vec![point(0, 0.5), point(3, 0.5), whole(1), whole(4)]);
+    assert!(g.is_none()); // every triple has a gap of 180° between its normals
+                          // Alternate midpoints: three point contacts whose lines meet at the centre.
+    let g = compare_feasible(&p, vec![point(0, 0.5), point(2, 0.5), point(4, 0.5)]).unwrap();
+    assert!((g.rho - 0.5).abs() < 1e-12);
+    assert!(g.center[0].hypot(g.center[1]) < 1e-12);
+    // Validation: t0 > t1 is an error naming `feasible`.
+    let mut o = opts(PlanarMethod::Sweep);
+    o.feasible = Some(vec![FeasibleSegment {
+        edge: 0,
+        t0: 0.6,
+        t1: 0.4,
+    }]);
+    let err = optimal_three_finger(&p, &o).unwrap_err().to_string();
+    assert!(err.contains("feasible"), "{err}");
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
     #[test]
@@ -255,5 +340,30 @@ proptest! {
         let b = solve(&p, &o);
         prop_assert!((rho(&s) - rho(&b)).abs() < 1e-9);
         let _ = PI;
+    }
+
+    /// Point contacts mixed with sub-segments on star polygons, and midpoint contacts on
+    /// regular polygons (whose normal lines all meet at the centre).
+    #[test]
+    fn point_contacts_sweep_matches_brute(
+        n in 3usize..10,
+        radii in proptest::collection::vec(0.5f64..1.0, 10),
+        kinds in proptest::collection::vec(0u8..3, 10),
+        ts in proptest::collection::vec(0.05f64..0.95, 10),
+        regular_polygon in any::<bool>(),
+    ) {
+        let p = if regular_polygon {
+            regular(n + 2, 1.0, radii[0])
+        } else {
+            star(&radii[..n], &vec![0.0; n])
+        };
+        let feasible: Vec<FeasibleSegment> = (0..p.len())
+            .filter_map(|e| match kinds[e % 10] {
+                0 => Some(point(e, if regular_polygon { 0.5 } else { ts[e % 10] })),
+                1 => Some(FeasibleSegment { edge: e, t0: ts[e % 10] / 2.0, t1: 0.5 + ts[e % 10] / 2.0 }),
+                _ => None,
+            })
+            .collect();
+        compare_feasible(&p, feasible);
     }
 }
