@@ -17,13 +17,15 @@ def star(n: int, seed: int = 0) -> np.ndarray:
 
 
 @pytest.mark.parametrize("n", [100, 200, 400, 800, 1600, 3200])
-def test_bench_sweep(benchmark, n):
+@pytest.mark.parametrize("method", ["sweep", "arrangement"])
+def test_bench_sweep(benchmark, n, method):
     p = star(n)
-    benchmark.group = "planar sweep vs n"
-    benchmark.pedantic(optimal_three_finger, args=(p,), rounds=3 if n <= 800 else 1)
+    benchmark.group = f"planar {method} vs n"
+    rounds = 5 if method == "sweep" else (3 if n <= 800 else 1)
+    benchmark.pedantic(optimal_three_finger, args=(p,), kwargs={"method": method}, rounds=rounds)
 
 
-@pytest.mark.parametrize("method", ["sweep", "brute"])
+@pytest.mark.parametrize("method", ["sweep", "arrangement", "brute"])
 def test_bench_1000(benchmark, method):
     p = star(1000)
     benchmark.group = "planar n=1000"

@@ -1,4 +1,5 @@
-"""graspcore.planar: sweep (Theorem 6.8) against brute force on random and degenerate polygons."""
+"""graspcore.planar: the sweep (Theorem 6.8, with and without its best-first start) against brute
+force on random and degenerate polygons."""
 
 from __future__ import annotations
 
@@ -15,10 +16,13 @@ from graspcore.planar import PlanarGrasp, optimal_three_finger
 
 
 def agree(p: np.ndarray, metric: str = "l1") -> float:
+    """The sweep with its best-first start and the arrangement sweep alone, against brute."""
     s = optimal_three_finger(p, metric=metric, method="sweep")
+    a = optimal_three_finger(p, metric=metric, method="arrangement")
     b = optimal_three_finger(p, metric=metric, method="brute")
     assert abs(s.rho - b.rho) < 1e-9, (s, b, p.tolist())
-    for g in (s, b):
+    assert abs(a.rho - b.rho) < 1e-9, (a, b, p.tolist())
+    for g in (s, a, b):
         if g.edges is not None:
             check_grasp(p, g)
         else:

@@ -144,9 +144,11 @@ def test_feasible_matches_brute():
             continue
         for metric in ("l1", "linf"):
             g = optimal_three_finger(p, feasible=feas, metric=metric)
+            ga = optimal_three_finger(p, feasible=feas, metric=metric, method="arrangement")
             gb = optimal_three_finger(p, feasible=feas, metric=metric, method="brute")
             want = brute_reference(p, feasible=feas, metric=metric)
-            assert abs(g.rho - want) < 1e-9 and abs(gb.rho - want) < 1e-9
+            for got in (g, ga, gb):
+                assert abs(got.rho - want) < 1e-9
             if g.edges is not None:
                 check_grasp(p, g, feasible=feas)
                 closed += 1
@@ -221,9 +223,11 @@ def test_point_contacts_match_linprog():
             continue
         for metric in ("l1", "linf"):
             g = optimal_three_finger(p, feasible=feas, metric=metric)
+            ga = optimal_three_finger(p, feasible=feas, metric=metric, method="arrangement")
             gb = optimal_three_finger(p, feasible=feas, metric=metric, method="brute")
             want = _linprog_reference(p, feas, metric=metric)
-            assert abs(g.rho - want) < 1e-9 and abs(gb.rho - want) < 1e-9, (p, feas)
+            for got in (g, ga, gb):
+                assert abs(got.rho - want) < 1e-9, (p, feas)
             if g.edges is not None:
                 check_grasp(p, g, feasible=feas)
                 closed += 1

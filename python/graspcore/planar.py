@@ -22,7 +22,7 @@ from . import _native
 __all__ = ["PlanarGrasp", "optimal_three_finger", "read_polygon"]
 
 _METRICS = ("l1", "linf")
-_METHODS = ("sweep", "brute", "circular")
+_METHODS = ("sweep", "arrangement", "brute", "circular")
 
 
 @dataclass(frozen=True, repr=False, eq=False)
@@ -138,7 +138,12 @@ def optimal_three_finger(
     metric : ``"l1"`` or ``"linf"``
         Finger-force constraint: rho = cos(alpha_max/2) (sum of forces <= 1) or
         sin(alpha_max) (each force <= 1).
-    method : ``"sweep"``, ``"brute"`` or ``"circular"``
+    method : ``"sweep"``, ``"arrangement"``, ``"brute"`` or ``"circular"``
+        ``"sweep"``: candidate triples in increasing ``alpha_max`` are tested until one is
+        feasible (this settles most polygons after a few hundred tests); when a budget of 64
+        per edge runs out, the O(n² log n) arrangement sweep of Theorem 6.8 decides.
+        ``"arrangement"``: that sweep alone. ``"brute"``: every edge triple, O(n³).
+        ``"circular"``: circular convex polygons, O(n).
     feasible : list of ``(edge, t0, t1)``, optional
         Fingers only on these sub-segments of edges (0 <= t0 <= t1 <= 1, from vertex
         ``edge``). ``t0 == t1`` is a point contact: its normal line must pass through the

@@ -1,5 +1,6 @@
-//! Criterion benches of `planar` (paper, section 6): the sweep against n, sweep against brute
-//! force at n = 1000, and the circular method on a 10^6-gon.
+//! Criterion benches of `planar` (paper, section 6): the sweep (with its best-first start) and
+//! the arrangement sweep alone against n, both against brute force at n = 1000, and the
+//! circular method on a 10^6-gon.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use graspcore_core::planar::{optimal_three_finger, PlanarMethod, PlanarOptions};
 use std::f64::consts::TAU;
@@ -28,15 +29,20 @@ fn opts(method: PlanarMethod) -> PlanarOptions {
 }
 
 fn sweep_vs_n(c: &mut Criterion) {
-    let mut g = c.benchmark_group("planar_sweep");
-    g.sample_size(10);
-    for n in [100, 200, 400, 800, 1600, 3200] {
-        let p = star(n);
-        g.bench_with_input(BenchmarkId::from_parameter(n), &p, |b, p| {
-            b.iter(|| optimal_three_finger(black_box(p), &opts(PlanarMethod::Sweep)).unwrap())
-        });
+    for (group, method) in [
+        ("planar_sweep", PlanarMethod::Sweep),
+        ("planar_arrangement", PlanarMethod::Arrangement),
+    ] {
+        let mut g = c.benchmark_group(group);
+        g.sample_size(10);
+        for n in [100, 200, 400, 800, 1600, 3200] {
+            let p = star(n);
+            g.bench_with_input(BenchmarkId::from_parameter(n), &p, |b, p| {
+                b.iter(|| optimal_three_finger(black_box(p), &opts(method)).unwrap())
+            });
+        }
+        g.finish();
     }
-    g.finish();
 }
 
 fn sweep_vs_brute(c: &mut Criterion) {
@@ -45,6 +51,7 @@ fn sweep_vs_brute(c: &mut Criterion) {
     let p = star(1000);
     for (name, m) in [
         ("sweep", PlanarMethod::Sweep),
+        ("arrangement", PlanarMethod::Arrangement),
         ("brute", PlanarMethod::Brute),
     ] {
         g.bench_function(name, |b| {

@@ -15,11 +15,14 @@
 //! - [`concurrency`]: torque equilibrium, the centre c and the contacts (6);
 //! - [`brute`]: the O(n³) enumeration (6);
 //! - [`active`], [`sweep`]: the arrangement sweep with active sets in a balanced tree (6.1);
+//! - [`best_first`]: candidate triples in increasing `alpha_max`, tested until one passes,
+//!   which settles most polygons before the sweep is needed (our addition);
 //! - [`circular`]: circular convex polygons and a prescribed centre, O(n) (6.2 (2));
 //! - [`all_optimal`]: every optimal grasp (6.2 (3)).
 
 pub mod active;
 pub mod all_optimal;
+pub mod best_first;
 pub mod brute;
 pub mod circular;
 pub mod concurrency;
@@ -37,9 +40,12 @@ use polygon::{Polygon, Segment};
 /// The algorithm that finds the best triple.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum PlanarMethod {
-    /// Theorem 6.8, O(n² log n).
+    /// Theorem 6.8, O(n² log n), after a budgeted best-first search over candidate triples
+    /// ([`best_first`]) that usually settles the problem first.
     #[default]
     Sweep,
+    /// Theorem 6.8 alone (the reference for the sweep and its benchmarks).
+    Arrangement,
     /// Every edge triple, O(n³).
     Brute,
     /// Circular convex polygons (all slabs share a point), O(n) (6.2 (2)).
@@ -47,15 +53,19 @@ pub enum PlanarMethod {
 }
 
 impl PlanarMethod {
-    /// Parses `"sweep"`, `"brute"` or `"circular"`.
+    /// Parses `"sweep"`, `"arrangement"`, `"brute"` or `"circular"`.
     pub fn parse(s: &str) -> Result<Self> {
         match s {
             "sweep" => Ok(Self::Sweep),
+            "arrangement" => Ok(Self::Arrangement),
             "brute" => Ok(Self::Brute),
             "circular" => Ok(Self::Circular),
             other => Err(invalid(
                 "method",
-                format!("unknown method {other:?}; expected 'sweep', 'brute' or 'circular'"),
+                format!(
+                    "unknown method {other:?}; expected 'sweep', 'arrangement', 'brute' or \
+                     'circular'"
+                ),
             )),
         }
     }
@@ -142,9 +152,11 @@ pub fn optimal_three_finger(
         return Ok(all.into_iter().map(finish).collect());
     }
 
+    let meet = |t: [usize; 3]| brute::slabs_meet(&segs, t);
     let best = match opts.method {
-        PlanarMethod::Brute => brute::best_triple(&segs, |t| brute::slabs_meet(&segs, t)),
-        _ => sweep::best_triple(&segs),
+        PlanarMethod::Brute => brute::best_triple(&segs, meet),
+        PlanarMethod::Arrangement => sweep::best_triple(&segs),
+        _ => best_first::best_triple(&segs, meet).unwrap_or_else(|| sweep::best_triple(&segs)),
     };
     let Some(best) = best.filter(|&t| is_closure_triple(&segs, t)) else {
         return Ok(Vec::new());

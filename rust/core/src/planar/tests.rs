@@ -73,20 +73,26 @@ fn star(radii: &[f64], jitter: &[f64]) -> Vec<[f64; 2]> {
         .collect()
 }
 
+/// The sweep (with and without its best-first start) against the brute force.
 fn compare(p: &[[f64; 2]]) {
     for metric in [PlanarMetric::L1, PlanarMetric::Linf] {
-        let mut o = opts(PlanarMethod::Sweep);
+        let mut o = opts(PlanarMethod::Brute);
         o.metric = metric;
-        let s = solve(p, &o);
-        o.method = PlanarMethod::Brute;
         let b = solve(p, &o);
-        assert!(
-            (rho(&s) - rho(&b)).abs() < 1e-9,
-            "sweep {} brute {} on {p:?}",
-            rho(&s),
-            rho(&b)
-        );
-        for g in s.iter().chain(b.iter()) {
+        for method in [PlanarMethod::Sweep, PlanarMethod::Arrangement] {
+            o.method = method;
+            let s = solve(p, &o);
+            assert!(
+                (rho(&s) - rho(&b)).abs() < 1e-9,
+                "{method:?} {} brute {} on {p:?}",
+                rho(&s),
+                rho(&b)
+            );
+            for g in s.iter() {
+                check_valid(p, g, metric);
+            }
+        }
+        for g in b.iter() {
             check_valid(p, g, metric);
         }
     }
@@ -236,14 +242,20 @@ fn whole(edge: usize) -> FeasibleSegment {
 /// Sweep and brute force with these feasible segments: the same rho, and contacts on point
 /// segments exactly at their points.
 fn compare_feasible(p: &[[f64; 2]], feasible: Vec<FeasibleSegment>) -> Option<PlanarGrasp> {
-    let mut o = opts(PlanarMethod::Sweep);
+    let mut o = opts(PlanarMethod::Arrangement);
     o.feasible = Some(feasible.clone());
+    let a = solve(p, &o);
+    o.method = PlanarMethod::Sweep;
     let s = solve(p, &o);
     o.method = PlanarMethod::Brute;
     let b = solve(p, &o);
     assert!((rho(&s) - rho(&b)).abs() < 1e-9, "sweep {s:?} brute {b:?}");
+    assert!(
+        (rho(&a) - rho(&b)).abs() < 1e-9,
+        "arrangement {a:?} brute {b:?}"
+    );
     let n = p.len();
-    for g in s.iter().chain(&b) {
+    for g in s.iter().chain(&a).chain(&b) {
         check_valid(p, g, PlanarMetric::L1);
         for (e, c) in g.edges.iter().zip(&g.contacts) {
             let pts: Vec<[f64; 2]> = feasible
@@ -336,9 +348,12 @@ proptest! {
         let mut o = opts(PlanarMethod::Sweep);
         o.feasible = Some(feasible);
         let s = solve(&p, &o);
+        o.method = PlanarMethod::Arrangement;
+        let a = solve(&p, &o);
         o.method = PlanarMethod::Brute;
         let b = solve(&p, &o);
         prop_assert!((rho(&s) - rho(&b)).abs() < 1e-9);
+        prop_assert!((rho(&a) - rho(&b)).abs() < 1e-9);
         let _ = PI;
     }
 
