@@ -29,7 +29,8 @@ def test_bench_sweep(benchmark, n, method):
 def test_bench_1000(benchmark, method):
     p = star(1000)
     benchmark.group = "planar n=1000"
-    benchmark.pedantic(optimal_three_finger, args=(p,), kwargs={"method": method}, rounds=1)
+    rounds = 5 if method == "sweep" else 1
+    benchmark.pedantic(optimal_three_finger, args=(p,), kwargs={"method": method}, rounds=rounds)
 
 
 def test_bench_circular_million(benchmark):

@@ -1,7 +1,8 @@
 //! The simple polygon P of section 6 and its contact segments.
 //!
 //! Validation: at least three finite vertices, no zero-length edge, no self-intersection (an
-//! O(n) test when the polygon is convex, else the O(n²) test of every pair of edges). Either
+//! O(n) test when the polygon is convex, else a test of the pairs of edges whose bounding boxes
+//! overlap, found by sweeping the boxes in x). Either
 //! orientation is accepted; each edge gets its inner unit normal q(e) and its slab, the open
 //! strip of normal lines through interior points of the edge (section 6). With forbidden
 //! regions (6.2 (1)) a contact segment is a sub-segment of an edge, with the edge's normal and
@@ -306,8 +307,12 @@ fn segments_meet(p0: [f64; 2], p1: [f64; 2], q0: [f64; 2], q1: [f64; 2]) -> bool
         || on(q0, q1, p1, d4, tq)
 }
 
-/// O(n²): no two non-adjacent edges meet, and adjacent edges do not fold back on each other.
+/// No two non-adjacent edges meet, and adjacent edges do not fold back on each other. The pairs
+/// are pruned by their bounding boxes (padded by `BOX_PAD`, far above the touching tolerance)
+/// swept in x: O(n log n) plus the overlapping pairs, which is O(n) for polygons of short
+/// edges and O(n²) at worst. Reports the first offending pair in (i, j) order.
 fn check_simple(v: &[[f64; 2]]) -> Result<()> {
+    const BOX_PAD: f64 = 1e-9;
     let n = v.len();
     for i in 0..n {
         let (a0, a1) = (v[i], v[(i + 1) % n]);
@@ -321,19 +326,44 @@ fn check_simple(v: &[[f64; 2]]) -> Result<()> {
                 format!("is not simple: edges {i} and {} overlap", (i + 1) % n),
             ));
         }
-        for j in i + 2..n {
-            if i == 0 && j == n - 1 {
+    }
+    let boxes: Vec<([f64; 2], [f64; 2])> = (0..n)
+        .map(|i| {
+            let (a, b) = (v[i], v[(i + 1) % n]);
+            (
+                [a[0].min(b[0]) - BOX_PAD, a[1].min(b[1]) - BOX_PAD],
+                [a[0].max(b[0]) + BOX_PAD, a[1].max(b[1]) + BOX_PAD],
+            )
+        })
+        .collect();
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&a, &b| boxes[a].0[0].total_cmp(&boxes[b].0[0]));
+    let mut first: Option<(usize, usize)> = None;
+    for (k, &i) in order.iter().enumerate() {
+        for &j in &order[k + 1..] {
+            if boxes[j].0[0] > boxes[i].1[0] {
+                break;
+            }
+            if boxes[j].0[1] > boxes[i].1[1] || boxes[i].0[1] > boxes[j].1[1] {
                 continue;
             }
-            if segments_meet(a0, a1, v[j], v[(j + 1) % n]) {
-                return Err(invalid(
-                    "polygon",
-                    format!("is not simple: edges {i} and {j} intersect"),
-                ));
+            let (p, q) = (i.min(j), i.max(j));
+            let adjacent = q == p + 1 || (p == 0 && q == n - 1);
+            if !adjacent
+                && first.is_none_or(|f| (p, q) < f)
+                && segments_meet(v[p], v[(p + 1) % n], v[q], v[(q + 1) % n])
+            {
+                first = Some((p, q));
             }
         }
     }
-    Ok(())
+    match first {
+        Some((i, j)) => Err(invalid(
+            "polygon",
+            format!("is not simple: edges {i} and {j} intersect"),
+        )),
+        None => Ok(()),
+    }
 }
 
 #[cfg(test)]
@@ -363,6 +393,68 @@ mod tests {
                 assert!(dot(s.normal, [-mid[0], -mid[1]]) > 0.0);
             }
         }
+    }
+
+    /// The O(n²) test of every pair of non-adjacent edges, the reference for `check_simple`.
+    fn every_pair_meets(v: &[[f64; 2]]) -> Option<(usize, usize)> {
+        let n = v.len();
+        for i in 0..n {
+            for j in i + 2..n {
+                if !(i == 0 && j == n - 1)
+                    && segments_meet(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n])
+                {
+                    return Some((i, j));
+                }
+            }
+        }
+        None
+    }
+
+    #[test]
+    fn box_pruned_simplicity_equals_every_pair() {
+        let mut rng = crate::lp::SplitMix::new(17);
+        let mut rejected = 0;
+        for trial in 0..400 {
+            let n = 4 + trial % 40;
+            // Star-shaped (simple) polygons, some with vertices swapped (self-intersecting) and
+            // some snapped to a coarse grid (touching vertices and collinear edges).
+            let mut v: Vec<[f64; 2]> = (0..n)
+                .map(|i| {
+                    let t = std::f64::consts::TAU * i as f64 / n as f64;
+                    let r = 0.3 + 0.7 * rng.unit();
+                    [r * t.cos(), r * t.sin()]
+                })
+                .collect();
+            if trial % 3 == 1 {
+                let (a, b) = (rng.below(n), rng.below(n));
+                v.swap(a, b);
+            }
+            if trial % 5 == 2 {
+                v.iter_mut()
+                    .for_each(|p| *p = [(p[0] * 4.0).round() / 4.0, (p[1] * 4.0).round() / 4.0]);
+            }
+            let want = every_pair_meets(&v);
+            let got = check_simple(&v);
+            // Folded adjacent edges are reported before any crossing; skip those inputs.
+            if got
+                .as_ref()
+                .is_err_and(|e| e.to_string().contains("overlap"))
+            {
+                continue;
+            }
+            match want {
+                Some((i, j)) => {
+                    rejected += 1;
+                    let msg = got.unwrap_err().to_string();
+                    assert!(
+                        msg.contains(&format!("edges {i} and {j} intersect")),
+                        "{msg}"
+                    );
+                }
+                None => assert!(got.is_ok(), "{v:?}"),
+            }
+        }
+        assert!(rejected > 50, "{rejected}");
     }
 
     #[test]
