@@ -23,9 +23,11 @@ pub const FEAS_TOL: f64 = 1e-10;
 /// each other. With point contacts the radius is the margin in the open slabs only (∞ when
 /// every segment is a point contact), negative when c misses a point contact's line.
 pub fn chebyshev(segs: &[&Segment]) -> Option<([f64; 2], f64)> {
+    if !segs.iter().any(|s| s.is_point()) {
+        return open_chebyshev(segs);
+    }
     let (points, open): (Vec<&Segment>, Vec<&Segment>) = segs.iter().partition(|s| s.is_point());
     match points.len() {
-        0 => open_chebyshev(&open),
         1 => Some(on_line(points[0], &open)),
         _ => through_points(&points, &open),
     }
