@@ -26,7 +26,9 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument("polygon", nargs="?", help="polygon file")
     p.add_argument("--example", metavar="NAME", help="use an embedded example polygon")
     p.add_argument("--metric", choices=["l1", "linf"], default="l1")
-    p.add_argument("--method", choices=["sweep", "brute", "circular"], default="sweep")
+    p.add_argument(
+        "--method", choices=["sweep", "arrangement", "brute", "circular"], default="sweep"
+    )
     p.add_argument("--all", action="store_true", help="list every optimal grasp")
     p.add_argument("--plot", metavar="OUT.png", help="save a plot of the grasp")
     p.add_argument("--json", action="store_true", help="print JSON")
