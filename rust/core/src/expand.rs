@@ -611,6 +611,9 @@ struct Polytope<'b, const D: usize> {
     /// Epoch stamps of the current insertion's search.
     seen: Vec<u32>,
     visible: Vec<u32>,
+    /// `distance(f, p)` of the point being inserted, valid where `seen[f]` is the current epoch:
+    /// the visible-region search computes it once and the cone facets reuse it.
+    dist: Vec<f64>,
     /// For a visible facet's horizon slot: the new facet coned over that ridge.
     cone_of: Vec<[u32; D]>,
     epoch: u32,
@@ -618,8 +621,66 @@ struct Polytope<'b, const D: usize> {
     // Scratch space, kept to avoid allocation per insertion.
     stack: Vec<u32>,
     visible_list: Vec<u32>,
-    /// (new facet, visible facet, horizon slot).
-    created: Vec<(u32, u32, usize)>,
+    /// The new facets of the current insertion.
+    created: Vec<Cone>,
+    /// The ridge table of [`Self::match_ridges`].
+    ridges: Vec<Ridge>,
+}
+
+/// A new facet of an insertion: the cone from the new point over the horizon ridge opposite
+/// slot `slot` of the visible facet `visible`, whose kept neighbour `kept` has `visible` in its
+/// slot `back`. The new facet has the visible facet's vertices with the new point in `slot`.
+#[derive(Debug, Clone, Copy)]
+struct Cone {
+    id: u32,
+    visible: u32,
+    slot: usize,
+    kept: u32,
+    back: usize,
+}
+
+/// A new facet's ridge (the one opposite `slot`) in the table of [`Polytope::match_ridges`].
+#[derive(Debug, Clone, Copy)]
+struct Ridge {
+    /// The high half of the order-independent hash of the ridge's vertex ids ([`mix`] summed).
+    tag: u32,
+    facet: u32,
+    slot: u8,
+    /// Empty, waiting for the ridge's second facet, or matched.
+    state: u8,
+}
+
+impl Ridge {
+    const EMPTY_STATE: u8 = 0;
+    const WAITING: u8 = 1;
+    const MATCHED: u8 = 2;
+    /// All zeros, so that clearing the table is a memset.
+    const EMPTY: Ridge = Ridge {
+        tag: 0,
+        facet: 0,
+        slot: 0,
+        state: Ridge::EMPTY_STATE,
+    };
+}
+
+/// A vertex id scrambled (the splitmix64 finaliser), so that the wrapping sum over a ridge's
+/// vertices is an order-independent hash with well-spread low bits.
+#[inline]
+fn mix(v: u32) -> u64 {
+    let mut z = (v as u64).wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// Whether `a` without slot `i` and `b` without slot `j` are the same vertex set: a facet's
+/// vertices are distinct, so they are when D − 1 pairs of ids agree. Counting all D² pairs
+/// without branches is cheaper than searching with early exits.
+#[inline]
+fn same_ridge<const D: usize>(a: &[u32; D], i: usize, b: &[u32; D], j: usize) -> bool {
+    (0..D)
+        .filter(|&k| k != i)
+        .all(|k| (0..D).any(|l| l != j && b[l] == a[k]))
 }
 
 impl<'b, const D: usize> Polytope<'b, D> {
@@ -650,12 +711,14 @@ impl<'b, const D: usize> Polytope<'b, D> {
             alive: Vec::with_capacity(cap),
             seen: Vec::with_capacity(cap),
             visible: Vec::with_capacity(cap),
+            dist: Vec::with_capacity(cap),
             cone_of: Vec::with_capacity(cap),
             epoch: 0,
             heap: BinaryHeap::with_capacity(cap),
             stack: Vec::new(),
             visible_list: Vec::new(),
             created: Vec::new(),
+            ridges: Vec::new(),
         };
         // Facet k omits vertex k; across the ridge opposite vertex m lies facet m.
         for k in 0..=D as u32 {
@@ -739,9 +802,10 @@ impl<'b, const D: usize> Polytope<'b, D> {
     /// span(n_f, n_g): with `a`, `b` the distances of p beyond f and g, `a·n_g − b·n_f` is
     /// orthogonal to p − (any ridge vertex) as well. O(d) instead of an elimination; `append`
     /// checks it against the vertices and elimination takes over when cancellation spoilt it.
-    fn add_cone_facet(&mut self, vs: &[u32; D], f: u32, g: u32, p: &[f64; D]) -> Option<u32> {
-        let a = self.distance(f, p);
-        let b = self.distance(g, p);
+    fn add_cone_facet(&mut self, vs: &[u32; D], f: u32, g: u32) -> Option<u32> {
+        // Both were seen by the visible-region search, which cached their distances.
+        let a = self.dist[f as usize];
+        let b = self.dist[g as usize];
         let (nf, ng) = (&self.normals[f as usize], &self.normals[g as usize]);
         let mut normal = [0.0; D];
         for k in 0..D {
@@ -796,6 +860,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
         self.alive.push(true);
         self.seen.push(0);
         self.visible.push(0);
+        self.dist.push(0.0);
         self.cone_of.push([NONE; D]);
         Some(id)
     }
@@ -895,6 +960,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
         self.alive.truncate(base);
         self.seen.truncate(base);
         self.visible.truncate(base);
+        self.dist.truncate(base);
         self.cone_of.truncate(base);
     }
 
@@ -915,6 +981,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
         visible.clear();
         self.seen[start as usize] = ep;
         self.visible[start as usize] = ep;
+        self.dist[start as usize] = self.distance(start, &p);
         stack.push(start);
         let mut created = std::mem::take(&mut self.created);
         let mut ok = true;
@@ -927,7 +994,9 @@ impl<'b, const D: usize> Polytope<'b, D> {
                     let g = self.nbrs[f as usize][s];
                     if self.seen[g as usize] != ep {
                         self.seen[g as usize] = ep;
-                        if self.distance(g, &p) > self.eps {
+                        let dg = self.distance(g, &p);
+                        self.dist[g as usize] = dg;
+                        if dg > self.eps {
                             self.visible[g as usize] = ep;
                             stack.push(g);
                         }
@@ -946,7 +1015,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
                     }
                     let mut vs = self.verts[f as usize];
                     vs[i] = pi;
-                    let Some(id) = self.add_cone_facet(&vs, f, g, &p) else {
+                    let Some(id) = self.add_cone_facet(&vs, f, g) else {
                         ok = false;
                         break 'horizon;
                     };
@@ -958,14 +1027,20 @@ impl<'b, const D: usize> Polytope<'b, D> {
                     let q = self.verts[g as usize][back];
                     if self.distance(id, &self.pts[q as usize]) > self.eps {
                         ok = false;
-                        if self.distance(g, &p) > 0.0 {
+                        if self.dist[g as usize] > 0.0 {
                             regrow = Some(g);
                         }
                         break 'horizon;
                     }
                     self.nbrs[id as usize][i] = g;
                     self.cone_of[f as usize][i] = id;
-                    created.push((id, f, i));
+                    created.push(Cone {
+                        id,
+                        visible: f,
+                        slot: i,
+                        kept: g,
+                        back,
+                    });
                 }
             }
             match regrow {
@@ -978,52 +1053,133 @@ impl<'b, const D: usize> Polytope<'b, D> {
         }
         self.stack = stack;
 
-        // Adjacency among the new facets: rotate about each codimension-2 face through the
-        // visible region until the horizon is reached.
-        if ok {
-            let limit = visible.len() + 2;
-            'adjacency: for &(id, f, i) in &created {
-                for j in 0..D {
-                    if j == i {
-                        continue;
-                    }
-                    match self.rotate(f, i, j, ep, limit) {
-                        Some(m) if m as usize >= base => self.nbrs[id as usize][j] = m,
-                        _ => {
-                            ok = false;
-                            break 'adjacency;
-                        }
-                    }
-                }
-            }
+        // Adjacency among the new facets: by their shared ridges, or, when the horizon is
+        // pinched (a ridge with more than two new facets), by rotation through the visible region.
+        // Matching makes the new facets' adjacency consistent by construction (every ridge has
+        // exactly two facets, each pointing at the other, and every horizon ridge's back slot
+        // was found above); rotation has to be checked.
+        if ok && !self.match_ridges(&created) {
+            ok = self.link_by_rotation(&created, base, ep, visible.len() + 2)
+                && self.consistent(&created);
         }
+        debug_assert!(!ok || self.consistent(&created));
         if ok {
-            ok = created.iter().all(|&(id, f, i)| {
-                (0..D).all(|j| {
-                    let m = self.nbrs[id as usize][j];
-                    self.slot_towards(m, if j == i { f } else { id }).is_some()
-                })
-            });
-        }
-        if ok {
-            for &(id, f, i) in &created {
-                let g = self.nbrs[id as usize][i];
-                if let Some(s) = self.slot_towards(g, f) {
-                    self.nbrs[g as usize][s] = id;
-                }
+            for c in &created {
+                self.nbrs[c.kept as usize][c.back] = c.id;
             }
             for &f in &visible {
                 self.alive[f as usize] = false;
             }
-            for &(id, _, _) in &created {
-                if self.key(id) <= upper + self.eps {
-                    self.push(id);
+            for c in &created {
+                if self.key(c.id) <= upper + self.eps {
+                    self.push(c.id);
                 }
             }
         }
         self.visible_list = visible;
         self.created = created;
         ok
+    }
+
+    /// Adjacency among the new facets by matching their ridges through the new point: an
+    /// open-addressing table keyed by an order-independent hash of each ridge's vertex ids, every
+    /// hit verified by comparing vertex sets. O(1) per ridge and allocation-free, where
+    /// [`Self::rotate`] walks around each codimension-2 face. On a manifold horizon every such
+    /// ridge has exactly two new facets, and the pairing is the one rotation finds. Returns false
+    /// (with the new facets' `nbrs` partly written) when some ridge has one new facet or more
+    /// than two: only rotation can pair a pinched horizon's facets.
+    fn match_ridges(&mut self, created: &[Cone]) -> bool {
+        let n = created.len() * (D - 1);
+        // At most n / 2 entries are stored (the second ridge of a pair only matches): the load
+        // stays at most 1/2.
+        let mask = n.next_power_of_two().max(8) - 1;
+        let mut table = std::mem::take(&mut self.ridges);
+        table.clear();
+        table.resize(mask + 1, Ridge::EMPTY);
+        let mut matched = 0;
+        let mut ok = true;
+        'all: for &Cone { id, slot: i, .. } in created {
+            let vs = self.verts[id as usize];
+            let hv: [u64; D] = std::array::from_fn(|k| mix(vs[k]));
+            let total = hv.iter().fold(0u64, |a, &h| a.wrapping_add(h));
+            for (j, &hj) in hv.iter().enumerate() {
+                if j == i {
+                    continue;
+                }
+                let key = total.wrapping_sub(hj);
+                // The low bits place the entry, the high ones tell entries apart.
+                let tag = (key >> 32) as u32;
+                let mut pos = key as usize & mask;
+                loop {
+                    let e = &mut table[pos];
+                    if e.state == Ridge::EMPTY_STATE {
+                        *e = Ridge {
+                            tag,
+                            facet: id,
+                            slot: j as u8,
+                            state: Ridge::WAITING,
+                        };
+                        break;
+                    }
+                    let (g, s) = (e.facet as usize, e.slot as usize);
+                    if e.tag == tag && same_ridge(&self.verts[g], s, &vs, j) {
+                        if e.state == Ridge::MATCHED {
+                            ok = false;
+                            break 'all;
+                        }
+                        e.state = Ridge::MATCHED;
+                        self.nbrs[g][s] = id;
+                        self.nbrs[id as usize][j] = g as u32;
+                        matched += 1;
+                        break;
+                    }
+                    pos = (pos + 1) & mask;
+                }
+            }
+        }
+        self.ridges = table;
+        ok && 2 * matched == n
+    }
+
+    /// Adjacency among the new facets by [`Self::rotate`] about each codimension-2 face; false
+    /// when a walk fails (an inconsistent complex).
+    fn link_by_rotation(
+        &mut self,
+        created: &[Cone],
+        base: usize,
+        ep: u32,
+        limit: usize,
+    ) -> bool {
+        for &Cone {
+            id,
+            visible: f,
+            slot: i,
+            ..
+        } in created
+        {
+            for j in 0..D {
+                if j == i {
+                    continue;
+                }
+                match self.rotate(f, i, j, ep, limit) {
+                    Some(m) if m as usize >= base => self.nbrs[id as usize][j] = m,
+                    _ => return false,
+                }
+            }
+        }
+        true
+    }
+
+    /// Whether every neighbour of every new facet has it as a neighbour in turn (the kept facet
+    /// across the horizon ridge still has the visible facet there, to be replaced on commit).
+    fn consistent(&self, created: &[Cone]) -> bool {
+        created.iter().all(|c| {
+            (0..D).all(|j| {
+                let m = self.nbrs[c.id as usize][j];
+                let back = if j == c.slot { c.visible } else { c.id };
+                self.slot_towards(m, back).is_some()
+            })
+        })
     }
 
     /// The new facet across the ridge opposite slot `j` of the facet coned over ridge `i` of the
