@@ -396,8 +396,8 @@ fn full_hull<const D: usize>(
             .ok_or_else(|| Error::Numerical("hull: a vertex is not an input point".into()))
     };
     (0..poly.n_facets())
-        .filter(|&f| poly.alive[f])
-        .map(|f| poly.verts[f].iter().map(|&v| row_of(v)).collect())
+        .filter(|&f| poly.facets[f].alive)
+        .map(|f| poly.facets[f].verts.iter().map(|&v| row_of(v)).collect())
         .collect()
 }
 
@@ -591,8 +591,31 @@ fn dot_d<const D: usize>(a: &[f64; D], b: &[f64; D]) -> f64 {
     s
 }
 
+/// One facet of the inner polytope. Its fields are kept together (rather than in parallel
+/// vectors) because the visible-region search reads a neighbour's stamps and hyperplane at once,
+/// and a new facet is one push.
+#[derive(Debug, Clone, Copy)]
+struct Facet<const D: usize> {
+    /// Outer unit normal.
+    normal: [f64; D],
+    offset: f64,
+    /// `distance(f, p)` of the point being inserted, valid while `seen` is the current epoch:
+    /// the visible-region search computes it once and the cone facets reuse it.
+    dist: f64,
+    /// Epoch stamps of the current insertion's search.
+    seen: u32,
+    visible: u32,
+    verts: [u32; D],
+    /// `nbrs[s]` is the facet across the ridge opposite vertex slot `s`.
+    nbrs: [u32; D],
+    /// For a visible facet's horizon slot: the new facet coned over that ridge.
+    cone_of: [u32; D],
+    alive: bool,
+}
+
 /// The inner polytope: a simplicial complex of facets over support points. Facet `f` has
-/// vertices `verts[f]`; `nbrs[f][s]` is the facet across the ridge opposite vertex slot `s`.
+/// vertices `facets[f].verts`; `facets[f].nbrs[s]` is the facet across the ridge opposite
+/// vertex slot `s`.
 struct Polytope<'b, const D: usize> {
     eps: f64,
     /// Facets are queued by `offset / h_B(normal)` (the offset itself for the Euclidean ball).
@@ -603,19 +626,7 @@ struct Polytope<'b, const D: usize> {
     /// An interior point (the initial simplex's centroid) that orients every facet.
     center: [f64; D],
     pts: Vec<[f64; D]>,
-    verts: Vec<[u32; D]>,
-    nbrs: Vec<[u32; D]>,
-    normals: Vec<[f64; D]>,
-    offsets: Vec<f64>,
-    alive: Vec<bool>,
-    /// Epoch stamps of the current insertion's search.
-    seen: Vec<u32>,
-    visible: Vec<u32>,
-    /// `distance(f, p)` of the point being inserted, valid where `seen[f]` is the current epoch:
-    /// the visible-region search computes it once and the cone facets reuse it.
-    dist: Vec<f64>,
-    /// For a visible facet's horizon slot: the new facet coned over that ridge.
-    cone_of: Vec<[u32; D]>,
+    facets: Vec<Facet<D>>,
     epoch: u32,
     heap: BinaryHeap<Entry>,
     // Scratch space, kept to avoid allocation per insertion.
@@ -674,8 +685,8 @@ fn mix(v: u32) -> u64 {
 }
 
 /// Whether `a` without slot `i` and `b` without slot `j` are the same vertex set: a facet's
-/// vertices are distinct, so they are when D − 1 pairs of ids agree. Counting all D² pairs
-/// without branches is cheaper than searching with early exits.
+/// vertices are distinct, so it suffices that the D − 1 ids of the one are among the other's.
+/// (Branch-free variants of this test measured slower.)
 #[inline]
 fn same_ridge<const D: usize>(a: &[u32; D], i: usize, b: &[u32; D], j: usize) -> bool {
     (0..D)
@@ -704,15 +715,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
             flat: (1e-3 * eps).max(1e-14 * size),
             center,
             pts,
-            verts: Vec::with_capacity(cap),
-            nbrs: Vec::with_capacity(cap),
-            normals: Vec::with_capacity(cap),
-            offsets: Vec::with_capacity(cap),
-            alive: Vec::with_capacity(cap),
-            seen: Vec::with_capacity(cap),
-            visible: Vec::with_capacity(cap),
-            dist: Vec::with_capacity(cap),
-            cone_of: Vec::with_capacity(cap),
+            facets: Vec::with_capacity(cap),
             epoch: 0,
             heap: BinaryHeap::with_capacity(cap),
             stack: Vec::new(),
@@ -731,7 +734,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
                 }
             }
             let id = poly.add_facet(&vs)?;
-            poly.nbrs[id as usize] = vs;
+            poly.facets[id as usize].nbrs = vs;
         }
         for k in 0..=D as u32 {
             poly.push(k);
@@ -740,16 +743,16 @@ impl<'b, const D: usize> Polytope<'b, D> {
     }
 
     fn n_facets(&self) -> usize {
-        self.offsets.len()
+        self.facets.len()
     }
 
     fn normal(&self, f: u32) -> &[f64; D] {
-        &self.normals[f as usize]
+        &self.facets[f as usize].normal
     }
 
     #[inline]
     fn distance(&self, f: u32, p: &[f64; D]) -> f64 {
-        dot_d(&self.normals[f as usize], p) - self.offsets[f as usize]
+        dot_d(&self.facets[f as usize].normal, p) - self.facets[f as usize].offset
     }
 
     fn push(&mut self, f: u32) {
@@ -764,19 +767,19 @@ impl<'b, const D: usize> Polytope<'b, D> {
     fn key(&self, f: u32) -> f64 {
         let f = f as usize;
         match self.ball {
-            BallNorm::Euclidean => self.offsets[f],
-            ball => ball.ratio(self.offsets[f], &self.normals[f]),
+            BallNorm::Euclidean => self.facets[f].offset,
+            ball => ball.ratio(self.facets[f].offset, &self.facets[f].normal),
         }
     }
 
     fn offset(&self, f: u32) -> f64 {
-        self.offsets[f as usize]
+        self.facets[f as usize].offset
     }
 
     /// The alive facet of smallest offset, removed from the queue.
     fn pop(&mut self) -> Option<(f64, u32)> {
         while let Some(e) = self.heap.pop() {
-            if self.alive[e.id as usize] {
+            if self.facets[e.id as usize].alive {
                 return Some((e.offset, e.id));
             }
         }
@@ -804,9 +807,9 @@ impl<'b, const D: usize> Polytope<'b, D> {
     /// checks it against the vertices and elimination takes over when cancellation spoilt it.
     fn add_cone_facet(&mut self, vs: &[u32; D], f: u32, g: u32) -> Option<u32> {
         // Both were seen by the visible-region search, which cached their distances.
-        let a = self.dist[f as usize];
-        let b = self.dist[g as usize];
-        let (nf, ng) = (&self.normals[f as usize], &self.normals[g as usize]);
+        let a = self.facets[f as usize].dist;
+        let b = self.facets[g as usize].dist;
+        let (nf, ng) = (&self.facets[f as usize].normal, &self.facets[g as usize].normal);
         let mut normal = [0.0; D];
         for k in 0..D {
             normal[k] = a * ng[k] - b * nf[k];
@@ -848,20 +851,22 @@ impl<'b, const D: usize> Polytope<'b, D> {
         if depth.is_nan() || depth <= 0.0 {
             return None;
         }
-        let id = self.offsets.len() as u32;
+        let id = self.facets.len() as u32;
         let mut oriented = *normal;
         for x in oriented.iter_mut() {
             *x *= sign;
         }
-        self.verts.push(*vs);
-        self.nbrs.push([NONE; D]);
-        self.normals.push(oriented);
-        self.offsets.push(offset);
-        self.alive.push(true);
-        self.seen.push(0);
-        self.visible.push(0);
-        self.dist.push(0.0);
-        self.cone_of.push([NONE; D]);
+        self.facets.push(Facet {
+            normal: oriented,
+            offset,
+            dist: 0.0,
+            seen: 0,
+            visible: 0,
+            verts: *vs,
+            nbrs: [NONE; D],
+            cone_of: [NONE; D],
+            alive: true,
+        });
         Some(id)
     }
 
@@ -931,12 +936,12 @@ impl<'b, const D: usize> Polytope<'b, D> {
 
     #[inline]
     fn slot_of(&self, f: u32, v: u32) -> Option<usize> {
-        self.verts[f as usize].iter().position(|&x| x == v)
+        self.facets[f as usize].verts.iter().position(|&x| x == v)
     }
 
     #[inline]
     fn slot_towards(&self, f: u32, g: u32) -> Option<usize> {
-        self.nbrs[f as usize].iter().position(|&x| x == g)
+        self.facets[f as usize].nbrs.iter().position(|&x| x == g)
     }
 
     /// Beneath–beyond insertion of point `pi`, which lies beyond facet `start` by more than eps.
@@ -944,7 +949,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
     /// New facets with offsets above `upper` (an upper bound of r) are not queued: the popped
     /// offset never exceeds r, so they could never be popped.
     fn insert(&mut self, pi: u32, start: u32, upper: f64) -> bool {
-        let base = self.offsets.len();
+        let base = self.facets.len();
         let ok = self.try_insert(pi, start, base, upper);
         if !ok {
             self.rollback(base);
@@ -953,22 +958,16 @@ impl<'b, const D: usize> Polytope<'b, D> {
     }
 
     fn rollback(&mut self, base: usize) {
-        self.verts.truncate(base);
-        self.nbrs.truncate(base);
-        self.normals.truncate(base);
-        self.offsets.truncate(base);
-        self.alive.truncate(base);
-        self.seen.truncate(base);
-        self.visible.truncate(base);
-        self.dist.truncate(base);
-        self.cone_of.truncate(base);
+        self.facets.truncate(base);
     }
 
     fn try_insert(&mut self, pi: u32, start: u32, base: usize, upper: f64) -> bool {
         self.epoch = self.epoch.wrapping_add(1);
         if self.epoch == 0 {
-            self.seen.iter_mut().for_each(|x| *x = 0);
-            self.visible.iter_mut().for_each(|x| *x = 0);
+            for f in self.facets.iter_mut() {
+                f.seen = 0;
+                f.visible = 0;
+            }
             self.epoch = 1;
         }
         let ep = self.epoch;
@@ -979,9 +978,9 @@ impl<'b, const D: usize> Polytope<'b, D> {
         let mut visible = std::mem::take(&mut self.visible_list);
         stack.clear();
         visible.clear();
-        self.seen[start as usize] = ep;
-        self.visible[start as usize] = ep;
-        self.dist[start as usize] = self.distance(start, &p);
+        self.facets[start as usize].seen = ep;
+        self.facets[start as usize].visible = ep;
+        self.facets[start as usize].dist = self.distance(start, &p);
         stack.push(start);
         let mut created = std::mem::take(&mut self.created);
         let mut ok = true;
@@ -991,13 +990,13 @@ impl<'b, const D: usize> Polytope<'b, D> {
             while let Some(f) = stack.pop() {
                 visible.push(f);
                 for s in 0..D {
-                    let g = self.nbrs[f as usize][s];
-                    if self.seen[g as usize] != ep {
-                        self.seen[g as usize] = ep;
+                    let g = self.facets[f as usize].nbrs[s];
+                    if self.facets[g as usize].seen != ep {
+                        self.facets[g as usize].seen = ep;
                         let dg = self.distance(g, &p);
-                        self.dist[g as usize] = dg;
+                        self.facets[g as usize].dist = dg;
                         if dg > self.eps {
-                            self.visible[g as usize] = ep;
+                            self.facets[g as usize].visible = ep;
                             stack.push(g);
                         }
                     }
@@ -1009,11 +1008,11 @@ impl<'b, const D: usize> Polytope<'b, D> {
             let mut regrow = None;
             'horizon: for &f in &visible {
                 for i in 0..D {
-                    let g = self.nbrs[f as usize][i];
-                    if self.visible[g as usize] == ep {
+                    let g = self.facets[f as usize].nbrs[i];
+                    if self.facets[g as usize].visible == ep {
                         continue;
                     }
-                    let mut vs = self.verts[f as usize];
+                    let mut vs = self.facets[f as usize].verts;
                     vs[i] = pi;
                     let Some(id) = self.add_cone_facet(&vs, f, g) else {
                         ok = false;
@@ -1024,16 +1023,16 @@ impl<'b, const D: usize> Polytope<'b, D> {
                         ok = false;
                         break 'horizon;
                     };
-                    let q = self.verts[g as usize][back];
+                    let q = self.facets[g as usize].verts[back];
                     if self.distance(id, &self.pts[q as usize]) > self.eps {
                         ok = false;
-                        if self.dist[g as usize] > 0.0 {
+                        if self.facets[g as usize].dist > 0.0 {
                             regrow = Some(g);
                         }
                         break 'horizon;
                     }
-                    self.nbrs[id as usize][i] = g;
-                    self.cone_of[f as usize][i] = id;
+                    self.facets[id as usize].nbrs[i] = g;
+                    self.facets[f as usize].cone_of[i] = id;
                     created.push(Cone {
                         id,
                         visible: f,
@@ -1045,7 +1044,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
             }
             match regrow {
                 Some(g) if !ok => {
-                    self.visible[g as usize] = ep;
+                    self.facets[g as usize].visible = ep;
                     stack.push(g);
                 }
                 _ => break,
@@ -1065,10 +1064,10 @@ impl<'b, const D: usize> Polytope<'b, D> {
         debug_assert!(!ok || self.consistent(&created));
         if ok {
             for c in &created {
-                self.nbrs[c.kept as usize][c.back] = c.id;
+                self.facets[c.kept as usize].nbrs[c.back] = c.id;
             }
             for &f in &visible {
-                self.alive[f as usize] = false;
+                self.facets[f as usize].alive = false;
             }
             for c in &created {
                 if self.key(c.id) <= upper + self.eps {
@@ -1099,7 +1098,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
         let mut matched = 0;
         let mut ok = true;
         'all: for &Cone { id, slot: i, .. } in created {
-            let vs = self.verts[id as usize];
+            let vs = self.facets[id as usize].verts;
             let hv: [u64; D] = std::array::from_fn(|k| mix(vs[k]));
             let total = hv.iter().fold(0u64, |a, &h| a.wrapping_add(h));
             for (j, &hj) in hv.iter().enumerate() {
@@ -1122,14 +1121,14 @@ impl<'b, const D: usize> Polytope<'b, D> {
                         break;
                     }
                     let (g, s) = (e.facet as usize, e.slot as usize);
-                    if e.tag == tag && same_ridge(&self.verts[g], s, &vs, j) {
+                    if e.tag == tag && same_ridge(&self.facets[g].verts, s, &vs, j) {
                         if e.state == Ridge::MATCHED {
                             ok = false;
                             break 'all;
                         }
                         e.state = Ridge::MATCHED;
-                        self.nbrs[g][s] = id;
-                        self.nbrs[id as usize][j] = g as u32;
+                        self.facets[g].nbrs[s] = id;
+                        self.facets[id as usize].nbrs[j] = g as u32;
                         matched += 1;
                         break;
                     }
@@ -1162,7 +1161,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
                     continue;
                 }
                 match self.rotate(f, i, j, ep, limit) {
-                    Some(m) if m as usize >= base => self.nbrs[id as usize][j] = m,
+                    Some(m) if m as usize >= base => self.facets[id as usize].nbrs[j] = m,
                     _ => return false,
                 }
             }
@@ -1175,7 +1174,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
     fn consistent(&self, created: &[Cone]) -> bool {
         created.iter().all(|c| {
             (0..D).all(|j| {
-                let m = self.nbrs[c.id as usize][j];
+                let m = self.facets[c.id as usize].nbrs[j];
                 let back = if j == c.slot { c.visible } else { c.id };
                 self.slot_towards(m, back).is_some()
             })
@@ -1187,17 +1186,17 @@ impl<'b, const D: usize> Polytope<'b, D> {
     /// visible facets until a horizon ridge.
     fn rotate(&self, f: u32, i: usize, j: usize, ep: u32, limit: usize) -> Option<u32> {
         let mut cur = f;
-        let mut exit = self.verts[f as usize][j];
-        let mut kept = self.verts[f as usize][i];
+        let mut exit = self.facets[f as usize].verts[j];
+        let mut kept = self.facets[f as usize].verts[i];
         for _ in 0..limit {
             let s = self.slot_of(cur, exit)?;
-            let next = self.nbrs[cur as usize][s];
-            if self.visible[next as usize] != ep {
-                let m = self.cone_of[cur as usize][s];
+            let next = self.facets[cur as usize].nbrs[s];
+            if self.facets[next as usize].visible != ep {
+                let m = self.facets[cur as usize].cone_of[s];
                 return (m != NONE).then_some(m);
             }
             let back = self.slot_towards(next, cur)?;
-            let far = self.verts[next as usize][back];
+            let far = self.facets[next as usize].verts[back];
             cur = next;
             exit = kept;
             kept = far;
