@@ -267,26 +267,28 @@ fn expand<const D: usize>(
     eps: f64,
     mut oracle: Oracle,
 ) -> Result<Expansion> {
-    let d = D;
     let mut poly = match Polytope::<D>::new(&simplex, eps, opts.ball) {
         Some(p) => p,
         None => return Err(Error::Numerical("degenerate initial simplex".into())),
     };
-    // (h(u) / h_B(u), u, h(u)) of the best queried normal.
-    let mut best = (f64::INFINITY, unit_axis(d, 0), f64::INFINITY);
-    let mut point = vec![0.0; d];
+    // (h(u) / h_B(u), u, h(u)) of the best queried normal; arrays, not vectors: no allocation
+    // per step.
+    let mut axis = [0.0; D];
+    axis[0] = 1.0;
+    let mut best = (f64::INFINITY, axis, f64::INFINITY);
+    let mut point = [0.0; D];
     loop {
         let Some((lower, f)) = poly.pop() else {
             return Err(Error::Numerical("expansion lost its facets".into()));
         };
-        let normal = poly.normal(f).to_vec();
+        let normal = *poly.normal(f);
         let h = oracle.support(&normal, &mut point)?;
         if h < -eps {
             return outside(set, oracle.calls);
         }
         let ratio = opts.ball.ratio(h, &normal);
         if ratio < best.0 {
-            best = (ratio, normal.clone(), h);
+            best = (ratio, normal, h);
         }
         let upper = best.0;
         let final_facet = h <= poly.offset(f) + eps;
@@ -307,7 +309,7 @@ fn expand<const D: usize>(
                 upper,
                 signed: upper,
                 support_points: poly.points_on(&best.1, best.2),
-                direction: best.1,
+                direction: best.1.to_vec(),
                 iterations: oracle.calls,
                 exact,
             });
@@ -674,14 +676,14 @@ impl Ridge {
     };
 }
 
-/// A vertex id scrambled (the splitmix64 finaliser), so that the wrapping sum over a ridge's
-/// vertices is an order-independent hash with well-spread low bits.
+/// A vertex id scrambled (a multiplication and a shift, which fold the product's high bits
+/// into its low ones), so that the wrapping sum over a ridge's vertices is an order-independent
+/// hash with well-spread low bits. A plain product would make it a multiple of the sum of the
+/// ids, which ridges often share.
 #[inline]
 fn mix(v: u32) -> u64 {
-    let mut z = (v as u64).wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
+    let z = (v as u64 + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    z ^ (z >> 29)
 }
 
 /// Whether `a` without slot `i` and `b` without slot `j` are the same vertex set: a facet's
@@ -809,7 +811,10 @@ impl<'b, const D: usize> Polytope<'b, D> {
         // Both were seen by the visible-region search, which cached their distances.
         let a = self.facets[f as usize].dist;
         let b = self.facets[g as usize].dist;
-        let (nf, ng) = (&self.facets[f as usize].normal, &self.facets[g as usize].normal);
+        let (nf, ng) = (
+            &self.facets[f as usize].normal,
+            &self.facets[g as usize].normal,
+        );
         let mut normal = [0.0; D];
         for k in 0..D {
             normal[k] = a * ng[k] - b * nf[k];
@@ -989,14 +994,13 @@ impl<'b, const D: usize> Polytope<'b, D> {
         for _attempt in 0..=MAX_REGROW {
             while let Some(f) = stack.pop() {
                 visible.push(f);
-                for s in 0..D {
-                    let g = self.facets[f as usize].nbrs[s];
-                    if self.facets[g as usize].seen != ep {
-                        self.facets[g as usize].seen = ep;
-                        let dg = self.distance(g, &p);
-                        self.facets[g as usize].dist = dg;
-                        if dg > self.eps {
-                            self.facets[g as usize].visible = ep;
+                for g in self.facets[f as usize].nbrs {
+                    let fg = &mut self.facets[g as usize];
+                    if fg.seen != ep {
+                        fg.seen = ep;
+                        fg.dist = dot_d(&fg.normal, &p) - fg.offset;
+                        if fg.dist > self.eps {
+                            fg.visible = ep;
                             stack.push(g);
                         }
                     }
@@ -1057,7 +1061,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
         // Matching makes the new facets' adjacency consistent by construction (every ridge has
         // exactly two facets, each pointing at the other, and every horizon ridge's back slot
         // was found above); rotation has to be checked.
-        if ok && !self.match_ridges(&created) {
+        if ok && !self.match_ridges(&created, ep) {
             ok = self.link_by_rotation(&created, base, ep, visible.len() + 2)
                 && self.consistent(&created);
         }
@@ -1080,14 +1084,20 @@ impl<'b, const D: usize> Polytope<'b, D> {
         ok
     }
 
-    /// Adjacency among the new facets by matching their ridges through the new point: an
-    /// open-addressing table keyed by an order-independent hash of each ridge's vertex ids, every
-    /// hit verified by comparing vertex sets. O(1) per ridge and allocation-free, where
-    /// [`Self::rotate`] walks around each codimension-2 face. On a manifold horizon every such
-    /// ridge has exactly two new facets, and the pairing is the one rotation finds. Returns false
-    /// (with the new facets' `nbrs` partly written) when some ridge has one new facet or more
-    /// than two: only rotation can pair a pinched horizon's facets.
-    fn match_ridges(&mut self, created: &[Cone]) -> bool {
+    /// Adjacency among the new facets by matching their ridges through the new point, O(1) per
+    /// ridge and allocation-free, where [`Self::rotate`] walks around each codimension-2 face:
+    ///
+    /// - the ridge opposite slot `j` of the cone over slot `i` of the visible facet f is shared
+    ///   with the cone over slot `j` of f when that slot is on the horizon too (rotation's walk
+    ///   of no step);
+    /// - the others meet through an open-addressing table keyed by an order-independent hash of
+    ///   the ridge's vertex ids, every hit verified by comparing vertex sets. Where the visible
+    ///   region meets the facets around a codimension-2 face in one arc, the two cones at its
+    ///   ends are the only new facets on their ridge, the pair rotation finds.
+    ///
+    /// Returns false (with the new facets' `nbrs` partly written) when some hashed ridge has
+    /// one new facet or more than two: only rotation can pair a pinched horizon's facets.
+    fn match_ridges(&mut self, created: &[Cone], ep: u32) -> bool {
         let n = created.len() * (D - 1);
         // At most n / 2 entries are stored (the second ridge of a pair only matches): the load
         // stays at most 1/2.
@@ -1095,9 +1105,15 @@ impl<'b, const D: usize> Polytope<'b, D> {
         let mut table = std::mem::take(&mut self.ridges);
         table.clear();
         table.resize(mask + 1, Ridge::EMPTY);
-        let mut matched = 0;
+        let (mut hashed, mut matched) = (0, 0);
         let mut ok = true;
-        'all: for &Cone { id, slot: i, .. } in created {
+        'all: for &Cone {
+            id,
+            visible: f,
+            slot: i,
+            ..
+        } in created
+        {
             let vs = self.facets[id as usize].verts;
             let hv: [u64; D] = std::array::from_fn(|k| mix(vs[k]));
             let total = hv.iter().fold(0u64, |a, &h| a.wrapping_add(h));
@@ -1105,6 +1121,13 @@ impl<'b, const D: usize> Polytope<'b, D> {
                 if j == i {
                     continue;
                 }
+                let vf = &self.facets[f as usize];
+                if self.facets[vf.nbrs[j] as usize].visible != ep {
+                    // Set in this attempt's horizon loop, which saw every horizon slot.
+                    self.facets[id as usize].nbrs[j] = vf.cone_of[j];
+                    continue;
+                }
+                hashed += 1;
                 let key = total.wrapping_sub(hj);
                 // The low bits place the entry, the high ones tell entries apart.
                 let tag = (key >> 32) as u32;
@@ -1137,18 +1160,12 @@ impl<'b, const D: usize> Polytope<'b, D> {
             }
         }
         self.ridges = table;
-        ok && 2 * matched == n
+        ok && 2 * matched == hashed
     }
 
     /// Adjacency among the new facets by [`Self::rotate`] about each codimension-2 face; false
     /// when a walk fails (an inconsistent complex).
-    fn link_by_rotation(
-        &mut self,
-        created: &[Cone],
-        base: usize,
-        ep: u32,
-        limit: usize,
-    ) -> bool {
+    fn link_by_rotation(&mut self, created: &[Cone], base: usize, ep: u32, limit: usize) -> bool {
         for &Cone {
             id,
             visible: f,
