@@ -267,26 +267,28 @@ fn expand<const D: usize>(
     eps: f64,
     mut oracle: Oracle,
 ) -> Result<Expansion> {
-    let d = D;
     let mut poly = match Polytope::<D>::new(&simplex, eps, opts.ball) {
         Some(p) => p,
         None => return Err(Error::Numerical("degenerate initial simplex".into())),
     };
-    // (h(u) / h_B(u), u, h(u)) of the best queried normal.
-    let mut best = (f64::INFINITY, unit_axis(d, 0), f64::INFINITY);
-    let mut point = vec![0.0; d];
+    // (h(u) / h_B(u), u, h(u)) of the best queried normal; arrays, not vectors: no allocation
+    // per step.
+    let mut axis = [0.0; D];
+    axis[0] = 1.0;
+    let mut best = (f64::INFINITY, axis, f64::INFINITY);
+    let mut point = [0.0; D];
     loop {
         let Some((lower, f)) = poly.pop() else {
             return Err(Error::Numerical("expansion lost its facets".into()));
         };
-        let normal = poly.normal(f).to_vec();
+        let normal = *poly.normal(f);
         let h = oracle.support(&normal, &mut point)?;
         if h < -eps {
             return outside(set, oracle.calls);
         }
         let ratio = opts.ball.ratio(h, &normal);
         if ratio < best.0 {
-            best = (ratio, normal.clone(), h);
+            best = (ratio, normal, h);
         }
         let upper = best.0;
         let final_facet = h <= poly.offset(f) + eps;
@@ -307,7 +309,7 @@ fn expand<const D: usize>(
                 upper,
                 signed: upper,
                 support_points: poly.points_on(&best.1, best.2),
-                direction: best.1,
+                direction: best.1.to_vec(),
                 iterations: oracle.calls,
                 exact,
             });
@@ -396,8 +398,8 @@ fn full_hull<const D: usize>(
             .ok_or_else(|| Error::Numerical("hull: a vertex is not an input point".into()))
     };
     (0..poly.n_facets())
-        .filter(|&f| poly.alive[f])
-        .map(|f| poly.verts[f].iter().map(|&v| row_of(v)).collect())
+        .filter(|&f| poly.facets[f].alive)
+        .map(|f| poly.facets[f].verts.iter().map(|&v| row_of(v)).collect())
         .collect()
 }
 
@@ -591,8 +593,31 @@ fn dot_d<const D: usize>(a: &[f64; D], b: &[f64; D]) -> f64 {
     s
 }
 
+/// One facet of the inner polytope. Its fields are kept together (rather than in parallel
+/// vectors) because the visible-region search reads a neighbour's stamps and hyperplane at once,
+/// and a new facet is one push.
+#[derive(Debug, Clone, Copy)]
+struct Facet<const D: usize> {
+    /// Outer unit normal.
+    normal: [f64; D],
+    offset: f64,
+    /// `distance(f, p)` of the point being inserted, valid while `seen` is the current epoch:
+    /// the visible-region search computes it once and the cone facets reuse it.
+    dist: f64,
+    /// Epoch stamps of the current insertion's search.
+    seen: u32,
+    visible: u32,
+    verts: [u32; D],
+    /// `nbrs[s]` is the facet across the ridge opposite vertex slot `s`.
+    nbrs: [u32; D],
+    /// For a visible facet's horizon slot: the new facet coned over that ridge.
+    cone_of: [u32; D],
+    alive: bool,
+}
+
 /// The inner polytope: a simplicial complex of facets over support points. Facet `f` has
-/// vertices `verts[f]`; `nbrs[f][s]` is the facet across the ridge opposite vertex slot `s`.
+/// vertices `facets[f].verts`; `facets[f].nbrs[s]` is the facet across the ridge opposite
+/// vertex slot `s`.
 struct Polytope<'b, const D: usize> {
     eps: f64,
     /// Facets are queued by `offset / h_B(normal)` (the offset itself for the Euclidean ball).
@@ -603,23 +628,72 @@ struct Polytope<'b, const D: usize> {
     /// An interior point (the initial simplex's centroid) that orients every facet.
     center: [f64; D],
     pts: Vec<[f64; D]>,
-    verts: Vec<[u32; D]>,
-    nbrs: Vec<[u32; D]>,
-    normals: Vec<[f64; D]>,
-    offsets: Vec<f64>,
-    alive: Vec<bool>,
-    /// Epoch stamps of the current insertion's search.
-    seen: Vec<u32>,
-    visible: Vec<u32>,
-    /// For a visible facet's horizon slot: the new facet coned over that ridge.
-    cone_of: Vec<[u32; D]>,
+    facets: Vec<Facet<D>>,
     epoch: u32,
     heap: BinaryHeap<Entry>,
     // Scratch space, kept to avoid allocation per insertion.
     stack: Vec<u32>,
     visible_list: Vec<u32>,
-    /// (new facet, visible facet, horizon slot).
-    created: Vec<(u32, u32, usize)>,
+    /// The new facets of the current insertion.
+    created: Vec<Cone>,
+    /// The ridge table of [`Self::match_ridges`].
+    ridges: Vec<Ridge>,
+}
+
+/// A new facet of an insertion: the cone from the new point over the horizon ridge opposite
+/// slot `slot` of the visible facet `visible`, whose kept neighbour `kept` has `visible` in its
+/// slot `back`. The new facet has the visible facet's vertices with the new point in `slot`.
+#[derive(Debug, Clone, Copy)]
+struct Cone {
+    id: u32,
+    visible: u32,
+    slot: usize,
+    kept: u32,
+    back: usize,
+}
+
+/// A new facet's ridge (the one opposite `slot`) in the table of [`Polytope::match_ridges`].
+#[derive(Debug, Clone, Copy)]
+struct Ridge {
+    /// The high half of the order-independent hash of the ridge's vertex ids ([`mix`] summed).
+    tag: u32,
+    facet: u32,
+    slot: u8,
+    /// Empty, waiting for the ridge's second facet, or matched.
+    state: u8,
+}
+
+impl Ridge {
+    const EMPTY_STATE: u8 = 0;
+    const WAITING: u8 = 1;
+    const MATCHED: u8 = 2;
+    /// All zeros, so that clearing the table is a memset.
+    const EMPTY: Ridge = Ridge {
+        tag: 0,
+        facet: 0,
+        slot: 0,
+        state: Ridge::EMPTY_STATE,
+    };
+}
+
+/// A vertex id scrambled (a multiplication and a shift, which fold the product's high bits
+/// into its low ones), so that the wrapping sum over a ridge's vertices is an order-independent
+/// hash with well-spread low bits. A plain product would make it a multiple of the sum of the
+/// ids, which ridges often share.
+#[inline]
+fn mix(v: u32) -> u64 {
+    let z = (v as u64 + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    z ^ (z >> 29)
+}
+
+/// Whether `a` without slot `i` and `b` without slot `j` are the same vertex set: a facet's
+/// vertices are distinct, so it suffices that the D − 1 ids of the one are among the other's.
+/// (Branch-free variants of this test measured slower.)
+#[inline]
+fn same_ridge<const D: usize>(a: &[u32; D], i: usize, b: &[u32; D], j: usize) -> bool {
+    (0..D)
+        .filter(|&k| k != i)
+        .all(|k| (0..D).any(|l| l != j && b[l] == a[k]))
 }
 
 impl<'b, const D: usize> Polytope<'b, D> {
@@ -643,19 +717,13 @@ impl<'b, const D: usize> Polytope<'b, D> {
             flat: (1e-3 * eps).max(1e-14 * size),
             center,
             pts,
-            verts: Vec::with_capacity(cap),
-            nbrs: Vec::with_capacity(cap),
-            normals: Vec::with_capacity(cap),
-            offsets: Vec::with_capacity(cap),
-            alive: Vec::with_capacity(cap),
-            seen: Vec::with_capacity(cap),
-            visible: Vec::with_capacity(cap),
-            cone_of: Vec::with_capacity(cap),
+            facets: Vec::with_capacity(cap),
             epoch: 0,
             heap: BinaryHeap::with_capacity(cap),
             stack: Vec::new(),
             visible_list: Vec::new(),
             created: Vec::new(),
+            ridges: Vec::new(),
         };
         // Facet k omits vertex k; across the ridge opposite vertex m lies facet m.
         for k in 0..=D as u32 {
@@ -668,7 +736,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
                 }
             }
             let id = poly.add_facet(&vs)?;
-            poly.nbrs[id as usize] = vs;
+            poly.facets[id as usize].nbrs = vs;
         }
         for k in 0..=D as u32 {
             poly.push(k);
@@ -677,16 +745,16 @@ impl<'b, const D: usize> Polytope<'b, D> {
     }
 
     fn n_facets(&self) -> usize {
-        self.offsets.len()
+        self.facets.len()
     }
 
     fn normal(&self, f: u32) -> &[f64; D] {
-        &self.normals[f as usize]
+        &self.facets[f as usize].normal
     }
 
     #[inline]
     fn distance(&self, f: u32, p: &[f64; D]) -> f64 {
-        dot_d(&self.normals[f as usize], p) - self.offsets[f as usize]
+        dot_d(&self.facets[f as usize].normal, p) - self.facets[f as usize].offset
     }
 
     fn push(&mut self, f: u32) {
@@ -701,19 +769,19 @@ impl<'b, const D: usize> Polytope<'b, D> {
     fn key(&self, f: u32) -> f64 {
         let f = f as usize;
         match self.ball {
-            BallNorm::Euclidean => self.offsets[f],
-            ball => ball.ratio(self.offsets[f], &self.normals[f]),
+            BallNorm::Euclidean => self.facets[f].offset,
+            ball => ball.ratio(self.facets[f].offset, &self.facets[f].normal),
         }
     }
 
     fn offset(&self, f: u32) -> f64 {
-        self.offsets[f as usize]
+        self.facets[f as usize].offset
     }
 
     /// The alive facet of smallest offset, removed from the queue.
     fn pop(&mut self) -> Option<(f64, u32)> {
         while let Some(e) = self.heap.pop() {
-            if self.alive[e.id as usize] {
+            if self.facets[e.id as usize].alive {
                 return Some((e.offset, e.id));
             }
         }
@@ -739,10 +807,14 @@ impl<'b, const D: usize> Polytope<'b, D> {
     /// span(n_f, n_g): with `a`, `b` the distances of p beyond f and g, `a·n_g − b·n_f` is
     /// orthogonal to p − (any ridge vertex) as well. O(d) instead of an elimination; `append`
     /// checks it against the vertices and elimination takes over when cancellation spoilt it.
-    fn add_cone_facet(&mut self, vs: &[u32; D], f: u32, g: u32, p: &[f64; D]) -> Option<u32> {
-        let a = self.distance(f, p);
-        let b = self.distance(g, p);
-        let (nf, ng) = (&self.normals[f as usize], &self.normals[g as usize]);
+    fn add_cone_facet(&mut self, vs: &[u32; D], f: u32, g: u32) -> Option<u32> {
+        // Both were seen by the visible-region search, which cached their distances.
+        let a = self.facets[f as usize].dist;
+        let b = self.facets[g as usize].dist;
+        let (nf, ng) = (
+            &self.facets[f as usize].normal,
+            &self.facets[g as usize].normal,
+        );
         let mut normal = [0.0; D];
         for k in 0..D {
             normal[k] = a * ng[k] - b * nf[k];
@@ -784,19 +856,22 @@ impl<'b, const D: usize> Polytope<'b, D> {
         if depth.is_nan() || depth <= 0.0 {
             return None;
         }
-        let id = self.offsets.len() as u32;
+        let id = self.facets.len() as u32;
         let mut oriented = *normal;
         for x in oriented.iter_mut() {
             *x *= sign;
         }
-        self.verts.push(*vs);
-        self.nbrs.push([NONE; D]);
-        self.normals.push(oriented);
-        self.offsets.push(offset);
-        self.alive.push(true);
-        self.seen.push(0);
-        self.visible.push(0);
-        self.cone_of.push([NONE; D]);
+        self.facets.push(Facet {
+            normal: oriented,
+            offset,
+            dist: 0.0,
+            seen: 0,
+            visible: 0,
+            verts: *vs,
+            nbrs: [NONE; D],
+            cone_of: [NONE; D],
+            alive: true,
+        });
         Some(id)
     }
 
@@ -866,12 +941,12 @@ impl<'b, const D: usize> Polytope<'b, D> {
 
     #[inline]
     fn slot_of(&self, f: u32, v: u32) -> Option<usize> {
-        self.verts[f as usize].iter().position(|&x| x == v)
+        self.facets[f as usize].verts.iter().position(|&x| x == v)
     }
 
     #[inline]
     fn slot_towards(&self, f: u32, g: u32) -> Option<usize> {
-        self.nbrs[f as usize].iter().position(|&x| x == g)
+        self.facets[f as usize].nbrs.iter().position(|&x| x == g)
     }
 
     /// Beneath–beyond insertion of point `pi`, which lies beyond facet `start` by more than eps.
@@ -879,7 +954,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
     /// New facets with offsets above `upper` (an upper bound of r) are not queued: the popped
     /// offset never exceeds r, so they could never be popped.
     fn insert(&mut self, pi: u32, start: u32, upper: f64) -> bool {
-        let base = self.offsets.len();
+        let base = self.facets.len();
         let ok = self.try_insert(pi, start, base, upper);
         if !ok {
             self.rollback(base);
@@ -888,21 +963,16 @@ impl<'b, const D: usize> Polytope<'b, D> {
     }
 
     fn rollback(&mut self, base: usize) {
-        self.verts.truncate(base);
-        self.nbrs.truncate(base);
-        self.normals.truncate(base);
-        self.offsets.truncate(base);
-        self.alive.truncate(base);
-        self.seen.truncate(base);
-        self.visible.truncate(base);
-        self.cone_of.truncate(base);
+        self.facets.truncate(base);
     }
 
     fn try_insert(&mut self, pi: u32, start: u32, base: usize, upper: f64) -> bool {
         self.epoch = self.epoch.wrapping_add(1);
         if self.epoch == 0 {
-            self.seen.iter_mut().for_each(|x| *x = 0);
-            self.visible.iter_mut().for_each(|x| *x = 0);
+            for f in self.facets.iter_mut() {
+                f.seen = 0;
+                f.visible = 0;
+            }
             self.epoch = 1;
         }
         let ep = self.epoch;
@@ -913,8 +983,9 @@ impl<'b, const D: usize> Polytope<'b, D> {
         let mut visible = std::mem::take(&mut self.visible_list);
         stack.clear();
         visible.clear();
-        self.seen[start as usize] = ep;
-        self.visible[start as usize] = ep;
+        self.facets[start as usize].seen = ep;
+        self.facets[start as usize].visible = ep;
+        self.facets[start as usize].dist = self.distance(start, &p);
         stack.push(start);
         let mut created = std::mem::take(&mut self.created);
         let mut ok = true;
@@ -923,12 +994,13 @@ impl<'b, const D: usize> Polytope<'b, D> {
         for _attempt in 0..=MAX_REGROW {
             while let Some(f) = stack.pop() {
                 visible.push(f);
-                for s in 0..D {
-                    let g = self.nbrs[f as usize][s];
-                    if self.seen[g as usize] != ep {
-                        self.seen[g as usize] = ep;
-                        if self.distance(g, &p) > self.eps {
-                            self.visible[g as usize] = ep;
+                for g in self.facets[f as usize].nbrs {
+                    let fg = &mut self.facets[g as usize];
+                    if fg.seen != ep {
+                        fg.seen = ep;
+                        fg.dist = dot_d(&fg.normal, &p) - fg.offset;
+                        if fg.dist > self.eps {
+                            fg.visible = ep;
                             stack.push(g);
                         }
                     }
@@ -940,13 +1012,13 @@ impl<'b, const D: usize> Polytope<'b, D> {
             let mut regrow = None;
             'horizon: for &f in &visible {
                 for i in 0..D {
-                    let g = self.nbrs[f as usize][i];
-                    if self.visible[g as usize] == ep {
+                    let g = self.facets[f as usize].nbrs[i];
+                    if self.facets[g as usize].visible == ep {
                         continue;
                     }
-                    let mut vs = self.verts[f as usize];
+                    let mut vs = self.facets[f as usize].verts;
                     vs[i] = pi;
-                    let Some(id) = self.add_cone_facet(&vs, f, g, &p) else {
+                    let Some(id) = self.add_cone_facet(&vs, f, g) else {
                         ok = false;
                         break 'horizon;
                     };
@@ -955,22 +1027,28 @@ impl<'b, const D: usize> Polytope<'b, D> {
                         ok = false;
                         break 'horizon;
                     };
-                    let q = self.verts[g as usize][back];
+                    let q = self.facets[g as usize].verts[back];
                     if self.distance(id, &self.pts[q as usize]) > self.eps {
                         ok = false;
-                        if self.distance(g, &p) > 0.0 {
+                        if self.facets[g as usize].dist > 0.0 {
                             regrow = Some(g);
                         }
                         break 'horizon;
                     }
-                    self.nbrs[id as usize][i] = g;
-                    self.cone_of[f as usize][i] = id;
-                    created.push((id, f, i));
+                    self.facets[id as usize].nbrs[i] = g;
+                    self.facets[f as usize].cone_of[i] = id;
+                    created.push(Cone {
+                        id,
+                        visible: f,
+                        slot: i,
+                        kept: g,
+                        back,
+                    });
                 }
             }
             match regrow {
                 Some(g) if !ok => {
-                    self.visible[g as usize] = ep;
+                    self.facets[g as usize].visible = ep;
                     stack.push(g);
                 }
                 _ => break,
@@ -978,46 +1056,26 @@ impl<'b, const D: usize> Polytope<'b, D> {
         }
         self.stack = stack;
 
-        // Adjacency among the new facets: rotate about each codimension-2 face through the
-        // visible region until the horizon is reached.
-        if ok {
-            let limit = visible.len() + 2;
-            'adjacency: for &(id, f, i) in &created {
-                for j in 0..D {
-                    if j == i {
-                        continue;
-                    }
-                    match self.rotate(f, i, j, ep, limit) {
-                        Some(m) if m as usize >= base => self.nbrs[id as usize][j] = m,
-                        _ => {
-                            ok = false;
-                            break 'adjacency;
-                        }
-                    }
-                }
-            }
+        // Adjacency among the new facets: by their shared ridges, or, when the horizon is
+        // pinched (a ridge with more than two new facets), by rotation through the visible region.
+        // Matching makes the new facets' adjacency consistent by construction (every ridge has
+        // exactly two facets, each pointing at the other, and every horizon ridge's back slot
+        // was found above); rotation has to be checked.
+        if ok && !self.match_ridges(&created, ep) {
+            ok = self.link_by_rotation(&created, base, ep, visible.len() + 2)
+                && self.consistent(&created);
         }
+        debug_assert!(!ok || self.consistent(&created));
         if ok {
-            ok = created.iter().all(|&(id, f, i)| {
-                (0..D).all(|j| {
-                    let m = self.nbrs[id as usize][j];
-                    self.slot_towards(m, if j == i { f } else { id }).is_some()
-                })
-            });
-        }
-        if ok {
-            for &(id, f, i) in &created {
-                let g = self.nbrs[id as usize][i];
-                if let Some(s) = self.slot_towards(g, f) {
-                    self.nbrs[g as usize][s] = id;
-                }
+            for c in &created {
+                self.facets[c.kept as usize].nbrs[c.back] = c.id;
             }
             for &f in &visible {
-                self.alive[f as usize] = false;
+                self.facets[f as usize].alive = false;
             }
-            for &(id, _, _) in &created {
-                if self.key(id) <= upper + self.eps {
-                    self.push(id);
+            for c in &created {
+                if self.key(c.id) <= upper + self.eps {
+                    self.push(c.id);
                 }
             }
         }
@@ -1026,22 +1084,136 @@ impl<'b, const D: usize> Polytope<'b, D> {
         ok
     }
 
+    /// Adjacency among the new facets by matching their ridges through the new point, O(1) per
+    /// ridge and allocation-free, where [`Self::rotate`] walks around each codimension-2 face:
+    ///
+    /// - the ridge opposite slot `j` of the cone over slot `i` of the visible facet f is shared
+    ///   with the cone over slot `j` of f when that slot is on the horizon too (rotation's walk
+    ///   of no step);
+    /// - the others meet through an open-addressing table keyed by an order-independent hash of
+    ///   the ridge's vertex ids, every hit verified by comparing vertex sets. Where the visible
+    ///   region meets the facets around a codimension-2 face in one arc, the two cones at its
+    ///   ends are the only new facets on their ridge, the pair rotation finds.
+    ///
+    /// Returns false (with the new facets' `nbrs` partly written) when some hashed ridge has
+    /// one new facet or more than two: only rotation can pair a pinched horizon's facets.
+    fn match_ridges(&mut self, created: &[Cone], ep: u32) -> bool {
+        let n = created.len() * (D - 1);
+        // At most n / 2 entries are stored (the second ridge of a pair only matches): the load
+        // stays at most 1/2.
+        let mask = n.next_power_of_two().max(8) - 1;
+        let mut table = std::mem::take(&mut self.ridges);
+        table.clear();
+        table.resize(mask + 1, Ridge::EMPTY);
+        let (mut hashed, mut matched) = (0, 0);
+        let mut ok = true;
+        'all: for &Cone {
+            id,
+            visible: f,
+            slot: i,
+            ..
+        } in created
+        {
+            let vs = self.facets[id as usize].verts;
+            let hv: [u64; D] = std::array::from_fn(|k| mix(vs[k]));
+            let total = hv.iter().fold(0u64, |a, &h| a.wrapping_add(h));
+            for (j, &hj) in hv.iter().enumerate() {
+                if j == i {
+                    continue;
+                }
+                let vf = &self.facets[f as usize];
+                if self.facets[vf.nbrs[j] as usize].visible != ep {
+                    // Set in this attempt's horizon loop, which saw every horizon slot.
+                    self.facets[id as usize].nbrs[j] = vf.cone_of[j];
+                    continue;
+                }
+                hashed += 1;
+                let key = total.wrapping_sub(hj);
+                // The low bits place the entry, the high ones tell entries apart.
+                let tag = (key >> 32) as u32;
+                let mut pos = key as usize & mask;
+                loop {
+                    let e = &mut table[pos];
+                    if e.state == Ridge::EMPTY_STATE {
+                        *e = Ridge {
+                            tag,
+                            facet: id,
+                            slot: j as u8,
+                            state: Ridge::WAITING,
+                        };
+                        break;
+                    }
+                    let (g, s) = (e.facet as usize, e.slot as usize);
+                    if e.tag == tag && same_ridge(&self.facets[g].verts, s, &vs, j) {
+                        if e.state == Ridge::MATCHED {
+                            ok = false;
+                            break 'all;
+                        }
+                        e.state = Ridge::MATCHED;
+                        self.facets[g].nbrs[s] = id;
+                        self.facets[id as usize].nbrs[j] = g as u32;
+                        matched += 1;
+                        break;
+                    }
+                    pos = (pos + 1) & mask;
+                }
+            }
+        }
+        self.ridges = table;
+        ok && 2 * matched == hashed
+    }
+
+    /// Adjacency among the new facets by [`Self::rotate`] about each codimension-2 face; false
+    /// when a walk fails (an inconsistent complex).
+    fn link_by_rotation(&mut self, created: &[Cone], base: usize, ep: u32, limit: usize) -> bool {
+        for &Cone {
+            id,
+            visible: f,
+            slot: i,
+            ..
+        } in created
+        {
+            for j in 0..D {
+                if j == i {
+                    continue;
+                }
+                match self.rotate(f, i, j, ep, limit) {
+                    Some(m) if m as usize >= base => self.facets[id as usize].nbrs[j] = m,
+                    _ => return false,
+                }
+            }
+        }
+        true
+    }
+
+    /// Whether every neighbour of every new facet has it as a neighbour in turn (the kept facet
+    /// across the horizon ridge still has the visible facet there, to be replaced on commit).
+    fn consistent(&self, created: &[Cone]) -> bool {
+        created.iter().all(|c| {
+            (0..D).all(|j| {
+                let m = self.facets[c.id as usize].nbrs[j];
+                let back = if j == c.slot { c.visible } else { c.id };
+                self.slot_towards(m, back).is_some()
+            })
+        })
+    }
+
     /// The new facet across the ridge opposite slot `j` of the facet coned over ridge `i` of the
     /// visible facet `f`: walk around the codimension-2 face `verts(f) \ {v_i, v_j}` through
     /// visible facets until a horizon ridge.
     fn rotate(&self, f: u32, i: usize, j: usize, ep: u32, limit: usize) -> Option<u32> {
         let mut cur = f;
-        let mut exit = self.verts[f as usize][j];
-        let mut kept = self.verts[f as usize][i];
+        let mut exit = self.facets[f as usize].verts[j];
+        let mut kept = self.facets[f as usize].verts[i];
         for _ in 0..limit {
             let s = self.slot_of(cur, exit)?;
-            let next = self.nbrs[cur as usize][s];
-            if self.visible[next as usize] != ep {
-                let m = self.cone_of[cur as usize][s];
+            let next = self.facets[cur as usize].nbrs[s];
+            if self.facets[next as usize].visible != ep {
+                let m = self.facets[cur as usize].cone_of[s];
                 return (m != NONE).then_some(m);
             }
             let back = self.slot_towards(next, cur)?;
-            let far = self.verts[next as usize][back];
+            let far = self.facets[next as usize].verts[back];
             cur = next;
             exit = kept;
             kept = far;
