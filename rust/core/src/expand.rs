@@ -1066,6 +1066,22 @@ impl<'b, const D: usize> Polytope<'b, D> {
                 && self.consistent(&created);
         }
         debug_assert!(!ok || self.consistent(&created));
+        // The rotation fallback is reached only by pinched horizons, which no test input makes;
+        // under test every matched insertion is also linked by rotation, which must agree.
+        #[cfg(test)]
+        if ok {
+            let matched: Vec<[u32; D]> = created
+                .iter()
+                .map(|c| self.facets[c.id as usize].nbrs)
+                .collect();
+            assert!(self.link_by_rotation(&created, base, ep, visible.len() + 2));
+            for (c, m) in created.iter().zip(&matched) {
+                assert_eq!(
+                    &self.facets[c.id as usize].nbrs, m,
+                    "rotation and matching differ"
+                );
+            }
+        }
         if ok {
             for c in &created {
                 self.facets[c.kept as usize].nbrs[c.back] = c.id;
