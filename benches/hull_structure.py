@@ -7,10 +7,14 @@ Usage::
 For the Fibonacci grasps of the benchmarks: Qhull's simplicial facets of conv(W), how many
 distinct hyperplanes they lie on (a non-simplicial complex would have one facet per
 hyperplane), and how many of each lie within 1.5 r of the origin (the region the expansion's
-inner polytope must match before its nearest facet is certified).
+inner polytope must match before its nearest facet is certified). Then the same for the
+zonotope of ``linf`` on the 4 x 8 grasp, whose facets are enumerated directly: every
+hyperplane spanned by d - 1 wrenches, with h(±normal) = sum of max(0, ±normal·w_i).
 """
 
 from __future__ import annotations
+
+import itertools
 
 import numpy as np
 from scipy.spatial import ConvexHull
@@ -35,5 +39,33 @@ def main() -> None:
         )
 
 
+def zonotope_facets(w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Outer unit normals and offsets of the facets of sum_i [0, w_i] (with repeats)."""
+    n, d = w.shape
+    subsets = np.array(list(itertools.combinations(range(n), d - 1)))
+    _, sing, vt = np.linalg.svd(w[subsets])
+    nu = vt[sing[:, -1] > 1e-9 * sing[:, 0], -1, :]
+    proj = nu @ w.T
+    offsets = np.concatenate([np.maximum(proj, 0).sum(1), np.maximum(-proj, 0).sum(1)])
+    return np.concatenate([nu, -nu]), offsets
+
+
+def near_counts(normals: np.ndarray, offsets: np.ndarray) -> str:
+    r = offsets.min()
+    return "  ".join(
+        f"{distinct(normals[offsets < f * r]):7d}" for f in (1.01, 1.05, 1.1, 1.25, 1.5)
+    )
+
+
+def main_linf() -> None:
+    print("\nfacets within 1.01 / 1.05 / 1.1 / 1.25 / 1.5 r (distinct hyperplanes), 4 x 8")
+    w = fibonacci_grasp(4, 8).unisense
+    eq = ConvexHull(w).equations
+    print(f"l1   (hull, {distinct(eq)} facets):      {near_counts(eq[:, :-1], -eq[:, -1])}")
+    normals, offsets = zonotope_facets(w)
+    print(f"linf (zonotope, {distinct(normals)} facets): {near_counts(normals, offsets)}")
+
+
 if __name__ == "__main__":
     main()
+    main_linf()
