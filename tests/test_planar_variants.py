@@ -13,12 +13,10 @@ from graspcore._planar_examples import example, regular
 from graspcore.planar import optimal_three_finger
 
 
-def brute_reference(p, feasible=None, center=None, metric="l1"):
-    """Independent O(n³) reference in numpy: every triple of contact segments whose slabs
-    contain a common point (a point of the centre, or a grid-free LP-free test: the Chebyshev
-    value of the three strips by enumeration of constraint triples)."""
+def _segment_data(p, segs):
+    """Per contact segment ``(edge, t0, t1)``: unit edge direction u, the strip ``lo < u·x < hi``
+    and the inner normal's angle in [0, 2π)."""
     n = len(p)
-    segs = feasible if feasible is not None else [(e, 0.0, 1.0) for e in range(n)]
     area = 0.5 * np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1])
     data = []
     for e, t0, t1 in segs:
@@ -27,12 +25,24 @@ def brute_reference(p, feasible=None, center=None, metric="l1"):
         nrm = np.array([-u[1], u[0]]) * np.sign(area)
         pa, pb = a + t0 * (b - a), a + t1 * (b - a)
         data.append((u, u @ pa, u @ pb, np.arctan2(nrm[1], nrm[0]) % (2 * np.pi)))
+    return data
+
+
+def _alpha_max(*angles):
+    ang = np.sort(angles)
+    return np.diff(np.append(ang, ang[0] + 2 * np.pi)).max()
+
+
+def brute_reference(p, feasible=None, center=None, metric="l1"):
+    """Independent O(n³) reference in numpy: every triple of contact segments whose slabs
+    contain a common point (a point of the centre, or a grid-free LP-free test: the Chebyshev
+    value of the three strips by enumeration of constraint triples)."""
+    segs = feasible if feasible is not None else [(e, 0.0, 1.0) for e in range(len(p))]
+    data = _segment_data(p, segs)
     scale = np.ptp(p, axis=0).max()
     best = np.inf
     for i, j, k in itertools.combinations(range(len(data)), 3):
-        ang = np.sort([data[i][3], data[j][3], data[k][3]])
-        gaps = np.diff(np.append(ang, ang[0] + 2 * np.pi))
-        amax = gaps.max()
+        amax = _alpha_max(data[i][3], data[j][3], data[k][3])
         if amax > np.pi - 1e-10 or amax >= best:
             continue
         if center is not None:
@@ -161,24 +171,16 @@ def _linprog_reference(p, feasible, metric="l1"):
     than 1e-10 of the size (max s over x, with equalities for the lines)."""
     from scipy.optimize import linprog
 
-    n = len(p)
-    area = 0.5 * np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1])
     scale = np.ptp(p, axis=0).max()
-    data = []
-    for e, t0, t1 in feasible:
-        a, b = p[e], p[(e + 1) % n]
-        u = (b - a) / np.linalg.norm(b - a)
-        nrm = np.array([-u[1], u[0]]) * np.sign(area)
-        data.append((u, u @ (a + t0 * (b - a)), u @ (a + t1 * (b - a)), t0 == t1, nrm))
+    data = _segment_data(p, feasible)
     best = np.inf
     for tri in itertools.combinations(data, 3):
-        ang = np.sort([np.arctan2(d[4][1], d[4][0]) % (2 * np.pi) for d in tri])
-        amax = np.diff(np.append(ang, ang[0] + 2 * np.pi)).max()
+        amax = _alpha_max(*(d[3] for d in tri))
         if amax > np.pi - 1e-10 or amax >= best:
             continue
         a_ub, b_ub, a_eq, b_eq = [], [], [], []
-        for u, lo, hi, point, _ in tri:
-            if point:
+        for u, lo, hi, _ in tri:
+            if lo == hi:
                 a_eq.append([u[0], u[1], 0.0])
                 b_eq.append(lo)
             else:

@@ -86,10 +86,10 @@ pub fn closure(ws: &WrenchSystem) -> Closure {
             return Closure::open(lift(t, &free, d));
         }
     }
-    if let Some(f) = gram.and_then(|g| projected_internal_force(&p, dp, &g, scale)) {
+    let c = combine(&p, dp, &vec![1.0; p.len() / dp]);
+    if let Some(f) = gram.and_then(|g| projected_internal_force(&p, dp, &g, &c, scale)) {
         return closed_with(ws, f);
     }
-    let c: Vec<f64> = (0..dp).map(|j| rows(&p, dp).map(|r| r[j]).sum()).collect();
     let cn = norm(&c);
     if cn <= 1e-14 * rows(&p, dp).map(norm).sum::<f64>() {
         // Σ p_i = 0 with full rank: f = 1 is a strictly positive internal force.
@@ -240,21 +240,23 @@ const CLEAR_MARGIN: f64 = 1e-6;
 /// `max_i |n·p_i| >= s = (λ_min(G) / N)^½` for N points; so either `δ >= s` or
 /// `δ >= (μ s − |r|) / F`. The force is returned only when that bound exceeds
 /// `CLEAR_MARGIN · scale`; `None` sends the decision to the LP.
+/// `c = Σ p_i` is the first `Pᵀ v` (v = 1).
 fn projected_internal_force(
     p: &[f64],
     dp: usize,
     gram: &GramFactor,
+    c: &[f64],
     scale: f64,
 ) -> Option<Vec<f64>> {
     let n = p.len() / dp;
     let mut v = vec![1.0; n];
     let mut f = vec![0.0; n];
-    let mut z = vec![0.0; dp];
-    for _ in 0..PROJECTIONS {
-        z.iter_mut().for_each(|x| *x = 0.0);
-        for (r, &vi) in rows(p, dp).zip(&v) {
-            z.iter_mut().zip(r).for_each(|(a, b)| *a += vi * b);
-        }
+    for step in 0..PROJECTIONS {
+        let mut z = if step == 0 {
+            c.to_vec()
+        } else {
+            combine(p, dp, &v)
+        };
         cholesky_solve(&gram.l, &mut z);
         for ((fi, &vi), r) in f.iter_mut().zip(&v).zip(rows(p, dp)) {
             *fi = vi - dot(r, &z);
@@ -263,10 +265,7 @@ fn projected_internal_force(
             (lo.min(x), hi.max(x))
         });
         if lo > 0.0 && hi.is_finite() {
-            let mut residual = vec![0.0; dp];
-            for (r, &fi) in rows(p, dp).zip(&f) {
-                residual.iter_mut().zip(r).for_each(|(a, b)| *a += fi * b);
-            }
+            let residual = combine(p, dp, &f);
             let total: f64 = f.iter().sum();
             let s = (gram.lambda_min / n as f64).sqrt();
             let margin = (lo * s - norm(&residual)) / total;
@@ -275,6 +274,15 @@ fn projected_internal_force(
         v.iter_mut().zip(&f).for_each(|(vi, &fi)| *vi = fi.max(1.0));
     }
     None
+}
+
+/// `Σ_i w_i p_i` over the rows `p_i` of `p`.
+fn combine(p: &[f64], dp: usize, weights: &[f64]) -> Vec<f64> {
+    let mut out = vec![0.0; dp];
+    for (r, &w) in rows(p, dp).zip(weights) {
+        out.iter_mut().zip(r).for_each(|(a, b)| *a += w * b);
+    }
+    out
 }
 
 /// The closure result with the internal force whose unisense entries are `f_uni` (> 0).
@@ -371,7 +379,8 @@ mod tests {
     }
 
     fn projected(p: &[f64], d: usize) -> Option<Vec<f64>> {
-        projected_internal_force(p, d, &clear_gram_factor(p, d)?, tol::scale(p, d))
+        let c = combine(p, d, &vec![1.0; p.len() / d]);
+        projected_internal_force(p, d, &clear_gram_factor(p, d)?, &c, tol::scale(p, d))
     }
 
     #[test]

@@ -127,13 +127,13 @@ pub fn optimal_three_finger(
 
     if let Some(c) = common {
         let tol = concurrency::FEAS_TOL;
-        let act = circular::active_at(&segs, c, tol);
         let finish = |t: [usize; 3]| grasp(&segs, t, metric, Some(c), &frame);
+        let inside: Vec<bool> = segs.iter().map(|s| s.slab_contains(c, tol)).collect();
+        let feas = |t: [usize; 3]| t.iter().all(|&i| inside[i]);
         let best = if opts.method == PlanarMethod::Brute {
-            let inside: Vec<bool> = segs.iter().map(|s| s.slab_contains(c, tol)).collect();
-            brute::best_triple(&segs, |t| t.iter().all(|&i| inside[i]))
+            brute::best_triple(&segs, feas)
         } else {
-            circular::best_triangle(&circular::angular_order(act.clone()))
+            circular::best_triangle(&circular::angular_order(circular::active_at(&segs, c, tol)))
         };
         let Some(best) = best.filter(|&t| is_closure_triple(&segs, t)) else {
             return Ok(Vec::new());
@@ -142,8 +142,6 @@ pub fn optimal_three_finger(
             return Ok(vec![finish(best)]);
         }
         let a = alpha_of(&segs, best);
-        let inside: Vec<bool> = segs.iter().map(|s| s.slab_contains(c, tol)).collect();
-        let feas = |t: [usize; 3]| t.iter().all(|&i| inside[i]);
         let all = if opts.method == PlanarMethod::Brute {
             brute::all_within(&segs, a, feas)
         } else {
@@ -166,11 +164,10 @@ pub fn optimal_three_finger(
         return Ok(vec![finish(best)]);
     }
     let a = alpha_of(&segs, best);
-    let feas = |t: [usize; 3]| brute::slabs_meet(&segs, t);
     let all = if opts.method == PlanarMethod::Brute {
-        brute::all_within(&segs, a, feas)
+        brute::all_within(&segs, a, meet)
     } else {
-        all_optimal::enumerate(&segs, a, feas)
+        all_optimal::enumerate(&segs, a, meet)
     };
     Ok(all.into_iter().map(finish).collect())
 }
