@@ -41,6 +41,8 @@
 //! cap or the facet cap ends the expansion with the current bracket and `exact == false`, never a
 //! hang or a panic.
 
+use std::any::Any;
+use std::cell::RefCell;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
@@ -267,7 +269,7 @@ fn expand<const D: usize>(
     eps: f64,
     mut oracle: Oracle,
 ) -> Result<Expansion> {
-    let mut poly = match Polytope::<D>::new(&simplex, eps, opts.ball) {
+    let mut poly = match Polytope::<D>::new(&simplex, eps, set.scale(), opts.ball) {
         Some(p) => p,
         None => return Err(Error::Numerical("degenerate initial simplex".into())),
     };
@@ -361,7 +363,7 @@ fn full_hull<const D: usize>(
     eps: f64,
     max_facets: usize,
 ) -> Result<Vec<Vec<usize>>> {
-    let mut poly = Polytope::<D>::new(&simplex, eps, BallNorm::Euclidean)
+    let mut poly = Polytope::<D>::new(&simplex, eps, set.scale(), BallNorm::Euclidean)
         .ok_or_else(|| Error::Numerical("degenerate initial simplex".into()))?;
     while let Some((offset, f)) = poly.pop() {
         let normal = *poly.normal(f);
@@ -581,6 +583,11 @@ impl Ord for Entry {
 
 const NONE: u32 = u32::MAX;
 
+/// The rounding of a dot product of a unit normal with a point, less an offset, relative to the
+/// points' scale, with what a pencil combination adds: about `(2d + 6)` unit roundoffs, here
+/// with a margin for every d up to [`MAX_DIM`].
+const ROUNDING: f64 = 32.0 * f64::EPSILON;
+
 /// How often one insertion may grow its visible region to restore local convexity.
 const MAX_REGROW: usize = 16;
 
@@ -601,6 +608,9 @@ struct Facet<const D: usize> {
     /// Outer unit normal.
     normal: [f64; D],
     offset: f64,
+    /// A bound on `|normal·x - offset|` over the facet's vertices x, the error of its
+    /// hyperplane (below `Polytope::flat`).
+    residual: f64,
     /// `distance(f, p)` of the point being inserted, valid while `seen` is the current epoch:
     /// the visible-region search computes it once and the cone facets reuse it.
     dist: f64,
@@ -625,6 +635,9 @@ struct Polytope<'b, const D: usize> {
     /// How far a facet's vertices may lie off its hyperplane: 1e-3 eps, but not below the
     /// rounding of the plane computation at the points' scale.
     flat: f64,
+    /// A bound on the rounding of a dot product with a point of the set, and of a pencil
+    /// combination, per unit weight: `ROUNDING · scale`.
+    rounding: f64,
     /// An interior point (the initial simplex's centroid) that orients every facet.
     center: [f64; D],
     pts: Vec<[f64; D]>,
@@ -640,6 +653,121 @@ struct Polytope<'b, const D: usize> {
     ridges: Vec<Ridge>,
 }
 
+/// The polytope's buffers, kept per thread between expansions: a batch scores millions of small
+/// grasps, and allocating and growing them anew each time took a tenth of a 4 × 8 grasp's time.
+struct Buffers<const D: usize> {
+    pts: Vec<[f64; D]>,
+    facets: Vec<Facet<D>>,
+    heap: BinaryHeap<Entry>,
+    stack: Vec<u32>,
+    visible_list: Vec<u32>,
+    created: Vec<Cone>,
+    ridges: Vec<Ridge>,
+}
+
+thread_local! {
+    /// Spare [`Buffers`] of any dimension (at most [`Buffers::SPARE`]).
+    static SPARE_BUFFERS: RefCell<Vec<Box<dyn Any>>> = const { RefCell::new(Vec::new()) };
+}
+
+impl<const D: usize> Buffers<D> {
+    /// Buffers are kept only up to this many facets' capacity (about 1.4 MB in 6-d), so that
+    /// one large expansion does not pin its memory to the thread.
+    const KEEP_FACETS: usize = 1 << 13;
+    const SPARE: usize = 4;
+
+    /// Empty buffers: this thread's spare ones, or new ones.
+    fn take() -> Self {
+        let spare = SPARE_BUFFERS
+            .try_with(|cell| {
+                let mut list = cell.try_borrow_mut().ok()?;
+                let i = list.iter().position(|b| b.is::<Self>())?;
+                list.swap_remove(i).downcast::<Self>().ok()
+            })
+            .ok()
+            .flatten();
+        match spare {
+            Some(b) => *b,
+            None => Buffers {
+                pts: Vec::with_capacity(64),
+                facets: Vec::with_capacity(64 * D),
+                heap: BinaryHeap::with_capacity(64 * D),
+                stack: Vec::with_capacity(64),
+                visible_list: Vec::with_capacity(64),
+                created: Vec::with_capacity(128),
+                ridges: Vec::with_capacity(1024),
+            },
+        }
+    }
+
+    /// Cleared, back to this thread's spares (unless they grew too large or there are enough).
+    fn give_back(mut self) {
+        if self.facets.capacity() > Self::KEEP_FACETS {
+            return;
+        }
+        self.pts.clear();
+        self.facets.clear();
+        self.heap.clear();
+        self.stack.clear();
+        self.visible_list.clear();
+        self.created.clear();
+        self.ridges.clear();
+        let _ = SPARE_BUFFERS.try_with(|cell| {
+            if let Ok(mut list) = cell.try_borrow_mut() {
+                if list.len() < Self::SPARE {
+                    list.push(Box::new(self));
+                }
+            }
+        });
+    }
+}
+
+impl<const D: usize> Drop for Polytope<'_, D> {
+    fn drop(&mut self) {
+        Buffers {
+            pts: std::mem::take(&mut self.pts),
+            facets: std::mem::take(&mut self.facets),
+            heap: std::mem::take(&mut self.heap),
+            stack: std::mem::take(&mut self.stack),
+            visible_list: std::mem::take(&mut self.visible_list),
+            created: std::mem::take(&mut self.created),
+            ridges: std::mem::take(&mut self.ridges),
+        }
+        .give_back();
+    }
+}
+
+/// The inverse of `m` by Gauss–Jordan elimination with partial pivoting; `None` when a pivot
+/// vanishes.
+fn invert<const D: usize>(mut m: [[f64; D]; D]) -> Option<[[f64; D]; D]> {
+    let mut inv: [[f64; D]; D] =
+        std::array::from_fn(|i| std::array::from_fn(|j| (i == j) as u8 as f64));
+    for k in 0..D {
+        let p = (k..D).max_by(|&a, &b| m[a][k].abs().total_cmp(&m[b][k].abs()))?;
+        if m[p][k] == 0.0 || m[p][k].is_nan() {
+            return None;
+        }
+        m.swap(k, p);
+        inv.swap(k, p);
+        let piv = m[k][k];
+        for j in 0..D {
+            m[k][j] /= piv;
+            inv[k][j] /= piv;
+        }
+        let (mk, ik) = (m[k], inv[k]);
+        for i in (0..D).filter(|&i| i != k) {
+            let f = m[i][k];
+            if f != 0.0 {
+                for j in 0..D {
+                    m[i][j] -= f * mk[j];
+                    inv[i][j] -= f * ik[j];
+                }
+            }
+        }
+    }
+    inv.iter().flatten().all(|x| x.is_finite()).then_some(inv)
+}
+
 /// A new facet of an insertion: the cone from the new point over the horizon ridge opposite
 /// slot `slot` of the visible facet `visible`, whose kept neighbour `kept` has `visible` in its
 /// slot `back`. The new facet has the visible facet's vertices with the new point in `slot`.
@@ -650,6 +778,8 @@ struct Cone {
     slot: usize,
     kept: u32,
     back: usize,
+    /// Bit `s` set when slot `s` of the visible facet is on the horizon.
+    horizon: u16,
 }
 
 /// A new facet's ridge (the one opposite `slot`) in the table of [`Polytope::match_ridges`].
@@ -698,8 +828,16 @@ fn same_ridge<const D: usize>(a: &[u32; D], i: usize, b: &[u32; D], j: usize) ->
 
 impl<'b, const D: usize> Polytope<'b, D> {
     /// The simplex on D + 1 points (row-major); `None` if a facet is degenerate.
-    fn new(simplex: &[f64], eps: f64, ball: BallNorm<'b>) -> Option<Self> {
-        let mut pts = Vec::with_capacity(64);
+    fn new(simplex: &[f64], eps: f64, scale: f64, ball: BallNorm<'b>) -> Option<Self> {
+        let Buffers {
+            mut pts,
+            facets,
+            heap,
+            stack,
+            visible_list,
+            created,
+            ridges,
+        } = Buffers::take();
         let mut center = [0.0; D];
         for p in simplex.chunks_exact(D) {
             let mut q = [0.0; D];
@@ -709,22 +847,30 @@ impl<'b, const D: usize> Polytope<'b, D> {
             }
             pts.push(q);
         }
-        let cap = 64 * D;
         let size = pts.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
         let mut poly = Polytope {
             eps,
             ball,
             flat: (1e-3 * eps).max(1e-14 * size),
+            rounding: ROUNDING * size.max(scale),
             center,
             pts,
-            facets: Vec::with_capacity(cap),
+            facets,
             epoch: 0,
-            heap: BinaryHeap::with_capacity(cap),
-            stack: Vec::new(),
-            visible_list: Vec::new(),
-            created: Vec::new(),
-            ridges: Vec::new(),
+            heap,
+            stack,
+            visible_list,
+            created,
+            ridges,
         };
+        // The barycentric coordinates of the simplex: with rows m_k = p_k − p_0, λ_k(x) is
+        // column k of M⁻¹ dotted with x − p_0, so the facet opposite p_k (λ_k = 0) is normal to
+        // that column and the facet opposite p_0 to their sum. One inverse for all the facets;
+        // `append` checks each against its vertices, elimination takes over where it fails.
+        let p0 = poly.pts[0];
+        let inverse = invert::<D>(std::array::from_fn(|k| {
+            std::array::from_fn(|j| poly.pts[k + 1][j] - p0[j])
+        }));
         // Facet k omits vertex k; across the ridge opposite vertex m lies facet m.
         for k in 0..=D as u32 {
             let mut vs = [0u32; D];
@@ -735,7 +881,21 @@ impl<'b, const D: usize> Polytope<'b, D> {
                     s += 1;
                 }
             }
-            let id = poly.add_facet(&vs)?;
+            let normal = inverse.as_ref().and_then(|inv| {
+                let mut n: [f64; D] = std::array::from_fn(|j| match k {
+                    0 => inv[j].iter().sum(),
+                    _ => inv[j][k as usize - 1],
+                });
+                let len = dot_d(&n, &n).sqrt();
+                (len.is_finite() && len > 0.0).then(|| {
+                    n.iter_mut().for_each(|x| *x /= len);
+                    n
+                })
+            });
+            let id = match normal.and_then(|n| poly.append(&vs, &n)) {
+                Some(id) => id,
+                None => poly.add_facet(&vs)?,
+            };
             poly.facets[id as usize].nbrs = vs;
         }
         for k in 0..=D as u32 {
@@ -803,26 +963,32 @@ impl<'b, const D: usize> Polytope<'b, D> {
     }
 
     /// Appends the facet `vs` coned from point `p` over the ridge shared by the visible facet `f`
-    /// and the kept facet `g`. Its normal is orthogonal to the ridge, so it lies in
-    /// span(n_f, n_g): with `a`, `b` the distances of p beyond f and g, `a·n_g − b·n_f` is
-    /// orthogonal to p − (any ridge vertex) as well. O(d) instead of an elimination; `append`
-    /// checks it against the vertices and elimination takes over when cancellation spoilt it.
+    /// and the kept facet `g`. Its hyperplane contains the ridge, so it is in the pencil of f's
+    /// and g's: with `a`, `b` the distances of p beyond f and g, `a·(n_g, o_g) − b·(n_f, o_f)`
+    /// contains p as well. O(d) instead of an elimination.
+    ///
+    /// When p is not beyond g (`b <= 0`) the combination has non-negative weights, so it is
+    /// outward, and its error on every vertex is bounded by the parents' residuals and the
+    /// rounding: `(a·res_g + |b|·res_f + (a + |b|)·rounding) / len` (on the ridge the parents'
+    /// errors combine; at p, the errors of a and b). A bound below `flat` is the check, with
+    /// nothing recomputed; otherwise `append` measures the vertices' errors, and elimination
+    /// takes over when cancellation spoilt the normal.
     fn add_cone_facet(&mut self, vs: &[u32; D], f: u32, g: u32) -> Option<u32> {
         // Both were seen by the visible-region search, which cached their distances.
-        let a = self.facets[f as usize].dist;
-        let b = self.facets[g as usize].dist;
-        let (nf, ng) = (
-            &self.facets[f as usize].normal,
-            &self.facets[g as usize].normal,
-        );
-        let mut normal = [0.0; D];
-        for k in 0..D {
-            normal[k] = a * ng[k] - b * nf[k];
-        }
+        let (ff, fg) = (&self.facets[f as usize], &self.facets[g as usize]);
+        let (a, b) = (ff.dist, fg.dist);
+        let mut normal: [f64; D] = std::array::from_fn(|k| a * fg.normal[k] - b * ff.normal[k]);
         let len = dot_d(&normal, &normal).sqrt();
         if len.is_finite() && len > 0.0 {
             for x in normal.iter_mut() {
                 *x /= len;
+            }
+            if b <= 0.0 {
+                let residual = (a * fg.residual - b * ff.residual + (a - b) * self.rounding) / len;
+                let offset = (a * fg.offset - b * ff.offset) / len;
+                if residual <= self.flat && offset - dot_d(&normal, &self.center) > 0.0 {
+                    return Some(self.push_facet(vs, normal, offset, residual));
+                }
             }
             if let Some(id) = self.append(vs, &normal) {
                 return Some(id);
@@ -848,6 +1014,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
             return None;
         }
         let mut offset = sum / D as f64;
+        let residual = (hi - offset).max(offset - lo) + self.rounding;
         let mut inner = dot_d(normal, &self.center);
         let sign = if offset < inner { -1.0 } else { 1.0 };
         offset *= sign;
@@ -856,14 +1023,20 @@ impl<'b, const D: usize> Polytope<'b, D> {
         if depth.is_nan() || depth <= 0.0 {
             return None;
         }
-        let id = self.facets.len() as u32;
         let mut oriented = *normal;
         for x in oriented.iter_mut() {
             *x *= sign;
         }
+        Some(self.push_facet(vs, oriented, offset, residual))
+    }
+
+    /// Appends the facet on `vs` with outer unit normal `normal`, offset and plane error.
+    fn push_facet(&mut self, vs: &[u32; D], normal: [f64; D], offset: f64, residual: f64) -> u32 {
+        let id = self.facets.len() as u32;
         self.facets.push(Facet {
-            normal: oriented,
+            normal,
             offset,
+            residual,
             dist: 0.0,
             seen: 0,
             visible: 0,
@@ -872,7 +1045,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
             cone_of: [NONE; D],
             alive: true,
         });
-        Some(id)
+        id
     }
 
     /// Unit normal of the hyperplane through the points `vs`, by elimination with full pivoting
@@ -1011,11 +1184,18 @@ impl<'b, const D: usize> Polytope<'b, D> {
             ok = true;
             let mut regrow = None;
             'horizon: for &f in &visible {
-                for i in 0..D {
-                    let g = self.facets[f as usize].nbrs[i];
-                    if self.facets[g as usize].visible == ep {
-                        continue;
+                let nbrs = self.facets[f as usize].nbrs;
+                let mut horizon = 0u16;
+                for (i, &g) in nbrs.iter().enumerate() {
+                    if self.facets[g as usize].visible != ep {
+                        horizon |= 1 << i;
                     }
+                }
+                let mut rest = horizon;
+                while rest != 0 {
+                    let i = rest.trailing_zeros() as usize;
+                    rest &= rest - 1;
+                    let g = nbrs[i];
                     let mut vs = self.facets[f as usize].verts;
                     vs[i] = pi;
                     let Some(id) = self.add_cone_facet(&vs, f, g) else {
@@ -1043,6 +1223,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
                         slot: i,
                         kept: g,
                         back,
+                        horizon,
                     });
                 }
             }
@@ -1061,7 +1242,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
         // Matching makes the new facets' adjacency consistent by construction (every ridge has
         // exactly two facets, each pointing at the other, and every horizon ridge's back slot
         // was found above); rotation has to be checked.
-        if ok && !self.match_ridges(&created, ep) {
+        if ok && !self.match_ridges(&created) {
             ok = self.link_by_rotation(&created, base, ep, visible.len() + 2)
                 && self.consistent(&created);
         }
@@ -1113,7 +1294,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
     ///
     /// Returns false (with the new facets' `nbrs` partly written) when some hashed ridge has
     /// one new facet or more than two: only rotation can pair a pinched horizon's facets.
-    fn match_ridges(&mut self, created: &[Cone], ep: u32) -> bool {
+    fn match_ridges(&mut self, created: &[Cone]) -> bool {
         let n = created.len() * (D - 1);
         // At most n / 2 entries are stored (the second ridge of a pair only matches): the load
         // stays at most 1/2.
@@ -1127,6 +1308,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
             id,
             visible: f,
             slot: i,
+            horizon,
             ..
         } in created
         {
@@ -1137,10 +1319,9 @@ impl<'b, const D: usize> Polytope<'b, D> {
                 if j == i {
                     continue;
                 }
-                let vf = &self.facets[f as usize];
-                if self.facets[vf.nbrs[j] as usize].visible != ep {
+                if horizon & (1 << j) != 0 {
                     // Set in this attempt's horizon loop, which saw every horizon slot.
-                    self.facets[id as usize].nbrs[j] = vf.cone_of[j];
+                    self.facets[id as usize].nbrs[j] = self.facets[f as usize].cone_of[j];
                     continue;
                 }
                 hashed += 1;

@@ -39,15 +39,41 @@ impl<'a> PointHull<'a> {
     }
     /// Index of a point attaining `h(u)`.
     pub fn argmax(&self, u: &[f64]) -> (usize, f64) {
-        let mut best = (0, f64::NEG_INFINITY);
-        for (i, p) in rows(self.points, self.dim).enumerate() {
-            let v = dot(p, u);
-            if v > best.1 {
-                best = (i, v);
-            }
+        // Wrench spaces are 6- or 3-dimensional: a fixed-length inner loop is unrolled.
+        match self.dim {
+            6 => argmax_rows::<6>(self.points, u),
+            3 => argmax_rows::<3>(self.points, u),
+            _ => argmax_by(rows(self.points, self.dim), |p| dot(p, u)),
         }
-        best
     }
+}
+
+/// The first row of largest value (the values summed in the order of [`dot`]).
+fn argmax_rows<const D: usize>(points: &[f64], u: &[f64]) -> (usize, f64) {
+    let Ok(u) = <&[f64; D]>::try_from(u) else {
+        return argmax_by(rows(points, D), |p| dot(p, u));
+    };
+    argmax_by(points.chunks_exact(D), |p| {
+        let mut v = 0.0;
+        for k in 0..D {
+            v += p[k] * u[k];
+        }
+        v
+    })
+}
+
+fn argmax_by<'p>(
+    rows: impl Iterator<Item = &'p [f64]>,
+    value: impl Fn(&[f64]) -> f64,
+) -> (usize, f64) {
+    let mut best = (0, f64::NEG_INFINITY);
+    for (i, p) in rows.enumerate() {
+        let v = value(p);
+        if v > best.1 {
+            best = (i, v);
+        }
+    }
+    best
 }
 
 impl SupportSet for PointHull<'_> {
