@@ -650,7 +650,7 @@ struct Polytope<'b, const D: usize> {
     /// The new facets of the current insertion.
     created: Vec<Cone>,
     /// The ridge table of [`Self::match_ridges`].
-    ridges: Vec<Ridge>,
+    ridges: Vec<Ridge<D>>,
 }
 
 /// The polytope's buffers, kept per thread between expansions: a batch scores millions of small
@@ -662,7 +662,7 @@ struct Buffers<const D: usize> {
     stack: Vec<u32>,
     visible_list: Vec<u32>,
     created: Vec<Cone>,
-    ridges: Vec<Ridge>,
+    ridges: Vec<Ridge<D>>,
 }
 
 thread_local! {
@@ -784,46 +784,66 @@ struct Cone {
 
 /// A new facet's ridge (the one opposite `slot`) in the table of [`Polytope::match_ridges`].
 #[derive(Debug, Clone, Copy)]
-struct Ridge {
-    /// The high half of the order-independent hash of the ridge's vertex ids ([`mix`] summed).
-    tag: u32,
+struct Ridge<const D: usize> {
+    /// The ridge's vertices other than the new point, ascending, padded with [`NONE`]: every
+    /// ridge in the table contains the new point, so this is the ridge itself.
+    key: [u32; D],
     facet: u32,
     slot: u8,
     /// Empty, waiting for the ridge's second facet, or matched.
     state: u8,
 }
 
-impl Ridge {
+impl<const D: usize> Ridge<D> {
     const EMPTY_STATE: u8 = 0;
     const WAITING: u8 = 1;
     const MATCHED: u8 = 2;
-    /// All zeros, so that clearing the table is a memset.
-    const EMPTY: Ridge = Ridge {
-        tag: 0,
+    const EMPTY: Self = Ridge {
+        key: [0; D],
         facet: 0,
         slot: 0,
-        state: Ridge::EMPTY_STATE,
+        state: Self::EMPTY_STATE,
     };
+}
+
+/// The ids of `vs` other than slot `skip`, ascending, then [`NONE`] (by an odd–even
+/// transposition network: branch-free, and D − 1 is small).
+#[inline]
+fn sorted_without<const D: usize>(vs: &[u32; D], skip: usize) -> [u32; D] {
+    let mut a = [NONE; D];
+    for k in 0..D - 1 {
+        a[k] = vs[k + (k >= skip) as usize];
+    }
+    for round in 0..D - 1 {
+        let mut k = round % 2;
+        while k + 2 < D {
+            let (x, y) = (a[k], a[k + 1]);
+            a[k] = x.min(y);
+            a[k + 1] = x.max(y);
+            k += 2;
+        }
+    }
+    a
+}
+
+/// `sorted` (as [`sorted_without`] makes it) without the id `v`, which it holds once.
+#[inline]
+fn remove_sorted<const D: usize>(sorted: &[u32; D], v: u32) -> [u32; D] {
+    std::array::from_fn(|k| match sorted.get(k + 1) {
+        Some(&next) if sorted[k] >= v => next,
+        Some(_) => sorted[k],
+        None => NONE,
+    })
 }
 
 /// A vertex id scrambled (a multiplication and a shift, which fold the product's high bits
 /// into its low ones), so that the wrapping sum over a ridge's vertices is an order-independent
-/// hash with well-spread low bits. A plain product would make it a multiple of the sum of the
-/// ids, which ridges often share.
+/// hash with well-spread low bits: a facet's sum less one vertex's is its ridge's. A plain
+/// product would make it a multiple of the sum of the ids, which ridges often share.
 #[inline]
 fn mix(v: u32) -> u64 {
     let z = (v as u64 + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15);
     z ^ (z >> 29)
-}
-
-/// Whether `a` without slot `i` and `b` without slot `j` are the same vertex set: a facet's
-/// vertices are distinct, so it suffices that the D − 1 ids of the one are among the other's.
-/// (Branch-free variants of this test measured slower.)
-#[inline]
-fn same_ridge<const D: usize>(a: &[u32; D], i: usize, b: &[u32; D], j: usize) -> bool {
-    (0..D)
-        .filter(|&k| k != i)
-        .all(|k| (0..D).any(|l| l != j && b[l] == a[k]))
 }
 
 impl<'b, const D: usize> Polytope<'b, D> {
@@ -1261,6 +1281,13 @@ impl<'b, const D: usize> Polytope<'b, D> {
                     &self.facets[c.id as usize].nbrs, m,
                     "rotation and matching differ"
                 );
+                // The plane error a facet carries (bounded, not measured, for most cones)
+                // bounds the measured one.
+                let fc = &self.facets[c.id as usize];
+                for &v in &fc.verts {
+                    let err = (dot_d(&fc.normal, &self.pts[v as usize]) - fc.offset).abs();
+                    assert!(err <= fc.residual, "{err} > {}", fc.residual);
+                }
             }
         }
         if ok {
@@ -1287,8 +1314,10 @@ impl<'b, const D: usize> Polytope<'b, D> {
     /// - the ridge opposite slot `j` of the cone over slot `i` of the visible facet f is shared
     ///   with the cone over slot `j` of f when that slot is on the horizon too (rotation's walk
     ///   of no step);
-    /// - the others meet through an open-addressing table keyed by an order-independent hash of
-    ///   the ridge's vertex ids, every hit verified by comparing vertex sets. Where the visible
+    /// - the others meet through an open-addressing table placed by an order-independent hash
+    ///   of the ridge's vertex ids and keyed by the ids themselves, ascending (an exact and
+    ///   branch-free comparison: the earlier test of one vertex set against another, by
+    ///   searches, mispredicted its branches and cost a fifth of a 20 × 16 expansion). Where the visible
     ///   region meets the facets around a codimension-2 face in one arc, the two cones at its
     ///   ends are the only new facets on their ridge, the pair rotation finds.
     ///
@@ -1313,9 +1342,11 @@ impl<'b, const D: usize> Polytope<'b, D> {
         } in created
         {
             let vs = self.facets[id as usize].verts;
-            let hv: [u64; D] = std::array::from_fn(|k| mix(vs[k]));
-            let total = hv.iter().fold(0u64, |a, &h| a.wrapping_add(h));
-            for (j, &hj) in hv.iter().enumerate() {
+            let others = sorted_without(&vs, i);
+            let total = others[..D - 1]
+                .iter()
+                .fold(0u64, |h, &v| h.wrapping_add(mix(v)));
+            for (j, &vj) in vs.iter().enumerate() {
                 if j == i {
                     continue;
                 }
@@ -1325,28 +1356,26 @@ impl<'b, const D: usize> Polytope<'b, D> {
                     continue;
                 }
                 hashed += 1;
-                let key = total.wrapping_sub(hj);
-                // The low bits place the entry, the high ones tell entries apart.
-                let tag = (key >> 32) as u32;
-                let mut pos = key as usize & mask;
+                let key = remove_sorted(&others, vj);
+                let mut pos = total.wrapping_sub(mix(vj)) as usize & mask;
                 loop {
                     let e = &mut table[pos];
-                    if e.state == Ridge::EMPTY_STATE {
+                    if e.state == Ridge::<D>::EMPTY_STATE {
                         *e = Ridge {
-                            tag,
+                            key,
                             facet: id,
                             slot: j as u8,
-                            state: Ridge::WAITING,
+                            state: Ridge::<D>::WAITING,
                         };
                         break;
                     }
-                    let (g, s) = (e.facet as usize, e.slot as usize);
-                    if e.tag == tag && same_ridge(&self.facets[g].verts, s, &vs, j) {
-                        if e.state == Ridge::MATCHED {
+                    if e.key == key {
+                        if e.state == Ridge::<D>::MATCHED {
                             ok = false;
                             break 'all;
                         }
-                        e.state = Ridge::MATCHED;
+                        e.state = Ridge::<D>::MATCHED;
+                        let (g, s) = (e.facet as usize, e.slot as usize);
                         self.facets[g].nbrs[s] = id;
                         self.facets[id as usize].nbrs[j] = g as u32;
                         matched += 1;
