@@ -8,7 +8,8 @@
 //! 1. **Start.** An inner full-dimensional simplex of support points: the extreme points of G in
 //!    ±v, where v is each time a direction orthogonal to the affine span of the points found so
 //!    far. If G's width along such a v is below the geometric tolerance, G is flat (not
-//!    full-dimensional) and `r = 0`.
+//!    full-dimensional) and `r = 0`. When the outside probe ran (below) and found the origin
+//!    inside, its last corral of d + 1 support points is the simplex instead.
 //! 2. **Expand.** The inner polytope P = conv(support points) ⊆ G keeps its (simplicial) facets
 //!    in a priority queue by offset. Pop the nearest facet F, with outer unit normal n and offset
 //!    o, and query the support point x of G along n. Then `o <= r_P <= r <= h(n)`, so
@@ -230,6 +231,7 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
         return Err(invalid("side", "must be in (0, 1e-3)"));
     }
     let eps = opts.side * scale;
+    let mut start = None;
     if opts.probe_outside {
         // Wolfe's point x is only a candidate (it stops within ~1e-6 of the scale); the
         // certificate is the hyperplane: every point of G beyond x·u > 0 by more than eps,
@@ -241,16 +243,17 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
                 return outside_at(set, np, 0);
             }
         }
+        // Wolfe's last corral, d + 1 support points around the origin, saves the expansion
+        // its own start (when it is a sound simplex).
+        if np.corral.len() == d + 1 {
+            start = Some(np.corral.concat());
+        }
     }
-    let mut oracle = Oracle { set, calls: 0 };
-    let simplex = match initial_simplex(&mut oracle, d, eps)? {
-        Start::Flat(normal) => return flat(set, normal, oracle.calls),
-        Start::Full(points) => points,
-    };
+    let oracle = Oracle { set, calls: 0 };
     macro_rules! dispatch {
         ($($n:literal)*) => {
             match d {
-                $($n => expand::<$n>(set, opts, simplex, eps, oracle),)*
+                $($n => expand::<$n>(set, opts, start, eps, oracle),)*
                 _ => Err(invalid("set", format!("dimension {d} is above the engine's limit of {MAX_DIM}"))),
             }
         };
@@ -265,13 +268,21 @@ pub const MAX_DIM: usize = 12;
 fn expand<const D: usize>(
     set: &dyn SupportSet,
     opts: &ExpandOptions<'_>,
-    simplex: Vec<f64>,
+    start: Option<Vec<f64>>,
     eps: f64,
     mut oracle: Oracle,
 ) -> Result<Expansion> {
-    let mut poly = match Polytope::<D>::new(&simplex, eps, set.scale(), opts.ball) {
+    let given = start.and_then(|s| Polytope::<D>::new(&s, eps, set.scale(), opts.ball));
+    let mut poly = match given {
         Some(p) => p,
-        None => return Err(Error::Numerical("degenerate initial simplex".into())),
+        None => {
+            let simplex = match initial_simplex(&mut oracle, D, eps)? {
+                Start::Flat(normal) => return flat(set, normal, oracle.calls),
+                Start::Full(points) => points,
+            };
+            Polytope::<D>::new(&simplex, eps, set.scale(), opts.ball)
+                .ok_or_else(|| Error::Numerical("degenerate initial simplex".into()))?
+        }
     };
     // (h(u) / h_B(u), u, h(u)) of the best queried normal; arrays, not vectors: no allocation
     // per step.

@@ -554,8 +554,10 @@ fn box_and_cross_balls_of_analytic_polytopes() {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
     /// The outside probe (Wolfe's point, certified by a separating hyperplane) changes no
-    /// result: with and without it the expansion returns the same radius and signed value,
-    /// on friction grasps shifted so that the origin sits near, inside or outside the boundary.
+    /// result: with and without it the expansion returns the same radius and signed value (to
+    /// rounding: an inside origin starts the expansion from Wolfe's corral instead of its own
+    /// simplex), on friction grasps shifted so that the origin sits near, inside or outside the
+    /// boundary.
     #[test]
     fn the_outside_probe_changes_no_result(seed in any::<u64>(), shift in -1.5f64..1.5) {
         let mut rng = Rng::new(seed);
@@ -573,7 +575,8 @@ proptest! {
             &ExpandOptions { probe_outside: true, ..opts() },
         )
         .unwrap();
-        prop_assert_eq!(plain.upper, probed.upper);
+        prop_assert!((plain.upper - probed.upper).abs() <= 1e-12 * (1.0 + plain.upper.abs()));
+        prop_assert_eq!(plain.exact, probed.exact);
         prop_assert!((plain.signed - probed.signed).abs() <= 1e-12 * (1.0 + plain.signed.abs()));
     }
 }
