@@ -30,13 +30,14 @@ pub fn nearest_point(set: &dyn SupportSet) -> NearestPoint {
     let gap_tol = tol::DISTANCE * scale * scale;
     let mut p = vec![0.0; d];
     // Start from a vertex: the support point of an arbitrary direction, then of its opposite.
-    let mut e = vec![0.0; d];
-    e[0] = 1.0;
-    set.support(&e, &mut p);
-    let neg: Vec<f64> = p.iter().map(|x| -x).collect();
+    let mut neg = vec![0.0; d];
+    neg[0] = 1.0;
     set.support(&neg, &mut p);
-    let mut corral = vec![p.clone()];
-    let mut weights = vec![1.0];
+    neg.iter_mut().zip(&p).for_each(|(n, x)| *n = -x);
+    set.support(&neg, &mut p);
+    let mut corral = Corral::new(d);
+    corral.push(&p);
+    corral.weights[0] = 1.0;
     let mut x = p.clone();
     let mut last_norm2 = f64::INFINITY;
     for _ in 0..MAX_MAJOR {
@@ -44,25 +45,24 @@ pub fn nearest_point(set: &dyn SupportSet) -> NearestPoint {
         if xx <= gap_tol {
             break;
         }
-        let neg: Vec<f64> = x.iter().map(|v| -v).collect();
+        neg.iter_mut().zip(&x).for_each(|(n, v)| *n = -v);
         let hv = set.support(&neg, &mut p); // = max -x·p
         let gap = xx + hv; // |x|² - min x·p
         if gap <= gap_tol.max(1e-14 * xx) {
             break;
         }
-        if xx >= last_norm2 * (1.0 - 1e-15) && corral.iter().any(|q| same(q, &p, scale)) {
+        if xx >= last_norm2 * (1.0 - 1e-15) && corral.points().any(|q| same(q, &p, scale)) {
             break; // no progress possible in floating point
         }
         last_norm2 = xx;
-        corral.push(p.clone());
-        weights.push(0.0);
-        minor_cycle(&mut corral, &mut weights, &mut x, scale);
+        corral.push(&p);
+        corral.minor_cycle(&mut x);
     }
     NearestPoint {
         distance: norm(&x),
         point: x,
-        corral,
-        weights,
+        corral: corral.points().map(|q| q.to_vec()).collect(),
+        weights: corral.weights,
     }
 }
 
@@ -70,83 +70,155 @@ fn same(a: &[f64], b: &[f64], scale: f64) -> bool {
     a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-14 * scale)
 }
 
-/// Wolfe's minor cycle: move x to the affine minimiser of the corral, dropping points whose
-/// weight would turn negative, until the minimiser lies in the corral's relative interior.
-fn minor_cycle(corral: &mut Vec<Vec<f64>>, weights: &mut Vec<f64>, x: &mut Vec<f64>, scale: f64) {
-    let d = x.len();
-    loop {
-        let v = affine_minimizer(corral, scale);
-        if v.iter().all(|&vi| vi > 1e-13) {
-            *weights = v;
-            break;
-        }
-        // Step from the current weights towards v until a weight reaches zero.
-        let mut theta = 1.0f64;
-        for (w, vi) in weights.iter().zip(&v) {
-            if *vi <= 1e-13 && w - vi > 0.0 {
-                theta = theta.min(w / (w - vi));
-            }
-        }
-        for (w, vi) in weights.iter_mut().zip(&v) {
-            *w = (1.0 - theta) * *w + theta * vi;
-        }
-        let mut keep_c = Vec::with_capacity(corral.len());
-        let mut keep_w = Vec::with_capacity(corral.len());
-        for (c, w) in corral.drain(..).zip(weights.drain(..)) {
-            if w > 1e-13 {
-                keep_c.push(c);
-                keep_w.push(w);
-            }
-        }
-        if keep_c.is_empty() {
-            // Degenerate numerics: keep the point of largest weight in v.
-            break;
-        }
-        let total: f64 = keep_w.iter().sum();
-        keep_w.iter_mut().for_each(|w| *w /= total);
-        *corral = keep_c;
-        *weights = keep_w;
-        if corral.len() == 1 {
-            weights[0] = 1.0;
-            break;
-        }
-    }
-    let mut nx = vec![0.0; d];
-    for (c, w) in corral.iter().zip(weights.iter()) {
-        nx.iter_mut().zip(c).for_each(|(a, b)| *a += w * b);
-    }
-    *x = nx;
+/// Wolfe's corral, its convex weights and the scratch space of its minor cycles, kept flat so
+/// that a major cycle allocates nothing (the outside probe runs it once per scored grasp).
+struct Corral {
+    d: usize,
+    /// `m` points, row-major.
+    pts: Vec<f64>,
+    weights: Vec<f64>,
+    /// The affine minimiser's weights, and its least-squares system.
+    affine: Vec<f64>,
+    diffs: Vec<f64>,
+    rhs: Vec<f64>,
+    gram: Vec<f64>,
 }
 
-/// Weights `v` (summing to 1) of the point of the corral's affine hull nearest the origin.
-fn affine_minimizer(corral: &[Vec<f64>], _scale: f64) -> Vec<f64> {
-    let m = corral.len();
-    if m == 1 {
-        return vec![1.0];
-    }
-    let d = corral[0].len();
-    // x = s0 + D λ, minimise |x|²: least squares D λ = -s0 with D = [s_i - s0].
-    let mut a = vec![0.0; d * (m - 1)];
-    for r in 0..d {
-        for i in 1..m {
-            a[r * (m - 1) + (i - 1)] = corral[i][r] - corral[0][r];
+impl Corral {
+    fn new(d: usize) -> Self {
+        let m = d + 2;
+        Corral {
+            d,
+            pts: Vec::with_capacity(m * d),
+            weights: Vec::with_capacity(m),
+            affine: Vec::with_capacity(m),
+            diffs: Vec::with_capacity(m * d),
+            rhs: Vec::with_capacity(d),
+            gram: Vec::with_capacity(m * m),
         }
     }
-    let rhs: Vec<f64> = corral[0].iter().map(|x| -x).collect();
-    let lambda =
-        normal_equations(&a, d, m - 1, &rhs).unwrap_or_else(|| least_squares(&a, d, m - 1, &rhs));
-    let mut v = Vec::with_capacity(m);
-    v.push(1.0 - lambda.iter().sum::<f64>());
-    v.extend(lambda);
-    v
+
+    fn len(&self) -> usize {
+        self.weights.len()
+    }
+
+    fn points(&self) -> impl Iterator<Item = &[f64]> {
+        self.pts.chunks_exact(self.d)
+    }
+
+    /// Adds `p` with weight 0.
+    fn push(&mut self, p: &[f64]) {
+        self.pts.extend_from_slice(p);
+        self.weights.push(0.0);
+    }
+
+    /// Wolfe's minor cycle: move x to the affine minimiser of the corral, dropping points whose
+    /// weight would turn negative, until the minimiser lies in the corral's relative interior.
+    fn minor_cycle(&mut self, x: &mut [f64]) {
+        loop {
+            self.affine_minimizer();
+            if self.affine.iter().all(|&vi| vi > 1e-13) {
+                std::mem::swap(&mut self.weights, &mut self.affine);
+                break;
+            }
+            // Step from the current weights towards v until a weight reaches zero.
+            let mut theta = 1.0f64;
+            for (w, vi) in self.weights.iter().zip(&self.affine) {
+                if *vi <= 1e-13 && w - vi > 0.0 {
+                    theta = theta.min(w / (w - vi));
+                }
+            }
+            for (w, vi) in self.weights.iter_mut().zip(&self.affine) {
+                *w = (1.0 - theta) * *w + theta * vi;
+            }
+            let d = self.d;
+            let mut kept = 0;
+            for i in 0..self.len() {
+                let w = self.weights[i];
+                if w > 1e-13 {
+                    self.weights[kept] = w;
+                    self.pts.copy_within(i * d..(i + 1) * d, kept * d);
+                    kept += 1;
+                }
+            }
+            if kept == 0 {
+                // Degenerate numerics, every weight vanished: the corral empties and x becomes
+                // 0, which ends the major cycles at distance 0.
+                self.weights.clear();
+                self.pts.clear();
+                break;
+            }
+            self.weights.truncate(kept);
+            self.pts.truncate(kept * d);
+            let total: f64 = self.weights.iter().sum();
+            self.weights.iter_mut().for_each(|w| *w /= total);
+            if kept == 1 {
+                self.weights[0] = 1.0;
+                break;
+            }
+        }
+        x.iter_mut().for_each(|a| *a = 0.0);
+        for (c, w) in self.pts.chunks_exact(self.d).zip(&self.weights) {
+            x.iter_mut().zip(c).for_each(|(a, b)| *a += w * b);
+        }
+    }
+
+    /// `self.affine` (summing to 1): the weights of the point of the corral's affine hull
+    /// nearest the origin.
+    fn affine_minimizer(&mut self) {
+        let m = self.len();
+        self.affine.clear();
+        if m == 1 {
+            self.affine.push(1.0);
+            return;
+        }
+        let d = self.d;
+        let cols = m - 1;
+        // x = s0 + D λ, minimise |x|²: least squares D λ = -s0 with D = [s_i - s0].
+        self.diffs.clear();
+        self.diffs.resize(d * cols, 0.0);
+        for r in 0..d {
+            for i in 1..m {
+                self.diffs[r * cols + (i - 1)] = self.pts[i * d + r] - self.pts[r];
+            }
+        }
+        self.rhs.clear();
+        self.rhs.extend(self.pts[..d].iter().map(|x| -x));
+        let solved = normal_equations(
+            &self.diffs,
+            d,
+            cols,
+            &self.rhs,
+            &mut self.gram,
+            &mut self.affine,
+        );
+        if !solved {
+            self.affine.clear();
+            self.affine
+                .extend(least_squares(&self.diffs, d, cols, &self.rhs));
+        }
+        let total: f64 = self.affine.iter().sum::<f64>();
+        self.affine.insert(0, 1.0 - total);
+    }
 }
 
-/// Solves `min |A λ - r|` through the normal equations by Cholesky, for the small, well
-/// conditioned systems of Wolfe's corral (affinely independent by construction); `None` when
-/// the Gram matrix is not safely positive definite, so that the caller falls back to the SVD.
-fn normal_equations(a: &[f64], rows_n: usize, cols: usize, r: &[f64]) -> Option<Vec<f64>> {
-    let mut g = vec![0.0; cols * cols];
-    let mut rhs = vec![0.0; cols];
+/// Solves `min |A λ - r|` through the normal equations by Cholesky into `out`, for the small,
+/// well conditioned systems of Wolfe's corral (affinely independent by construction); false
+/// when the Gram matrix is not safely positive definite, so that the caller falls back to the
+/// SVD. `g` is scratch space.
+fn normal_equations(
+    a: &[f64],
+    rows_n: usize,
+    cols: usize,
+    r: &[f64],
+    g: &mut Vec<f64>,
+    out: &mut Vec<f64>,
+) -> bool {
+    g.clear();
+    g.resize(cols * cols, 0.0);
+    out.clear();
+    out.resize(cols, 0.0);
+    let rhs = out;
     for i in 0..cols {
         for j in 0..=i {
             let v: f64 = (0..rows_n).map(|k| a[k * cols + i] * a[k * cols + j]).sum();
@@ -163,7 +235,7 @@ fn normal_equations(a: &[f64], rows_n: usize, cols: usize, r: &[f64]) -> Option<
             diag -= g[j * cols + k] * g[j * cols + k];
         }
         if diag <= 1e-6 * max_diag {
-            return None;
+            return false;
         }
         let l = diag.sqrt();
         g[j * cols + j] = l;
@@ -183,7 +255,7 @@ fn normal_equations(a: &[f64], rows_n: usize, cols: usize, r: &[f64]) -> Option<
         let s: f64 = ((i + 1)..cols).map(|k| g[k * cols + i] * rhs[k]).sum();
         rhs[i] = (rhs[i] - s) / g[i * cols + i];
     }
-    Some(rhs)
+    true
 }
 
 /// The nearest point of conv(points) (row-major, `dim` columns) to the origin, with the convex
