@@ -840,11 +840,11 @@ fn sorted_without<const D: usize>(vs: &[u32; D], skip: usize) -> [u32; D] {
 /// `sorted` (as [`sorted_without`] makes it) without the id `v`, which it holds once.
 #[inline]
 fn remove_sorted<const D: usize>(sorted: &[u32; D], v: u32) -> [u32; D] {
-    std::array::from_fn(|k| match sorted.get(k + 1) {
-        Some(&next) if sorted[k] >= v => next,
-        Some(_) => sorted[k],
-        None => NONE,
-    })
+    let mut out = [NONE; D];
+    for k in 0..D - 1 {
+        out[k] = if sorted[k] < v { sorted[k] } else { sorted[k + 1] };
+    }
+    out
 }
 
 /// A vertex id scrambled (a multiplication and a shift, which fold the product's high bits
