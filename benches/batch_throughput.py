@@ -3,6 +3,7 @@
 Usage::
 
     python benches/batch_throughput.py            # 100 000 grasps of 4 x 8, 1 and 2 workers
+    python benches/batch_throughput.py --repeat 5 # the best of 5 runs each (default 3)
     python benches/batch_throughput.py --memory   # peak RSS of a 1 000 000-grasp batch
 
 Grasps: 4 Coulomb contacts (mu = 0.5, 8-edge cones) at random points of the unit sphere with
@@ -35,6 +36,7 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--count", type=int, default=100_000)
     ap.add_argument("--memory", action="store_true")
+    ap.add_argument("--repeat", type=int, default=3, help="runs per worker count; best shown")
     args = ap.parse_args()
     if args.memory:
         base = random_grasps(10_000)
@@ -50,15 +52,21 @@ def main() -> None:
         )
         return
     arr = random_grasps(args.count)
+    best = {}
     for workers in (1, 2):
         gc.quality_batch(arr[:1000], "l1", workers=workers)
-        t = time.perf_counter()
-        v = gc.quality_batch(arr, "l1", workers=workers)
-        dt = time.perf_counter() - t
+        times = []
+        for _ in range(args.repeat):
+            t = time.perf_counter()
+            v = gc.quality_batch(arr, "l1", workers=workers)
+            times.append(time.perf_counter() - t)
+        best[workers] = dt = min(times)
         print(
             f"l1, {args.count} grasps of 4x8, workers={workers}: {dt:.2f} s "
-            f"({args.count / dt:,.0f} grasps/s), closed {int((v > 0).sum())}"
+            f"({args.count / dt:,.0f} grasps/s; runs {', '.join(f'{x:.2f}' for x in times)}), "
+            f"closed {int((v > 0).sum())}"
         )
+    print(f"speed-up from 1 to 2 workers (best runs): {best[1] / best[2]:.2f}x")
 
 
 if __name__ == "__main__":
