@@ -620,7 +620,7 @@ struct Facet<const D: usize> {
     normal: [f64; D],
     offset: f64,
     /// A bound on `|normal·x - offset|` over the facet's vertices x, the error of its
-    /// hyperplane (below `Polytope::flat`).
+    /// hyperplane (at most `Polytope::flat` and the rounding).
     residual: f64,
     /// `distance(f, p)` of the point being inserted, valid while `seen` is the current epoch:
     /// the visible-region search computes it once and the cone facets reuse it.
@@ -842,7 +842,11 @@ fn sorted_without<const D: usize>(vs: &[u32; D], skip: usize) -> [u32; D] {
 fn remove_sorted<const D: usize>(sorted: &[u32; D], v: u32) -> [u32; D] {
     let mut out = [NONE; D];
     for k in 0..D - 1 {
-        out[k] = if sorted[k] < v { sorted[k] } else { sorted[k + 1] };
+        out[k] = if sorted[k] < v {
+            sorted[k]
+        } else {
+            sorted[k + 1]
+        };
     }
     out
 }
