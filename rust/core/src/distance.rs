@@ -174,28 +174,25 @@ impl Corral {
         }
         let d = self.d;
         let cols = m - 1;
-        // x = s0 + D λ, minimise |x|²: least squares D λ = -s0 with D = [s_i - s0].
+        // x = s0 + D λ, minimise |x|²: least squares D λ = -s0 with D = [s_i - s0], whose
+        // columns are kept here as rows (contiguous for the normal equations' dot products).
+        let (s0, rest) = self.pts.split_at(d);
         self.diffs.clear();
-        self.diffs.resize(d * cols, 0.0);
-        for r in 0..d {
-            for i in 1..m {
-                self.diffs[r * cols + (i - 1)] = self.pts[i * d + r] - self.pts[r];
-            }
+        for p in rest.chunks_exact(d) {
+            self.diffs.extend(p.iter().zip(s0).map(|(a, b)| a - b));
         }
         self.rhs.clear();
-        self.rhs.extend(self.pts[..d].iter().map(|x| -x));
-        let solved = normal_equations(
-            &self.diffs,
-            d,
-            cols,
-            &self.rhs,
-            &mut self.gram,
-            &mut self.affine,
-        );
+        self.rhs.extend(s0.iter().map(|x| -x));
+        let solved = normal_equations(&self.diffs, d, &self.rhs, &mut self.gram, &mut self.affine);
         if !solved {
+            let mut a = vec![0.0; d * cols];
+            for (i, col) in self.diffs.chunks_exact(d).enumerate() {
+                for (r, &v) in col.iter().enumerate() {
+                    a[r * cols + i] = v;
+                }
+            }
             self.affine.clear();
-            self.affine
-                .extend(least_squares(&self.diffs, d, cols, &self.rhs));
+            self.affine.extend(least_squares(&a, d, cols, &self.rhs));
         }
         let total: f64 = self.affine.iter().sum::<f64>();
         self.affine.insert(0, 1.0 - total);
@@ -205,27 +202,27 @@ impl Corral {
 /// Solves `min |A λ - r|` through the normal equations by Cholesky into `out`, for the small,
 /// well conditioned systems of Wolfe's corral (affinely independent by construction); false
 /// when the Gram matrix is not safely positive definite, so that the caller falls back to the
-/// SVD. `g` is scratch space.
+/// SVD. `columns` holds A's columns as rows of length `r.len()`; `g` is scratch space.
 fn normal_equations(
-    a: &[f64],
+    columns: &[f64],
     rows_n: usize,
-    cols: usize,
     r: &[f64],
     g: &mut Vec<f64>,
     out: &mut Vec<f64>,
 ) -> bool {
+    let cols = columns.len() / rows_n;
     g.clear();
     g.resize(cols * cols, 0.0);
     out.clear();
     out.resize(cols, 0.0);
     let rhs = out;
-    for i in 0..cols {
-        for j in 0..=i {
-            let v: f64 = (0..rows_n).map(|k| a[k * cols + i] * a[k * cols + j]).sum();
+    for (i, ci) in columns.chunks_exact(rows_n).enumerate() {
+        for (j, cj) in columns.chunks_exact(rows_n).enumerate().take(i + 1) {
+            let v = dot(ci, cj);
             g[i * cols + j] = v;
             g[j * cols + i] = v;
         }
-        rhs[i] = (0..rows_n).map(|k| a[k * cols + i] * r[k]).sum();
+        rhs[i] = dot(ci, r);
     }
     let max_diag = (0..cols).map(|i| g[i * cols + i]).fold(0.0f64, f64::max);
     // Cholesky G = L Lᵀ in place (lower triangle).
