@@ -660,8 +660,6 @@ struct Polytope<'b, const D: usize> {
     visible_list: Vec<u32>,
     /// The new facets of the current insertion.
     created: Vec<Cone>,
-    /// The ridge table of [`Self::match_ridges`].
-    ridges: Vec<Ridge<D>>,
 }
 
 /// The polytope's buffers, kept per thread between expansions: a batch scores millions of small
@@ -673,7 +671,6 @@ struct Buffers<const D: usize> {
     stack: Vec<u32>,
     visible_list: Vec<u32>,
     created: Vec<Cone>,
-    ridges: Vec<Ridge<D>>,
 }
 
 thread_local! {
@@ -706,7 +703,6 @@ impl<const D: usize> Buffers<D> {
                 stack: Vec::with_capacity(64),
                 visible_list: Vec::with_capacity(64),
                 created: Vec::with_capacity(128),
-                ridges: Vec::with_capacity(1024),
             },
         }
     }
@@ -722,7 +718,6 @@ impl<const D: usize> Buffers<D> {
         self.stack.clear();
         self.visible_list.clear();
         self.created.clear();
-        self.ridges.clear();
         let _ = SPARE_BUFFERS.try_with(|cell| {
             if let Ok(mut list) = cell.try_borrow_mut() {
                 if list.len() < Self::SPARE {
@@ -742,7 +737,6 @@ impl<const D: usize> Drop for Polytope<'_, D> {
             stack: std::mem::take(&mut self.stack),
             visible_list: std::mem::take(&mut self.visible_list),
             created: std::mem::take(&mut self.created),
-            ridges: std::mem::take(&mut self.ridges),
         }
         .give_back();
     }
@@ -793,72 +787,14 @@ struct Cone {
     horizon: u16,
 }
 
-/// A new facet's ridge (the one opposite `slot`) in the table of [`Polytope::match_ridges`].
-#[derive(Debug, Clone, Copy)]
-struct Ridge<const D: usize> {
-    /// The ridge's vertices other than the new point, ascending, padded with [`NONE`]: every
-    /// ridge in the table contains the new point, so this is the ridge itself.
-    key: [u32; D],
-    facet: u32,
-    slot: u8,
-    /// Empty, waiting for the ridge's second facet, or matched.
-    state: u8,
-}
-
-impl<const D: usize> Ridge<D> {
-    const EMPTY_STATE: u8 = 0;
-    const WAITING: u8 = 1;
-    const MATCHED: u8 = 2;
-    const EMPTY: Self = Ridge {
-        key: [0; D],
-        facet: 0,
-        slot: 0,
-        state: Self::EMPTY_STATE,
-    };
-}
-
-/// The ids of `vs` other than slot `skip`, ascending, then [`NONE`] (by an odd–even
-/// transposition network: branch-free, and D − 1 is small).
+/// The slot of `x` in `ids`, which holds it at most once, without branching on the data: which
+/// slot it is is unpredictable (the walks of [`Polytope::link_by_walks`] ask twice a step).
 #[inline]
-fn sorted_without<const D: usize>(vs: &[u32; D], skip: usize) -> [u32; D] {
-    let mut a = [NONE; D];
-    for k in 0..D - 1 {
-        a[k] = vs[k + (k >= skip) as usize];
-    }
-    for round in 0..D - 1 {
-        let mut k = round % 2;
-        while k + 2 < D {
-            let (x, y) = (a[k], a[k + 1]);
-            a[k] = x.min(y);
-            a[k + 1] = x.max(y);
-            k += 2;
-        }
-    }
-    a
-}
-
-/// `sorted` (as [`sorted_without`] makes it) without the id `v`, which it holds once.
-#[inline]
-fn remove_sorted<const D: usize>(sorted: &[u32; D], v: u32) -> [u32; D] {
-    let mut out = [NONE; D];
-    for k in 0..D - 1 {
-        out[k] = if sorted[k] < v {
-            sorted[k]
-        } else {
-            sorted[k + 1]
-        };
-    }
-    out
-}
-
-/// A vertex id scrambled (a multiplication and a shift, which fold the product's high bits
-/// into its low ones), so that the wrapping sum over a ridge's vertices is an order-independent
-/// hash with well-spread low bits: a facet's sum less one vertex's is its ridge's. A plain
-/// product would make it a multiple of the sum of the ids, which ridges often share.
-#[inline]
-fn mix(v: u32) -> u64 {
-    let z = (v as u64 + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    z ^ (z >> 29)
+fn position<const D: usize>(ids: &[u32; D], x: u32) -> Option<usize> {
+    let k = (0..D).fold(0, |acc, k| {
+        acc | (k & ((ids[k] == x) as usize).wrapping_neg())
+    });
+    (ids[k] == x).then_some(k)
 }
 
 impl<'b, const D: usize> Polytope<'b, D> {
@@ -871,7 +807,6 @@ impl<'b, const D: usize> Polytope<'b, D> {
             stack,
             visible_list,
             created,
-            ridges,
         } = Buffers::take();
         let mut center = [0.0; D];
         for p in simplex.chunks_exact(D) {
@@ -896,7 +831,6 @@ impl<'b, const D: usize> Polytope<'b, D> {
             stack,
             visible_list,
             created,
-            ridges,
         };
         // The barycentric coordinates of the simplex: with rows m_k = p_k − p_0, λ_k(x) is
         // column k of M⁻¹ dotted with x − p_0, so the facet opposite p_k (λ_k = 0) is normal to
@@ -1149,12 +1083,12 @@ impl<'b, const D: usize> Polytope<'b, D> {
 
     #[inline]
     fn slot_of(&self, f: u32, v: u32) -> Option<usize> {
-        self.facets[f as usize].verts.iter().position(|&x| x == v)
+        position(&self.facets[f as usize].verts, v)
     }
 
     #[inline]
     fn slot_towards(&self, f: u32, g: u32) -> Option<usize> {
-        self.facets[f as usize].nbrs.iter().position(|&x| x == g)
+        position(&self.facets[f as usize].nbrs, g)
     }
 
     /// Beneath–beyond insertion of point `pi`, which lies beyond facet `start` by more than eps.
@@ -1272,33 +1206,27 @@ impl<'b, const D: usize> Polytope<'b, D> {
         }
         self.stack = stack;
 
-        // Adjacency among the new facets: by their shared ridges, or, when the horizon is
-        // pinched (a ridge with more than two new facets), by rotation through the visible region.
-        // Matching makes the new facets' adjacency consistent by construction (every ridge has
-        // exactly two facets, each pointing at the other, and every horizon ridge's back slot
-        // was found above); rotation has to be checked.
-        if ok && !self.match_ridges(&created) {
-            ok = self.link_by_rotation(&created, base, ep, visible.len() + 2)
-                && self.consistent(&created);
-        }
+        // Adjacency among the new facets, consistent by construction: every link is made both
+        // ways at once, and every horizon ridge's back slot was found above.
+        ok = ok && self.link_by_walks(&created, ep, visible.len() + 2);
         debug_assert!(!ok || self.consistent(&created));
-        // The rotation fallback is reached only by pinched horizons, which no test input makes;
-        // under test every matched insertion is also linked by rotation, which must agree.
         #[cfg(test)]
         if ok {
-            let matched: Vec<[u32; D]> = created
-                .iter()
-                .map(|c| self.facets[c.id as usize].nbrs)
-                .collect();
-            assert!(self.link_by_rotation(&created, base, ep, visible.len() + 2));
-            for (c, m) in created.iter().zip(&matched) {
-                assert_eq!(
-                    &self.facets[c.id as usize].nbrs, m,
-                    "rotation and matching differ"
-                );
+            for c in &created {
+                let fc = &self.facets[c.id as usize];
+                for (j, &m) in fc.nbrs.iter().enumerate() {
+                    // The facet across each ridge holds the ridge's vertices, and is not this one.
+                    let other = &self.facets[m as usize].verts;
+                    assert!(m != c.id, "a facet is its own neighbour");
+                    assert!(
+                        (0..D)
+                            .filter(|&k| k != j)
+                            .all(|k| other.contains(&fc.verts[k])),
+                        "the neighbour across a ridge does not hold it"
+                    );
+                }
                 // The plane error a facet carries (bounded, not measured, for most cones)
                 // bounds the measured one.
-                let fc = &self.facets[c.id as usize];
                 for &v in &fc.verts {
                     let err = (dot_d(&fc.normal, &self.pts[v as usize]) - fc.offset).abs();
                     assert!(err <= fc.residual, "{err} > {}", fc.residual);
@@ -1323,32 +1251,20 @@ impl<'b, const D: usize> Polytope<'b, D> {
         ok
     }
 
-    /// Adjacency among the new facets by matching their ridges through the new point, O(1) per
-    /// ridge and allocation-free, where [`Self::rotate`] walks around each codimension-2 face:
+    /// Adjacency among the new facets, each pair linked both ways at once. Each new facet's ridge
+    /// through the new point holds a codimension-2 face of the visible region's boundary; the
+    /// new facet across it is the cone at the other end of the visible facets around that face:
+    /// the cone over another horizon slot of the same visible facet when there are none between
+    /// (no walk), else the end of a walk through them ([`Self::walk`]). A pinched horizon (the
+    /// visible facets around one face in several arcs) is paired arc by arc. False (with `nbrs`
+    /// partly written; the insertion is undone) when a walk fails or would link a ridge a second
+    /// time, which only an inconsistent complex can make.
     ///
-    /// - the ridge opposite slot `j` of the cone over slot `i` of the visible facet f is shared
-    ///   with the cone over slot `j` of f when that slot is on the horizon too (rotation's walk
-    ///   of no step);
-    /// - the others meet through an open-addressing table placed by an order-independent hash
-    ///   of the ridge's vertex ids and keyed by the ids themselves, ascending (an exact and
-    ///   branch-free comparison: the earlier test of one vertex set against another, by
-    ///   searches, mispredicted its branches and cost a fifth of a 20 × 16 expansion). Where the visible
-    ///   region meets the facets around a codimension-2 face in one arc, the two cones at its
-    ///   ends are the only new facets on their ridge, the pair rotation finds.
-    ///
-    /// Returns false (with the new facets' `nbrs` partly written) when some hashed ridge has
-    /// one new facet or more than two: only rotation can pair a pinched horizon's facets.
-    fn match_ridges(&mut self, created: &[Cone]) -> bool {
-        let n = created.len() * (D - 1);
-        // At most n / 2 entries are stored (the second ridge of a pair only matches): the load
-        // stays at most 1/2.
-        let mask = n.next_power_of_two().max(8) - 1;
-        let mut table = std::mem::take(&mut self.ridges);
-        table.clear();
-        table.resize(mask + 1, Ridge::EMPTY);
-        let (mut hashed, mut matched) = (0, 0);
-        let mut ok = true;
-        'all: for &Cone {
+    /// Two earlier versions paired the ridges through a hash table keyed by their vertex ids
+    /// (all ridges, one session; the non-trivial ones, the next): the walk is shorter than
+    /// hashing, once its two slot searches do not branch ([`position`]).
+    fn link_by_walks(&mut self, created: &[Cone], ep: u32, limit: usize) -> bool {
+        for &Cone {
             id,
             visible: f,
             slot: i,
@@ -1356,75 +1272,52 @@ impl<'b, const D: usize> Polytope<'b, D> {
             ..
         } in created
         {
-            let vs = self.facets[id as usize].verts;
-            let others = sorted_without(&vs, i);
-            let total = others[..D - 1]
-                .iter()
-                .fold(0u64, |h, &v| h.wrapping_add(mix(v)));
-            for (j, &vj) in vs.iter().enumerate() {
-                if j == i {
-                    continue;
-                }
+            for j in (0..D).filter(|&j| j != i) {
                 if horizon & (1 << j) != 0 {
                     // Set in this attempt's horizon loop, which saw every horizon slot.
                     self.facets[id as usize].nbrs[j] = self.facets[f as usize].cone_of[j];
                     continue;
                 }
-                hashed += 1;
-                let key = remove_sorted(&others, vj);
-                let mut pos = total.wrapping_sub(mix(vj)) as usize & mask;
-                loop {
-                    let e = &mut table[pos];
-                    if e.state == Ridge::<D>::EMPTY_STATE {
-                        *e = Ridge {
-                            key,
-                            facet: id,
-                            slot: j as u8,
-                            state: Ridge::<D>::WAITING,
-                        };
-                        break;
-                    }
-                    if e.key == key {
-                        if e.state == Ridge::<D>::MATCHED {
-                            ok = false;
-                            break 'all;
-                        }
-                        e.state = Ridge::<D>::MATCHED;
-                        let (g, s) = (e.facet as usize, e.slot as usize);
-                        self.facets[g].nbrs[s] = id;
-                        self.facets[id as usize].nbrs[j] = g as u32;
-                        matched += 1;
-                        break;
-                    }
-                    pos = (pos + 1) & mask;
-                }
-            }
-        }
-        self.ridges = table;
-        ok && 2 * matched == hashed
-    }
-
-    /// Adjacency among the new facets by [`Self::rotate`] about each codimension-2 face; false
-    /// when a walk fails (an inconsistent complex).
-    fn link_by_rotation(&mut self, created: &[Cone], base: usize, ep: u32, limit: usize) -> bool {
-        for &Cone {
-            id,
-            visible: f,
-            slot: i,
-            ..
-        } in created
-        {
-            for j in 0..D {
-                if j == i {
+                if self.facets[id as usize].nbrs[j] != NONE {
                     continue;
                 }
-                match self.rotate(f, i, j, ep, limit) {
-                    Some(m) if m as usize >= base => self.facets[id as usize].nbrs[j] = m,
-                    _ => return false,
+                let Some((m, back)) = self.walk(f, i, j, ep, limit) else {
+                    return false;
+                };
+                let theirs = &mut self.facets[m as usize].nbrs[back];
+                if *theirs != NONE {
+                    return false;
                 }
+                *theirs = id;
+                self.facets[id as usize].nbrs[j] = m;
             }
         }
         true
+    }
+
+    /// The new facet across the ridge opposite slot `j` of the cone over slot `i` of the visible
+    /// facet `f`, and its slot of that ridge: a walk around the codimension-2 face
+    /// `verts(f) \ {v_i, v_j}` through visible facets until a horizon ridge, at most `limit`
+    /// steps.
+    fn walk(&self, f: u32, i: usize, j: usize, ep: u32, limit: usize) -> Option<(u32, usize)> {
+        let mut cur = f;
+        // `cur` holds the codimension-2 face and two more vertices: it is left across the
+        // ridge opposite slot `exit`; the other one, `kept`, is in slot `kept_slot`.
+        let mut exit = j;
+        let mut kept_slot = i;
+        for _ in 0..limit {
+            let next = self.facets[cur as usize].nbrs[exit];
+            if self.facets[next as usize].visible != ep {
+                let m = self.facets[cur as usize].cone_of[exit];
+                return (m != NONE).then_some((m, kept_slot));
+            }
+            let kept = self.facets[cur as usize].verts[kept_slot];
+            let back = self.slot_towards(next, cur)?;
+            exit = self.slot_of(next, kept)?;
+            kept_slot = back;
+            cur = next;
+        }
+        None
     }
 
     /// Whether every neighbour of every new facet has it as a neighbour in turn (the kept facet
@@ -1437,29 +1330,6 @@ impl<'b, const D: usize> Polytope<'b, D> {
                 self.slot_towards(m, back).is_some()
             })
         })
-    }
-
-    /// The new facet across the ridge opposite slot `j` of the facet coned over ridge `i` of the
-    /// visible facet `f`: walk around the codimension-2 face `verts(f) \ {v_i, v_j}` through
-    /// visible facets until a horizon ridge.
-    fn rotate(&self, f: u32, i: usize, j: usize, ep: u32, limit: usize) -> Option<u32> {
-        let mut cur = f;
-        let mut exit = self.facets[f as usize].verts[j];
-        let mut kept = self.facets[f as usize].verts[i];
-        for _ in 0..limit {
-            let s = self.slot_of(cur, exit)?;
-            let next = self.facets[cur as usize].nbrs[s];
-            if self.facets[next as usize].visible != ep {
-                let m = self.facets[cur as usize].cone_of[s];
-                return (m != NONE).then_some(m);
-            }
-            let back = self.slot_towards(next, cur)?;
-            let far = self.facets[next as usize].verts[back];
-            cur = next;
-            exit = kept;
-            kept = far;
-        }
-        None
     }
 
     /// Every point of the polytope within eps of the hyperplane `{x : u·x = offset}`.
@@ -1489,6 +1359,52 @@ mod tests {
                 (e.upper - 1.0 / (d as f64).sqrt()).abs() < 1e-12,
                 "d={d}: {e:?}"
             );
+        }
+    }
+
+    /// Friction-cone grasps, whose cone edges are coplanar, through the checks that the unit
+    /// tests add to every insertion (neighbours hold their ridges, plane errors within their
+    /// bounds), with and without the outside probe's start; the radius agrees with the brute
+    /// force's hyperplanes.
+    #[test]
+    fn friction_grasps_pass_the_insertion_checks() {
+        let mut seed = 7u64;
+        let mut unit = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for (m, edges) in [(3, 4), (3, 8), (4, 6)] {
+            for _ in 0..12 {
+                let mut pts = Vec::new();
+                for _ in 0..m {
+                    let p = [unit(), unit(), unit()];
+                    let n = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+                    pts.extend(p.iter().map(|x| x / n));
+                }
+                let nrm: Vec<f64> = pts.iter().map(|x| -x).collect();
+                let model = crate::ContactModel::Friction { mu: 0.5, edges };
+                let g = crate::contact_wrenches(&pts, &nrm, 3, model, &[0.0; 3], 1.0).unwrap();
+                let (hull, _) = g.system.hull_points();
+                let set = PointHull::new(&hull, 6);
+                let reference = brute_hyperplanes(&hull, 6)
+                    .iter()
+                    .map(|h| h.1)
+                    .fold(f64::INFINITY, f64::min);
+                for probe_outside in [false, true] {
+                    let opts = ExpandOptions {
+                        probe_outside,
+                        ..ExpandOptions::default()
+                    };
+                    let e = residual_radius(&set, &opts).unwrap();
+                    assert!(e.exact);
+                    assert!(
+                        (e.upper - reference.max(0.0)).abs() < 1e-9,
+                        "{e:?} {reference}"
+                    );
+                }
+            }
         }
     }
 
