@@ -37,10 +37,11 @@
 //! hyperplane by more than `eps = 1e-10 · scale` ([`crate::tol::SIDE`]); a point within eps of
 //! the hyperplane of the nearest facet makes that facet final instead of being inserted. Points
 //! coplanar with a non-visible facet extend it (the new facet is coplanar with it), which keeps the
-//! complex a valid triangulation. Every insertion is checked (non-degenerate new facets, consistent
-//! adjacency, local convexity at the horizon) before it is committed; a failed check, the iteration
-//! cap or the facet cap ends the expansion with the current bracket and `exact == false`, never a
-//! hang or a panic.
+//! complex a valid triangulation. Every insertion is checked before it is committed:
+//! non-degenerate new facets, local convexity at the horizon, and adjacency (the walks that link
+//! the new facets make every link both ways, and fail rather than link a ridge twice); a failed
+//! check, the iteration cap or the facet cap ends the expansion with the current bracket and
+//! `exact == false`, never a hang or a panic.
 
 use std::any::Any;
 use std::cell::RefCell;
