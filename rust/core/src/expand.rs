@@ -50,7 +50,7 @@ use std::collections::BinaryHeap;
 
 use crate::distance::{nearest_point, NearestPoint};
 use crate::error::{invalid, Error, Result};
-use crate::linalg::{dot, norm};
+use crate::linalg::{dot, dot_fixed, inverse, norm};
 use crate::support::PointHull;
 use crate::support::SupportSet;
 use crate::tol;
@@ -603,13 +603,15 @@ const ROUNDING: f64 = 32.0 * f64::EPSILON;
 /// How often one insertion may grow its visible region to restore local convexity.
 const MAX_REGROW: usize = 16;
 
+/// `v / |v|` and `|v|`; `None` when the norm is zero or not finite.
 #[inline]
-fn dot_d<const D: usize>(a: &[f64; D], b: &[f64; D]) -> f64 {
-    let mut s = 0.0;
-    for k in 0..D {
-        s += a[k] * b[k];
+fn unit<const D: usize>(mut v: [f64; D]) -> Option<([f64; D], f64)> {
+    let len = dot_fixed(&v, &v).sqrt();
+    if !(len.is_finite() && len > 0.0) {
+        return None;
     }
-    s
+    v.iter_mut().for_each(|x| *x /= len);
+    Some((v, len))
 }
 
 /// One facet of the inner polytope. Its fields are kept together (rather than in parallel
@@ -743,37 +745,6 @@ impl<const D: usize> Drop for Polytope<'_, D> {
     }
 }
 
-/// The inverse of `m` by Gauss–Jordan elimination with partial pivoting; `None` when a pivot
-/// vanishes.
-fn invert<const D: usize>(mut m: [[f64; D]; D]) -> Option<[[f64; D]; D]> {
-    let mut inv: [[f64; D]; D] =
-        std::array::from_fn(|i| std::array::from_fn(|j| (i == j) as u8 as f64));
-    for k in 0..D {
-        let p = (k..D).max_by(|&a, &b| m[a][k].abs().total_cmp(&m[b][k].abs()))?;
-        if m[p][k] == 0.0 || m[p][k].is_nan() {
-            return None;
-        }
-        m.swap(k, p);
-        inv.swap(k, p);
-        let piv = m[k][k];
-        for j in 0..D {
-            m[k][j] /= piv;
-            inv[k][j] /= piv;
-        }
-        let (mk, ik) = (m[k], inv[k]);
-        for i in (0..D).filter(|&i| i != k) {
-            let f = m[i][k];
-            if f != 0.0 {
-                for j in 0..D {
-                    m[i][j] -= f * mk[j];
-                    inv[i][j] -= f * ik[j];
-                }
-            }
-        }
-    }
-    inv.iter().flatten().all(|x| x.is_finite()).then_some(inv)
-}
-
 /// A new facet of an insertion: the cone from the new point over the horizon ridge opposite
 /// slot `slot` of the visible facet `visible`, whose kept neighbour `kept` has `visible` in its
 /// slot `back`. The new facet has the visible facet's vertices with the new point in `slot`.
@@ -838,9 +809,11 @@ impl<'b, const D: usize> Polytope<'b, D> {
         // that column and the facet opposite p_0 to their sum. One inverse for all the facets;
         // `append` checks each against its vertices, elimination takes over where it fails.
         let p0 = poly.pts[0];
-        let inverse = invert::<D>(std::array::from_fn(|k| {
-            std::array::from_fn(|j| poly.pts[k + 1][j] - p0[j])
-        }));
+        let rows: Vec<f64> = poly.pts[1..]
+            .iter()
+            .flat_map(|p| p.iter().zip(&p0).map(|(a, b)| a - b))
+            .collect();
+        let barycentric = inverse(&rows, D);
         // Facet k omits vertex k; across the ridge opposite vertex m lies facet m.
         for k in 0..=D as u32 {
             let mut vs = [0u32; D];
@@ -851,18 +824,14 @@ impl<'b, const D: usize> Polytope<'b, D> {
                     s += 1;
                 }
             }
-            let normal = inverse.as_ref().and_then(|inv| {
-                let mut n: [f64; D] = std::array::from_fn(|j| match k {
-                    0 => inv[j].iter().sum(),
-                    _ => inv[j][k as usize - 1],
-                });
-                let len = dot_d(&n, &n).sqrt();
-                (len.is_finite() && len > 0.0).then(|| {
-                    n.iter_mut().for_each(|x| *x /= len);
-                    n
-                })
+            let normal = barycentric.as_ref().and_then(|inv| {
+                let row = |j: usize| &inv[j * D..(j + 1) * D];
+                unit(std::array::from_fn(|j| match k {
+                    0 => row(j).iter().sum(),
+                    _ => row(j)[k as usize - 1],
+                }))
             });
-            let id = match normal.and_then(|n| poly.append(&vs, &n)) {
+            let id = match normal.and_then(|(n, _)| poly.append(&vs, &n)) {
                 Some(id) => id,
                 None => poly.add_facet(&vs)?,
             };
@@ -884,7 +853,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
 
     #[inline]
     fn distance(&self, f: u32, p: &[f64; D]) -> f64 {
-        dot_d(&self.facets[f as usize].normal, p) - self.facets[f as usize].offset
+        dot_fixed(&self.facets[f as usize].normal, p) - self.facets[f as usize].offset
     }
 
     fn push(&mut self, f: u32) {
@@ -947,16 +916,12 @@ impl<'b, const D: usize> Polytope<'b, D> {
         // Both were seen by the visible-region search, which cached their distances.
         let (ff, fg) = (&self.facets[f as usize], &self.facets[g as usize]);
         let (a, b) = (ff.dist, fg.dist);
-        let mut normal: [f64; D] = std::array::from_fn(|k| a * fg.normal[k] - b * ff.normal[k]);
-        let len = dot_d(&normal, &normal).sqrt();
-        if len.is_finite() && len > 0.0 {
-            for x in normal.iter_mut() {
-                *x /= len;
-            }
+        let pencil: [f64; D] = std::array::from_fn(|k| a * fg.normal[k] - b * ff.normal[k]);
+        if let Some((normal, len)) = unit(pencil) {
             if b <= 0.0 {
                 let residual = (a * fg.residual - b * ff.residual + (a - b) * self.rounding) / len;
                 let offset = (a * fg.offset - b * ff.offset) / len;
-                if residual <= self.flat && offset - dot_d(&normal, &self.center) > 0.0 {
+                if residual <= self.flat && offset - dot_fixed(&normal, &self.center) > 0.0 {
                     return Some(self.push_facet(vs, normal, offset, residual));
                 }
             }
@@ -974,7 +939,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
         let mut hi = f64::NEG_INFINITY;
         let mut sum = 0.0;
         for &v in vs {
-            let x = dot_d(normal, &self.pts[v as usize]);
+            let x = dot_fixed(normal, &self.pts[v as usize]);
             lo = lo.min(x);
             hi = hi.max(x);
             sum += x;
@@ -985,7 +950,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
         }
         let mut offset = sum / D as f64;
         let residual = (hi - offset).max(offset - lo) + self.rounding;
-        let mut inner = dot_d(normal, &self.center);
+        let mut inner = dot_fixed(normal, &self.center);
         let sign = if offset < inner { -1.0 } else { 1.0 };
         offset *= sign;
         inner *= sign;
@@ -1072,14 +1037,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
             }
             out[perm[k]] = -s / m[k][perm[k]];
         }
-        let n = dot_d(&out, &out).sqrt();
-        if !n.is_finite() || n == 0.0 {
-            return None;
-        }
-        for x in out.iter_mut() {
-            *x /= n;
-        }
-        Some(out)
+        unit(out).map(|(n, _)| n)
     }
 
     #[inline]
@@ -1141,7 +1099,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
                     let fg = &mut self.facets[g as usize];
                     if fg.seen != ep {
                         fg.seen = ep;
-                        fg.dist = dot_d(&fg.normal, &p) - fg.offset;
+                        fg.dist = dot_fixed(&fg.normal, &p) - fg.offset;
                         if fg.dist > self.eps {
                             fg.visible = ep;
                             stack.push(g);
@@ -1229,7 +1187,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
                 // The plane error a facet carries (bounded, not measured, for most cones)
                 // bounds the measured one.
                 for &v in &fc.verts {
-                    let err = (dot_d(&fc.normal, &self.pts[v as usize]) - fc.offset).abs();
+                    let err = (dot_fixed(&fc.normal, &self.pts[v as usize]) - fc.offset).abs();
                     assert!(err <= fc.residual, "{err} > {}", fc.residual);
                 }
             }

@@ -10,6 +10,18 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
+/// Dot product of the first `D` entries of `a` with `b`, summed in order (the fixed length
+/// lets the loop unroll; the hot loops of the expansion and of the hull's support use it).
+#[inline]
+pub fn dot_fixed<const D: usize>(a: &[f64], b: &[f64; D]) -> f64 {
+    let a = &a[..D];
+    let mut s = 0.0;
+    for k in 0..D {
+        s += a[k] * b[k];
+    }
+    s
+}
+
 /// Euclidean norm.
 #[inline]
 pub fn norm(a: &[f64]) -> f64 {

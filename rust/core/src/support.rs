@@ -53,13 +53,7 @@ fn argmax_rows<const D: usize>(points: &[f64], u: &[f64]) -> (usize, f64) {
     let Ok(u) = <&[f64; D]>::try_from(u) else {
         return argmax_by(rows(points, D), |p| dot(p, u));
     };
-    argmax_by(points.chunks_exact(D), |p| {
-        let mut v = 0.0;
-        for k in 0..D {
-            v += p[k] * u[k];
-        }
-        v
-    })
+    argmax_by(points.chunks_exact(D), |p| crate::linalg::dot_fixed(p, u))
 }
 
 fn argmax_by<'p>(
