@@ -233,6 +233,7 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
     }
     let eps = opts.side * scale;
     let mut start = None;
+    let mut probe = None;
     if opts.probe_outside {
         // Wolfe's point x is only a candidate (it stops within ~1e-6 of the scale); the
         // certificate is the hyperplane: every point of G beyond x·u > 0 by more than eps,
@@ -249,17 +250,45 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
         if np.corral.len() == d + 1 {
             start = Some(np.corral.concat());
         }
+        probe = Some(np);
     }
-    let oracle = Oracle { set, calls: 0 };
-    macro_rules! dispatch {
-        ($($n:literal)*) => {
-            match d {
-                $($n => expand::<$n>(set, opts, start, eps, oracle),)*
-                _ => Err(invalid("set", format!("dimension {d} is above the engine's limit of {MAX_DIM}"))),
-            }
-        };
+    let run = |start: Option<Vec<f64>>| {
+        let oracle = Oracle { set, calls: 0 };
+        macro_rules! dispatch {
+            ($($n:literal)*) => {
+                match d {
+                    $($n => expand::<$n>(set, opts, start, eps, oracle),)*
+                    _ => Err(invalid("set", format!("dimension {d} is above the engine's limit of {MAX_DIM}"))),
+                }
+            };
+        }
+        dispatch!(1 2 3 4 5 6 7 8 9 10 11 12)
+    };
+    let first = run(start.clone())?;
+    // An insertion can fail its checks on a rounding accident (dense, nearly coplanar support
+    // points, as exact cones have), which stops the expansion. Stopped before its inner
+    // polytope enclosed the origin, it would report an open grasp whose upper bound is positive.
+    // The other start (the ±v simplex instead of Wolfe's corral, or the corral instead of it)
+    // rounds differently: one more run, and the better bracket.
+    if first.lower > 0.0 || first.upper <= 0.0 || first.iterations >= opts.max_iterations {
+        return Ok(first);
     }
-    dispatch!(1 2 3 4 5 6 7 8 9 10 11 12)
+    let other = match start {
+        Some(_) => None,
+        None => {
+            let np = probe.unwrap_or_else(|| nearest_point(set));
+            (np.corral.len() == d + 1).then(|| np.corral.concat())
+        }
+    };
+    if start.is_none() && other.is_none() {
+        return Ok(first);
+    }
+    let second = run(other)?;
+    Ok(if second.lower > first.lower {
+        second
+    } else {
+        first
+    })
 }
 
 /// The largest dimension the engine is compiled for (wrench spaces have d = 3 or 6).
