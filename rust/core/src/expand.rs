@@ -50,7 +50,7 @@ use std::collections::BinaryHeap;
 
 use crate::distance::{nearest_point, NearestPoint};
 use crate::error::{invalid, Error, Result};
-use crate::linalg::{dot, dot_fixed, norm};
+use crate::linalg::{dot, dot_fixed, inverse, norm};
 use crate::support::PointHull;
 use crate::support::SupportSet;
 use crate::tol;
@@ -774,40 +774,6 @@ impl<const D: usize> Drop for Polytope<'_, D> {
     }
 }
 
-/// The inverse of `m` by Gauss–Jordan elimination with partial pivoting; `None` when a pivot
-/// vanishes. Not [`crate::linalg::inverse`] (nalgebra's LU): that one's different rounding of
-/// the first facets made an exact-cone expansion fail an insertion and report an open grasp
-/// (see `tests/test_engine.py::test_exact_cones_bracket_their_linearisations`), which exposes
-/// a fragility of the insertion's convexity repair, not a fault of either inverse.
-fn invert<const D: usize>(mut m: [[f64; D]; D]) -> Option<[[f64; D]; D]> {
-    let mut inv: [[f64; D]; D] =
-        std::array::from_fn(|i| std::array::from_fn(|j| (i == j) as u8 as f64));
-    for k in 0..D {
-        let p = (k..D).max_by(|&a, &b| m[a][k].abs().total_cmp(&m[b][k].abs()))?;
-        if m[p][k] == 0.0 || m[p][k].is_nan() {
-            return None;
-        }
-        m.swap(k, p);
-        inv.swap(k, p);
-        let piv = m[k][k];
-        for j in 0..D {
-            m[k][j] /= piv;
-            inv[k][j] /= piv;
-        }
-        let (mk, ik) = (m[k], inv[k]);
-        for i in (0..D).filter(|&i| i != k) {
-            let f = m[i][k];
-            if f != 0.0 {
-                for j in 0..D {
-                    m[i][j] -= f * mk[j];
-                    inv[i][j] -= f * ik[j];
-                }
-            }
-        }
-    }
-    inv.iter().flatten().all(|x| x.is_finite()).then_some(inv)
-}
-
 /// A new facet of an insertion: the cone from the new point over the horizon ridge opposite
 /// slot `slot` of the visible facet `visible`, whose kept neighbour `kept` has `visible` in its
 /// slot `back`. The new facet has the visible facet's vertices with the new point in `slot`.
@@ -872,9 +838,11 @@ impl<'b, const D: usize> Polytope<'b, D> {
         // that column and the facet opposite p_0 to their sum. One inverse for all the facets;
         // `append` checks each against its vertices, elimination takes over where it fails.
         let p0 = poly.pts[0];
-        let barycentric = invert::<D>(std::array::from_fn(|k| {
-            std::array::from_fn(|j| poly.pts[k + 1][j] - p0[j])
-        }));
+        let rows: Vec<f64> = poly.pts[1..]
+            .iter()
+            .flat_map(|p| p.iter().zip(&p0).map(|(a, b)| a - b))
+            .collect();
+        let barycentric = inverse(&rows, D);
         // Facet k omits vertex k; across the ridge opposite vertex m lies facet m.
         for k in 0..=D as u32 {
             let mut vs = [0u32; D];
@@ -887,8 +855,8 @@ impl<'b, const D: usize> Polytope<'b, D> {
             }
             let normal = barycentric.as_ref().and_then(|inv| {
                 unit(std::array::from_fn(|j| match k {
-                    0 => inv[j].iter().sum(),
-                    _ => inv[j][k as usize - 1],
+                    0 => inv[j * D..(j + 1) * D].iter().sum(),
+                    _ => inv[j * D + k as usize - 1],
                 }))
             });
             let id = match normal.and_then(|(n, _)| poly.append(&vs, &n)) {
