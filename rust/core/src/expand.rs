@@ -252,7 +252,7 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
         }
         probe = Some(np);
     }
-    let run = |start: Option<Vec<f64>>| {
+    let run = |start: Option<Vec<f64>>, eps: f64| {
         let oracle = Oracle { set, calls: 0 };
         macro_rules! dispatch {
             ($($n:literal)*) => {
@@ -264,14 +264,17 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
         }
         dispatch!(1 2 3 4 5 6 7 8 9 10 11 12)
     };
-    let first = run(start.clone())?;
     // An insertion can fail its checks on a rounding accident (dense, nearly coplanar support
     // points, as exact cones have), which stops the expansion. Stopped before its inner
     // polytope enclosed the origin, it would report an open grasp whose upper bound is positive.
-    // The other start (the ±v simplex instead of Wolfe's corral, or the corral instead of it)
-    // rounds differently: one more run, and the better bracket.
-    if first.lower > 0.0 || first.upper <= 0.0 || first.iterations >= opts.max_iterations {
-        return Ok(first);
+    // Two more runs round differently: the other start (the ±v simplex instead of Wolfe's
+    // corral, or the corral instead of it), then a coarser tolerance (16 eps: fewer slivers).
+    // The better bracket is kept; its exactness is judged at the requested eps.
+    let unresolved =
+        |e: &Expansion| e.lower <= 0.0 && e.upper > 0.0 && e.iterations < opts.max_iterations;
+    let mut best = run(start.clone(), eps)?;
+    if !unresolved(&best) {
+        return Ok(best);
     }
     let other = match start {
         Some(_) => None,
@@ -280,15 +283,19 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
             (np.corral.len() == d + 1).then(|| np.corral.concat())
         }
     };
-    if start.is_none() && other.is_none() {
-        return Ok(first);
+    let coarse = (16.0 * eps).min(1e-3 * scale);
+    let retries = [other.map(|o| (Some(o), eps)), Some((start, coarse))];
+    for (begin, tolerance) in retries.into_iter().flatten() {
+        if !unresolved(&best) {
+            break;
+        }
+        let mut next = run(begin, tolerance)?;
+        next.exact = next.upper - next.lower <= eps;
+        if next.lower > best.lower {
+            best = next;
+        }
     }
-    let second = run(other)?;
-    Ok(if second.lower > first.lower {
-        second
-    } else {
-        first
-    })
+    Ok(best)
 }
 
 /// The largest dimension the engine is compiled for (wrench spaces have d = 3 or 6).
@@ -624,13 +631,17 @@ impl Ord for Entry {
 
 const NONE: u32 = u32::MAX;
 
+/// A cone facet whose apex lies within eps of its ridge's affine hull: no plane is determined.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Sliver;
+
 /// The rounding of a dot product of a unit normal with a point, less an offset, relative to the
 /// points' scale, with what a pencil combination adds: about `(2d + 6)` unit roundoffs, here
 /// with a margin for every d up to [`MAX_DIM`].
 const ROUNDING: f64 = 32.0 * f64::EPSILON;
 
 /// How often one insertion may grow its visible region to restore local convexity.
-const MAX_REGROW: usize = 16;
+const MAX_REGROW: usize = 64;
 
 /// `v / |v|` and `|v|`; `None` when the norm is zero or not finite.
 #[inline]
@@ -788,14 +799,16 @@ struct Cone {
     horizon: u16,
 }
 
-/// The slot of `x` in `ids`, which holds it at most once, without branching on the data: which
-/// slot it is is unpredictable (the walks of [`Polytope::link_by_walks`] ask twice a step).
+/// The slot of `x` in `ids`, without branching on the data: which slot it is is unpredictable
+/// (the walks of [`Polytope::link_by_walks`] ask twice a step). `ids` holds `x` at most once in
+/// a consistent complex; should it hold it twice, the slots' bits are or-ed, and the answer is
+/// `None` or one of them, never an index out of bounds.
 #[inline]
 fn position<const D: usize>(ids: &[u32; D], x: u32) -> Option<usize> {
     let k = (0..D).fold(0, |acc, k| {
         acc | (k & ((ids[k] == x) as usize).wrapping_neg())
     });
-    (ids[k] == x).then_some(k)
+    (ids.get(k) == Some(&x)).then_some(k)
 }
 
 impl<'b, const D: usize> Polytope<'b, D> {
@@ -940,24 +953,41 @@ impl<'b, const D: usize> Polytope<'b, D> {
     /// errors combine; at p, the errors of a and b). A bound below `flat` is the check, with
     /// nothing recomputed; otherwise `append` measures the vertices' errors, and elimination
     /// takes over when cancellation spoilt the normal.
-    fn add_cone_facet(&mut self, vs: &[u32; D], f: u32, g: u32) -> Option<u32> {
+    ///
+    /// `Err(Sliver)` when p lies on the ridge's affine hull to within `flat` (p is then on both
+    /// planes, and every plane of the pencil fits the vertices: the vertex checks cannot see
+    /// that the normal is noise), or when no plane fits.
+    fn add_cone_facet(
+        &mut self,
+        vs: &[u32; D],
+        f: u32,
+        g: u32,
+    ) -> std::result::Result<u32, Sliver> {
         // Both were seen by the visible-region search, which cached their distances.
         let (ff, fg) = (&self.facets[f as usize], &self.facets[g as usize]);
         let (a, b) = (ff.dist, fg.dist);
         let pencil: [f64; D] = std::array::from_fn(|k| a * fg.normal[k] - b * ff.normal[k]);
-        if let Some((normal, len)) = unit(pencil) {
-            if b <= 0.0 {
-                let residual = (a * fg.residual - b * ff.residual + (a - b) * self.rounding) / len;
-                let offset = (a * fg.offset - b * ff.offset) / len;
-                if residual <= self.flat && offset - dot_fixed(&normal, &self.center) > 0.0 {
-                    return Some(self.push_facet(vs, normal, offset, residual));
-                }
-            }
-            if let Some(id) = self.append(vs, &normal) {
-                return Some(id);
+        // p's distance from the ridge's affine hull is len / sin(angle(n_f, n_g)) >= len.
+        let Some((normal, len)) = unit(pencil) else {
+            return Err(Sliver);
+        };
+        if len <= self.flat {
+            let cos = dot_fixed(&ff.normal, &fg.normal);
+            if len * len <= self.flat * self.flat * (1.0 - cos * cos) {
+                return Err(Sliver);
             }
         }
-        self.add_facet(vs)
+        if b <= 0.0 {
+            let residual = (a * fg.residual - b * ff.residual + (a - b) * self.rounding) / len;
+            let offset = (a * fg.offset - b * ff.offset) / len;
+            if residual <= self.flat && offset - dot_fixed(&normal, &self.center) > 0.0 {
+                return Ok(self.push_facet(vs, normal, offset, residual));
+            }
+        }
+        if let Some(id) = self.append(vs, &normal) {
+            return Ok(id);
+        }
+        self.add_facet(vs).ok_or(Sliver)
     }
 
     /// Appends a facet on `vs` with unit normal `normal` (either orientation) if the normal fits
@@ -1117,9 +1147,11 @@ impl<'b, const D: usize> Polytope<'b, D> {
         self.facets[start as usize].dist = self.distance(start, &p);
         stack.push(start);
         let mut created = std::mem::take(&mut self.created);
-        let mut ok = true;
-        // A kept facet that p lies just beyond (within eps) can make the cone over their ridge
-        // reflex; such a facet joins the visible region and the horizon is rebuilt.
+        let mut ok = false;
+        // A kept facet that p lies within eps of can make the cone over their ridge reflex, or a
+        // sliver (p on the ridge's affine hull, when p is on the plane of a facet that joined):
+        // such facets join the visible region, all those of a pass at once, and the horizon is
+        // rebuilt.
         for _attempt in 0..=MAX_REGROW {
             while let Some(f) = stack.pop() {
                 visible.push(f);
@@ -1137,8 +1169,9 @@ impl<'b, const D: usize> Polytope<'b, D> {
             }
             self.rollback(base);
             created.clear();
-            ok = true;
-            let mut regrow = None;
+            // Kept facets that must join the visible region: all those of one pass at once.
+            let mut regrow = false;
+            let mut fatal = false;
             'horizon: for &f in &visible {
                 let nbrs = self.facets[f as usize].nbrs;
                 let mut horizon = 0u16;
@@ -1152,43 +1185,55 @@ impl<'b, const D: usize> Polytope<'b, D> {
                     let i = rest.trailing_zeros() as usize;
                     rest &= rest - 1;
                     let g = nbrs[i];
+                    if self.facets[g as usize].visible == ep {
+                        continue; // joined in this pass
+                    }
                     let mut vs = self.facets[f as usize].verts;
                     vs[i] = pi;
-                    let Some(id) = self.add_cone_facet(&vs, f, g) else {
-                        ok = false;
-                        break 'horizon;
-                    };
-                    // Local convexity: the far vertex of the kept neighbour is beneath the cone.
-                    let Some(back) = self.slot_towards(g, f) else {
-                        ok = false;
-                        break 'horizon;
-                    };
-                    let q = self.facets[g as usize].verts[back];
-                    if self.distance(id, &self.pts[q as usize]) > self.eps {
-                        ok = false;
-                        if self.facets[g as usize].dist > 0.0 {
-                            regrow = Some(g);
+                    let cone = match self.add_cone_facet(&vs, f, g) {
+                        // p is on the ridge's affine hull to rounding, and g is not coplanar
+                        // with it: only the vertices can tell the plane, if anything can.
+                        Err(Sliver) if self.facets[g as usize].dist <= -self.flat => {
+                            self.add_facet(&vs).ok_or(Sliver)
                         }
+                        cone => cone,
+                    };
+                    if let Ok(id) = cone {
+                        // Local convexity: the far vertex of the kept neighbour is beneath the cone.
+                        let Some(back) = self.slot_towards(g, f) else {
+                            fatal = true;
+                            break 'horizon;
+                        };
+                        let q = self.facets[g as usize].verts[back];
+                        if self.distance(id, &self.pts[q as usize]) <= self.eps {
+                            self.facets[id as usize].nbrs[i] = g;
+                            self.facets[f as usize].cone_of[i] = id;
+                            created.push(Cone {
+                                id,
+                                visible: f,
+                                slot: i,
+                                kept: g,
+                                back,
+                                horizon,
+                            });
+                            continue;
+                        }
+                    }
+                    // A sliver or a reflex cone. g joins when p is not beneath it beyond the
+                    // rounding (a facet p is beneath cannot be removed: its far vertex would
+                    // end up beyond the new cones); otherwise the complex is not convex there.
+                    if self.facets[g as usize].dist <= -self.flat {
+                        fatal = true;
                         break 'horizon;
                     }
-                    self.facets[id as usize].nbrs[i] = g;
-                    self.facets[f as usize].cone_of[i] = id;
-                    created.push(Cone {
-                        id,
-                        visible: f,
-                        slot: i,
-                        kept: g,
-                        back,
-                        horizon,
-                    });
-                }
-            }
-            match regrow {
-                Some(g) if !ok => {
                     self.facets[g as usize].visible = ep;
                     stack.push(g);
+                    regrow = true;
                 }
-                _ => break,
+            }
+            ok = !(fatal || regrow);
+            if !regrow || fatal {
+                break;
             }
         }
         self.stack = stack;
@@ -1335,6 +1380,24 @@ impl<'b, const D: usize> Polytope<'b, D> {
 mod tests {
     use super::*;
     use crate::support::PointHull;
+
+    /// A slot search in ids that hold the value twice (only an inconsistent complex has them)
+    /// answers one of its slots or `None`; it indexed out of bounds before (an exact-cone grasp
+    /// hit it from Python as an internal error).
+    #[test]
+    fn position_of_a_repeated_id_stays_in_bounds() {
+        assert_eq!(position(&[4, 7, 9, 1, 2, 3], 9), Some(2));
+        assert_eq!(position(&[4, 7, 9, 1, 2, 3], 5), None);
+        for (ids, x) in [
+            ([0, 1, 2, 5, 5, 6], 5),
+            ([9, 9, 1, 2, 3, 4], 9),
+            ([1, 2, 3, 8, 0, 8], 8),
+        ] {
+            if let Some(k) = position(&ids, x) {
+                assert_eq!(ids[k], x);
+            }
+        }
+    }
 
     #[test]
     fn cross_polytope() {
