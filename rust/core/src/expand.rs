@@ -954,9 +954,10 @@ impl<'b, const D: usize> Polytope<'b, D> {
     /// nothing recomputed; otherwise `append` measures the vertices' errors, and elimination
     /// takes over when cancellation spoilt the normal.
     ///
-    /// `Err(Sliver)` when p lies on the ridge's affine hull to within `flat` (p is then on both
-    /// planes, and every plane of the pencil fits the vertices: the vertex checks cannot see
-    /// that the normal is noise), or when no plane fits.
+    /// `Err(Sliver)` when p lies on the ridge's affine hull to within `flat` and not beneath g
+    /// (p is then on both planes, and every plane of the pencil fits the vertices: the vertex
+    /// checks cannot see that the normal is noise; g should join the visible region), or when
+    /// no plane fits.
     fn add_cone_facet(
         &mut self,
         vs: &[u32; D],
@@ -968,15 +969,23 @@ impl<'b, const D: usize> Polytope<'b, D> {
         let (a, b) = (ff.dist, fg.dist);
         let pencil: [f64; D] = std::array::from_fn(|k| a * fg.normal[k] - b * ff.normal[k]);
         // p's distance from the ridge's affine hull is len / sin(angle(n_f, n_g)) >= len.
-        let Some((normal, len)) = unit(pencil) else {
-            return Err(Sliver);
-        };
+        let unit_pencil = unit(pencil);
+        let len = unit_pencil.map_or(0.0, |(_, len)| len);
         if len <= self.flat {
             let cos = dot_fixed(&ff.normal, &fg.normal);
             if len * len <= self.flat * self.flat * (1.0 - cos * cos) {
-                return Err(Sliver);
+                // g joins the visible region unless p is beneath it: then only the vertices
+                // can tell the plane, if anything can.
+                return if b > -self.flat {
+                    Err(Sliver)
+                } else {
+                    self.add_facet(vs).ok_or(Sliver)
+                };
             }
         }
+        let Some((normal, len)) = unit_pencil else {
+            return self.add_facet(vs).ok_or(Sliver);
+        };
         if b <= 0.0 {
             let residual = (a * fg.residual - b * ff.residual + (a - b) * self.rounding) / len;
             let offset = (a * fg.offset - b * ff.offset) / len;
@@ -1190,15 +1199,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
                     }
                     let mut vs = self.facets[f as usize].verts;
                     vs[i] = pi;
-                    let cone = match self.add_cone_facet(&vs, f, g) {
-                        // p is on the ridge's affine hull to rounding, and g is not coplanar
-                        // with it: only the vertices can tell the plane, if anything can.
-                        Err(Sliver) if self.facets[g as usize].dist <= -self.flat => {
-                            self.add_facet(&vs).ok_or(Sliver)
-                        }
-                        cone => cone,
-                    };
-                    if let Ok(id) = cone {
+                    if let Ok(id) = self.add_cone_facet(&vs, f, g) {
                         // Local convexity: the far vertex of the kept neighbour is beneath the cone.
                         let Some(back) = self.slot_towards(g, f) else {
                             fatal = true;
