@@ -458,3 +458,31 @@ def test_exact_cones_of_grasps_that_stopped_early(points, mu):
     assert inscribed.value > 0
     assert exact.closed
     assert inscribed.value <= exact.bounds[1] * (1 + 1e-9)
+
+
+def test_exact_cones_that_the_expansion_cannot_finish():
+    # 4 contacts whose exact-cone expansion stops on a rounding failure before its inner
+    # polytope encloses the origin (it was reported open). Linearisations complete the
+    # bracket: checked here against 256-edge ones, inscribed (below r) and circumscribed
+    # (above r: the disc's polygon at the same height, mu / cos(pi / k)).
+    p = np.array(
+        [
+            [0.4693044775545031, 0.5887956412519737, 0.6580828216797425],
+            [-0.8891728321125395, 0.09949683403365851, -0.44662294460791474],
+            [-0.49423437732808634, 0.638676881121299, 0.5897662433441649],
+            [-0.6074773936869052, 0.6147256339274212, 0.5030741606879596],
+        ]
+    )
+    mu, k = 0.4888250154711652, 256
+    exact = gc.exact_cone_quality(p, -p, mu=mu)
+    inner = gc.quality(gc.contact_wrenches(p, -p, model="friction", mu=mu, edges=k), "l1")
+    wide = mu / np.cos(np.pi / k)
+    ws = gc.contact_wrenches(p, -p, model="friction", mu=wide, edges=k)
+    stretch = np.sqrt((1 + wide**2) / (1 + mu**2))
+    outer = gc.quality(gc.WrenchSystem(ws.unisense * stretch, ws.bisense), "l1")
+    assert exact.closed and inner.closed
+    lo, hi = exact.bounds
+    assert 0 < lo <= hi == exact.value
+    assert inner.value <= hi * (1 + 1e-9)
+    assert lo <= outer.value * (1 + 1e-9)
+    assert hi - lo <= 0.05 * hi  # the 64-edge linearisation's gap, ~2e-3 of the scale

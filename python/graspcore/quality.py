@@ -305,8 +305,12 @@ def exact_cone_quality(
     ``forces="disc"``: each contact applies the unit-length forces on its cone's surface and
     their convex combinations — the limit of ``contact_wrenches(model="friction", edges=k)`` as
     ``k`` grows, so every linearised value is a lower bound of it. ``forces="cap"``: every cone
-    force of magnitude at most 1. ``bounds`` bracket the radius to ``tolerance`` (relative);
-    ``value`` is the upper end, a support value the set attains. ``support`` is empty.
+    force of magnitude at most 1. ``bounds`` bracket the radius to ``tolerance`` (relative;
+    no closer than a few 1e-10 of the scale); ``value`` is the upper end, a support value the
+    set attains. ``support`` is empty. When the expansion stops on a rounding failure (dense,
+    nearly coplanar support points; about 1 in 1000 random grasps), inscribed and
+    circumscribed 64-edge linearisations complete the bracket, to about 2e-3 of the scale
+    (finer ones when closure is still undecided; a ``RuntimeError`` past 1024 edges).
     """
     from ._validate import as_scalar
     from .wrench import _contacts

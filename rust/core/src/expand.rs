@@ -483,7 +483,7 @@ impl Oracle<'_> {
 
 /// The result when the origin is not interior: `r = 0`, `signed = -dist(0, G)` (0 when the
 /// distance is within the radius tolerance).
-fn outside(set: &dyn SupportSet, calls: usize) -> Result<Expansion> {
+pub(crate) fn outside(set: &dyn SupportSet, calls: usize) -> Result<Expansion> {
     outside_at(set, nearest_point(set), calls)
 }
 

@@ -770,7 +770,9 @@ fn weakest_left_singular_vector(all: &[f64], n: usize, d: usize, scale: f64) -> 
 
 /// The χ_con radius of exact (non-linearised) Coulomb cones, with a bracket `(lower, upper)`
 /// closed to the relative `tolerance`; `value` is `upper`, a support value the set attains.
-/// `support` is empty: the set has no finite list of wrenches.
+/// `support` is empty: the set has no finite list of wrenches. When the expansion stops short
+/// (a rounding failure on the cones' dense, nearly coplanar support points), the bracket comes
+/// from [`bracket_by_linearisations`] instead, and is only as narrow as they are.
 pub fn exact_cone_quality(
     cones: &crate::support_sets::CoulombCones,
     tolerance: f64,
@@ -782,7 +784,12 @@ pub fn exact_cone_quality(
         tolerance,
         ..ExpandOptions::default()
     };
-    let e = expand::residual_radius(cones, &opts)?;
+    let mut e = expand::residual_radius(cones, &opts)?;
+    let undecided = e.lower <= 0.0 && e.upper > 0.0;
+    let wide = e.upper - e.lower > LINEARISATION_GAP * cones.scale();
+    if (undecided || wide) && e.iterations < opts.max_iterations {
+        e = bracket_by_linearisations(cones, e)?;
+    }
     if e.closed() {
         let value = e.value();
         Ok(Quality {
@@ -796,5 +803,147 @@ pub fn exact_cone_quality(
     } else {
         let signed = e.signed.min(0.0);
         Ok(Quality::exact(0.0, signed, e.direction, Vec::new()))
+    }
+}
+
+/// Edges per cone of the linearisations that complete a stopped expansion, the first and last
+/// tried (×4 between).
+const LINEARISATION_EDGES: [usize; 2] = [64, 1024];
+
+/// The gap of the first inscribed linearisation relative to the scale, about `1 − cos(π / 64)`:
+/// a stopped bracket wider than this is worth completing.
+const LINEARISATION_GAP: f64 = 2e-3;
+
+/// Completes a stopped expansion `e` of the exact cones from polytopes that sandwich them,
+/// `inner ⊆ G ⊆ outer` ([`crate::support_sets::CoulombCones::linearisation`]), which the
+/// polytope engine scores robustly: `r_inner` raises the lower bound, the exact support along
+/// the inner polytope's weakest direction lowers the upper one, and an open outer polytope
+/// proves the grasp open. Finer linearisations are tried while closure stays undecided
+/// (`r_inner <= 0 < r_outer`); past the finest, that is an error, not a guess.
+fn bracket_by_linearisations(
+    cones: &crate::support_sets::CoulombCones,
+    mut e: expand::Expansion,
+) -> Result<expand::Expansion> {
+    let d = cones.dim();
+    let opts = ExpandOptions {
+        probe_outside: true,
+        ..ExpandOptions::default()
+    };
+    let radius = |points: &[f64]| expand::residual_radius(&PointHull::new(points, d), &opts);
+    let mut edges = LINEARISATION_EDGES[0];
+    loop {
+        let inner = radius(&cones.linearisation(edges, false))?;
+        if inner.closed() {
+            let h = cones.support_value(&inner.direction);
+            if h < e.upper {
+                e.upper = h;
+                e.signed = h;
+                e.direction = inner.direction;
+            }
+            e.lower = e.lower.max(inner.lower).min(e.upper);
+            e.exact = false;
+            return Ok(e);
+        }
+        let outer = radius(&cones.linearisation(edges, true))?;
+        if !outer.closed() {
+            return expand::outside(cones, e.iterations);
+        }
+        if edges >= LINEARISATION_EDGES[1] {
+            return Err(crate::error::Error::Numerical(format!(
+                "exact cones: the expansion stopped, and {edges}-edge linearisations leave \
+                 closure undecided (the radius is below their gap, ~{:.0e} of the scale)",
+                cones.scale() * (std::f64::consts::PI / edges as f64).powi(2)
+            )));
+        }
+        edges *= 4;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::support_sets::{ConeSlice, CoulombCones};
+
+    fn cones(points: &[f64], mu: f64) -> CoulombCones {
+        let normals: Vec<f64> = points.iter().map(|x| -x).collect();
+        CoulombCones::new(points, &normals, 3, mu, &[0.0; 3], 1.0, ConeSlice::Disc).unwrap()
+    }
+
+    /// What a stopped expansion reports: an upper bound from one support query, no lower one.
+    fn stopped(set: &CoulombCones, u: &[f64]) -> expand::Expansion {
+        let h = set.support_value(u);
+        expand::Expansion {
+            lower: 0.0,
+            upper: h,
+            signed: h,
+            direction: u.to_vec(),
+            support_points: Vec::new(),
+            iterations: 1,
+            exact: false,
+        }
+    }
+
+    /// 4 contacts whose expansion stops before it encloses the origin (it was reported open).
+    const STOPS: [f64; 12] = [
+        0.4693044775545031,
+        0.5887956412519737,
+        0.6580828216797425,
+        -0.8891728321125395,
+        0.09949683403365851,
+        -0.44662294460791474,
+        -0.49423437732808634,
+        0.638676881121299,
+        0.5897662433441649,
+        -0.6074773936869052,
+        0.6147256339274212,
+        0.5030741606879596,
+    ];
+    const STOPS_MU: f64 = 0.4888250154711652;
+
+    #[test]
+    fn a_stopped_expansion_is_completed_by_linearisations() {
+        let set = cones(&STOPS, STOPS_MU);
+        let q = exact_cone_quality(&set, 1e-9).unwrap();
+        let inner = expand::residual_radius(
+            &PointHull::new(&set.linearisation(256, false), 6),
+            &ExpandOptions::default(),
+        )
+        .unwrap();
+        let outer = expand::residual_radius(
+            &PointHull::new(&set.linearisation(256, true), 6),
+            &ExpandOptions::default(),
+        )
+        .unwrap();
+        assert!(q.closed && inner.closed());
+        let (lo, hi) = q.bounds;
+        assert!(0.0 < lo && lo <= hi && hi == q.value, "{q:?}");
+        assert!(inner.upper <= hi * (1.0 + 1e-9) && lo <= outer.upper * (1.0 + 1e-9));
+    }
+
+    #[test]
+    fn linearisations_lower_a_stopped_upper_bound() {
+        let set = cones(&STOPS, STOPS_MU);
+        let e = bracket_by_linearisations(&set, stopped(&set, &[1.0, 0.0, 0.0, 0.0, 0.0, 0.0]))
+            .unwrap();
+        let exact = exact_cone_quality(&set, 1e-9).unwrap();
+        assert!(e.closed() && !e.exact);
+        assert!(e.lower <= exact.bounds.0 * (1.0 + 1e-9) && exact.value <= e.upper);
+        assert!(
+            e.upper - e.lower <= LINEARISATION_GAP * set.scale(),
+            "{e:?}"
+        );
+        assert_eq!(e.upper, set.support_value(&e.direction));
+    }
+
+    #[test]
+    fn an_open_outer_linearisation_proves_a_stopped_grasp_open() {
+        // Two contacts on one hemisphere: nothing pushes back along +z.
+        let s = 0.5f64.sqrt();
+        let set = cones(&[s, 0.0, s, -s, 0.0, s], 0.3);
+        let e = bracket_by_linearisations(&set, stopped(&set, &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]))
+            .unwrap();
+        let outside = expand::outside(&set, 0).unwrap();
+        assert!(!e.closed() && e.signed < 0.0);
+        assert_eq!(e.signed, outside.signed);
     }
 }
