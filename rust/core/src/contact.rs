@@ -75,7 +75,8 @@ pub fn validate_contacts(
     if space_dim != 2 && space_dim != 3 {
         return Err(invalid("points", "must have 2 or 3 columns"));
     }
-    if points.is_empty() || points.len() % space_dim != 0 || points.len() != normals.len() {
+    if points.is_empty() || !points.len().is_multiple_of(space_dim) || points.len() != normals.len()
+    {
         return Err(invalid(
             "normals",
             "must have the same non-empty shape as points",

@@ -378,7 +378,7 @@ pub fn hull_facets(
     dim: usize,
     max_facets: usize,
 ) -> Result<Option<Vec<Vec<usize>>>> {
-    if dim == 0 || points.len() % dim != 0 || points.is_empty() {
+    if dim == 0 || !points.len().is_multiple_of(dim) || points.is_empty() {
         return Err(invalid("points", "must have shape (n, d) with n, d >= 1"));
     }
     if points.iter().any(|x| !x.is_finite()) {
@@ -1305,15 +1305,20 @@ impl<'b, const D: usize> Polytope<'b, D> {
             ..
         } in created
         {
-            for j in (0..D).filter(|&j| j != i) {
-                if horizon & (1 << j) != 0 {
-                    // Set in this attempt's horizon loop, which saw every horizon slot.
-                    self.facets[id as usize].nbrs[j] = self.facets[f as usize].cone_of[j];
-                    continue;
-                }
-                if self.facets[id as usize].nbrs[j] != NONE {
-                    continue;
-                }
+            // Slot masks instead of branches per slot, which mispredict: the horizon slots
+            // were all seen by this attempt's horizon loop; a walk links both of its ends, so
+            // the slots still unlinked (a walk of this facet links other facets only) need one.
+            let mut unlinked = 0u32;
+            let cones = self.facets[f as usize].cone_of;
+            let fc = &mut self.facets[id as usize];
+            for (j, (nbr, cone)) in fc.nbrs.iter_mut().zip(cones).enumerate() {
+                let across = horizon & (1 << j) != 0 && j != i;
+                *nbr = std::hint::select_unpredictable(across, cone, *nbr);
+                unlinked |= u32::from(*nbr == NONE) << j;
+            }
+            while unlinked != 0 {
+                let j = unlinked.trailing_zeros() as usize;
+                unlinked &= unlinked - 1;
                 let Some((m, back)) = self.walk(f, i, j, ep, limit) else {
                     return false;
                 };

@@ -84,10 +84,10 @@ fn weld(vertices: &[[f64; 3]]) -> (Vec<[f64; 3]>, Vec<u32>) {
 impl Mesh {
     /// Builds and validates a mesh from row-major `(nv, 3)` vertices and `(nf, 3)` faces.
     pub fn new(vertices: &[f64], faces: &[i64]) -> Result<Self> {
-        if vertices.len() % 3 != 0 {
+        if !vertices.len().is_multiple_of(3) {
             return Err(invalid("vertices", "must have shape (n, 3)"));
         }
-        if faces.len() % 3 != 0 {
+        if !faces.len().is_multiple_of(3) {
             return Err(invalid("faces", "must have shape (m, 3)"));
         }
         if vertices.iter().any(|x| !x.is_finite()) {
@@ -175,7 +175,7 @@ impl Mesh {
 
     /// The convex hull of a point cloud as a mesh (used for multi-piece collision meshes).
     pub fn convex_hull(points: &[f64]) -> Result<Self> {
-        if points.len() % 3 != 0 {
+        if !points.len().is_multiple_of(3) {
             return Err(invalid("vertices", "must have shape (n, 3)"));
         }
         if points.iter().any(|x| !x.is_finite()) {
@@ -430,7 +430,7 @@ impl Body {
     /// Splits row-major vertices/faces into edge-connected pieces (after welding identical
     /// positions), validates each as a closed mesh and returns their union.
     pub fn union_of_components(vertices: &[f64], faces: &[i64]) -> Result<Self> {
-        if vertices.len() % 3 != 0 || faces.len() % 3 != 0 {
+        if !vertices.len().is_multiple_of(3) || !faces.len().is_multiple_of(3) {
             return Err(invalid(
                 "faces",
                 "vertices and faces must have shape (n, 3)",

@@ -50,7 +50,7 @@ pub(crate) fn gaussian(rng: &mut SplitMix) -> f64 {
 /// here is invariant under positive scaling), after checking that they are finite and that the
 /// origin is interior to their hull; errors name `points`.
 pub(crate) fn unit_scaled_interior(points: &[f64], dim: usize) -> Result<Vec<f64>> {
-    if dim == 0 || points.len() % dim != 0 {
+    if dim == 0 || !points.len().is_multiple_of(dim) {
         return Err(invalid("points", "must have shape (n, d) with d >= 1"));
     }
     if points.iter().any(|x| !x.is_finite()) {

@@ -139,7 +139,7 @@ pub fn ray_shoot(points: &[f64], dim: usize, direction: &[f64]) -> Result<Option
     if dim == 0 || direction.len() != dim {
         return Err(invalid("direction", "must have the points' dimension"));
     }
-    if points.len() % dim != 0 {
+    if !points.len().is_multiple_of(dim) {
         return Err(invalid(
             "points",
             "length is not a multiple of the dimension",

@@ -65,7 +65,7 @@ impl Hybrid {
         bisense_groups: &[usize],
         dim: usize,
     ) -> Result<Self> {
-        if dim == 0 || unisense.len() % dim != 0 || bisense.len() % dim != 0 {
+        if dim == 0 || !unisense.len().is_multiple_of(dim) || !bisense.len().is_multiple_of(dim) {
             return Err(invalid("unisense", "rows must have the wrench dimension"));
         }
         if unisense.len() / dim != unisense_groups.len()

@@ -19,13 +19,13 @@ impl WrenchSystem {
         if dim == 0 {
             return Err(invalid("unisense", "wrench dimension must be at least 1"));
         }
-        if bisense.len() % dim != 0 {
+        if !bisense.len().is_multiple_of(dim) {
             return Err(invalid(
                 "bisense",
                 "length is not a multiple of the dimension",
             ));
         }
-        if unisense.len() % dim != 0 {
+        if !unisense.len().is_multiple_of(dim) {
             return Err(invalid(
                 "unisense",
                 "length is not a multiple of the dimension",
