@@ -7,7 +7,7 @@ use graspcore_core::support_sets::Hybrid;
 use std::hint::black_box;
 
 mod common;
-use common::sphere_grasp;
+use common::{random_grasps_4x8, sphere_grasp};
 
 fn benches(c: &mut Criterion) {
     let opts = ExpandOptions::default();
@@ -19,6 +19,19 @@ fn benches(c: &mut Criterion) {
             b.iter(|| residual_radius(&PointHull::new(black_box(&pts), d), &opts).expect("ok"))
         });
     }
+    // Random grasps, as the batch scores them: the outside probe first (a quarter are open).
+    let grasps = random_grasps_4x8(200);
+    let probed = ExpandOptions {
+        probe_outside: true,
+        ..ExpandOptions::default()
+    };
+    c.bench_function("l1 expand 200 random 4x8", |b| {
+        b.iter(|| {
+            for w in black_box(&grasps).chunks_exact(32 * 6) {
+                residual_radius(&PointHull::new(w, 6), &probed).expect("ok");
+            }
+        })
+    });
     let g = sphere_grasp(4, 8);
     let d = g.system.dim();
     c.bench_function("linf expand 4x8", |b| {
