@@ -485,4 +485,4 @@ def test_exact_cones_that_the_expansion_cannot_finish():
     assert 0 < lo <= hi == exact.value
     assert inner.value <= hi * (1 + 1e-9)
     assert lo <= outer.value * (1 + 1e-9)
-    assert hi - lo <= 0.05 * hi  # the 64-edge linearisation's gap, ~2e-3 of the scale
+    assert hi - lo <= 1e-3 * hi  # the 1024-edge linearisation's gap, ~5e-6 of the scale

@@ -308,9 +308,10 @@ def exact_cone_quality(
     force of magnitude at most 1. ``bounds`` bracket the radius to ``tolerance`` (relative;
     no closer than a few 1e-10 of the scale); ``value`` is the upper end, a support value the
     set attains. ``support`` is empty. When the expansion stops on a rounding failure (dense,
-    nearly coplanar support points; about 1 in 1000 random grasps), inscribed and
-    circumscribed 64-edge linearisations complete the bracket, to about 2e-3 of the scale
-    (finer ones when closure is still undecided; a ``RuntimeError`` past 1024 edges).
+    nearly coplanar support points; about 1 in 1000 random grasps), inscribed linearisations
+    of 64, 256 and 1024 edges complete the bracket, to about 5e-6 of the scale (circumscribed
+    ones prove an open grasp open; closure still undecided at 1024 edges, a radius below
+    ~1e-5 of the scale, raises ``RuntimeError``).
     """
     from ._validate import as_scalar
     from .wrench import _contacts

@@ -772,7 +772,8 @@ fn weakest_left_singular_vector(all: &[f64], n: usize, d: usize, scale: f64) -> 
 /// closed to the relative `tolerance`; `value` is `upper`, a support value the set attains.
 /// `support` is empty: the set has no finite list of wrenches. When the expansion stops short
 /// (a rounding failure on the cones' dense, nearly coplanar support points), the bracket comes
-/// from [`bracket_by_linearisations`] instead, and is only as narrow as they are.
+/// from inscribed linearisations of up to 1024 edges instead (about 5e-6 of the scale), and a
+/// circumscribed one decides an open grasp.
 pub fn exact_cone_quality(
     cones: &crate::support_sets::CoulombCones,
     tolerance: f64,
@@ -788,7 +789,7 @@ pub fn exact_cone_quality(
     let undecided = e.lower <= 0.0 && e.upper > 0.0;
     let wide = e.upper - e.lower > LINEARISATION_GAP * cones.scale();
     if (undecided || wide) && e.iterations < opts.max_iterations {
-        e = bracket_by_linearisations(cones, e)?;
+        e = bracket_by_linearisations(cones, e, tolerance)?;
     }
     if e.closed() {
         let value = e.value();
@@ -818,11 +819,14 @@ const LINEARISATION_GAP: f64 = 2e-3;
 /// `inner ⊆ G ⊆ outer` ([`crate::support_sets::CoulombCones::linearisation`]), which the
 /// polytope engine scores robustly: `r_inner` raises the lower bound, the exact support along
 /// the inner polytope's weakest direction lowers the upper one, and an open outer polytope
-/// proves the grasp open. Finer linearisations are tried while closure stays undecided
-/// (`r_inner <= 0 < r_outer`); past the finest, that is an error, not a guess.
+/// proves the grasp open. The linearisations are refined (64, 256, 1024 edges) until the
+/// bracket meets the relative `tolerance` or the finest is reached: that one's gap is about
+/// 5e-6 of the scale. Closure still undecided then (`r_inner <= 0 < r_outer`) is an error, not
+/// a guess.
 fn bracket_by_linearisations(
     cones: &crate::support_sets::CoulombCones,
     mut e: expand::Expansion,
+    tolerance: f64,
 ) -> Result<expand::Expansion> {
     let d = cones.dim();
     let opts = ExpandOptions {
@@ -842,21 +846,23 @@ fn bracket_by_linearisations(
             }
             e.lower = e.lower.max(inner.lower).min(e.upper);
             e.exact = false;
-            return Ok(e);
-        }
-        let outer = radius(&cones.linearisation(edges, true))?;
-        if !outer.closed() {
+        } else if e.lower <= 0.0 && !radius(&cones.linearisation(edges, true))?.closed() {
             return expand::outside(cones, e.iterations);
         }
-        if edges >= LINEARISATION_EDGES[1] {
-            return Err(crate::error::Error::Numerical(format!(
-                "exact cones: the expansion stopped, and {edges}-edge linearisations leave \
-                 closure undecided (the radius is below their gap, ~{:.0e} of the scale)",
-                cones.scale() * (std::f64::consts::PI / edges as f64).powi(2)
-            )));
+        let met = e.lower > 0.0 && e.upper - e.lower <= tolerance * e.upper;
+        if met || edges >= LINEARISATION_EDGES[1] {
+            break;
         }
         edges *= 4;
     }
+    if e.lower <= 0.0 {
+        return Err(crate::error::Error::Numerical(format!(
+            "exact cones: the expansion stopped, and {edges}-edge linearisations leave closure \
+             undecided (the radius is below their gap, ~{:.0e} of the scale)",
+            cones.scale() * (std::f64::consts::PI / edges as f64).powi(2)
+        )));
+    }
+    Ok(e)
 }
 
 #[cfg(test)]
@@ -917,22 +923,20 @@ mod tests {
         assert!(q.closed && inner.closed());
         let (lo, hi) = q.bounds;
         assert!(0.0 < lo && lo <= hi && hi == q.value, "{q:?}");
+        assert!(hi - lo <= 5e-6 * set.scale(), "{q:?}");
         assert!(inner.upper <= hi * (1.0 + 1e-9) && lo <= outer.upper * (1.0 + 1e-9));
     }
 
     #[test]
     fn linearisations_lower_a_stopped_upper_bound() {
         let set = cones(&STOPS, STOPS_MU);
-        let e = bracket_by_linearisations(&set, stopped(&set, &[1.0, 0.0, 0.0, 0.0, 0.0, 0.0]))
-            .unwrap();
-        let exact = exact_cone_quality(&set, 1e-9).unwrap();
+        let u = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let e = bracket_by_linearisations(&set, stopped(&set, &u), 1e-9).unwrap();
         assert!(e.closed() && !e.exact);
-        assert!(e.lower <= exact.bounds.0 * (1.0 + 1e-9) && exact.value <= e.upper);
-        assert!(
-            e.upper - e.lower <= LINEARISATION_GAP * set.scale(),
-            "{e:?}"
-        );
+        assert!(e.upper < set.support_value(&u));
         assert_eq!(e.upper, set.support_value(&e.direction));
+        // The finest linearisation's gap, (π / 1024)² / 2 of the scale.
+        assert!(e.upper - e.lower <= 5e-6 * set.scale(), "{e:?}");
     }
 
     #[test]
@@ -940,8 +944,8 @@ mod tests {
         // Two contacts on one hemisphere: nothing pushes back along +z.
         let s = 0.5f64.sqrt();
         let set = cones(&[s, 0.0, s, -s, 0.0, s], 0.3);
-        let e = bracket_by_linearisations(&set, stopped(&set, &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]))
-            .unwrap();
+        let u = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
+        let e = bracket_by_linearisations(&set, stopped(&set, &u), 1e-9).unwrap();
         let outside = expand::outside(&set, 0).unwrap();
         assert!(!e.closed() && e.signed < 0.0);
         assert_eq!(e.signed, outside.signed);
