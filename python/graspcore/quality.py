@@ -309,9 +309,10 @@ def exact_cone_quality(
     no closer than a few 1e-10 of the scale); ``value`` is the upper end, a support value the
     set attains. ``support`` is empty. When the expansion stops on a rounding failure (dense,
     nearly coplanar support points; about 1 in 1000 random grasps), inscribed linearisations
-    of 64, 256 and 1024 edges complete the bracket, to about 5e-6 of the scale (circumscribed
-    ones prove an open grasp open; closure still undecided at 1024 edges, a radius below
-    ~1e-5 of the scale, raises ``RuntimeError``).
+    of 64, 256 and 1024 edges complete the bracket, to about 5e-6 of the scale (``"cap"``: 16,
+    32 and 64 edges and as many rings, about 1e-3). Circumscribed ones prove an open grasp
+    open; closure still undecided at the finest (a radius below its gap) raises
+    ``RuntimeError``.
     """
     from ._validate import as_scalar
     from .wrench import _contacts

@@ -24,7 +24,7 @@ use crate::expand::{self, BallNorm, ExpandOptions};
 use crate::linalg::{dot, rows, span_split};
 pub use crate::null::null_metric;
 use crate::support::{PointHull, SupportSet, Zonotope};
-use crate::support_sets::{Hybrid, Smooth2};
+use crate::support_sets::{ConeSlice, Hybrid, Smooth2};
 use crate::tol;
 use crate::wrench::WrenchSystem;
 
@@ -807,9 +807,15 @@ pub fn exact_cone_quality(
     }
 }
 
-/// Edges per cone of the linearisations that complete a stopped expansion, the first and last
-/// tried (×4 between).
-const LINEARISATION_EDGES: [usize; 2] = [64, 1024];
+/// Edges per cone of the linearisations that complete a stopped expansion: the first, the last,
+/// and the factor between. The cap's linearisation has as many rings of as many forces, so its
+/// steps are fewer and coarser (64 × 65 forces per contact at the last).
+fn linearisation_steps(slice: ConeSlice) -> (usize, usize, usize) {
+    match slice {
+        ConeSlice::Disc => (64, 1024, 4),
+        ConeSlice::Cap => (16, 64, 2),
+    }
+}
 
 /// The gap of the first inscribed linearisation relative to the scale, about `1 − cos(π / 64)`:
 /// a stopped bracket wider than this is worth completing.
@@ -819,10 +825,10 @@ const LINEARISATION_GAP: f64 = 2e-3;
 /// `inner ⊆ G ⊆ outer` ([`crate::support_sets::CoulombCones::linearisation`]), which the
 /// polytope engine scores robustly: `r_inner` raises the lower bound, the exact support along
 /// the inner polytope's weakest direction lowers the upper one, and an open outer polytope
-/// proves the grasp open. The linearisations are refined (64, 256, 1024 edges) until the
+/// proves the grasp open. The linearisations are refined ([`linearisation_steps`]) until the
 /// bracket meets the relative `tolerance` or the finest is reached: that one's gap is about
-/// 5e-6 of the scale. Closure still undecided then (`r_inner <= 0 < r_outer`) is an error, not
-/// a guess.
+/// 5e-6 of the scale for the disc, 1e-3 for the cap. Closure still undecided then
+/// (`r_inner <= 0 < r_outer`) is an error, not a guess.
 fn bracket_by_linearisations(
     cones: &crate::support_sets::CoulombCones,
     mut e: expand::Expansion,
@@ -834,7 +840,7 @@ fn bracket_by_linearisations(
         ..ExpandOptions::default()
     };
     let radius = |points: &[f64]| expand::residual_radius(&PointHull::new(points, d), &opts);
-    let mut edges = LINEARISATION_EDGES[0];
+    let (mut edges, finest, factor) = linearisation_steps(cones.slice);
     loop {
         let inner = radius(&cones.linearisation(edges, false))?;
         if inner.closed() {
@@ -850,10 +856,10 @@ fn bracket_by_linearisations(
             return expand::outside(cones, e.iterations);
         }
         let met = e.lower > 0.0 && e.upper - e.lower <= tolerance * e.upper;
-        if met || edges >= LINEARISATION_EDGES[1] {
+        if met || edges >= finest {
             break;
         }
-        edges *= 4;
+        edges *= factor;
     }
     if e.lower <= 0.0 {
         return Err(crate::error::Error::Numerical(format!(
@@ -868,11 +874,15 @@ fn bracket_by_linearisations(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::support_sets::{ConeSlice, CoulombCones};
+    use crate::support_sets::CoulombCones;
 
     fn cones(points: &[f64], mu: f64) -> CoulombCones {
+        cones_of(points, mu, ConeSlice::Disc)
+    }
+
+    fn cones_of(points: &[f64], mu: f64, slice: ConeSlice) -> CoulombCones {
         let normals: Vec<f64> = points.iter().map(|x| -x).collect();
-        CoulombCones::new(points, &normals, 3, mu, &[0.0; 3], 1.0, ConeSlice::Disc).unwrap()
+        CoulombCones::new(points, &normals, 3, mu, &[0.0; 3], 1.0, slice).unwrap()
     }
 
     /// What a stopped expansion reports: an upper bound from one support query, no lower one.
@@ -937,6 +947,18 @@ mod tests {
         assert_eq!(e.upper, set.support_value(&e.direction));
         // The finest linearisation's gap, (π / 1024)² / 2 of the scale.
         assert!(e.upper - e.lower <= 5e-6 * set.scale(), "{e:?}");
+    }
+
+    /// The cap's linearisations have as many rings as edges: they stop at 64 (a few ms), and
+    /// bracket the cap, which holds the disc.
+    #[test]
+    fn a_stopped_cap_is_completed_by_coarser_linearisations() {
+        let set = cones_of(&STOPS, STOPS_MU, ConeSlice::Cap);
+        let u = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let e = bracket_by_linearisations(&set, stopped(&set, &u), 1e-9).unwrap();
+        let disc = exact_cone_quality(&cones(&STOPS, STOPS_MU), 1e-9).unwrap();
+        assert!(e.closed() && disc.value <= e.upper * (1.0 + 1e-9));
+        assert!(e.upper - e.lower <= 2e-3 * set.scale(), "{e:?}");
     }
 
     #[test]
