@@ -183,8 +183,6 @@ pub struct Expansion {
     pub signed: f64,
     /// Unit direction u of the smallest support value: the weakest wrench direction.
     pub direction: Vec<f64>,
-    /// Support points spanning the limiting facet (or the nearest face when outside).
-    pub support_points: Vec<Vec<f64>>,
     /// Support queries made by the expansion.
     pub iterations: usize,
     /// Whether the bracket closed within the geometric tolerance (always, for polytopes, unless a
@@ -223,7 +221,6 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
             upper: 0.0,
             signed: 0.0,
             direction: unit_axis(d, 0),
-            support_points: Vec::new(),
             iterations: 0,
             exact: true,
         });
@@ -321,11 +318,11 @@ fn expand<const D: usize>(
                 .ok_or_else(|| Error::Numerical("degenerate initial simplex".into()))?
         }
     };
-    // (h(u) / h_B(u), u, h(u)) of the best queried normal; arrays, not vectors: no allocation
+    // (h(u) / h_B(u), u) of the best queried normal; an array, not a vector: no allocation
     // per step.
     let mut axis = [0.0; D];
     axis[0] = 1.0;
-    let mut best = (f64::INFINITY, axis, f64::INFINITY);
+    let mut best = (f64::INFINITY, axis);
     let mut point = [0.0; D];
     loop {
         let Some((lower, f)) = poly.pop() else {
@@ -338,7 +335,7 @@ fn expand<const D: usize>(
         }
         let ratio = opts.ball.ratio(h, &normal);
         if ratio < best.0 {
-            best = (ratio, normal, h);
+            best = (ratio, normal);
         }
         let upper = best.0;
         let final_facet = h <= poly.offset(f) + eps;
@@ -358,7 +355,6 @@ fn expand<const D: usize>(
                 lower: lower.max(0.0).min(upper),
                 upper,
                 signed: upper,
-                support_points: poly.points_on(&best.1, best.2),
                 direction: best.1.to_vec(),
                 iterations: oracle.calls,
                 exact,
@@ -510,7 +506,6 @@ fn outside_at(set: &dyn SupportSet, np: NearestPoint, calls: usize) -> Result<Ex
         upper: 0.0,
         signed,
         direction,
-        support_points: np.corral,
         iterations: calls,
         exact: true,
     })
@@ -1368,17 +1363,6 @@ impl<'b, const D: usize> Polytope<'b, D> {
                 self.slot_towards(m, back).is_some()
             })
         })
-    }
-
-    /// Every point of the polytope within eps of the hyperplane `{x : u·x = offset}`.
-    fn points_on(&self, u: &[f64], offset: f64) -> Vec<Vec<f64>> {
-        let mut out: Vec<Vec<f64>> = Vec::new();
-        for p in &self.pts {
-            if (dot(u, p) - offset).abs() <= self.eps && !out.iter().any(|q| q[..] == p[..]) {
-                out.push(p.to_vec());
-            }
-        }
-        out
     }
 }
 

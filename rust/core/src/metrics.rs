@@ -893,7 +893,6 @@ mod tests {
             upper: h,
             signed: h,
             direction: u.to_vec(),
-            support_points: Vec::new(),
             iterations: 1,
             exact: false,
         }
