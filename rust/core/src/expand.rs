@@ -199,6 +199,11 @@ impl Expansion {
     pub fn closed(&self) -> bool {
         self.lower > 0.0
     }
+    /// Whether the expansion stopped (a failed insertion) with closure undecided: no positive
+    /// lower bound, yet a positive support value.
+    pub fn undecided(&self) -> bool {
+        self.lower <= 0.0 && self.upper > 0.0
+    }
 }
 
 /// The residual radius of `set` by the expanding polytope (module docs).
@@ -249,7 +254,7 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
         }
         probe = Some(np);
     }
-    let run = |start: Option<Vec<f64>>, eps: f64| {
+    let run = |start: Option<&[f64]>, eps: f64| {
         let oracle = Oracle { set, calls: 0 };
         macro_rules! dispatch {
             ($($n:literal)*) => {
@@ -267,9 +272,8 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
     // Two more runs round differently: the other start (the ±v simplex instead of Wolfe's
     // corral, or the corral instead of it), then a coarser tolerance (16 eps: fewer slivers).
     // The better bracket is kept; its exactness is judged at the requested eps.
-    let unresolved =
-        |e: &Expansion| e.lower <= 0.0 && e.upper > 0.0 && e.iterations < opts.max_iterations;
-    let mut best = run(start.clone(), eps)?;
+    let unresolved = |e: &Expansion| e.undecided() && e.iterations < opts.max_iterations;
+    let mut best = run(start.as_deref(), eps)?;
     if !unresolved(&best) {
         return Ok(best);
     }
@@ -281,7 +285,10 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
         }
     };
     let coarse = (16.0 * eps).min(1e-3 * scale);
-    let retries = [other.map(|o| (Some(o), eps)), Some((start, coarse))];
+    let retries = [
+        other.as_deref().map(|o| (Some(o), eps)),
+        Some((start.as_deref(), coarse)),
+    ];
     for (begin, tolerance) in retries.into_iter().flatten() {
         if !unresolved(&best) {
             break;
@@ -302,11 +309,11 @@ pub const MAX_DIM: usize = 12;
 fn expand<const D: usize>(
     set: &dyn SupportSet,
     opts: &ExpandOptions<'_>,
-    start: Option<Vec<f64>>,
+    start: Option<&[f64]>,
     eps: f64,
     mut oracle: Oracle,
 ) -> Result<Expansion> {
-    let given = start.and_then(|s| Polytope::<D>::new(&s, eps, set.scale(), opts.ball));
+    let given = start.and_then(|s| Polytope::<D>::new(s, eps, set.scale(), opts.ball));
     let mut poly = match given {
         Some(p) => p,
         None => {
@@ -625,10 +632,6 @@ impl Ord for Entry {
 }
 
 const NONE: u32 = u32::MAX;
-
-/// A cone facet whose apex lies within eps of its ridge's affine hull: no plane is determined.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-struct Sliver;
 
 /// The rounding of a dot product of a unit normal with a point, less an offset, relative to the
 /// points' scale, with what a pencil combination adds: about `(2d + 6)` unit roundoffs, here
@@ -949,16 +952,11 @@ impl<'b, const D: usize> Polytope<'b, D> {
     /// nothing recomputed; otherwise `append` measures the vertices' errors, and elimination
     /// takes over when cancellation spoilt the normal.
     ///
-    /// `Err(Sliver)` when p lies on the ridge's affine hull to within `flat` and not beneath g
-    /// (p is then on both planes, and every plane of the pencil fits the vertices: the vertex
-    /// checks cannot see that the normal is noise; g should join the visible region), or when
-    /// no plane fits.
-    fn add_cone_facet(
-        &mut self,
-        vs: &[u32; D],
-        f: u32,
-        g: u32,
-    ) -> std::result::Result<u32, Sliver> {
+    /// `None` (g should join the visible region) for a sliver, p on the ridge's affine hull to
+    /// within `flat` and not beneath g (p is then on both planes, and every plane of the pencil
+    /// fits the vertices: the vertex checks cannot see that the normal is noise), or when no
+    /// plane fits.
+    fn add_cone_facet(&mut self, vs: &[u32; D], f: u32, g: u32) -> Option<u32> {
         // Both were seen by the visible-region search, which cached their distances.
         let (ff, fg) = (&self.facets[f as usize], &self.facets[g as usize]);
         let (a, b) = (ff.dist, fg.dist);
@@ -972,26 +970,23 @@ impl<'b, const D: usize> Polytope<'b, D> {
                 // g joins the visible region unless p is beneath it: then only the vertices
                 // can tell the plane, if anything can.
                 return if b > -self.flat {
-                    Err(Sliver)
+                    None
                 } else {
-                    self.add_facet(vs).ok_or(Sliver)
+                    self.add_facet(vs)
                 };
             }
         }
         let Some((normal, len)) = unit_pencil else {
-            return self.add_facet(vs).ok_or(Sliver);
+            return self.add_facet(vs);
         };
         if b <= 0.0 {
             let residual = (a * fg.residual - b * ff.residual + (a - b) * self.rounding) / len;
             let offset = (a * fg.offset - b * ff.offset) / len;
             if residual <= self.flat && offset - dot_fixed(&normal, &self.center) > 0.0 {
-                return Ok(self.push_facet(vs, normal, offset, residual));
+                return Some(self.push_facet(vs, normal, offset, residual));
             }
         }
-        if let Some(id) = self.append(vs, &normal) {
-            return Ok(id);
-        }
-        self.add_facet(vs).ok_or(Sliver)
+        self.append(vs, &normal).or_else(|| self.add_facet(vs))
     }
 
     /// Appends a facet on `vs` with unit normal `normal` (either orientation) if the normal fits
@@ -1194,7 +1189,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
                     }
                     let mut vs = self.facets[f as usize].verts;
                     vs[i] = pi;
-                    if let Ok(id) = self.add_cone_facet(&vs, f, g) {
+                    if let Some(id) = self.add_cone_facet(&vs, f, g) {
                         // Local convexity: the far vertex of the kept neighbour is beneath the cone.
                         let Some(back) = self.slot_towards(g, f) else {
                             fatal = true;

@@ -786,9 +786,8 @@ pub fn exact_cone_quality(
         ..ExpandOptions::default()
     };
     let mut e = expand::residual_radius(cones, &opts)?;
-    let undecided = e.lower <= 0.0 && e.upper > 0.0;
     let wide = e.upper - e.lower > LINEARISATION_GAP * cones.scale();
-    if (undecided || wide) && e.iterations < opts.max_iterations {
+    if (e.undecided() || wide) && e.iterations < opts.max_iterations {
         e = bracket_by_linearisations(cones, e, tolerance)?;
     }
     if e.closed() {
