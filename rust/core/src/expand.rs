@@ -50,7 +50,7 @@ use std::collections::BinaryHeap;
 
 use crate::distance::{nearest_point, NearestPoint};
 use crate::error::{invalid, Error, Result};
-use crate::linalg::{dot, dot_fixed, inverse, norm};
+use crate::linalg::{dot, dot_fixed, inverse_fixed, norm};
 use crate::support::PointHull;
 use crate::support::SupportSet;
 use crate::tol;
@@ -849,11 +849,9 @@ impl<'b, const D: usize> Polytope<'b, D> {
         // that column and the facet opposite p_0 to their sum. One inverse for all the facets;
         // `append` checks each against its vertices, elimination takes over where it fails.
         let p0 = poly.pts[0];
-        let rows: Vec<f64> = poly.pts[1..]
-            .iter()
-            .flat_map(|p| p.iter().zip(&p0).map(|(a, b)| a - b))
-            .collect();
-        let barycentric = inverse(&rows, D);
+        let barycentric = inverse_fixed::<D>(std::array::from_fn(|k| {
+            std::array::from_fn(|j| poly.pts[k + 1][j] - p0[j])
+        }));
         // Facet k omits vertex k; across the ridge opposite vertex m lies facet m.
         for k in 0..=D as u32 {
             let mut vs = [0u32; D];
@@ -866,8 +864,8 @@ impl<'b, const D: usize> Polytope<'b, D> {
             }
             let normal = barycentric.as_ref().and_then(|inv| {
                 unit(std::array::from_fn(|j| match k {
-                    0 => inv[j * D..(j + 1) * D].iter().sum(),
-                    _ => inv[j * D + k as usize - 1],
+                    0 => inv[j].iter().sum(),
+                    _ => inv[j][k as usize - 1],
                 }))
             });
             let id = match normal.and_then(|(n, _)| poly.append(&vs, &n)) {

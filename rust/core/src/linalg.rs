@@ -231,6 +231,39 @@ pub fn inverse(a: &[f64], n: usize) -> Option<Vec<f64>> {
     out.iter().all(|x| x.is_finite()).then_some(out)
 }
 
+/// The inverse of a `D x D` matrix (rows), by Gauss–Jordan elimination with partial pivoting
+/// on the stack; `None` when a pivot vanishes or the inverse is not finite. The expansion's
+/// starting simplex takes one per expansion, where [`inverse`]'s heap matrices cost more than
+/// the arithmetic.
+pub fn inverse_fixed<const D: usize>(mut a: [[f64; D]; D]) -> Option<[[f64; D]; D]> {
+    let mut inv = [[0.0; D]; D];
+    for (i, row) in inv.iter_mut().enumerate() {
+        row[i] = 1.0;
+    }
+    for k in 0..D {
+        let pr = (k..D).max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))?;
+        if a[pr][k] == 0.0 {
+            return None;
+        }
+        a.swap(k, pr);
+        inv.swap(k, pr);
+        let scale = 1.0 / a[k][k];
+        a[k].iter_mut().for_each(|x| *x *= scale);
+        inv[k].iter_mut().for_each(|x| *x *= scale);
+        let (pivot, pivot_inv) = (a[k], inv[k]);
+        for i in (0..D).filter(|&i| i != k) {
+            let f = a[i][k];
+            if f != 0.0 {
+                for j in 0..D {
+                    a[i][j] -= f * pivot[j];
+                    inv[i][j] -= f * pivot_inv[j];
+                }
+            }
+        }
+    }
+    inv.iter().flatten().all(|x| x.is_finite()).then_some(inv)
+}
+
 /// At most `dim` indices of rows of `data` (row-major `(len / dim, dim)`) that are linearly
 /// independent, chosen by Gram–Schmidt with pivoting: the groups (ranges of row indices) are
 /// taken in order, and within a group each step takes the row with the largest residual after
@@ -352,6 +385,17 @@ mod tests {
         let inv = inverse(&a, 2).unwrap();
         assert_eq!(inv, vec![0.5, -0.5, 0.0, 1.0]);
         assert!(inverse(&[1.0, 2.0, 2.0, 4.0], 2).is_none());
+    }
+
+    #[test]
+    fn fixed_inverse_matches_the_lu_inverse() {
+        let a = [[0.0, 2.0, 1.0], [1.0, 1.0, 0.0], [3.0, 0.0, 1.0]];
+        let fixed = inverse_fixed(a).unwrap();
+        let lu = inverse(&a.concat(), 3).unwrap();
+        for (x, y) in fixed.iter().flatten().zip(&lu) {
+            assert!((x - y).abs() < 1e-14, "{x} vs {y}");
+        }
+        assert!(inverse_fixed([[1.0, 2.0], [2.0, 4.0]]).is_none());
     }
 
     #[test]
