@@ -64,14 +64,15 @@ pub fn quality_dense(
         return Err(invalid("bisense", "length does not match (B, k, d)"));
     }
     // Checked here, in place: a numpy-side isfinite would allocate a byte per input element.
-    if batch.unisense.iter().any(|x| !x.is_finite()) {
+    if !crate::tol::all_finite(batch.unisense) {
         return Err(invalid("wrenches", "contains NaN or inf"));
     }
-    if batch.bisense.iter().any(|x| !x.is_finite()) {
+    if !crate::tol::all_finite(batch.bisense) {
         return Err(invalid("bisense", "contains NaN or inf"));
     }
+    let req = req.value_only();
     map_indexed(batch.count, workers, |i| {
-        Ok(quality(&batch.system(i)?, req)?.value)
+        Ok(quality(&batch.system(i)?, &req)?.value)
     })
 }
 
@@ -88,10 +89,11 @@ pub fn quality_many(
             return Err(invalid("groups", "needs one group array per wrench system"));
         }
     }
+    let req = req.value_only();
     map_indexed(systems.len(), workers, |i| {
         let r = match groups {
             Some(g) => req.groups(&g[i]),
-            None => *req,
+            None => req,
         };
         Ok(quality(&systems[i], &r)?.value)
     })

@@ -117,6 +117,9 @@ pub struct Request<'a> {
     /// The ball measured when there is no `shape` (paper 2.4 (3), other norms): the Euclidean
     /// ball (the residual radius), the cube `[-1, 1]^d` or the cross-polytope `conv{±e_i}`.
     pub ball: BallNorm<'a>,
+    /// Compute the value, `signed`, `closed` and the bounds only: `direction` and `support`
+    /// come back empty for the support-function metrics (a batch reads the value alone).
+    pub value_only: bool,
 }
 
 impl Request<'static> {
@@ -129,6 +132,7 @@ impl Request<'static> {
             groups: None,
             shape: None,
             ball: BallNorm::Euclidean,
+            value_only: false,
         }
     }
 }
@@ -151,6 +155,12 @@ impl<'a> Request<'a> {
     }
     pub fn ball(self, ball: BallNorm<'a>) -> Request<'a> {
         Request { ball, ..self }
+    }
+    pub fn value_only(self) -> Self {
+        Request {
+            value_only: true,
+            ..self
+        }
     }
     pub fn shape(self, shape: &'a [f64]) -> Request<'a> {
         Request {
@@ -299,13 +309,15 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
             ..inner
         };
         let mut q = quality(&mapped, &inner)?;
-        // A facet u·y <= c of A⁻¹G is (A⁻¹u)·x <= c in wrench coordinates (A symmetric).
-        let back: Vec<f64> = (0..d)
-            .map(|i| (0..d).map(|j| inv[(i, j)] * q.direction[j]).sum())
-            .collect();
-        let n = crate::linalg::norm(&back);
-        if n > 0.0 {
-            q.direction = back.iter().map(|x| x / n).collect();
+        if q.direction.len() == d {
+            // A facet u·y <= c of A⁻¹G is (A⁻¹u)·x <= c in wrench coordinates (A symmetric).
+            let back: Vec<f64> = (0..d)
+                .map(|i| (0..d).map(|j| inv[(i, j)] * q.direction[j]).sum())
+                .collect();
+            let n = crate::linalg::norm(&back);
+            if n > 0.0 {
+                q.direction = back.iter().map(|x| x / n).collect();
+            }
         }
         return Ok(q);
     }
@@ -390,6 +402,7 @@ fn quality_at_scale(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
         metric: req.metric,
         groups: req.groups,
         ball: req.ball,
+        value_only: req.value_only,
     };
     let mut q = match (req.metric, req.method) {
         (Metric::SigmaMin | Metric::Null, _) if req.task.is_some() => {
@@ -423,11 +436,13 @@ fn quality_at_scale(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
     Ok(q)
 }
 
-/// What the expansion measures: the metric's set, the hybrid groups, the ball.
+/// What the expansion measures: the metric's set, the hybrid groups, the ball; and whether
+/// the caller reads the value alone.
 struct Engine<'a> {
     metric: Metric,
     groups: Option<&'a [usize]>,
     ball: BallNorm<'a>,
+    value_only: bool,
 }
 
 /// l1, linf, hybrid or l2 by the expanding polytope on the metric's support function, shifted
@@ -492,11 +507,15 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         probe_outside: metric == Metric::L1 || shift.is_some(),
         ..ExpandOptions::default()
     };
-    let e = expand::residual_radius(set, &opts)?;
-    let direction = e.direction.clone();
+    let mut e = expand::residual_radius(set, &opts)?;
     let scale = set.scale().max(f64::MIN_POSITIVE);
     let side = tol::SIDE * scale;
+    let direction = match engine.value_only {
+        true => Vec::new(),
+        false => std::mem::take(&mut e.direction),
+    };
     let support = match metric {
+        _ if engine.value_only => Vec::new(),
         Metric::L1 => {
             let h = direction_support(&pts, d, &direction, shift.as_deref());
             dedup_sorted(

@@ -27,7 +27,16 @@ pub fn scale(rows: &[f64], dim: usize) -> f64 {
     if dim == 0 {
         return 0.0;
     }
+    // The root of the largest square: the same number as the largest root (the square root is
+    // correctly rounded and monotone), with one root instead of one a row.
     rows.chunks_exact(dim)
-        .map(|r| r.iter().map(|x| x * x).sum::<f64>().sqrt())
+        .map(|r| r.iter().map(|x| x * x).sum::<f64>())
         .fold(0.0, f64::max)
+        .sqrt()
+}
+
+/// Whether every entry is finite. It reads them all, without an early exit, so that the test
+/// vectorises: every scored grasp's wrenches pass it, and a NaN is the rare case.
+pub fn all_finite(xs: &[f64]) -> bool {
+    xs.iter().fold(true, |ok, x| ok & x.is_finite())
 }

@@ -31,10 +31,10 @@ impl WrenchSystem {
                 "length is not a multiple of the dimension",
             ));
         }
-        if bisense.iter().any(|x| !x.is_finite()) {
+        if !tol::all_finite(&bisense) {
             return Err(invalid("bisense", "contains NaN or inf"));
         }
-        if unisense.iter().any(|x| !x.is_finite()) {
+        if !tol::all_finite(&unisense) {
             return Err(invalid("unisense", "contains NaN or inf"));
         }
         Ok(Self {
