@@ -50,7 +50,7 @@ use std::collections::BinaryHeap;
 
 use crate::distance::{nearest_point, NearestPoint};
 use crate::error::{invalid, Error, Result};
-use crate::linalg::{dot, dot_fixed, inverse_fixed, norm};
+use crate::linalg::{dot, dot_fixed, inverse_into, norm};
 use crate::support::PointHull;
 use crate::support::SupportSet;
 use crate::tol;
@@ -849,9 +849,11 @@ impl<'b, const D: usize> Polytope<'b, D> {
         // that column and the facet opposite p_0 to their sum. One inverse for all the facets;
         // `append` checks each against its vertices, elimination takes over where it fails.
         let p0 = poly.pts[0];
-        let barycentric = inverse_fixed::<D>(std::array::from_fn(|k| {
-            std::array::from_fn(|j| poly.pts[k + 1][j] - p0[j])
-        }));
+        let mut rows: [[f64; D]; D] =
+            std::array::from_fn(|k| std::array::from_fn(|j| poly.pts[k + 1][j] - p0[j]));
+        let mut inv = [[0.0; D]; D];
+        let barycentric =
+            inverse_into(rows.as_flattened_mut(), inv.as_flattened_mut(), D).then_some(inv);
         // Facet k omits vertex k; across the ridge opposite vertex m lies facet m.
         for k in 0..=D as u32 {
             let mut vs = [0u32; D];

@@ -220,48 +220,67 @@ pub fn least_squares(a: &[f64], rows_n: usize, cols: usize, b: &[f64]) -> Vec<f6
     }
 }
 
-/// The inverse of a row-major `n x n` matrix by LU with partial pivoting, or `None` when it
-/// is singular or the inverse is not finite.
+/// The inverse of a row-major `n x n` matrix, or `None` when it is singular or the inverse is
+/// not finite ([`inverse_into`] on heap copies).
 pub fn inverse(a: &[f64], n: usize) -> Option<Vec<f64>> {
     if n == 0 || a.len() != n * n {
         return None;
     }
-    let inv = DMatrix::from_row_slice(n, n, a).lu().try_inverse()?;
-    let out: Vec<f64> = inv.transpose().iter().copied().collect();
-    out.iter().all(|x| x.is_finite()).then_some(out)
+    let mut work = a.to_vec();
+    let mut out = vec![0.0; n * n];
+    inverse_into(&mut work, &mut out, n).then_some(out)
 }
 
-/// The inverse of a `D x D` matrix (rows), by Gauss–Jordan elimination with partial pivoting
-/// on the stack; `None` when a pivot vanishes or the inverse is not finite. The expansion's
-/// starting simplex takes one per expansion, where [`inverse`]'s heap matrices cost more than
-/// the arithmetic.
-pub fn inverse_fixed<const D: usize>(mut a: [[f64; D]; D]) -> Option<[[f64; D]; D]> {
-    let mut inv = [[0.0; D]; D];
-    for (i, row) in inv.iter_mut().enumerate() {
-        row[i] = 1.0;
+/// Writes the inverse of the row-major `n x n` matrix `a` into `inv`, by Gauss–Jordan
+/// elimination with partial pivoting (`a` is overwritten); false when a pivot vanishes or the
+/// inverse is not finite. The caller owns the storage, so that the expansion's starting
+/// simplex, which takes one inverse per expansion, can keep both matrices on the stack.
+#[inline]
+pub fn inverse_into(a: &mut [f64], inv: &mut [f64], n: usize) -> bool {
+    if n == 0 || a.len() != n * n || inv.len() != n * n {
+        return false;
     }
-    for k in 0..D {
-        let pr = (k..D).max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))?;
-        if a[pr][k] == 0.0 {
-            return None;
+    inv.fill(0.0);
+    (0..n).for_each(|i| inv[i * n + i] = 1.0);
+    for k in 0..n {
+        let pr = (k..n)
+            .max_by(|&i, &j| a[i * n + k].abs().total_cmp(&a[j * n + k].abs()))
+            .unwrap_or(k);
+        if a[pr * n + k] == 0.0 {
+            return false;
         }
-        a.swap(k, pr);
-        inv.swap(k, pr);
-        let scale = 1.0 / a[k][k];
-        a[k].iter_mut().for_each(|x| *x *= scale);
-        inv[k].iter_mut().for_each(|x| *x *= scale);
-        let (pivot, pivot_inv) = (a[k], inv[k]);
-        for i in (0..D).filter(|&i| i != k) {
-            let f = a[i][k];
+        for m in [&mut *a, &mut *inv] {
+            if pr != k {
+                let (top, bottom) = m.split_at_mut(pr * n);
+                top[k * n..(k + 1) * n].swap_with_slice(&mut bottom[..n]);
+            }
+        }
+        // The pivot row, and the other rows of both matrices around it.
+        let (a_above, a_rest) = a.split_at_mut(k * n);
+        let (a_pivot, a_below) = a_rest.split_at_mut(n);
+        let (inv_above, inv_rest) = inv.split_at_mut(k * n);
+        let (inv_pivot, inv_below) = inv_rest.split_at_mut(n);
+        let scale = 1.0 / a_pivot[k];
+        a_pivot.iter_mut().for_each(|x| *x *= scale);
+        inv_pivot.iter_mut().for_each(|x| *x *= scale);
+        let rows = a_above
+            .chunks_exact_mut(n)
+            .chain(a_below.chunks_exact_mut(n));
+        let inv_rows = inv_above
+            .chunks_exact_mut(n)
+            .chain(inv_below.chunks_exact_mut(n));
+        for (row, inv_row) in rows.zip(inv_rows) {
+            let f = row[k];
             if f != 0.0 {
-                for j in 0..D {
-                    a[i][j] -= f * pivot[j];
-                    inv[i][j] -= f * pivot_inv[j];
-                }
+                row.iter_mut().zip(&*a_pivot).for_each(|(x, p)| *x -= f * p);
+                inv_row
+                    .iter_mut()
+                    .zip(&*inv_pivot)
+                    .for_each(|(x, p)| *x -= f * p);
             }
         }
     }
-    inv.iter().flatten().all(|x| x.is_finite()).then_some(inv)
+    inv.iter().all(|x| x.is_finite())
 }
 
 /// At most `dim` indices of rows of `data` (row-major `(len / dim, dim)`) that are linearly
@@ -388,14 +407,17 @@ mod tests {
     }
 
     #[test]
-    fn fixed_inverse_matches_the_lu_inverse() {
-        let a = [[0.0, 2.0, 1.0], [1.0, 1.0, 0.0], [3.0, 0.0, 1.0]];
-        let fixed = inverse_fixed(a).unwrap();
-        let lu = inverse(&a.concat(), 3).unwrap();
-        for (x, y) in fixed.iter().flatten().zip(&lu) {
+    fn inverse_matches_the_lu_inverse() {
+        let a = [0.0, 2.0, 1.0, 1.0, 1.0, 0.0, 3.0, 0.0, 1.0];
+        let ours = inverse(&a, 3).unwrap();
+        let lu = DMatrix::from_row_slice(3, 3, &a)
+            .lu()
+            .try_inverse()
+            .unwrap();
+        for (x, y) in ours.iter().zip(lu.transpose().iter()) {
             assert!((x - y).abs() < 1e-14, "{x} vs {y}");
         }
-        assert!(inverse_fixed([[1.0, 2.0], [2.0, 4.0]]).is_none());
+        assert!(!inverse_into(&mut [1.0, 2.0, 2.0, 4.0], &mut [0.0; 4], 2));
     }
 
     #[test]

@@ -515,6 +515,33 @@ proptest! {
             }
         }
     }
+
+    /// `value_only` (what the batch asks) changes nothing but the direction and support, which
+    /// come back empty: the same value, signed value, closure and bounds, bit for bit, for the
+    /// support-function metrics, with and without an offset, a task set or an ellipsoid.
+    #[test]
+    fn value_only_keeps_the_value(seed in any::<u64>(), shift in -0.1f64..0.1) {
+        use graspcore_core::metrics::{quality, Metric, Request};
+        let mut rng = Rng::new(seed);
+        let (m, e) = (rng.int(3, 5), rng.int(3, 6));
+        let (pts, d) = friction_grasp(&mut rng, m, e, false);
+        let ws = WrenchSystem::unisense_only(d, pts).unwrap();
+        let task: Vec<f64> = (0..2 * d).map(|_| shift * rng.gauss()).collect();
+        let shape: Vec<f64> = (0..d * d).map(|k| if k % (d + 1) == 0 { 1.0 + (k % 3) as f64 } else { 0.0 }).collect();
+        for metric in [Metric::L1, Metric::Linf, Metric::Hybrid, Metric::L2] {
+            let plain = Request::new(metric);
+            for req in [plain, plain.task(&task[..d]), plain.task(&task), plain.shape(&shape)] {
+                let full = quality(&ws, &req).unwrap();
+                let value = quality(&ws, &req.value_only()).unwrap();
+                prop_assert_eq!(
+                    (value.value, value.signed, value.closed, value.bounds),
+                    (full.value, full.signed, full.closed, full.bounds),
+                    "{:?}", metric
+                );
+                prop_assert!(value.direction.is_empty() && value.support.is_empty());
+            }
+        }
+    }
 }
 
 #[test]
@@ -578,35 +605,5 @@ proptest! {
         prop_assert!((plain.upper - probed.upper).abs() <= 1e-12 * (1.0 + plain.upper.abs()));
         prop_assert_eq!(plain.exact, probed.exact);
         prop_assert!((plain.signed - probed.signed).abs() <= 1e-12 * (1.0 + plain.signed.abs()));
-    }
-}
-
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(60))]
-    /// `value_only` (what the batch asks) changes nothing but the direction and support, which
-    /// come back empty: the same value, signed value, closure and bounds, bit for bit, for the
-    /// support-function metrics, with and without an offset, a task set or an ellipsoid.
-    #[test]
-    fn value_only_keeps_the_value(seed in any::<u64>(), shift in -0.1f64..0.1) {
-        use graspcore_core::metrics::{quality, Metric, Request};
-        let mut rng = Rng::new(seed);
-        let (m, e) = (rng.int(3, 5), rng.int(3, 6));
-        let (pts, d) = friction_grasp(&mut rng, m, e, false);
-        let ws = WrenchSystem::unisense_only(d, pts).unwrap();
-        let task: Vec<f64> = (0..2 * d).map(|_| shift * rng.gauss()).collect();
-        let shape: Vec<f64> = (0..d * d).map(|k| if k % (d + 1) == 0 { 1.0 + (k % 3) as f64 } else { 0.0 }).collect();
-        for metric in [Metric::L1, Metric::Linf, Metric::Hybrid, Metric::L2] {
-            let plain = Request::new(metric);
-            for req in [plain, plain.task(&task[..d]), plain.task(&task), plain.shape(&shape)] {
-                let full = quality(&ws, &req).unwrap();
-                let value = quality(&ws, &req.value_only()).unwrap();
-                prop_assert_eq!(
-                    (value.value, value.signed, value.closed, value.bounds),
-                    (full.value, full.signed, full.closed, full.bounds),
-                    "{:?}", metric
-                );
-                prop_assert!(value.direction.is_empty() && value.support.is_empty());
-            }
-        }
     }
 }
