@@ -249,8 +249,8 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
         }
         // Wolfe's last corral, d + 1 support points around the origin, saves the expansion
         // its own start (when it is a sound simplex).
-        if np.corral.len() == d + 1 {
-            start = Some(np.corral.concat());
+        if np.weights.len() == d + 1 {
+            start = Some(np.corral.clone());
         }
         probe = Some(np);
     }
@@ -281,7 +281,7 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
         Some(_) => None,
         None => {
             let np = probe.unwrap_or_else(|| nearest_point(set));
-            (np.corral.len() == d + 1).then(|| np.corral.concat())
+            (np.weights.len() == d + 1).then_some(np.corral)
         }
     };
     let coarse = (16.0 * eps).min(1e-3 * scale);
