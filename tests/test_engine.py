@@ -302,6 +302,19 @@ def test_pathological_inputs_terminate(rng):
     for s in (1e-150, 1e150):
         w = rng.normal(size=(12, 3)) * s
         assert gc.quality(gc.WrenchSystem(w), "l1").value == pytest.approx(hull_radius(w), rel=1e-9)
+    # Beyond 1e±154 the squares of the entries overflow or underflow: the scale itself came out
+    # inf or 0 there, and the grasp scored NaN or an open 0.
+    ws = sphere_grasp(rng, 4, 8)
+    for metric in ("l1", "linf", "hybrid", "l2"):
+        unit = gc.quality(ws, metric)
+        for s in (1e-305, 1e-200, 1e200, 1e300):
+            scaled = gc.WrenchSystem(ws.unisense * s, contact=ws.contact)
+            q = gc.quality(scaled, metric)
+            assert q.closed == unit.closed and q.value == pytest.approx(unit.value * s, rel=1e-12)
+            if metric == "l1":
+                assert gc.closure(scaled).closed == unit.closed
+                batch = gc.quality_batch(scaled.unisense[None], metric)[0]
+                assert batch == pytest.approx(unit.value * s, rel=1e-12)
     nearly = rng.normal(size=(50, 6))
     nearly[:, 5] *= 1e-13
     assert gc.quality(gc.WrenchSystem(nearly), "l1").value <= 1e-12 * np.abs(nearly).max()

@@ -227,13 +227,27 @@ pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
     }
     // The support-function metrics are positively homogeneous (r(λW) = λ r(W), 2.2): compute at
     // unit scale, so that neither 1e-300 nor 1e300 wrenches underflow or overflow when squared.
+    // The factor is the power of two at or below the scale: exact, and a product, not a
+    // quotient, per entry (unless its inverse overflows).
     let scale = ws.scale();
     let homogeneous = matches!(
         req.metric,
         Metric::L1 | Metric::Linf | Metric::Hybrid | Metric::L2
     );
+    let scale = if scale > 0.0 {
+        tol::power_of_two_below(scale)
+    } else {
+        scale
+    };
     if homogeneous && scale > 0.0 && scale != 1.0 {
-        let unit = |v: &[f64]| v.iter().map(|x| x / scale).collect::<Vec<f64>>();
+        let inverse = 1.0 / scale;
+        let unit = |v: &[f64]| -> Vec<f64> {
+            if inverse.is_finite() {
+                v.iter().map(|x| x * inverse).collect()
+            } else {
+                v.iter().map(|x| x / scale).collect()
+            }
+        };
         let scaled = WrenchSystem::new(d, unit(ws.bisense()), unit(ws.unisense()))?;
         let task = req.task.map(unit);
         let inner = Request {

@@ -23,20 +23,79 @@ pub const DISTANCE: f64 = 1e-12;
 pub const LP: f64 = 1e-11;
 
 /// The scale of a set of row vectors: their largest Euclidean norm (0 for an empty set).
+///
+/// The squares of entries beyond about 1e±154 overflow or underflow: such sets are measured
+/// after dividing by their largest entry (the result is then rounded twice, not once).
 pub fn scale(rows: &[f64], dim: usize) -> f64 {
     if dim == 0 {
         return 0.0;
     }
     // The root of the largest square: the same number as the largest root (the square root is
     // correctly rounded and monotone), with one root instead of one a row.
-    rows.chunks_exact(dim)
-        .map(|r| r.iter().map(|x| x * x).sum::<f64>())
-        .fold(0.0, f64::max)
-        .sqrt()
+    let largest_square = |unit: f64| {
+        rows.chunks_exact(dim)
+            .map(|r| r.iter().map(|x| (x / unit) * (x / unit)).sum::<f64>())
+            .fold(0.0, f64::max)
+    };
+    let square = largest_square(1.0);
+    if square.is_finite() && square >= 1e-290 {
+        return square.sqrt();
+    }
+    let largest = rows.iter().fold(0.0, |m: f64, x| m.max(x.abs()));
+    if largest == 0.0 || !largest.is_finite() {
+        return largest;
+    }
+    largest_square(largest).sqrt() * largest
+}
+
+/// The power of two at or below a positive finite `x`: a factor that scales without rounding.
+pub fn power_of_two_below(x: f64) -> f64 {
+    let bits = x.to_bits();
+    if bits >> 52 == 0 {
+        // Subnormal: the highest bit of the significand.
+        f64::from_bits(1 << (63 - bits.leading_zeros()))
+    } else {
+        f64::from_bits(bits & 0xfff0_0000_0000_0000)
+    }
 }
 
 /// Whether every entry is finite. It reads them all, without an early exit, so that the test
 /// vectorises: every scored grasp's wrenches pass it, and a NaN is the rare case.
 pub fn all_finite(xs: &[f64]) -> bool {
     xs.iter().fold(true, |ok, x| ok & x.is_finite())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The largest norm at any magnitude: the squares of 1e±200 overflow and underflow.
+    #[test]
+    fn scale_at_extreme_magnitudes() {
+        let rows = [3.0, 4.0, 0.0, 1.0, 1.0, 1.0];
+        assert_eq!(scale(&rows, 3), 5.0);
+        for s in [1e-310, 1e-200, 1e-100, 1e100, 1e200, 1e300] {
+            let big: Vec<f64> = rows.iter().map(|x| x * s).collect();
+            let r = scale(&big, 3) / s;
+            assert!((r - 5.0).abs() <= 1e-12 * 5.0, "{s}: {r}");
+        }
+        assert_eq!(scale(&[0.0; 6], 3), 0.0);
+        assert_eq!(scale(&[], 3), 0.0);
+    }
+
+    #[test]
+    fn powers_of_two_below() {
+        for x in [1.0, 1.5, 3.0, 1e-300, 1e300, 5e-324, 3e-310, f64::MAX] {
+            let p = power_of_two_below(x);
+            assert!(p <= x && x < 2.0 * p, "{x}: {p}");
+            let bits = p.to_bits();
+            let significand = bits & ((1 << 52) - 1);
+            let power = if bits >> 52 == 0 {
+                significand.count_ones() == 1
+            } else {
+                significand == 0
+            };
+            assert!(power, "{x}: {p} is not a power of two");
+        }
+    }
 }
