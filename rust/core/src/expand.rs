@@ -45,7 +45,6 @@
 
 use std::any::Any;
 use std::cell::RefCell;
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 use crate::distance::{nearest_point, NearestPoint};
@@ -604,30 +603,35 @@ fn push_orthonormal(basis: &mut Vec<f64>, mut v: Vec<f64>, d: usize) {
     }
 }
 
-/// A facet in the priority queue: smallest offset first, ties by id (deterministic).
-#[derive(Debug, Clone, Copy)]
-struct Entry {
-    offset: f64,
-    id: u32,
-}
+/// A facet in the priority queue: smallest offset first, ties by id (deterministic). The key
+/// packs both into one integer whose order is `(f64::total_cmp(offset), id)` reversed, so that
+/// the max-heap's sifts compare integers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+struct Entry(u128);
 
-impl PartialEq for Entry {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
+impl Entry {
+    fn new(offset: f64, id: u32) -> Self {
+        // The total order of f64 as unsigned bits: negative values reversed below the positive.
+        let bits = offset.to_bits();
+        let ordered = if bits >> 63 == 1 {
+            !bits
+        } else {
+            bits | 1 << 63
+        };
+        Entry(!((u128::from(ordered) << 32) | u128::from(id)))
     }
-}
-impl Eq for Entry {}
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
+
+    fn offset(self) -> f64 {
+        let ordered = (!self.0 >> 32) as u64;
+        f64::from_bits(if ordered >> 63 == 1 {
+            ordered & !(1 << 63)
+        } else {
+            !ordered
+        })
     }
-}
-impl Ord for Entry {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .offset
-            .total_cmp(&self.offset)
-            .then_with(|| other.id.cmp(&self.id))
+
+    fn id(self) -> u32 {
+        !self.0 as u32
     }
 }
 
@@ -896,10 +900,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
     }
 
     fn push(&mut self, f: u32) {
-        self.heap.push(Entry {
-            offset: self.key(f),
-            id: f,
-        });
+        self.heap.push(Entry::new(self.key(f), f));
     }
 
     /// The facet's queue key: the largest r with `r·B` beneath it.
@@ -919,8 +920,8 @@ impl<'b, const D: usize> Polytope<'b, D> {
     /// The alive facet of smallest offset, removed from the queue.
     fn pop(&mut self) -> Option<(f64, u32)> {
         while let Some(e) = self.heap.pop() {
-            if self.facets[e.id as usize].alive {
-                return Some((e.offset, e.id));
+            if self.facets[e.id() as usize].alive {
+                return Some((e.offset(), e.id()));
             }
         }
         None
@@ -1380,6 +1381,35 @@ mod tests {
         ] {
             if let Some(k) = position(&ids, x) {
                 assert_eq!(ids[k], x);
+            }
+        }
+    }
+
+    /// The packed queue key orders as the offsets' `total_cmp`, then the ids, reversed (the
+    /// max-heap pops the smallest), and gives both back.
+    #[test]
+    fn queue_entries_order_by_offset_then_id() {
+        let offsets = [
+            f64::NEG_INFINITY,
+            -3.5,
+            -1e-300,
+            -0.0,
+            0.0,
+            5e-324,
+            1e-12,
+            0.25,
+            2.0,
+            1e300,
+            f64::INFINITY,
+        ];
+        for (a, &x) in offsets.iter().enumerate() {
+            for (b, &y) in offsets.iter().enumerate() {
+                for (i, j) in [(0, 0), (1, 7), (7, 1), (NONE - 1, 3)] {
+                    let (e, f) = (Entry::new(x, i), Entry::new(y, j));
+                    let expected = (a, i).cmp(&(b, j)).reverse();
+                    assert_eq!(e.cmp(&f), expected, "({x}, {i}) vs ({y}, {j})");
+                    assert_eq!((e.offset().to_bits(), e.id()), (x.to_bits(), i));
+                }
             }
         }
     }

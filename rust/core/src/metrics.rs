@@ -464,15 +464,22 @@ struct Engine<'a> {
 fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) -> Result<Quality> {
     let (metric, groups) = (engine.metric, engine.groups);
     let d = ws.dim();
-    let (pts, origin) = ws.hull_points();
     let singletons: Vec<usize>;
+    let points;
     let hybrid;
     let hull;
     let zonotope;
     let smooth;
     let set: &dyn SupportSet = match metric {
         Metric::L1 => {
-            hull = PointHull::new(&pts, d);
+            // With no bisense wrenches the hull's points are the unisense rows themselves.
+            hull = match ws.n_bisense() {
+                0 => PointHull::with_scale(ws.unisense(), d, ws.scale()),
+                _ => {
+                    points = ws.hull_points().0;
+                    PointHull::with_scale(&points, d, ws.scale())
+                }
+            };
             &hull
         }
         Metric::Linf => {
@@ -531,6 +538,7 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     let support = match metric {
         _ if engine.value_only => Vec::new(),
         Metric::L1 => {
+            let (pts, origin) = ws.hull_points();
             let h = direction_support(&pts, d, &direction, shift.as_deref());
             dedup_sorted(
                 rows(&pts, d)

@@ -31,11 +31,12 @@ pub struct PointHull<'a> {
 
 impl<'a> PointHull<'a> {
     pub fn new(points: &'a [f64], dim: usize) -> Self {
-        Self {
-            points,
-            dim,
-            scale: crate::tol::scale(points, dim),
-        }
+        Self::with_scale(points, dim, crate::tol::scale(points, dim))
+    }
+    /// With the scale known: the largest norm of the points, as [`crate::tol::scale`] has it
+    /// (a wrench system's [`crate::WrenchSystem::scale`] for its hull points).
+    pub fn with_scale(points: &'a [f64], dim: usize, scale: f64) -> Self {
+        Self { points, dim, scale }
     }
     /// Index of a point attaining `h(u)`.
     pub fn argmax(&self, u: &[f64]) -> (usize, f64) {

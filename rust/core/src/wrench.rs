@@ -11,6 +11,8 @@ pub struct WrenchSystem {
     dim: usize,
     bisense: Vec<f64>,
     unisense: Vec<f64>,
+    /// [`Self::scale`], computed once.
+    scale: f64,
 }
 
 impl WrenchSystem {
@@ -37,10 +39,12 @@ impl WrenchSystem {
         if !tol::all_finite(&unisense) {
             return Err(invalid("unisense", "contains NaN or inf"));
         }
+        let scale = tol::scale(&bisense, dim).max(tol::scale(&unisense, dim));
         Ok(Self {
             dim,
             bisense,
             unisense,
+            scale,
         })
     }
 
@@ -105,7 +109,7 @@ impl WrenchSystem {
 
     /// The largest wrench norm: the scale that every tolerance is relative to.
     pub fn scale(&self) -> f64 {
-        tol::scale(&self.bisense, self.dim).max(tol::scale(&self.unisense, self.dim))
+        self.scale
     }
 
     /// The points whose convex hull is G_{χcon}: `+b_i`, `-b_i` for every bisense wrench, then
