@@ -239,7 +239,7 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
         // Wolfe's point x is only a candidate (it stops within ~1e-6 of the scale); the
         // certificate is the hyperplane: every point of G beyond x·u > 0 by more than eps,
         // u = x/|x|, i.e. h(-u) < -eps, the same test the expansion applies to its normals.
-        let np = nearest_point(set);
+        let mut np = nearest_point(set);
         if np.distance > tol::RADIUS * scale {
             let u: Vec<f64> = np.point.iter().map(|x| -x / np.distance).collect();
             if set.support_value(&u) < -eps {
@@ -247,9 +247,9 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
             }
         }
         // Wolfe's last corral, d + 1 support points around the origin, saves the expansion
-        // its own start (when it is a sound simplex).
+        // its own start (when it is a sound simplex); the retries need the probe only without.
         if np.weights.len() == d + 1 {
-            start = Some(np.corral.clone());
+            start = Some(std::mem::take(&mut np.corral));
         }
         probe = Some(np);
     }
@@ -857,7 +857,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
             std::array::from_fn(|k| std::array::from_fn(|j| poly.pts[k + 1][j] - p0[j]));
         let mut inv = [[0.0; D]; D];
         let barycentric =
-            inverse_into(rows.as_flattened_mut(), inv.as_flattened_mut(), D).then_some(inv);
+            inverse_into::<D>(rows.as_flattened_mut(), inv.as_flattened_mut(), D).then_some(inv);
         // Facet k omits vertex k; across the ridge opposite vertex m lies facet m.
         for k in 0..=D as u32 {
             let mut vs = [0u32; D];

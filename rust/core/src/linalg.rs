@@ -228,15 +228,17 @@ pub fn inverse(a: &[f64], n: usize) -> Option<Vec<f64>> {
     }
     let mut work = a.to_vec();
     let mut out = vec![0.0; n * n];
-    inverse_into(&mut work, &mut out, n).then_some(out)
+    inverse_into::<0>(&mut work, &mut out, n).then_some(out)
 }
 
 /// Writes the inverse of the row-major `n x n` matrix `a` into `inv`, by Gauss–Jordan
 /// elimination with partial pivoting (`a` is overwritten); false when a pivot vanishes or the
 /// inverse is not finite. The caller owns the storage, so that the expansion's starting
 /// simplex, which takes one inverse per expansion, can keep both matrices on the stack.
+/// `N` is `n` known at compile time, so that the short loops unroll (`0`: not known).
 #[inline]
-pub fn inverse_into(a: &mut [f64], inv: &mut [f64], n: usize) -> bool {
+pub fn inverse_into<const N: usize>(a: &mut [f64], inv: &mut [f64], n: usize) -> bool {
+    let n = if N == 0 { n } else { N };
     if n == 0 || a.len() != n * n || inv.len() != n * n {
         return false;
     }
@@ -417,7 +419,11 @@ mod tests {
         for (x, y) in ours.iter().zip(lu.transpose().iter()) {
             assert!((x - y).abs() < 1e-14, "{x} vs {y}");
         }
-        assert!(!inverse_into(&mut [1.0, 2.0, 2.0, 4.0], &mut [0.0; 4], 2));
+        assert!(!inverse_into::<0>(
+            &mut [1.0, 2.0, 2.0, 4.0],
+            &mut [0.0; 4],
+            2
+        ));
     }
 
     #[test]
