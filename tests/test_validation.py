@@ -82,3 +82,19 @@ def test_batch_rejects():
         gc.quality_batch(np.zeros((2, 4, 3)), bisense=np.zeros((1, 1, 3)))
     with pytest.raises(ValueError, match="wrenches"):
         gc.quality_batch(np.full((1, 4, 3), np.nan))
+    # A grasp's own errors are reported under the batch's argument, not the single call's.
+    with pytest.raises(ValueError, match="^wrenches: wrench dimension must be at least 1"):
+        gc.quality_batch(np.zeros((2, 4, 0)))
+    with pytest.raises(ValueError, match="^wrenches: wrench dimension 13 is above"):
+        gc.quality_batch(np.ones((2, 20, 13)))
+    systems = [gc.WrenchSystem(np.ones((20, 13)))]
+    with pytest.raises(ValueError, match="^wrenches: wrench dimension 13 is above"):
+        gc.quality_batch(systems, "linf")
+
+
+def test_expansion_dimension_limit_names_the_argument():
+    ws = gc.WrenchSystem(np.random.default_rng(0).normal(size=(30, 13)))
+    for metric in ("l1", "linf", "hybrid", "l2"):
+        with pytest.raises(ValueError, match='^ws: wrench dimension 13 .*method="brute"'):
+            gc.quality(ws, metric)
+    assert gc.quality(ws, "sigma_min").value > 0  # not an expansion metric

@@ -89,9 +89,10 @@ def quality(
     """The quality of the grasp ``ws`` under ``metric`` (see the module table).
 
     ``method``: ``"auto"`` (the fastest exact engine), ``"expand"`` (the support-function
-    expansion) or ``"brute"`` (the paper's enumeration, the reference; ``l1``/``linf``, small
-    inputs only). ``groups``: for ``"hybrid"``, the group of every wrench (bisense first);
-    default ``ws.contact``, the per-finger limit. ``offset``: a wrench ``w`` the grasp must
+    expansion, for wrench dimensions up to 12: a ``ValueError`` above) or ``"brute"`` (the
+    paper's enumeration, the reference; ``l1``/``linf``, small inputs only). ``groups``: for
+    ``"hybrid"``, the group of every wrench (bisense first); default ``ws.contact``, the
+    per-finger limit. ``offset``: a wrench ``w`` the grasp must
     also hold (for example gravity): the radius of the largest ball centred at ``-w`` inside G.
     ``task``: ``(t, d)`` task wrenches: the largest ``r`` with ``conv(task) ⊕ r·Ball ⊆ G``, for
     every support-function metric: r is the smallest of the offset radii of the task wrenches

@@ -72,8 +72,20 @@ pub fn quality_dense(
     }
     let req = req.value_only();
     map_indexed(batch.count, workers, |i| {
-        Ok(quality(&batch.system(i)?, &req)?.value)
+        let ws = batch.system(i).map_err(in_batch_terms)?;
+        Ok(quality(&ws, &req).map_err(in_batch_terms)?.value)
     })
+}
+
+/// A grasp's error in the batch's own terms: its wrench systems are the `wrenches` argument.
+fn in_batch_terms(e: Error) -> Error {
+    match e {
+        Error::InvalidInput {
+            name: "ws" | "unisense",
+            reason,
+        } => invalid("wrenches", reason),
+        e => e,
+    }
 }
 
 /// Quality values of a list of (possibly ragged) wrench systems, each with its own groups
@@ -95,6 +107,6 @@ pub fn quality_many(
             Some(g) => req.groups(&g[i]),
             None => req,
         };
-        Ok(quality(&systems[i], &r)?.value)
+        Ok(quality(&systems[i], &r).map_err(in_batch_terms)?.value)
     })
 }

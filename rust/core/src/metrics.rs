@@ -464,6 +464,16 @@ struct Engine<'a> {
 fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) -> Result<Quality> {
     let (metric, groups) = (engine.metric, engine.groups);
     let d = ws.dim();
+    if d > expand::MAX_DIM {
+        return Err(invalid(
+            "ws",
+            format!(
+                "wrench dimension {d} is above the expansion's limit of {}; \
+                 method=\"brute\" has none",
+                expand::MAX_DIM
+            ),
+        ));
+    }
     let singletons: Vec<usize>;
     let points;
     let hybrid;
