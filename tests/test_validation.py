@@ -80,8 +80,14 @@ def test_batch_rejects():
         gc.quality_batch(np.zeros((1, 4, 3)), workers=0)
     with pytest.raises(ValueError, match="bisense"):
         gc.quality_batch(np.zeros((2, 4, 3)), bisense=np.zeros((1, 1, 3)))
-    with pytest.raises(ValueError, match="wrenches"):
+    with pytest.raises(ValueError, match="^wrenches: contains NaN"):
         gc.quality_batch(np.full((1, 4, 3), np.nan))
+    late = np.ones((50, 4, 3))
+    late[37, 2, 1] = np.inf
+    with pytest.raises(ValueError, match="^wrenches: contains NaN or inf"):
+        gc.quality_batch(late, workers=2)
+    with pytest.raises(ValueError, match="^bisense: contains NaN or inf"):
+        gc.quality_batch(np.ones((2, 4, 3)), bisense=np.full((2, 1, 3), np.nan))
     # A grasp's own errors are reported under the batch's argument, not the single call's.
     with pytest.raises(ValueError, match="^wrenches: wrench dimension must be at least 1"):
         gc.quality_batch(np.zeros((2, 4, 0)))

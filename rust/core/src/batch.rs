@@ -63,13 +63,9 @@ pub fn quality_dense(
     if batch.bisense.len() != expect_b {
         return Err(invalid("bisense", "length does not match (B, k, d)"));
     }
-    // Checked here, in place: a numpy-side isfinite would allocate a byte per input element.
-    if !crate::tol::all_finite(batch.unisense) {
-        return Err(invalid("wrenches", "contains NaN or inf"));
-    }
-    if !crate::tol::all_finite(batch.bisense) {
-        return Err(invalid("bisense", "contains NaN or inf"));
-    }
+    // Each grasp's system checks its own entries (a NaN fails as `wrenches` or `bisense`), in
+    // the workers: a first pass over the whole input would be serial (20 ms for 10⁵ 4 × 8
+    // grasps), and a numpy-side isfinite would allocate a byte per input element.
     let req = req.value_only();
     map_indexed(batch.count, workers, |i| {
         let ws = batch.system(i).map_err(in_batch_terms)?;
