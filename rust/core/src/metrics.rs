@@ -226,9 +226,9 @@ pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
         return quality_in_shape(ws, req, a);
     }
     // The support-function metrics are positively homogeneous (r(λW) = λ r(W), 2.2): compute at
-    // unit scale, so that neither 1e-300 nor 1e300 wrenches underflow or overflow when squared.
-    // The factor is the power of two at or below the scale: exact, and a product, not a
-    // quotient, per entry (unless its inverse overflows).
+    // unit scale (the largest wrench's norm in [1, 2)), so that neither 1e-300 nor 1e300
+    // wrenches underflow or overflow when squared. The factor is the power of two at or below
+    // the scale: exact, and a product, not a quotient, per entry (unless its inverse overflows).
     let scale = ws.scale();
     let homogeneous = matches!(
         req.metric,
