@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ast
+import multiprocessing
 import pathlib
 
 import numpy as np
@@ -12,6 +13,40 @@ import graspcore as gc
 from graspcore import _native
 from graspcore.cli import main
 from oracles import sphere_grasp
+
+
+def _parallel_scores(arr, ws):
+    """What a forked child computes in parallel: batches on every kind of pool, an enumeration."""
+    return [
+        gc.quality_batch(arr).tolist(),
+        gc.quality_batch(arr, workers=2).tolist(),
+        gc.quality(ws, "l1", method="brute").value,
+    ]
+
+
+def _score_in_child(queue, arr, ws):
+    queue.put(_parallel_scores(arr, ws))
+
+
+@pytest.mark.skipif(
+    "fork" not in multiprocessing.get_all_start_methods(), reason="needs the fork start method"
+)
+def test_parallel_work_in_a_forked_child_does_not_hang(rng):
+    # A child forked after the parent's pools started inherits no threads (multiprocessing's
+    # default on Linux before Python 3.14): rayon's global pool waited forever there.
+    arr = rng.normal(size=(200, 9, 3))
+    ws = sphere_grasp(rng, 3, 3)
+    parent = _parallel_scores(arr, ws)
+    ctx = multiprocessing.get_context("fork")
+    queue = ctx.Queue()
+    child = ctx.Process(target=_score_in_child, args=(queue, arr, ws))
+    child.start()
+    child.join(60)
+    if child.is_alive():
+        child.kill()
+        pytest.fail("parallel scoring hung in a forked child")
+    assert child.exitcode == 0
+    assert queue.get(timeout=5) == parent
 
 
 def test_batch_equals_single_and_ignores_workers(rng):

@@ -219,8 +219,9 @@ def quality_batch(
     ``"hybrid"``: default one group per wrench), or a sequence of :class:`WrenchSystem`
     (ragged sizes allowed; ``"hybrid"`` groups by each system's ``contact``). Returns
     ``(B,)`` float64 values, 0.0 for non-closure. ``workers=None`` uses all cores; results do
-    not depend on it; the thread pool of an explicit count is built once and kept (the four
-    latest counts), so small batches in a loop do not pay for starting threads.
+    not depend on it; the thread pool of a count is built once per process and kept (the
+    four latest counts), so small batches in a loop do not pay for starting threads, and a
+    process forked from one that scored (``multiprocessing``) builds its own.
     ``progress=True`` shows a tqdm bar (scored in chunks). ``offset``: one wrench every grasp
     must also hold (gravity, a constant load), as in :func:`quality`; the values are then the
     offset radii (0.0 when the offset is not held). Memory: the input is read in place;

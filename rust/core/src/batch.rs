@@ -3,10 +3,7 @@
 //! system per worker. Results do not depend on the number of workers: every grasp is scored
 //! independently, by the same deterministic code.
 
-use std::sync::{Arc, Mutex};
-
 use rayon::prelude::*;
-use rayon::{ThreadPool, ThreadPoolBuilder};
 
 use crate::error::{invalid, Error, Result};
 use crate::metrics::{quality, Request};
@@ -33,7 +30,7 @@ impl DenseBatch<'_> {
 }
 
 /// `f(0..count)` collected in order: on the calling thread for `workers == Some(1)`, on a pool
-/// of `workers` threads otherwise (`None`: rayon's global pool, one thread per core).
+/// of `workers` threads otherwise (`None`: one thread per core), kept by [`crate::parallel`].
 pub fn map_indexed<T, F>(count: usize, workers: Option<usize>, f: F) -> Result<Vec<T>>
 where
     T: Send,
@@ -42,36 +39,8 @@ where
     match workers {
         Some(0) => Err(invalid("workers", "must be at least 1")),
         Some(1) => (0..count).map(f).collect(),
-        Some(w) => pool(w)?.install(|| (0..count).into_par_iter().map(f).collect()),
-        None => (0..count).into_par_iter().map(f).collect(),
+        _ => crate::parallel::run(workers, || (0..count).into_par_iter().map(f).collect())?,
     }
-}
-
-/// How many pools of distinct sizes [`pool`] keeps (the oldest goes first).
-const KEPT_POOLS: usize = 4;
-
-/// A pool of `workers` threads, built once per size and kept: building one spawns its threads,
-/// ~110 µs for two here, which a caller scoring small batches in a loop would pay at every call.
-fn pool(workers: usize) -> Result<Arc<ThreadPool>> {
-    static POOLS: Mutex<Vec<(usize, Arc<ThreadPool>)>> = Mutex::new(Vec::new());
-    // A panic cannot leave the list half-written (it is only pushed to and removed from).
-    let mut pools = POOLS
-        .lock()
-        .unwrap_or_else(|poisoned| poisoned.into_inner());
-    if let Some((_, p)) = pools.iter().find(|(w, _)| *w == workers) {
-        return Ok(Arc::clone(p));
-    }
-    let p = Arc::new(
-        ThreadPoolBuilder::new()
-            .num_threads(workers)
-            .build()
-            .map_err(|e| Error::Numerical(e.to_string()))?,
-    );
-    if pools.len() == KEPT_POOLS {
-        pools.remove(0); // its threads end once no batch uses it
-    }
-    pools.push((workers, Arc::clone(&p)));
-    Ok(p)
 }
 
 /// Quality values of every grasp of a dense batch (0 for non-closure). `req.groups`, when
@@ -136,19 +105,6 @@ pub fn quality_many(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn pools_are_kept_per_size_and_the_oldest_goes() {
-        // A size no other test uses; tests running beside this one add at most two other sizes,
-        // too few to evict it between its two lookups.
-        let first = pool(17).unwrap();
-        assert_eq!(first.current_num_threads(), 17);
-        assert!(Arc::ptr_eq(&first, &pool(17).unwrap()));
-        for w in 18..18 + KEPT_POOLS {
-            assert_eq!(pool(w).unwrap().current_num_threads(), w);
-        }
-        assert!(!Arc::ptr_eq(&first, &pool(17).unwrap()));
-    }
 
     #[test]
     fn every_worker_count_gives_the_serial_result() {

@@ -95,14 +95,15 @@ fn check_work(subsets: f64, per_subset: usize, what: &str) -> Result<()> {
 }
 
 /// Calls `visit` with every k-subset of `0..n` (increasing indices), in parallel over the first
-/// two indices. Returns the minimum of `visit`'s keyed results.
-fn min_over_subsets<T, F>(n: usize, k: usize, visit: F) -> Option<(f64, T)>
+/// two indices. Returns the minimum of `visit`'s keyed results; an error only when no worker
+/// thread can be started.
+fn min_over_subsets<T, F>(n: usize, k: usize, visit: F) -> Result<Option<(f64, T)>>
 where
     T: Send,
-    F: Fn(&[usize]) -> Option<(f64, T)> + Sync,
+    F: Fn(&[usize]) -> Option<(f64, T)> + Sync + Send,
 {
     if k == 0 || k > n {
-        return None;
+        return Ok(None);
     }
     let better = |a: Option<(f64, T)>, b: Option<(f64, T)>| match (a, b) {
         (None, x) | (x, None) => x,
@@ -117,21 +118,23 @@ where
             .collect()
     };
     // Keep the reduction order fixed so that ties resolve the same whatever the worker count.
-    let results: Vec<Option<(f64, T)>> = prefixes
-        .par_iter()
-        .map(|prefix| {
-            let mut best = None;
-            let mut idx = prefix.clone();
-            let rest = k - prefix.len();
-            extend(&mut idx, rest, n, &mut |s| {
-                if let Some(r) = visit(s) {
-                    best = better(best.take(), Some(r));
-                }
-            });
-            best
-        })
-        .collect();
-    results.into_iter().fold(None, better)
+    let results: Vec<Option<(f64, T)>> = crate::parallel::run(None, || {
+        prefixes
+            .par_iter()
+            .map(|prefix| {
+                let mut best = None;
+                let mut idx = prefix.clone();
+                let rest = k - prefix.len();
+                extend(&mut idx, rest, n, &mut |s| {
+                    if let Some(r) = visit(s) {
+                        best = better(best.take(), Some(r));
+                    }
+                });
+                best
+            })
+            .collect()
+    })?;
+    Ok(results.into_iter().fold(None, better))
 }
 
 /// Advances the sorted index set `idx` (a k-subset of `0..n`) to the next one in
@@ -211,7 +214,7 @@ pub fn min_offset_facet_for(
         };
         let margin = target.margin(offset, &normal);
         Some((margin, (offset, normal)))
-    });
+    })?;
     Ok(best.map(|(margin, (offset, normal))| Facet {
         normal,
         offset,
@@ -282,7 +285,7 @@ pub fn min_zonotope_support_for(
         let normal = orthogonal_normal(&vs, dim, scale)?;
         let neg: Vec<f64> = normal.iter().map(|x| -x).collect();
         Some(better(facet(normal), facet(neg)))
-    });
+    })?;
     Ok(best.map(|(_, f)| f))
 }
 

@@ -23,6 +23,7 @@ pub mod lp;
 pub mod metrics;
 pub mod null;
 pub mod object;
+pub mod parallel;
 pub mod planar;
 pub mod qst;
 pub mod ray;

@@ -218,10 +218,11 @@ pub fn kmy(points: &[f64], dim: usize, m: usize) -> Result<Vec<usize>> {
         }
         rays
     };
-    let hits: Vec<Vec<usize>> = rays
-        .par_iter()
-        .map(|b| hit(&p, dim, b))
-        .collect::<Result<_>>()?;
+    let hits: Vec<Vec<usize>> = crate::parallel::run(None, || {
+        rays.par_iter()
+            .map(|b| hit(&p, dim, b))
+            .collect::<Result<_>>()
+    })??;
     let mut idx: Vec<usize> = hits.into_iter().flatten().collect();
     idx.sort_unstable();
     idx.dedup();
@@ -287,10 +288,12 @@ fn exhaustive_among(p: &[f64], dim: usize, pool: &[usize], m: usize) -> Result<V
             break;
         }
     }
-    let radii: Vec<f64> = subsets
-        .par_iter()
-        .map(|s| radius_and_normal(p, dim, s).map(|(r, _)| r))
-        .collect::<Result<_>>()?;
+    let radii: Vec<f64> = crate::parallel::run(None, || {
+        subsets
+            .par_iter()
+            .map(|s| radius_and_normal(p, dim, s).map(|(r, _)| r))
+            .collect::<Result<_>>()
+    })??;
     // The first subset of largest radius (lexicographic order), whatever the thread count.
     let best = (0..subsets.len())
         .max_by(|&a, &b| radii[a].total_cmp(&radii[b]).then_with(|| b.cmp(&a)))

@@ -1,0 +1,138 @@
+//! The thread pools of the parallel work: batch scoring ([`crate::batch`]), the reference
+//! enumerations of 7.1 ([`crate::brute`]) and the selection methods ([`crate::selection`]).
+//!
+//! rayon's global pool is not used, because it does not survive `fork`. Python's
+//! `multiprocessing` forks by default on Linux. A child forked after the pool's threads started
+//! inherits the pool without its threads, and its first parallel call waits forever.
+//!
+//! The pools here belong to the process that built them, one per size. A forked child sees
+//! another process id and builds its own. It leaks the parent's pools: dropping them would signal
+//! threads that do not exist there.
+
+use std::sync::{Arc, Mutex, TryLockError};
+
+use rayon::{ThreadPool, ThreadPoolBuilder};
+
+use crate::error::{invalid, Error, Result};
+
+/// How many pools of distinct sizes are kept (the oldest goes first).
+pub(crate) const KEPT_POOLS: usize = 4;
+
+/// The pools of the process `pid`, by size (0: rayon's default, one thread per core or
+/// `RAYON_NUM_THREADS`).
+struct Kept {
+    pid: u32,
+    pools: Vec<(usize, Arc<ThreadPool>)>,
+}
+
+static KEPT: Mutex<Kept> = Mutex::new(Kept {
+    pid: 0,
+    pools: Vec::new(),
+});
+
+/// Runs `f` on a pool of `workers` threads (`None`: one per core), which the parallel iterators
+/// inside `f` then use. On a thread of such a pool already (nested parallel work), `None` runs
+/// `f` where it is, on that pool.
+pub fn run<R: Send>(workers: Option<usize>, f: impl FnOnce() -> R + Send) -> Result<R> {
+    let size = match workers {
+        Some(0) => return Err(invalid("workers", "must be at least 1")),
+        Some(w) => w,
+        None if rayon::current_thread_index().is_some() => return Ok(f()),
+        None => 0,
+    };
+    Ok(pool(size)?.install(f))
+}
+
+/// The kept pool of `size` threads (0: rayon's default), built on first use in this process.
+pub(crate) fn pool(size: usize) -> Result<Arc<ThreadPool>> {
+    let pid = std::process::id();
+    if let Some(p) = with_kept(pid, |kept| find(kept, size)).flatten() {
+        return Ok(p);
+    }
+    // Built outside the lock: starting threads takes ~50 µs each.
+    let built = Arc::new(
+        ThreadPoolBuilder::new()
+            .num_threads(size)
+            .build()
+            .map_err(|e| Error::Numerical(format!("cannot start worker threads: {e}")))?,
+    );
+    let kept = with_kept(pid, |kept| {
+        if let Some(p) = find(kept, size) {
+            return (p, None); // another thread built one meanwhile
+        }
+        let oldest = (kept.pools.len() == KEPT_POOLS).then(|| kept.pools.remove(0));
+        kept.pools.push((size, Arc::clone(&built)));
+        (Arc::clone(&built), oldest)
+    });
+    // The evicted pool is dropped here, outside the lock; its threads end once no caller
+    // holds it.
+    Ok(kept.map_or(built, |(p, _oldest)| p))
+}
+
+fn find(kept: &Kept, size: usize) -> Option<Arc<ThreadPool>> {
+    kept.pools
+        .iter()
+        .find(|(s, _)| *s == size)
+        .map(|(_, p)| Arc::clone(p))
+}
+
+/// How many times [`with_kept`] tries the lock, yielding in between, before it goes without.
+const LOCK_TRIES: usize = 1000;
+
+/// `f` on this process's kept pools; `None` (the caller goes without the cache) when the lock
+/// stays taken. It is held only for a lookup or a push, so another thread releases it within
+/// a few tries; but a child forked while another thread held it inherits it locked for good,
+/// and must not wait for it.
+fn with_kept<T>(pid: u32, f: impl FnOnce(&mut Kept) -> T) -> Option<T> {
+    let mut tries = 0;
+    let mut kept = loop {
+        match KEPT.try_lock() {
+            Ok(guard) => break guard,
+            // The list is only pushed to and removed from: a panic cannot leave it half-written.
+            Err(TryLockError::Poisoned(poisoned)) => break poisoned.into_inner(),
+            Err(TryLockError::WouldBlock) if tries < LOCK_TRIES => {
+                tries += 1;
+                std::thread::yield_now();
+            }
+            Err(TryLockError::WouldBlock) => return None,
+        }
+    };
+    if kept.pid != pid {
+        // The first call, or a forked child: the parent's pools have no threads here.
+        std::mem::forget(std::mem::take(&mut kept.pools));
+        kept.pid = pid;
+    }
+    Some(f(&mut kept))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rayon::prelude::*;
+
+    #[test]
+    fn pools_are_kept_per_size_and_the_oldest_goes() {
+        // A size no other test uses. The tests running beside this one use at most three other
+        // sizes (0, 2, 3), too few to evict it between its two lookups.
+        let first = pool(17).unwrap();
+        assert_eq!(first.current_num_threads(), 17);
+        assert!(Arc::ptr_eq(&first, &pool(17).unwrap()));
+        for w in 18..18 + KEPT_POOLS {
+            assert_eq!(pool(w).unwrap().current_num_threads(), w);
+        }
+        assert!(!Arc::ptr_eq(&first, &pool(17).unwrap()));
+    }
+
+    #[test]
+    fn nested_work_stays_on_its_pool() {
+        let sizes = run(Some(3), || {
+            (0..8)
+                .into_par_iter()
+                .map(|_| run(None, rayon::current_num_threads).unwrap())
+                .collect::<Vec<_>>()
+        })
+        .unwrap();
+        assert_eq!(sizes, vec![3; 8]);
+        assert!(run(Some(0), || ()).is_err());
+    }
+}
