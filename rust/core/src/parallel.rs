@@ -7,7 +7,9 @@
 //!
 //! The pools here belong to the process that built them, one per size. A forked child sees
 //! another process id and builds its own. It leaks the parent's pools: dropping them would signal
-//! threads that do not exist there.
+//! threads that do not exist there. One case would fool the check: a descendant that is given,
+//! by reuse, the process id of an ancestor that had scored and has since ended. Only a fork
+//! handler (`pthread_atfork`, through libc) would close that gap.
 
 use std::sync::{Arc, Mutex, TryLockError};
 
