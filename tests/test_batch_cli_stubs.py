@@ -5,6 +5,10 @@ from __future__ import annotations
 import ast
 import multiprocessing
 import pathlib
+import signal
+import subprocess
+import sys
+import time
 
 import numpy as np
 import pytest
@@ -47,6 +51,39 @@ def test_parallel_work_in_a_forked_child_does_not_hang(rng):
         pytest.fail("parallel scoring hung in a forked child")
     assert child.exitcode == 0
     assert queue.get(timeout=5) == parent
+
+
+_LONG_BATCH = """
+import numpy as np, graspcore as gc
+from oracles import sphere_grasp
+ws = sphere_grasp(np.random.default_rng(1), 6, 8)
+arr = np.repeat(ws.unisense[None], 4000, axis=0)  # l2: minutes of work in one native call
+print("scoring", flush=True)
+gc.quality_batch(arr, "l2")
+print("finished", flush=True)
+"""
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="needs SIGINT")
+def test_ctrl_c_stops_a_long_batch():
+    # The native call cannot see signals: the batch is scored in chunks of ~0.1 s, between which
+    # Python raises KeyboardInterrupt. A single call would run to its end (minutes here).
+    child = subprocess.Popen(
+        [sys.executable, "-c", _LONG_BATCH],
+        cwd=pathlib.Path(__file__).parent,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        assert child.stdout.readline().strip() == "scoring"
+        time.sleep(0.5)
+        child.send_signal(signal.SIGINT)
+        _, err = child.communicate(timeout=30)
+    finally:
+        child.kill()
+    assert "KeyboardInterrupt" in err
+    assert child.returncode != 0
 
 
 def test_batch_equals_single_and_ignores_workers(rng):

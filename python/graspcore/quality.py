@@ -17,6 +17,7 @@ coordinates, an orthogonal map.
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -222,10 +223,12 @@ def quality_batch(
     not depend on it; the thread pool of a count is built once per process and kept (the
     four latest counts), so small batches in a loop do not pay for starting threads, and a
     process forked from one that scored (``multiprocessing``) builds its own.
-    ``progress=True`` shows a tqdm bar (scored in chunks). ``offset``: one wrench every grasp
-    must also hold (gravity, a constant load), as in :func:`quality`; the values are then the
-    offset radii (0.0 when the offset is not held). Memory: the input is read in place;
-    beyond it, the batch needs the ``(B,)`` result and one wrench system per worker.
+    The batch is scored in chunks of about 0.1 s (or one grasp, when a grasp takes longer),
+    and Ctrl-C stops it between two chunks. ``progress=True`` shows a tqdm bar. ``offset``:
+    one wrench every grasp must also hold (gravity, a constant load), as in :func:`quality`;
+    the values are then the offset radii (0.0 when the offset is not held). Memory: the
+    input is read in place; beyond it, the batch needs the ``(B,)`` result and one wrench
+    system per worker.
     """
     metric = as_choice(metric, "metric", METRICS)
     if groups is not None and metric != "hybrid":
@@ -276,20 +279,44 @@ def _batch_task(offset: Any, d: int) -> list[float] | None:
     return (-as_vector(offset, "offset", length=d)).tolist()
 
 
+#: Each native call of a batch scores a chunk of about this many seconds: the call cannot see
+#: signals, so Ctrl-C (KeyboardInterrupt) stops a batch between two chunks.
+_CHUNK_SECONDS = 0.1
+
+
 def _chunked(count: int, score: Any, progress: bool) -> np.ndarray:
-    if not progress or count == 0:
-        return score(0, count)
-    try:
-        from tqdm import tqdm
-    except ImportError:  # pragma: no cover - depends on the environment
-        raise GraspError("progress: needs tqdm (pip install 'graspcore[progress]')") from None
-    chunk = max(1, min(10_000, count // 100 or 1))
+    """``score(a, b)`` over ``0..count``, in chunks sized to take about ``_CHUNK_SECONDS``
+    (doubled from 16 grasps while they take less than half of it, halved above twice it; at
+    most 1 % of the batch each with a progress bar). Grasps are scored independently, so the
+    chunks do not change the values."""
+    if count == 0:
+        return score(0, 0)
+    bar = None
+    if progress:
+        try:
+            from tqdm import tqdm
+        except ImportError:  # pragma: no cover - depends on the environment
+            raise GraspError("progress: needs tqdm (pip install 'graspcore[progress]')") from None
+        bar = tqdm(total=count, unit="grasp")
+    largest = max(1, count // 100) if progress else count
     out = np.empty(count)
-    with tqdm(total=count, unit="grasp") as bar:
-        for a in range(0, count, chunk):
-            b = min(count, a + chunk)
+    size, a = 16, 0
+    try:
+        while a < count:
+            b = min(count, a + min(size, largest))
+            start = time.perf_counter()
             out[a:b] = score(a, b)
-            bar.update(b - a)
+            took = time.perf_counter() - start
+            if took < _CHUNK_SECONDS / 2:
+                size *= 2
+            elif took > 2 * _CHUNK_SECONDS:
+                size = max(1, size // 2)
+            if bar is not None:
+                bar.update(b - a)
+            a = b
+    finally:
+        if bar is not None:
+            bar.close()
     return out
 
 
