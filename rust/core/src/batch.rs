@@ -3,10 +3,9 @@
 //! system per worker. Results do not depend on the number of workers: every grasp is scored
 //! independently, by the same deterministic code.
 
-use rayon::prelude::*;
-
 use crate::error::{invalid, Error, Result};
 use crate::metrics::{quality, Request};
+use crate::parallel::map_indexed;
 use crate::wrench::WrenchSystem;
 
 /// A batch of `count` grasps, each with `n` unisense and `k` bisense wrenches in R^d, stored
@@ -26,20 +25,6 @@ impl DenseBatch<'_> {
         let uni = self.unisense[i * n * d..(i + 1) * n * d].to_vec();
         let bi = self.bisense[i * k * d..(i + 1) * k * d].to_vec();
         WrenchSystem::new(d, bi, uni)
-    }
-}
-
-/// `f(0..count)` collected in order: on the calling thread for `workers == Some(1)`, on a pool
-/// of `workers` threads otherwise (`None`: one thread per core), kept by [`crate::parallel`].
-pub fn map_indexed<T, F>(count: usize, workers: Option<usize>, f: F) -> Result<Vec<T>>
-where
-    T: Send,
-    F: Fn(usize) -> Result<T> + Sync + Send,
-{
-    match workers {
-        Some(0) => Err(invalid("workers", "must be at least 1")),
-        Some(1) => (0..count).map(f).collect(),
-        _ => crate::parallel::run(workers, || (0..count).into_par_iter().map(f).collect())?,
     }
 }
 
@@ -100,23 +85,4 @@ pub fn quality_many(
         };
         Ok(quality(&systems[i], &r).map_err(in_batch_terms)?.value)
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn every_worker_count_gives_the_serial_result() {
-        let serial = map_indexed(1000, Some(1), |i| Ok(i * i)).unwrap();
-        for workers in [None, Some(2), Some(3), Some(3)] {
-            assert_eq!(map_indexed(1000, workers, |i| Ok(i * i)).unwrap(), serial);
-        }
-        assert!(map_indexed(10, Some(0), Ok).is_err());
-        let failed = map_indexed(100, Some(2), |i| match i {
-            57 => Err(invalid("wrenches", "bad")),
-            _ => Ok(i),
-        });
-        assert!(failed.is_err());
-    }
 }

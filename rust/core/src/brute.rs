@@ -10,11 +10,10 @@
 //! Both are the references the fast engine is tested against, and are limited to inputs whose
 //! enumeration stays below [`MAX_WORK`] elementary steps.
 
-use rayon::prelude::*;
-
 use crate::error::{Error, Result};
 use crate::expand::BallNorm;
 use crate::linalg::{dot, hyperplane_normal, orthogonal_normal, rows, span_split};
+use crate::parallel::map_indexed;
 use crate::support::{SupportSet, Zonotope};
 use crate::tol;
 
@@ -100,7 +99,7 @@ fn check_work(subsets: f64, per_subset: usize, what: &str) -> Result<()> {
 fn min_over_subsets<T, F>(n: usize, k: usize, visit: F) -> Result<Option<(f64, T)>>
 where
     T: Send,
-    F: Fn(&[usize]) -> Option<(f64, T)> + Sync + Send,
+    F: Fn(&[usize]) -> Option<(f64, T)> + Sync,
 {
     if k == 0 || k > n {
         return Ok(None);
@@ -118,21 +117,16 @@ where
             .collect()
     };
     // Keep the reduction order fixed so that ties resolve the same whatever the worker count.
-    let results: Vec<Option<(f64, T)>> = crate::parallel::run(None, || {
-        prefixes
-            .par_iter()
-            .map(|prefix| {
-                let mut best = None;
-                let mut idx = prefix.clone();
-                let rest = k - prefix.len();
-                extend(&mut idx, rest, n, &mut |s| {
-                    if let Some(r) = visit(s) {
-                        best = better(best.take(), Some(r));
-                    }
-                });
-                best
-            })
-            .collect()
+    let results = map_indexed(prefixes.len(), None, |i| {
+        let mut best = None;
+        let mut idx = prefixes[i].clone();
+        let rest = k - idx.len();
+        extend(&mut idx, rest, n, &mut |s| {
+            if let Some(r) = visit(s) {
+                best = better(best.take(), Some(r));
+            }
+        });
+        Ok(best)
     })?;
     Ok(results.into_iter().fold(None, better))
 }

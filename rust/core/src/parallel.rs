@@ -13,12 +13,13 @@
 
 use std::sync::{Arc, Mutex, TryLockError};
 
+use rayon::prelude::*;
 use rayon::{ThreadPool, ThreadPoolBuilder};
 
 use crate::error::{invalid, Error, Result};
 
 /// How many pools of distinct sizes are kept (the oldest goes first).
-pub(crate) const KEPT_POOLS: usize = 4;
+const KEPT_POOLS: usize = 4;
 
 /// The pools of the process `pid`, by size (0: rayon's default, one thread per core or
 /// `RAYON_NUM_THREADS`).
@@ -43,6 +44,19 @@ pub fn run<R: Send>(workers: Option<usize>, f: impl FnOnce() -> R + Send) -> Res
         None => 0,
     };
     Ok(pool(size)?.install(f))
+}
+
+/// `f(0..count)` collected in order: on the calling thread for `workers == Some(1)`, by
+/// [`run`] otherwise.
+pub fn map_indexed<T, F>(count: usize, workers: Option<usize>, f: F) -> Result<Vec<T>>
+where
+    T: Send,
+    F: Fn(usize) -> Result<T> + Sync + Send,
+{
+    match workers {
+        Some(1) => (0..count).map(f).collect(),
+        _ => run(workers, || (0..count).into_par_iter().map(f).collect())?,
+    }
 }
 
 /// The kept pool of `size` threads (0: rayon's default), built on first use in this process.
@@ -110,7 +124,6 @@ fn with_kept<T>(pid: u32, f: impl FnOnce(&mut Kept) -> T) -> Option<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rayon::prelude::*;
 
     #[test]
     fn pools_are_kept_per_size_and_the_oldest_goes() {
@@ -136,5 +149,19 @@ mod tests {
         .unwrap();
         assert_eq!(sizes, vec![3; 8]);
         assert!(run(Some(0), || ()).is_err());
+    }
+
+    #[test]
+    fn every_worker_count_gives_the_serial_result() {
+        let serial = map_indexed(1000, Some(1), |i| Ok(i * i)).unwrap();
+        for workers in [None, Some(2), Some(3), Some(3)] {
+            assert_eq!(map_indexed(1000, workers, |i| Ok(i * i)).unwrap(), serial);
+        }
+        assert!(map_indexed(10, Some(0), Ok).is_err());
+        let failed = map_indexed(100, Some(2), |i| match i {
+            57 => Err(invalid("wrenches", "bad")),
+            _ => Ok(i),
+        });
+        assert!(failed.is_err());
     }
 }

@@ -29,11 +29,11 @@
 //! * [`exhaustive`] — every m-subset, scored in parallel: the exact optimum r_d(m, X).
 
 use nalgebra::DMatrix;
-use rayon::prelude::*;
 
 use crate::error::{invalid, Error, Result};
 use crate::expand::{hull_facets, residual_radius, ExpandOptions};
 use crate::linalg::{dot, norm};
+use crate::parallel::map_indexed;
 use crate::qst::{interior, steinitz_of_interior, unit_scaled_interior};
 use crate::ray::ray_shoot;
 use crate::support::PointHull;
@@ -218,11 +218,7 @@ pub fn kmy(points: &[f64], dim: usize, m: usize) -> Result<Vec<usize>> {
         }
         rays
     };
-    let hits: Vec<Vec<usize>> = crate::parallel::run(None, || {
-        rays.par_iter()
-            .map(|b| hit(&p, dim, b))
-            .collect::<Result<_>>()
-    })??;
+    let hits = map_indexed(rays.len(), None, |i| hit(&p, dim, &rays[i]))?;
     let mut idx: Vec<usize> = hits.into_iter().flatten().collect();
     idx.sort_unstable();
     idx.dedup();
@@ -288,12 +284,9 @@ fn exhaustive_among(p: &[f64], dim: usize, pool: &[usize], m: usize) -> Result<V
             break;
         }
     }
-    let radii: Vec<f64> = crate::parallel::run(None, || {
-        subsets
-            .par_iter()
-            .map(|s| radius_and_normal(p, dim, s).map(|(r, _)| r))
-            .collect::<Result<_>>()
-    })??;
+    let radii = map_indexed(subsets.len(), None, |i| {
+        radius_and_normal(p, dim, &subsets[i]).map(|(r, _)| r)
+    })?;
     // The first subset of largest radius (lexicographic order), whatever the thread count.
     let best = (0..subsets.len())
         .max_by(|&a, &b| radii[a].total_cmp(&radii[b]).then_with(|| b.cmp(&a)))
