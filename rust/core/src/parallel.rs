@@ -5,13 +5,15 @@
 //! `multiprocessing` forks by default on Linux. A child forked after the pool's threads started
 //! inherits the pool without its threads, and its first parallel call waits forever.
 //!
-//! The pools here belong to the process that built them, one per size. A forked child sees
-//! another process id and builds its own. It leaks the parent's pools: dropping them would signal
-//! threads that do not exist there. One case would fool the check: a descendant that is given,
-//! by reuse, the process id of an ancestor that had scored and has since ended. Only a fork
-//! handler (`pthread_atfork`, through libc) would close that gap.
+//! The pools here belong to the process that built them, one per size. A fork handler
+//! (`pthread_atfork`) counts the forks in each child, so a forked child finds its inherited
+//! pools stale and builds its own. It leaks the parent's pools: dropping them would signal
+//! threads that do not exist there. The process id is checked as well, for a platform without
+//! the handler (a process id alone would be fooled by a descendant given, by reuse, the id of an
+//! ancestor that had scored and has since ended).
 
-use std::sync::{Arc, Mutex, TryLockError};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex, Once, TryLockError};
 
 use rayon::prelude::*;
 use rayon::{ThreadPool, ThreadPoolBuilder};
@@ -21,15 +23,53 @@ use crate::error::{invalid, Error, Result};
 /// How many pools of distinct sizes are kept (the oldest goes first).
 const KEPT_POOLS: usize = 4;
 
-/// The pools of the process `pid`, by size (0: rayon's default, one thread per core or
+/// Which process this is: its id, and how many forks led to it since the fork handler was
+/// installed (see [`Process::current`]).
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+struct Process {
+    pid: u32,
+    forks: usize,
+}
+
+/// Incremented in the child of every fork, by the handler [`watch_forks`] installs.
+static FORKS: AtomicUsize = AtomicUsize::new(0);
+
+impl Process {
+    fn current() -> Self {
+        watch_forks();
+        Process {
+            pid: std::process::id(),
+            forks: FORKS.load(Ordering::Relaxed),
+        }
+    }
+}
+
+/// Installs the fork handler once per process (a forked child inherits it).
+fn watch_forks() {
+    static INSTALLED: Once = Once::new();
+    #[cfg(unix)]
+    INSTALLED.call_once(|| {
+        extern "C" fn in_child() {
+            FORKS.fetch_add(1, Ordering::Relaxed);
+        }
+        // SAFETY: the handler only increments an atomic, which is async-signal-safe, as a
+        // handler run in a forked child must be. Should installing fail (ENOMEM), the process
+        // id still tells a forked child from its parent.
+        unsafe { libc::pthread_atfork(None, None, Some(in_child)) };
+    });
+    #[cfg(not(unix))]
+    INSTALLED.call_once(|| {});
+}
+
+/// The pools of one process, by size (0: rayon's default, one thread per core or
 /// `RAYON_NUM_THREADS`).
 struct Kept {
-    pid: u32,
+    owner: Option<Process>,
     pools: Vec<(usize, Arc<ThreadPool>)>,
 }
 
 static KEPT: Mutex<Kept> = Mutex::new(Kept {
-    pid: 0,
+    owner: None,
     pools: Vec::new(),
 });
 
@@ -46,23 +86,31 @@ pub fn run<R: Send>(workers: Option<usize>, f: impl FnOnce() -> R + Send) -> Res
     Ok(pool(size)?.install(f))
 }
 
-/// `f(0..count)` collected in order: on the calling thread for `workers == Some(1)`, by
-/// [`run`] otherwise.
+/// `f(0..count)` collected in order: on the calling thread for `workers == Some(1)` or at most
+/// one item, by [`run`] otherwise.
 pub fn map_indexed<T, F>(count: usize, workers: Option<usize>, f: F) -> Result<Vec<T>>
 where
     T: Send,
     F: Fn(usize) -> Result<T> + Sync + Send,
 {
-    match workers {
-        Some(1) => (0..count).map(f).collect(),
-        _ => run(workers, || (0..count).into_par_iter().map(f).collect())?,
+    // One item gains nothing from a pool, and handing it to one costs two thread wake-ups
+    // (~20 µs, as much as scoring a grasp).
+    let serial = match workers {
+        Some(0) => false, // `run` rejects it
+        Some(1) => true,
+        _ => count <= 1,
+    };
+    if serial {
+        (0..count).map(f).collect()
+    } else {
+        run(workers, || (0..count).into_par_iter().map(f).collect())?
     }
 }
 
 /// The kept pool of `size` threads (0: rayon's default), built on first use in this process.
 pub(crate) fn pool(size: usize) -> Result<Arc<ThreadPool>> {
-    let pid = std::process::id();
-    if let Some(p) = with_kept(pid, |kept| find(kept, size)).flatten() {
+    let process = Process::current();
+    if let Some(p) = with_kept(process, |kept| find(kept, size)).flatten() {
         return Ok(p);
     }
     // Built outside the lock: starting threads takes ~50 µs each.
@@ -72,7 +120,7 @@ pub(crate) fn pool(size: usize) -> Result<Arc<ThreadPool>> {
             .build()
             .map_err(|e| Error::Numerical(format!("cannot start worker threads: {e}")))?,
     );
-    let kept = with_kept(pid, |kept| {
+    let kept = with_kept(process, |kept| {
         if let Some(p) = find(kept, size) {
             return (p, None); // another thread built one meanwhile
         }
@@ -95,11 +143,11 @@ fn find(kept: &Kept, size: usize) -> Option<Arc<ThreadPool>> {
 /// How many times [`with_kept`] tries the lock, yielding in between, before it goes without.
 const LOCK_TRIES: usize = 1000;
 
-/// `f` on this process's kept pools; `None` (the caller goes without the cache) when the lock
+/// `f` on the kept pools of `process` (the current one); `None` (the caller goes without the cache) when the lock
 /// stays taken. It is held only for a lookup or a push, so another thread releases it within
 /// a few tries; but a child forked while another thread held it inherits it locked for good,
 /// and must not wait for it.
-fn with_kept<T>(pid: u32, f: impl FnOnce(&mut Kept) -> T) -> Option<T> {
+fn with_kept<T>(process: Process, f: impl FnOnce(&mut Kept) -> T) -> Option<T> {
     let mut tries = 0;
     let mut kept = loop {
         match KEPT.try_lock() {
@@ -113,10 +161,10 @@ fn with_kept<T>(pid: u32, f: impl FnOnce(&mut Kept) -> T) -> Option<T> {
             Err(TryLockError::WouldBlock) => return None,
         }
     };
-    if kept.pid != pid {
+    if kept.owner != Some(process) {
         // The first call, or a forked child: the parent's pools have no threads here.
         std::mem::forget(std::mem::take(&mut kept.pools));
-        kept.pid = pid;
+        kept.owner = Some(process);
     }
     Some(f(&mut kept))
 }
@@ -149,6 +197,37 @@ mod tests {
         .unwrap();
         assert_eq!(sizes, vec![3; 8]);
         assert!(run(Some(0), || ()).is_err());
+    }
+
+    #[test]
+    fn one_item_runs_on_the_calling_thread() {
+        for workers in [None, Some(2), Some(3)] {
+            let on = map_indexed(1, workers, |_| Ok(rayon::current_thread_index())).unwrap();
+            assert_eq!(on, vec![None]);
+        }
+        assert!(map_indexed(1, Some(0), Ok).is_err());
+        assert!(map_indexed(0, Some(0), Ok).is_err());
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_forked_child_counts_as_another_process() {
+        let parent = Process::current();
+        assert_eq!(parent, Process::current());
+        // SAFETY: the child only reads an atomic and its process id, then leaves by `_exit`,
+        // all async-signal-safe, as a child forked from the multithreaded test harness needs.
+        let child = unsafe { libc::fork() };
+        assert!(child >= 0, "fork failed");
+        if child == 0 {
+            let seen = Process::current();
+            let ok = seen.forks == parent.forks + 1 && seen != parent;
+            unsafe { libc::_exit(if ok { 0 } else { 1 }) };
+        }
+        let mut status = 0;
+        assert_eq!(unsafe { libc::waitpid(child, &mut status, 0) }, child);
+        assert!(libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0);
+        // A fork is counted in the child only: the parent is still the same process.
+        assert_eq!(parent, Process::current());
     }
 
     #[test]
