@@ -320,6 +320,25 @@ def test_pathological_inputs_terminate(rng):
     assert gc.quality(gc.WrenchSystem(nearly), "l1").value <= 1e-12 * np.abs(nearly).max()
 
 
+def test_a_result_short_of_exact_warns_with_its_bounds(rng):
+    # 3000 Gaussian generators: the zonotope has ~10^16 facets, and the expansion stops at its
+    # limit of 2 000 000 (about 2 s) with a bracket a few per cent wide.
+    big = gc.WrenchSystem(rng.normal(size=(3000, 6)))
+    with pytest.warns(gc.InexactWarning, match=r"linf: bounds = \("):
+        q = gc.quality(big, "linf")
+    lo, hi = q.bounds
+    assert q.closed and 0 < lo < hi == q.value
+    w = big.unisense
+    assert np.maximum(w @ q.direction, 0).sum() == pytest.approx(hi, rel=1e-12)
+    u = rng.normal(size=(2000, 6))
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    assert np.maximum(u @ w.T, 0).sum(axis=1).min() >= lo
+    small = sphere_grasp(rng, 4, 8)
+    with pytest.warns(gc.InexactWarning, match=r"1 of 3 grasps \(at 1\)"):
+        v = gc.quality_batch([small, big, small], "linf")
+    assert v[1] == hi and v[0] == v[2] == gc.quality(small, "linf").value
+
+
 def test_batch_is_bit_identical_across_workers(rng):
     arr = np.stack([sphere_grasp(rng, 4, 8).unisense for _ in range(64)])
     a = gc.quality_batch(arr, "l1", workers=1)

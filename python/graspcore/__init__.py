@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from . import examples, planar, qst, screw, synthesis
 from ._native import __version__
-from ._validate import GraspError
+from ._validate import GraspError, InexactWarning
 from .closure import Closure, closure
 from .control import ForceTargets
 from .objects import Object
@@ -27,6 +27,7 @@ from .wrench import WrenchSystem, contact_wrenches
 __all__ = [
     "__version__",
     "GraspError",
+    "InexactWarning",
     "WrenchSystem",
     "contact_wrenches",
     "Closure",

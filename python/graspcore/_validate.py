@@ -14,6 +14,11 @@ class GraspError(ValueError):
     """Invalid input to graspcore; the message names the offending argument."""
 
 
+class InexactWarning(RuntimeWarning):
+    """An engine stopped at its limits (2 000 000 facets, 100 000 support queries) before its
+    bracket closed: the result is not exact, and its ``bounds`` say how far it is from it."""
+
+
 def _as_float(x: Any, name: str) -> np.ndarray:
     try:
         a = np.asarray(x, dtype=np.float64)

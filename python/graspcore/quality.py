@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 import time
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -25,7 +26,7 @@ from typing import Any
 import numpy as np
 
 from . import _native
-from ._validate import GraspError, as_choice, as_matrix, as_vector
+from ._validate import GraspError, InexactWarning, as_choice, as_matrix, as_vector
 from .closure import _require_system
 from .wrench import WrenchSystem
 
@@ -109,6 +110,9 @@ def quality(
     components ``<= r`` in magnitude), ``"cross"`` (the largest cross-polytope
     ``r·conv{±e_i}``, the L1 ball), or a number ``p >= 1`` (the unit ball of the p-norm;
     ``math.inf`` is ``"box"``), by the expansion for every support-function metric.
+    Should the expansion reach its limits (2 000 000 facets, 100 000 support queries: thousands
+    of Gaussian wrenches under ``"linf"`` or ``"l2"``, not grasps), ``bounds`` are a wider
+    bracket, ``value`` is its upper bound, and an :class:`~graspcore.InexactWarning` says so.
     """
     ws = _require_system(ws)
     metric = as_choice(metric, "metric", METRICS)
@@ -124,9 +128,18 @@ def quality(
         t = as_matrix(task, "task", cols=d, allow_empty=False)
     p = _p_norm(ball)
     a = None if p is not None else _ball(ball, d)
-    value, signed, closed, direction, support, bounds = _native.quality(
-        ws.unisense, ws.bisense, metric, method, t, g, a, 2.0 if p is None else p
+    return _as_quality(
+        _native.quality(ws.unisense, ws.bisense, metric, method, t, g, a, 2.0 if p is None else p),
+        metric,
     )
+
+
+def _as_quality(native: tuple, metric: str) -> Quality:
+    """The :class:`Quality` of a native result, warned about when its engine stopped short."""
+    value, signed, closed, direction, support, bounds, stopped_short = native
+    bounds = (float(bounds[0]), float(bounds[1]))
+    if stopped_short:
+        _warn_inexact(f"{metric}: bounds = {bounds}; value {float(value)!r} is not exact")
     return Quality(
         float(value),
         float(signed),
@@ -134,7 +147,15 @@ def quality(
         metric,
         _frozen(direction),
         _frozen(support),
-        (float(bounds[0]), float(bounds[1])),
+        bounds,
+    )
+
+
+def _warn_inexact(what: str) -> None:
+    warnings.warn(
+        f"the engine stopped at its limits before its bracket closed: {what}",
+        InexactWarning,
+        stacklevel=4,
     )
 
 
@@ -188,11 +209,12 @@ def _groups(groups: Any, metric: str, ws: WrenchSystem | None, count: int | None
 
 def residual_radius(points: Any, *, method: str = "auto") -> float:
     """The radius of the largest origin-centred ball inside conv(points); 0.0 when the origin is
-    not interior (flat, repeated or one-sided points included)."""
+    not interior (flat, repeated or one-sided points included); warned about as in
+    :func:`quality` should the engine reach its limits."""
     pts = as_matrix(points, "points", allow_empty=False)
     method = as_choice(method, "method", METHODS)
     empty = np.zeros((0, pts.shape[1]))
-    return float(_native.quality(pts, empty, "l1", method, None)[0])
+    return _as_quality(_native.quality(pts, empty, "l1", method, None), "l1").value
 
 
 def _workers(workers: Any) -> int | None:
@@ -226,7 +248,9 @@ def quality_batch(
     The batch is scored in chunks of about 0.1 s (or one grasp, when a grasp takes longer),
     and Ctrl-C stops it between two chunks. ``progress=True`` shows a tqdm bar. ``offset``:
     one wrench every grasp must also hold (gravity, a constant load), as in :func:`quality`;
-    the values are then the offset radii (0.0 when the offset is not held). Memory: the
+    the values are then the offset radii (0.0 when the offset is not held). One
+    :class:`~graspcore.InexactWarning` lists the grasps whose values are not exact (see
+    :func:`quality`). Memory: the
     input is read in place; beyond it, the batch needs the ``(B,)`` result and one wrench
     system per worker.
     """
@@ -285,12 +309,13 @@ _CHUNK_SECONDS = 0.1
 
 
 def _chunked(count: int, score: Any, progress: bool) -> np.ndarray:
-    """``score(a, b)`` over ``0..count``, in chunks sized to take about ``_CHUNK_SECONDS``
-    (doubled from 16 grasps while they take less than half of it, halved above twice it; at
-    most 1 % of the batch each with a progress bar). Grasps are scored independently, so the
-    chunks do not change the values."""
+    """The values of ``score(a, b)`` (values, positions stopped short) over ``0..count``, in
+    chunks sized to take about ``_CHUNK_SECONDS`` (doubled from 16 grasps while they take less
+    than half of it, halved above twice it; at most 1 % of the batch each with a progress bar).
+    Grasps are scored independently, so the chunks do not change the values. One warning lists
+    the grasps whose engine stopped short."""
     if count == 0:
-        return score(0, 0)
+        return score(0, 0)[0]
     bar = None
     if progress:
         try:
@@ -300,12 +325,14 @@ def _chunked(count: int, score: Any, progress: bool) -> np.ndarray:
         bar = tqdm(total=count, unit="grasp")
     largest = max(1, count // 100) if progress else count
     out = np.empty(count)
+    short: list[int] = []
     size, a = 16, 0
     try:
         while a < count:
             b = min(count, a + min(size, largest))
             start = time.perf_counter()
-            out[a:b] = score(a, b)
+            out[a:b], chunk_short = score(a, b)
+            short.extend(a + i for i in chunk_short)
             took = time.perf_counter() - start
             if took < _CHUNK_SECONDS / 2:
                 size *= 2
@@ -317,6 +344,12 @@ def _chunked(count: int, score: Any, progress: bool) -> np.ndarray:
     finally:
         if bar is not None:
             bar.close()
+    if short:
+        shown = ", ".join(map(str, short[:10])) + (", ..." if len(short) > 10 else "")
+        _warn_inexact(
+            f"{len(short)} of {count} grasps (at {shown}) have values that are not exact; "
+            "quality() gives each one's bounds"
+        )
     return out
 
 
@@ -352,17 +385,11 @@ def exact_cone_quality(
     torque_scale = as_scalar(torque_scale, "torque_scale", minimum=0.0, strict=True)
     forces = as_choice(forces, "forces", ("disc", "cap"))
     tolerance = as_scalar(tolerance, "tolerance", minimum=0.0, strict=True)
-    value, signed, closed, direction, support, bounds = _native.exact_cone_quality(
-        pts, nrm, mu, [float(x) for x in c], torque_scale, forces == "cap", tolerance
-    )
-    return Quality(
-        float(value),
-        float(signed),
-        bool(closed),
+    return _as_quality(
+        _native.exact_cone_quality(
+            pts, nrm, mu, [float(x) for x in c], torque_scale, forces == "cap", tolerance
+        ),
         "l1",
-        _frozen(direction),
-        _frozen(support),
-        (float(bounds[0]), float(bounds[1])),
     )
 
 

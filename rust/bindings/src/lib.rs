@@ -160,9 +160,11 @@ type QualityOut<'py> = (
     Bound<'py, PyArray1<f64>>,
     Bound<'py, PyArray1<i64>>,
     (f64, f64),
+    bool,
 );
 
-fn quality_out(py: Python<'_>, q: core::Quality) -> QualityOut<'_> {
+/// The tuple of a [`core::Quality`], with whether its engine stopped short of its promise.
+fn quality_out(py: Python<'_>, q: core::Quality, stopped_short: bool) -> QualityOut<'_> {
     let support: Vec<i64> = q.support.iter().map(|&i| i as i64).collect();
     (
         q.value,
@@ -171,10 +173,12 @@ fn quality_out(py: Python<'_>, q: core::Quality) -> QualityOut<'_> {
         q.direction.into_pyarray(py),
         support.into_pyarray(py),
         q.bounds,
+        stopped_short,
     )
 }
 
-/// Quality of one wrench system: (value, signed, closed, direction, support, bounds).
+/// Quality of one wrench system: (value, signed, closed, direction, support, bounds,
+/// stopped_short).
 #[pyfunction]
 #[pyo3(signature = (unisense, bisense, metric, method, task=None, groups=None, ball=None, p=2.0))]
 #[allow(clippy::too_many_arguments)]
@@ -207,7 +211,8 @@ fn quality<'py>(
         }
         core::quality(&ws, &req)
     })?;
-    Ok(quality_out(py, q))
+    let short = q.stopped_short();
+    Ok(quality_out(py, q, short))
 }
 
 /// χ_con radius of exact Coulomb cones: as `quality`.
@@ -236,7 +241,8 @@ fn exact_cone_quality<'py>(
             core::support_sets::CoulombCones::new(&p, &n, s, mu, &center, torque_scale, slice)?;
         core::metrics::exact_cone_quality(&cones, tolerance)
     })?;
-    Ok(quality_out(py, q))
+    // Its bracket is the documented one (or it raises): it never stops short of it.
+    Ok(quality_out(py, q, false))
 }
 
 /// (d(W*), the paper's lower bound d(W*) r_null / (1 + d r_null) on r_con).
@@ -250,7 +256,14 @@ fn null_bound(
     detached(py, || core::null::null_bound(&ws))
 }
 
-/// Quality values of a dense batch `(B, n, d)` with optional bisense `(B, k, d)`.
+type ScoresOut<'py> = (Bound<'py, PyArray1<f64>>, Vec<usize>);
+
+fn scores_out(py: Python<'_>, scores: core::batch::Scores) -> ScoresOut<'_> {
+    (scores.values.into_pyarray(py), scores.stopped_short)
+}
+
+/// (values, positions of the grasps whose engine stopped short) of a dense batch `(B, n, d)`
+/// with optional bisense `(B, k, d)`.
 #[pyfunction]
 #[pyo3(signature = (wrenches, bisense, metric, method, workers=None, groups=None, task=None))]
 #[allow(clippy::too_many_arguments)]
@@ -263,7 +276,7 @@ fn quality_batch_dense<'py>(
     workers: Option<usize>,
     groups: Option<Vec<usize>>,
     task: Option<Vec<f64>>,
-) -> PyResult<Bound<'py, PyArray1<f64>>> {
+) -> PyResult<ScoresOut<'py>> {
     let (metric, method) = metric_and_method(metric, method)?;
     let (count, n, dim) = wrenches.as_array().dim();
     let (_, k, _) = bisense.as_array().dim();
@@ -281,7 +294,7 @@ fn quality_batch_dense<'py>(
         k,
         dim,
     };
-    let values = detached(py, || {
+    let scores = detached(py, || {
         let req = core::Request::new(metric).method(method);
         let req = match groups.as_deref() {
             Some(g) => req.groups(g),
@@ -293,7 +306,7 @@ fn quality_batch_dense<'py>(
         };
         core::batch::quality_dense(&batch, &req, workers)
     })?;
-    Ok(values.into_pyarray(py))
+    Ok(scores_out(py, scores))
 }
 
 type RaggedSystem<'py> = (
@@ -302,7 +315,7 @@ type RaggedSystem<'py> = (
     Vec<usize>,
 );
 
-/// Quality values of a list of (unisense, bisense, groups) triples.
+/// (values, positions stopped short) of a list of (unisense, bisense, groups) triples.
 #[pyfunction]
 #[pyo3(signature = (systems, metric, method, workers=None, task=None))]
 fn quality_batch_ragged<'py>(
@@ -312,14 +325,14 @@ fn quality_batch_ragged<'py>(
     method: &str,
     workers: Option<usize>,
     task: Option<Vec<f64>>,
-) -> PyResult<Bound<'py, PyArray1<f64>>> {
+) -> PyResult<ScoresOut<'py>> {
     let (metric, method) = metric_and_method(metric, method)?;
     let groups: Vec<Vec<usize>> = systems.iter().map(|(_, _, g)| g.clone()).collect();
     let systems = systems
         .iter()
         .map(|(u, b, _)| system(u, b))
         .collect::<PyResult<Vec<_>>>()?;
-    let values = detached(py, || {
+    let scores = detached(py, || {
         let req = core::Request::new(metric).method(method);
         let req = match task.as_deref() {
             Some(t) => req.task(t),
@@ -327,7 +340,7 @@ fn quality_batch_ragged<'py>(
         };
         core::batch::quality_many(&systems, Some(&groups), &req, workers)
     })?;
-    Ok(values.into_pyarray(py))
+    Ok(scores_out(py, scores))
 }
 
 type RayOut<'py> = (f64, Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<f64>>);

@@ -28,13 +28,42 @@ impl DenseBatch<'_> {
     }
 }
 
-/// Quality values of every grasp of a dense batch (0 for non-closure). `req.groups`, when
-/// given, holds one group per wrench of a grasp and serves every grasp.
+/// The values of a batch, in order (0 for non-closure), and the positions of the grasps whose
+/// engine stopped short ([`crate::Quality::stopped_short`]): their values are not exact.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scores {
+    pub values: Vec<f64>,
+    pub stopped_short: Vec<usize>,
+}
+
+impl Scores {
+    fn of(scored: Vec<(f64, bool)>) -> Self {
+        let stopped_short = scored
+            .iter()
+            .enumerate()
+            .filter_map(|(i, &(_, short))| short.then_some(i))
+            .collect();
+        let values = scored.into_iter().map(|(v, _)| v).collect();
+        Scores {
+            values,
+            stopped_short,
+        }
+    }
+}
+
+/// The value of one grasp of a batch, and whether its engine stopped short.
+fn score(ws: &WrenchSystem, req: &Request<'_>) -> Result<(f64, bool)> {
+    let q = quality(ws, req).map_err(in_batch_terms)?;
+    Ok((q.value, q.stopped_short()))
+}
+
+/// Quality values of every grasp of a dense batch. `req.groups`, when given, holds one group
+/// per wrench of a grasp and serves every grasp.
 pub fn quality_dense(
     batch: &DenseBatch<'_>,
     req: &Request<'_>,
     workers: Option<usize>,
-) -> Result<Vec<f64>> {
+) -> Result<Scores> {
     let expect_u = batch.count * batch.n * batch.dim;
     let expect_b = batch.count * batch.k * batch.dim;
     if batch.unisense.len() != expect_u {
@@ -47,10 +76,10 @@ pub fn quality_dense(
     // the workers: a first pass over the whole input would be serial (20 ms for 10⁵ 4 × 8
     // grasps), and a numpy-side isfinite would allocate a byte per input element.
     let req = req.value_only();
-    map_indexed(batch.count, workers, |i| {
-        let ws = batch.system(i).map_err(in_batch_terms)?;
-        Ok(quality(&ws, &req).map_err(in_batch_terms)?.value)
-    })
+    let scored = map_indexed(batch.count, workers, |i| {
+        score(&batch.system(i).map_err(in_batch_terms)?, &req)
+    })?;
+    Ok(Scores::of(scored))
 }
 
 /// A grasp's error in the batch's own terms: its wrench systems are the `wrenches` argument.
@@ -71,18 +100,28 @@ pub fn quality_many(
     groups: Option<&[Vec<usize>]>,
     req: &Request<'_>,
     workers: Option<usize>,
-) -> Result<Vec<f64>> {
+) -> Result<Scores> {
     if let Some(g) = groups {
         if g.len() != systems.len() {
             return Err(invalid("groups", "needs one group array per wrench system"));
         }
     }
     let req = req.value_only();
-    map_indexed(systems.len(), workers, |i| {
-        let r = match groups {
-            Some(g) => req.groups(&g[i]),
-            None => req,
-        };
-        Ok(quality(&systems[i], &r).map_err(in_batch_terms)?.value)
-    })
+    let scored = map_indexed(systems.len(), workers, |i| match groups {
+        Some(g) => score(&systems[i], &req.groups(&g[i])),
+        None => score(&systems[i], &req),
+    })?;
+    Ok(Scores::of(scored))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scores_keep_the_order_and_list_the_grasps_stopped_short() {
+        let s = Scores::of(vec![(1.0, false), (2.0, true), (0.0, false), (3.0, true)]);
+        assert_eq!(s.values, vec![1.0, 2.0, 0.0, 3.0]);
+        assert_eq!(s.stopped_short, vec![1, 3]);
+    }
 }

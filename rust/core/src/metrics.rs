@@ -187,7 +187,21 @@ pub struct Quality {
     pub bounds: (f64, f64),
 }
 
+/// The widest relative bracket `(upper - lower) / upper` of a finished [`quality`]: the
+/// polytope metrics end with equal bounds, `l2` within its 1e-9 tolerance (a task's minima of
+/// brackets can be slightly wider, hence the slack).
+const FINISHED_GAP: f64 = 1e-8;
+
 impl Quality {
+    /// Whether the engine stopped before its bracket closed: at the expansion's limits (2 000 000
+    /// facets, 100 000 support queries) or on insertions that kept failing their checks.
+    /// `value` is then not exact: it is the upper bound of `bounds`, or 0 for a grasp whose
+    /// closure went unproven, with bounds `(0, upper)`.
+    pub fn stopped_short(&self) -> bool {
+        let (lower, upper) = self.bounds;
+        upper - lower > FINISHED_GAP * upper.abs()
+    }
+
     fn exact(value: f64, signed: f64, direction: Vec<f64>, support: Vec<usize>) -> Self {
         Quality {
             value,
@@ -589,7 +603,11 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         } else {
             e.signed.min(0.0)
         };
-        Ok(Quality::exact(0.0, signed, direction, support))
+        let mut q = Quality::exact(0.0, signed, direction, support);
+        if e.undecided() {
+            q.bounds = (0.0, e.upper); // no inner polytope around the origin: closure unproven
+        }
+        Ok(q)
     }
 }
 
@@ -928,6 +946,19 @@ mod tests {
 
     fn cones(points: &[f64], mu: f64) -> CoulombCones {
         cones_of(points, mu, ConeSlice::Disc)
+    }
+
+    #[test]
+    fn a_bracket_wider_than_the_engines_promise_stopped_short() {
+        let with_bounds = |lower: f64, upper: f64| Quality {
+            bounds: (lower, upper),
+            ..Quality::exact(upper, upper, Vec::new(), Vec::new())
+        };
+        assert!(!with_bounds(2.0, 2.0).stopped_short());
+        assert!(!with_bounds(0.0, 0.0).stopped_short());
+        assert!(!with_bounds(2.0 - 1e-9, 2.0).stopped_short()); // l2's bracket
+        assert!(with_bounds(1.9, 2.0).stopped_short());
+        assert!(with_bounds(0.0, 0.5).stopped_short()); // closure unproven
     }
 
     fn cones_of(points: &[f64], mu: f64, slice: ConeSlice) -> CoulombCones {
