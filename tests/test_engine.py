@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import graspcore as gc
+from graspcore.screw import wrench_on_twist
 from oracles import hull_radius, lp_closure, sphere_grasp
 
 
@@ -318,6 +319,46 @@ def test_pathological_inputs_terminate(rng):
     nearly = rng.normal(size=(50, 6))
     nearly[:, 5] *= 1e-13
     assert gc.quality(gc.WrenchSystem(nearly), "l1").value <= 1e-12 * np.abs(nearly).max()
+
+
+@pytest.mark.parametrize("s", [1e-300, 1e-200, 1e200, 1e300])
+def test_every_measure_scales_at_extreme_magnitudes(rng, s):
+    """Closure, its certificates, every metric (with offsets and other balls) and d(W*) scale
+    with the wrenches, where squares of the entries underflow or overflow. Closure and d(W*)
+    used to work on the raw entries: fewer wrenches than d + 1 came out closure, d(W*) 0."""
+    for _ in range(24):
+        d = int(rng.integers(2, 7))
+        n = int(rng.integers(1, 3 * d))
+        u, b = rng.normal(size=(n, d)), rng.normal(size=(int(rng.integers(0, 3)), d))
+        unit, big = gc.WrenchSystem(u, b), gc.WrenchSystem(u * s, b * s)
+        c, cs = gc.closure(unit), gc.closure(big)
+        assert cs.closed == c.closed
+        if len(b) == 0 and n <= d:
+            assert not cs.closed
+        if c.closed:
+            np.testing.assert_allclose(cs.internal_force, c.internal_force, rtol=1e-9, atol=1e-12)
+        else:  # the escape twist of the scaled system is one of the unit system
+            t = cs.escape_twist
+            assert np.all(wrench_on_twist(u, t) >= -1e-9 * np.abs(u).max())
+            if len(b):
+                assert np.all(np.abs(wrench_on_twist(b, t)) <= 1e-9 * np.abs(b).max())
+        checks = [("l1", {}), ("linf", {}), ("l2", {}), ("sigma_min", {}), ("l1", {"ball": "box"})]
+        if d in (3, 6):
+            checks.append(("l1", {"ball": "force"}))
+        m = rng.normal(size=(d, d))
+        checks.append(("linf", {"ball": m @ m.T}))
+        for metric, kw in checks:
+            q, qs = gc.quality(unit, metric, **kw), gc.quality(big, metric, **kw)
+            assert qs.closed == q.closed, (metric, kw)
+            assert qs.value == pytest.approx(q.value * s, rel=1e-9, abs=1e-300), (metric, kw)
+        w = rng.normal(size=d) * 0.05
+        assert gc.quality(big, "l1", offset=w * s).value == pytest.approx(
+            gc.quality(unit, "l1", offset=w).value * s, rel=1e-9, abs=1e-300
+        )
+        dstar, bound = gc.null_bound(unit)
+        dstar_s, bound_s = gc.null_bound(big)
+        assert dstar_s == pytest.approx(dstar * s, rel=1e-9, abs=1e-300)
+        assert bound_s == pytest.approx(bound * s, rel=1e-9, abs=1e-300)
 
 
 def test_a_result_short_of_exact_warns_with_its_bounds(rng):

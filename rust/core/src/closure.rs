@@ -58,6 +58,22 @@ impl Closure {
 
 /// Decides force/torque closure of `ws`.
 pub fn closure(ws: &WrenchSystem) -> Closure {
+    // Closure and its certificates (a normalised force, a unit twist) do not change when the
+    // wrenches are scaled; the Gram matrix and the LP need scales whose squares are finite.
+    if !(UNSCALED..=1.0 / UNSCALED).contains(&ws.scale()) {
+        if let Some((unit, _)) = ws.at_unit_scale() {
+            return closure_at_scale(&unit);
+        }
+    }
+    closure_at_scale(ws)
+}
+
+/// Scales within which [`closure`] runs on the wrenches as given (2^±256, about 1e±77): their
+/// squares, and sums of them, stay far from underflow and overflow. Rescaling there too would
+/// cost a copy per call for nothing.
+const UNSCALED: f64 = 8.636168555094445e-78; // 2^-256
+
+fn closure_at_scale(ws: &WrenchSystem) -> Closure {
     let d = ws.dim();
     let scale = ws.scale();
     if ws.is_empty() || scale == 0.0 {
@@ -376,6 +392,27 @@ mod tests {
             assert!(eig.min() > 1e-6 * eig.max()); // agrees with the SVD on the full set
         }
         assert!(clear_gram_factor(&[1.0, 0.0], 2).is_none()); // fewer rows than columns
+    }
+
+    #[test]
+    fn closure_is_decided_alike_at_every_magnitude() {
+        let mut rng = crate::lp::SplitMix::new(4);
+        for d in 2..=6usize {
+            let few: Vec<f64> = (0..d * d).map(|_| rng.unit() - 0.5).collect(); // d wrenches
+            let cross = crate::fixtures::cross_polytope(d);
+            for s in [1e-300, 1e-200, 1e-80, 1.0, 1e80, 1e200, 1e300] {
+                let scaled = |v: &[f64]| v.iter().map(|x| x * s).collect::<Vec<_>>();
+                let open = WrenchSystem::new(d, Vec::new(), scaled(&few)).unwrap();
+                assert!(!closure(&open).closed, "d={d} s={s:e}");
+                let closed = WrenchSystem::new(d, Vec::new(), scaled(&cross)).unwrap();
+                let c = closure(&closed);
+                let f = c.internal_force.expect("the cross-polytope is closure");
+                assert!(
+                    f.iter().all(|&x| (x - 0.5 / d as f64).abs() < 1e-12),
+                    "d={d} s={s:e}"
+                );
+            }
+        }
     }
 
     fn projected(p: &[f64], d: usize) -> Option<Vec<f64>> {

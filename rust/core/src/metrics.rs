@@ -236,45 +236,34 @@ pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
             ));
         }
     }
-    if let Some(a) = req.shape {
-        return quality_in_shape(ws, req, a);
-    }
-    // The support-function metrics are positively homogeneous (r(λW) = λ r(W), 2.2): compute at
-    // unit scale (the largest wrench's norm in [1, 2)), so that neither 1e-300 nor 1e300
-    // wrenches underflow or overflow when squared. The factor is the power of two at or below
-    // the scale: exact, and a product, not a quotient, per entry (unless its inverse overflows).
-    let scale = ws.scale();
+    // The support-function metrics are positively homogeneous (r(λW) = λ r(W), 2.2), for any
+    // fixed ball: compute at unit scale, so that neither 1e-300 nor 1e300 wrenches underflow
+    // or overflow when squared (exactly: the factor is a power of two).
     let homogeneous = matches!(
         req.metric,
         Metric::L1 | Metric::Linf | Metric::Hybrid | Metric::L2
     );
-    let scale = if scale > 0.0 {
-        tol::power_of_two_below(scale)
-    } else {
-        scale
-    };
-    if homogeneous && scale > 0.0 && scale != 1.0 {
-        let inverse = 1.0 / scale;
-        let unit = |v: &[f64]| -> Vec<f64> {
-            if inverse.is_finite() {
-                v.iter().map(|x| x * inverse).collect()
-            } else {
-                v.iter().map(|x| x / scale).collect()
-            }
-        };
-        let scaled = WrenchSystem::new(d, unit(ws.bisense()), unit(ws.unisense()))?;
-        let task = req.task.map(unit);
+    if let Some((unit, scale)) = ws.at_unit_scale().filter(|_| homogeneous) {
+        let task = req.task.map(|t| tol::divided_exactly(t, scale));
         let inner = Request {
             task: task.as_deref(),
             ..*req
         };
-        let mut q = quality_at_scale(&scaled, &inner)?;
+        let mut q = quality_at_unit_scale(&unit, &inner)?;
         q.value *= scale;
         q.signed *= scale;
         q.bounds = (q.bounds.0 * scale, q.bounds.1 * scale);
         return Ok(q);
     }
-    quality_at_scale(ws, req)
+    quality_at_unit_scale(ws, req)
+}
+
+/// [`quality`] of a validated request, at unit scale for the homogeneous metrics.
+fn quality_at_unit_scale(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
+    match req.shape {
+        Some(a) => quality_in_shape(ws, req, a),
+        None => quality_in_ball(ws, req),
+    }
 }
 
 /// The largest `r` with `task ⊕ r·A·Ball ⊆ G`. An invertible A maps the problem to the unit
@@ -416,8 +405,8 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
     Ok(q)
 }
 
-/// [`quality`] without the rescaling, for validated requests.
-fn quality_at_scale(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
+/// [`quality`] of a validated request without an ellipsoid (the Euclidean or a p-norm ball).
+fn quality_in_ball(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
     let d = ws.dim();
     let single_task = req.task.filter(|t| t.len() == d);
     let many_task = req.task.is_some() && single_task.is_none();

@@ -111,6 +111,11 @@ pub fn null_metric(ws: &WrenchSystem) -> Result<Quality> {
 
 /// `d(Ŵ*)`, the best basis measure of 2.4 (2), over every d-subset of the wrenches.
 pub fn best_basis_measure(ws: &WrenchSystem) -> Result<f64> {
+    // Of degree 1 in the wrenches, through products of d norms, which underflow or overflow
+    // beyond 1e±(308 / d): measured at unit scale.
+    if let Some((unit, factor)) = ws.at_unit_scale() {
+        return Ok(factor * best_basis_measure(&unit)?);
+    }
     let d = ws.dim();
     let all = ws.all_rows();
     let n = ws.len();

@@ -59,6 +59,17 @@ pub fn power_of_two_below(x: f64) -> f64 {
     }
 }
 
+/// `v / factor` for a power of two `factor`, without rounding: a product by the inverse, or
+/// quotients where the inverse overflows (a subnormal factor).
+pub fn divided_exactly(v: &[f64], factor: f64) -> Vec<f64> {
+    let inverse = 1.0 / factor;
+    if inverse.is_finite() {
+        v.iter().map(|x| x * inverse).collect()
+    } else {
+        v.iter().map(|x| x / factor).collect()
+    }
+}
+
 /// Whether every entry is finite. It reads them all, without an early exit, so that the test
 /// vectorises: every scored grasp's wrenches pass it, and a NaN is the rare case.
 pub fn all_finite(xs: &[f64]) -> bool {

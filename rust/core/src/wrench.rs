@@ -112,6 +112,28 @@ impl WrenchSystem {
         self.scale
     }
 
+    /// The system divided by the power of two at or below its scale, and that factor: its
+    /// largest wrench norm is then in [1, 2), where no square of an entry underflows or
+    /// overflows. The division is exact (a product by the inverse unless that overflows).
+    /// `None` when there is nothing to do: the scale is already in [1, 2), or 0.
+    pub fn at_unit_scale(&self) -> Option<(WrenchSystem, f64)> {
+        if self.scale == 0.0 {
+            return None;
+        }
+        let factor = tol::power_of_two_below(self.scale);
+        if factor == 1.0 {
+            return None;
+        }
+        let unit = |v: &[f64]| tol::divided_exactly(v, factor);
+        let system = WrenchSystem {
+            dim: self.dim,
+            bisense: unit(&self.bisense),
+            unisense: unit(&self.unisense),
+            scale: self.scale / factor,
+        };
+        Some((system, factor))
+    }
+
     /// The points whose convex hull is G_{χcon}: `+b_i`, `-b_i` for every bisense wrench, then
     /// every unisense wrench; with the grip-matrix index of the wrench behind each point.
     pub fn hull_points(&self) -> (Vec<f64>, Vec<usize>) {
