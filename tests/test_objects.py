@@ -104,12 +104,15 @@ def test_validation_names_the_argument():
     bad[0] = bad[0][::-1]
     with pytest.raises(ValueError, match="faces"):
         gc.Object(v, bad)
-    with pytest.raises(ValueError, match="faces.*outside"):
-        gc.Object(v, np.where(f == 0, 8, f))
+    for pieces in ("single", "union", "hull"):  # the hull reads only the vertices
+        with pytest.raises(ValueError, match="faces: vertex index 8 outside"):
+            gc.Object(v, np.where(f == 0, 8, f), pieces=pieces)
+        with pytest.raises(ValueError, match="faces: vertex index -1 outside"):
+            gc.Object(v, np.where(f == 0, -1, f), pieces=pieces)
     with pytest.raises(ValueError, match="vertices.*NaN"):
         gc.Object(np.where(v == v[0], np.nan, v), f)
     with pytest.raises(ValueError, match="vertices"):
-        gc.Object(v[:3], f[:1])
+        gc.Object(v[:3], [[0, 1, 2]])
     with pytest.raises(ValueError, match="faces"):
         gc.Object(v, f.astype(float) + 0.5)
     with pytest.raises(ValueError, match="faces"):

@@ -39,7 +39,17 @@ def _count(n: Any) -> int:
     return n
 
 
-def _as_faces(faces: Any) -> np.ndarray:
+def _as_faces(faces: Any, n_vertices: int) -> np.ndarray:
+    """``faces`` as ``(m, 3)`` int64 vertex indices, each in ``0..n_vertices``; checked even where
+    only the vertices are used (``pieces="hull"``)."""
+    a = _as_indices(faces)
+    if a.size and (a.min() < 0 or a.max() >= n_vertices):
+        bad = int(a.min()) if a.min() < 0 else int(a.max())
+        raise GraspError(f"faces: vertex index {bad} outside 0..{n_vertices}")
+    return a
+
+
+def _as_indices(faces: Any) -> np.ndarray:
     try:
         a = np.asarray(faces)
     except (TypeError, ValueError) as exc:
@@ -70,7 +80,7 @@ class Object:
 
     def __init__(self, vertices: Any, faces: Any, *, pieces: str = "single") -> None:
         v = as_matrix(vertices, "vertices", cols=3, allow_empty=False)
-        f = _as_faces(faces)
+        f = _as_faces(faces, v.shape[0])
         pieces = as_choice(pieces, "pieces", _PIECES)
         if pieces == "single":
             native = _native.NativeBody(v, f)
