@@ -111,8 +111,9 @@ def quality(
     ``r·conv{±e_i}``, the L1 ball), or a number ``p >= 1`` (the unit ball of the p-norm;
     ``math.inf`` is ``"box"``), by the expansion for every support-function metric.
     Should the expansion reach its limits (2 000 000 facets, 100 000 support queries: thousands
-    of Gaussian wrenches under ``"linf"`` or ``"l2"``, not grasps), ``bounds`` are a wider
-    bracket, ``value`` is its upper bound, and an :class:`~graspcore.InexactWarning` says so.
+    of Gaussian wrenches under ``"linf"`` or ``"l2"``, and ``"l2"`` on rare, mostly degenerate
+    grasps), ``bounds`` are a wider bracket, ``value`` is its upper bound, and an
+    :class:`~graspcore.InexactWarning` says so.
     """
     ws = _require_system(ws)
     metric = as_choice(metric, "metric", METRICS)
