@@ -559,3 +559,32 @@ def test_exact_cones_that_the_expansion_cannot_finish():
     assert inner.value <= hi * (1 + 1e-9)
     assert lo <= outer.value * (1 + 1e-9)
     assert hi - lo <= 1e-3 * hi  # the 1024-edge linearisation's gap, ~5e-6 of the scale
+
+
+# Five contacts on a great circle with wide cones (mu = 2): the linearised hulls' facets hold
+# whole cone polygons, triangulated into so many simplices that the expansion reaches its
+# 2 000 000 facets after ~450 support queries (128 edges and up; 64 edges finish in 0.2 s).
+# The exact cones' expansion stops the same way, a bracket of ~7e-4 relative.
+EQUATOR = np.array(
+    [
+        [-0.8741303722744185, -0.4856913549440494, 0.0],
+        [-0.46821607701262336, 0.8836140023940935, 0.0],
+        [-0.15864683165927757, -0.9873353952960832, 0.0],
+        [0.927635155274082, -0.3734876419637329, 0.0],
+        [0.915200867281996, 0.4029979807967807, 0.0],
+    ]
+)
+
+
+def test_cones_whose_expansion_reaches_its_limits_warn():
+    with pytest.warns(gc.InexactWarning, match="l1: bounds"):
+        exact = gc.exact_cone_quality(EQUATOR, -EQUATOR, mu=2.0)
+    lo, hi = exact.bounds
+    assert exact.closed and 0 < lo < hi == exact.value and hi - lo > 1e-4 * hi
+    coarse = gc.contact_wrenches(EQUATOR, -EQUATOR, model="friction", mu=2.0, edges=64)
+    inscribed = gc.quality(coarse, "l1")  # exact, and below the exact cones' radius
+    assert inscribed.bounds[0] == inscribed.bounds[1] <= hi
+    fine = gc.contact_wrenches(EQUATOR, -EQUATOR, model="friction", mu=2.0, edges=128)
+    with pytest.warns(gc.InexactWarning, match="l1: bounds"):
+        q = gc.quality(fine, "l1")
+    assert inscribed.value <= q.value and q.bounds[0] <= hi

@@ -28,6 +28,44 @@ def test_ray_shoot_equals_linprog(d):
         assert linprog_ray(pts[support], b) == pytest.approx(lam, rel=1e-9, abs=1e-9)
 
 
+@pytest.mark.parametrize("d", [2, 3, 6])
+def test_ray_shoot_on_flat_point_sets(d):
+    """Points spanning a proper subspace: the dual LP's directions orthogonal to it are free,
+    and it used to stop on its box there, reporting a missed line (-inf) for rays that hit."""
+    rng = np.random.default_rng(10 + d)
+    assert gc.ray_shoot([[2.0] + [0.0] * (d - 1), [3.0] + [0.0] * (d - 1)], np.eye(d)[0])[0] == 3
+    assert gc.ray_shoot([[2.0] + [0.0] * (d - 1)], np.eye(d)[0])[0] == 2
+    hits = 0
+    for i in range(120):
+        r = int(rng.integers(1, d))  # the points span r < d dimensions
+        basis = np.linalg.qr(rng.normal(size=(d, d)))[0][:, :r].T
+        pts = rng.normal(size=(int(rng.integers(1, 3 * r + 3)), r)) @ basis
+        if i % 3 == 0:
+            pts = pts[rng.integers(0, len(pts), size=len(pts) + 2)]  # repeated points
+        kind = i % 4
+        if kind == 0:
+            b = pts[rng.integers(0, len(pts))]  # a point of the set: the line meets the hull
+        elif kind == 1:
+            b = rng.normal(size=r) @ basis  # in the span
+        elif kind == 2:
+            b = rng.normal(size=d)  # out of the span: the line meets it at the origin only
+        else:
+            pts = np.vstack([pts, -pts.sum(axis=0)])  # the origin inside, b out of the span
+            b = rng.normal(size=d)
+        if not np.any(b):
+            continue
+        lam, support = gc.ray_shoot(pts, b)
+        ref = linprog_ray(pts, b)
+        if np.isinf(ref):
+            assert lam == -np.inf and support.size == 0
+            continue
+        hits += 1
+        scale = np.abs(pts).max() / np.linalg.norm(b)
+        assert lam == pytest.approx(ref, rel=1e-9, abs=1e-9 * scale)
+        assert linprog_ray(pts[support], b) == pytest.approx(lam, rel=1e-9, abs=1e-9 * scale)
+    assert hits > 60
+
+
 def test_ray_shoot_square_and_errors():
     sq = np.array([[1.0, 1], [1, -1], [-1, 1], [-1, -1]])
     lam, support = gc.ray_shoot(sq, [2.0, 2.0])

@@ -376,7 +376,8 @@ def exact_cone_quality(
     of 64, 256 and 1024 edges complete the bracket, to about 5e-6 of the scale (``"cap"``: 16,
     32 and 64 edges and as many rings, about 1e-3). Circumscribed ones prove an open grasp
     open; closure still undecided at the finest (a radius below its gap) raises
-    ``RuntimeError``.
+    ``RuntimeError``. A bracket wider than that (the expansion reached its limits, as on
+    contacts in one plane with wide cones) comes with an :class:`~graspcore.InexactWarning`.
     """
     from ._validate import as_scalar
     from .wrench import _contacts

@@ -236,13 +236,14 @@ fn exact_cone_quality<'py>(
     } else {
         core::support_sets::ConeSlice::Disc
     };
-    let q = detached(py, || {
+    let (q, short) = detached(py, || {
         let cones =
             core::support_sets::CoulombCones::new(&p, &n, s, mu, &center, torque_scale, slice)?;
-        core::metrics::exact_cone_quality(&cones, tolerance)
+        let q = core::metrics::exact_cone_quality(&cones, tolerance)?;
+        let short = core::metrics::exact_cone_stopped_short(&cones, tolerance, &q);
+        Ok((q, short))
     })?;
-    // Its bracket is the documented one (or it raises): it never stops short of it.
-    Ok(quality_out(py, q, false))
+    Ok(quality_out(py, q, short))
 }
 
 /// (d(W*), the paper's lower bound d(W*) r_null / (1 + d r_null) on r_con).

@@ -831,7 +831,8 @@ fn weakest_left_singular_vector(all: &[f64], n: usize, d: usize, scale: f64) -> 
 /// `support` is empty: the set has no finite list of wrenches. When the expansion stops short
 /// (a rounding failure on the cones' dense, nearly coplanar support points), the bracket comes
 /// from inscribed linearisations of up to 1024 edges instead (about 5e-6 of the scale), and a
-/// circumscribed one decides an open grasp.
+/// circumscribed one decides an open grasp. [`exact_cone_stopped_short`] tells a bracket that
+/// is wider than that.
 pub fn exact_cone_quality(
     cones: &crate::support_sets::CoulombCones,
     tolerance: f64,
@@ -862,6 +863,23 @@ pub fn exact_cone_quality(
         let signed = e.signed.min(0.0);
         Ok(Quality::exact(0.0, signed, e.direction, Vec::new()))
     }
+}
+
+/// Whether the bracket of [`exact_cone_quality`] is wider than it promises: the relative
+/// `tolerance`, or, where linearisations had to complete it, about their finest gap
+/// (`1 − cos(π / edges)` of the scale, with a factor 2 of slack). It is wider when the
+/// expansion, or a linearisation's, reached its limits: as on contacts in one plane with wide
+/// cones, whose linearisations' facets hold whole cone polygons and are triangulated into
+/// millions of simplices.
+pub fn exact_cone_stopped_short(
+    cones: &crate::support_sets::CoulombCones,
+    tolerance: f64,
+    q: &Quality,
+) -> bool {
+    let (lower, upper) = q.bounds;
+    let (_, finest, _) = linearisation_steps(cones.slice);
+    let finest_gap = 2.0 * (1.0 - (std::f64::consts::PI / finest as f64).cos()) * cones.scale();
+    upper - lower > (tolerance * upper).max(finest_gap)
 }
 
 /// Edges per cone of the linearisations that complete a stopped expansion: the first, the last,

@@ -29,8 +29,8 @@ const RAY_SEED: u64 = 0x7261_7973;
 
 /// The dual LP of ray shooting for points `q` of norm <= 1 and a unit direction `b`: its value
 /// `s* = min_{a·b = 1} max_i a·q_i` (the primal λ when the line meets the hull) and the optimal
-/// `a*`. `bounded` is false when the optimum sits on the LP's box, which happens exactly when
-/// the line misses the hull (then the dual is unbounded below).
+/// `a*`. `bounded` is false when the line misses the hull: the dual is unbounded below, and its
+/// optimum on the LP's box falls as the box grows.
 pub(crate) struct RayDual {
     pub s: f64,
     pub a: Vec<f64>,
@@ -54,6 +54,7 @@ pub(crate) fn ray_dual(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDual> {
     let mut c = vec![0.0; m + 1];
     c[m] = -1.0; // maximise -s
     let mut bound = 1e3;
+    let mut previous: Option<Solved> = None;
     loop {
         let (x, duals) = match maximize_with_duals(&c, &a, &rhs, bound) {
             Some(v) => (v.x, Some(v.duals)),
@@ -63,7 +64,19 @@ pub(crate) fn ray_dual(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDual> {
             },
         };
         let inside = x.iter().all(|v| v.abs() < 0.5 * bound);
-        if inside || bound >= 1e12 {
+        // On the box, either the dual is unbounded below (the line misses the hull, and s falls
+        // as the box grows), or its optimal face reaches the box (a flat hull, whose λ* is
+        // unique: s stays). The smaller box's solution is kept then.
+        let face_on_box = !inside
+            && previous
+                .as_ref()
+                .is_some_and(|(p, _)| x[m] >= p[m] - 1e-9 * (1.0 + p[m].abs()));
+        let bounded = inside || face_on_box;
+        if bounded || bound >= 1e12 {
+            let (x, duals) = match previous {
+                Some(p) if face_on_box => p,
+                _ => (x, duals),
+            };
             // a* = b + Zᵀ z*
             let mut astar = b.to_vec();
             for (zj, zr) in x[..m].iter().zip(rows(&z_basis, dim)) {
@@ -84,18 +97,22 @@ pub(crate) fn ray_dual(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDual> {
                     .map(|(v, bj)| (v - x[m] * bj).powi(2))
                     .sum::<f64>()
                     .sqrt();
-                inside && (total - 1.0).abs() <= 1e-9 && resid <= 1e-9
+                bounded && (total - 1.0).abs() <= 1e-9 && resid <= 1e-9
             });
             return Some(RayDual {
                 s: x[m],
                 a: astar,
-                bounded: inside,
+                bounded,
                 weights,
             });
         }
+        previous = Some((x, duals));
         bound *= 1e3;
     }
 }
+
+/// An LP solution and, when the solver gave them, its multipliers of the point rows.
+type Solved = (Vec<f64>, Option<Vec<(usize, f64)>>);
 
 /// The convex weights of `s·b` over the points of `q` tight for `a`: `(index, weight)` pairs —
 /// the LP's multipliers when it returned them, else by Wolfe's algorithm on the tight points
@@ -166,26 +183,45 @@ pub fn ray_shoot(points: &[f64], dim: usize, direction: &[f64]) -> Result<Option
     // Unit direction and points of norm <= 1: the LP's tolerances are then absolute.
     let b: Vec<f64> = direction.iter().map(|x| x / bn).collect();
     let q: Vec<f64> = points.iter().map(|x| x / scale).collect();
-    let Some(dual) = ray_dual(&q, dim, &b) else {
-        return Ok(None);
-    };
-    if !dual.bounded {
-        return Ok(None);
-    }
-    let Some(w) = tight_weights(&q, dim, &b, &dual) else {
-        return Ok(None);
-    };
-    let (support, weights) = w.into_iter().unzip();
-    Ok(Some(RayHit {
-        lambda: dual.s * scale / bn,
+    let hit = shoot(&q, dim, &b);
+    Ok(hit.map(|(lambda, support, weights)| RayHit {
+        lambda: lambda * scale / bn,
         support,
         weights,
     }))
 }
 
+/// `(λ, support, weights)` for points `q` of norm <= 1 and a unit `b`.
+fn shoot(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usize>, Vec<f64>)> {
+    let dual = ray_dual(q, dim, b)?;
+    if !dual.bounded {
+        return None;
+    }
+    let (support, weights) = tight_weights(q, dim, b, &dual)?.into_iter().unzip();
+    Some((dual.s, support, weights))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn flat_point_sets() {
+        // Collinear points along the ray, a single point, a flat triangle in R^3.
+        let hit = ray_shoot(&[2.0, 0.0, 3.0, 0.0], 2, &[1.0, 0.0])
+            .unwrap()
+            .unwrap();
+        assert_eq!((hit.lambda, hit.support), (3.0, vec![1]));
+        let hit = ray_shoot(&[2.0, 0.0], 2, &[0.5, 0.0]).unwrap().unwrap();
+        assert_eq!(hit.lambda, 4.0);
+        let tri = [1.0, 0.0, 0.0, -1.0, 1.0, 0.0, -1.0, -1.0, 0.0];
+        let hit = ray_shoot(&tri, 3, &[1.0, 0.0, 0.0]).unwrap().unwrap();
+        assert!((hit.lambda - 1.0).abs() < 1e-12 && hit.support == vec![0]);
+        let hit = ray_shoot(&tri, 3, &[0.0, 0.0, 1.0]).unwrap().unwrap(); // across the plane
+        assert_eq!(hit.lambda, 0.0);
+        let shifted: Vec<f64> = tri.iter().map(|x| x + 2.0).collect();
+        assert!(ray_shoot(&shifted, 3, &[0.0, 0.0, 1.0]).unwrap().is_none());
+    }
 
     #[test]
     fn square_along_a_diagonal() {
