@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pickle
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -132,3 +133,29 @@ def test_least_max_force_distribution_equals_linprog():
         # The l1-minimal distribution has no larger total force.
         assert np.abs(ft.minimal(w)).sum() <= np.abs(f).sum() * (1 + 1e-9)
     assert checked > 5
+
+
+def test_least_max_forces_far_above_the_wrench():
+    # Barely closure: (1, 0), (-1, e), (-1, -e). Generating (0, 1) needs f = (1/e, 1/e, 0), far
+    # beyond the LP's first box of 1e3; that box used to read as "cannot be generated".
+    e = 1e-4
+    ws = gc.WrenchSystem(np.array([[1.0, 0.0], [-1.0, e], [-1.0, -e]]))
+    ft = gc.ForceTargets(ws)
+    f = ft.minimal([0.0, 1.0], metric="linf")
+    np.testing.assert_allclose(f, [1 / e, 1 / e, 0.0], rtol=1e-9, atol=1e-9 / e)
+    np.testing.assert_allclose(ft.minimal([0.0, 1.0]), [1 / e, 1 / e, 0.0], rtol=1e-9)
+
+
+def test_a_stalled_least_max_lp_finishes():
+    # A fuzzed closure system whose least-max LP stalls the simplex. Its Seidel fallback in 26
+    # variables (d!-like cost) used to run for good; now a verified answer or a RuntimeError.
+    data = np.load(Path(__file__).parent / "data" / "stalled_least_max.npz")
+    ws = gc.WrenchSystem(data["unisense"], data["bisense"])
+    assert gc.closure(ws).closed
+    ft = gc.ForceTargets(ws)
+    try:
+        f = ft.minimal(data["w"], metric="linf")
+    except RuntimeError as exc:
+        assert "did not finish" in str(exc)
+    else:
+        np.testing.assert_allclose(ws.grip_matrix() @ f, data["w"], atol=1e-7 * np.abs(f).max())

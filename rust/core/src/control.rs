@@ -38,8 +38,8 @@
 
 use crate::closure::closure;
 use crate::error::{invalid, Error, Result};
-use crate::linalg::{dot, inverse, norm, pivoted_rows, rows};
-use crate::lp::{maximize, LpOutcome};
+use crate::linalg::{dot, inverse, least_squares, norm, pivoted_rows, rows, span_split};
+use crate::lp::{maximize, maximize_by_simplex, LpOutcome, SplitMix};
 use crate::ray::ray_shoot;
 use crate::wrench::WrenchSystem;
 
@@ -189,6 +189,10 @@ pub fn min_sum_forces(ws: &WrenchSystem, w: &[f64]) -> Result<Vec<f64>> {
     Ok(f)
 }
 
+/// The most variables for which the least-max LP falls back on Seidel's algorithm, whose cost
+/// grows like d! (milliseconds at 8).
+const SEIDEL_VARIABLES: usize = 8;
+
 /// Forces `f` (grip-matrix order, bisense first) generating `w` with the least largest
 /// magnitude, and that magnitude. An error when the grasp cannot generate `w`.
 pub fn min_max_forces(ws: &WrenchSystem, w: &[f64]) -> Result<(Vec<f64>, f64)> {
@@ -205,46 +209,77 @@ pub fn min_max_forces(ws: &WrenchSystem, w: &[f64]) -> Result<(Vec<f64>, f64)> {
     let scale = ws.scale();
     let all: Vec<f64> = ws.all_rows().iter().map(|x| x / scale).collect();
     let target: Vec<f64> = w.iter().map(|x| x / wn).collect();
-    let nv = total + 1; // (f, t)
-    let mut a = Vec::new();
-    let mut b = Vec::new();
-    let mut push = |row: Vec<f64>, rhs: f64| {
-        a.extend(row);
-        b.push(rhs);
-    };
-    for i in 0..total {
-        let mut up = vec![0.0; nv];
-        up[i] = 1.0;
-        up[total] = -1.0;
-        push(up, 0.0); // f_i <= t
-        let mut down = vec![0.0; nv];
-        down[i] = -1.0;
-        if i < k {
-            down[total] = -1.0; // -f_i <= t
-        }
-        push(down, 0.0); // unisense: -f_i <= 0
+    // f = f_p + N z over the null space N of the grip matrix (f_p its least-squares solution),
+    // so the LP in (z, t) has inequalities only: as pairs of opposite inequalities, the d
+    // equations `grip · f = w` made the simplex degenerate, and it gave up.
+    let grip: Vec<f64> = (0..d)
+        .flat_map(|r| rows(&all, d).map(move |col| col[r]))
+        .collect();
+    let fp = least_squares(&grip, d, total, &target);
+    let miss: Vec<f64> = rows(&grip, total)
+        .zip(&target)
+        .map(|(g, t)| dot(g, &fp) - t)
+        .collect();
+    if norm(&miss) > 1e-9 {
+        return Err(invalid("w", "is outside the span of the grasp's wrenches"));
     }
-    for (r, &wr) in target.iter().enumerate() {
-        let row: Vec<f64> = rows(&all, d).map(|col| col[r]).chain([0.0]).collect();
-        let neg: Vec<f64> = row.iter().map(|x| -x).collect();
-        push(row, wr);
-        push(neg, -wr);
+    let null = span_split(&grip, total, 1.0, crate::tol::RANK).complement;
+    let m = null.len() / total;
+    let nv = m + 1; // (z, t)
+    let mut a = Vec::with_capacity(2 * total * nv);
+    let mut b = Vec::with_capacity(2 * total);
+    for i in 0..total {
+        let column = || rows(&null, total).map(move |v| v[i]);
+        a.extend(column().chain([-1.0]));
+        b.push(-fp[i]); // f_i <= t
+        let floor = if i < k { -1.0 } else { 0.0 }; // bisense -f_i <= t, unisense f_i >= 0
+        a.extend(column().map(|x| -x).chain([floor]));
+        b.push(fp[i]);
     }
     let mut c = vec![0.0; nv];
-    c[total] = -1.0;
+    c[m] = -1.0;
     let mut bound = 1e3;
+    let mut loosened = false;
     loop {
-        match maximize(&c, &a, &b, bound, CONTROL_SEED) {
+        // n - d + 1 variables, too many for Seidel's fallback: when the simplex stalls on a
+        // degenerate vertex (many forces at 0 or at t), every row is loosened by a distinct
+        // amount below 1e-10 once, which breaks the ties; `check` verifies the forces after.
+        let simplex = maximize_by_simplex(&c, &a, &b, bound);
+        let outcome = match simplex {
+            None if loosened && nv <= SEIDEL_VARIABLES => {
+                Some(maximize(&c, &a, &b, bound, CONTROL_SEED))
+            }
+            outcome => outcome,
+        };
+        let Some(outcome) = outcome else {
+            if loosened {
+                return Err(Error::Numerical(format!(
+                    "the least-max force LP ({nv} variables) did not finish"
+                )));
+            }
+            let mut rng = SplitMix::new(CONTROL_SEED);
+            b.iter_mut()
+                .for_each(|bi| *bi += 1e-10 * (0.5 + 0.5 * rng.unit()));
+            loosened = true;
+            continue;
+        };
+        match outcome {
             LpOutcome::Optimal { x, .. } if x.iter().all(|v| v.abs() < 0.5 * bound) => {
                 let factor = wn / scale;
-                let mut f: Vec<f64> = x[..total].iter().map(|v| v * factor).collect();
-                let t = x[total] * factor;
+                let mut f = fp.clone();
+                for (zj, v) in x[..m].iter().zip(rows(&null, total)) {
+                    f.iter_mut().zip(v).for_each(|(fi, vi)| *fi += zj * vi);
+                }
+                f.iter_mut().for_each(|fi| *fi *= factor);
+                let t = x[m] * factor;
                 check(ws, w, &f, k, "least-max")?;
                 // Within the checked tolerance; make the sign constraint exact.
                 f[k..].iter_mut().for_each(|v| *v = v.max(0.0));
                 return Ok((f, t));
             }
-            LpOutcome::Optimal { .. } if bound < 1e12 => bound *= 1e3,
+            // On the box, or infeasible within it: a grasp near the boundary of closure needs
+            // forces far above |w| / scale, beyond the first box.
+            _ if bound < 1e12 => bound *= 1e3,
             _ => {
                 return Err(invalid(
                     "w",

@@ -68,6 +68,13 @@ pub fn maximize(c: &[f64], a: &[f64], b: &[f64], bound: f64, seed: u64) -> LpOut
     }
 }
 
+/// [`maximize`] by the dual simplex alone, for programs beyond the fixed dimensions, where
+/// Seidel's fallback would cost like d!: `None` when the simplex gives up (its pivot cap, or a
+/// singular basis).
+pub fn maximize_by_simplex(c: &[f64], a: &[f64], b: &[f64], bound: f64) -> Option<LpOutcome> {
+    dual_simplex(c, a, b, bound).map(|(outcome, _)| outcome)
+}
+
 /// The optimum of [`maximize_with_duals`]: x, c·x, and the multipliers y_i >= 0 of the active
 /// general constraints (`c = Σ y_i a_i` over them plus the box faces), as (row, y_i) pairs.
 #[derive(Debug, Clone, PartialEq)]
