@@ -39,7 +39,7 @@
 use crate::closure::closure;
 use crate::error::{invalid, Error, Result};
 use crate::linalg::{dot, inverse, least_squares, norm, pivoted_rows, rows, span_split};
-use crate::lp::{maximize, maximize_by_simplex, LpOutcome, SplitMix};
+use crate::lp::{maximize_by_simplex, maximize_seidel, LpOutcome, SplitMix};
 use crate::ray::ray_shoot;
 use crate::wrench::WrenchSystem;
 
@@ -207,14 +207,11 @@ pub fn min_max_forces(ws: &WrenchSystem, w: &[f64]) -> Result<(Vec<f64>, f64)> {
     }
     // Unit-scale wrenches and target: forces scale by wn / scale.
     let scale = ws.scale();
-    let all: Vec<f64> = ws.all_rows().iter().map(|x| x / scale).collect();
     let target: Vec<f64> = w.iter().map(|x| x / wn).collect();
     // f = f_p + N z over the null space N of the grip matrix (f_p its least-squares solution),
     // so the LP in (z, t) has inequalities only: as pairs of opposite inequalities, the d
     // equations `grip · f = w` made the simplex degenerate, and it gave up.
-    let grip: Vec<f64> = (0..d)
-        .flat_map(|r| rows(&all, d).map(move |col| col[r]))
-        .collect();
+    let grip: Vec<f64> = ws.grip_matrix().iter().map(|x| x / scale).collect();
     let fp = least_squares(&grip, d, total, &target);
     let miss: Vec<f64> = rows(&grip, total)
         .zip(&target)
@@ -244,24 +241,21 @@ pub fn min_max_forces(ws: &WrenchSystem, w: &[f64]) -> Result<(Vec<f64>, f64)> {
         // n - d + 1 variables, too many for Seidel's fallback: when the simplex stalls on a
         // degenerate vertex (many forces at 0 or at t), every row is loosened by a distinct
         // amount below 1e-10 once, which breaks the ties; `check` verifies the forces after.
-        let simplex = maximize_by_simplex(&c, &a, &b, bound);
-        let outcome = match simplex {
-            None if loosened && nv <= SEIDEL_VARIABLES => {
-                Some(maximize(&c, &a, &b, bound, CONTROL_SEED))
+        let outcome = match maximize_by_simplex(&c, &a, &b, bound) {
+            Some(outcome) => outcome,
+            None if !loosened => {
+                let mut rng = SplitMix::new(CONTROL_SEED);
+                b.iter_mut()
+                    .for_each(|bi| *bi += 1e-10 * (0.5 + 0.5 * rng.unit()));
+                loosened = true;
+                continue;
             }
-            outcome => outcome,
-        };
-        let Some(outcome) = outcome else {
-            if loosened {
+            None if nv <= SEIDEL_VARIABLES => maximize_seidel(&c, &a, &b, bound, CONTROL_SEED),
+            None => {
                 return Err(Error::Numerical(format!(
                     "the least-max force LP ({nv} variables) did not finish"
-                )));
+                )))
             }
-            let mut rng = SplitMix::new(CONTROL_SEED);
-            b.iter_mut()
-                .for_each(|bi| *bi += 1e-10 * (0.5 + 0.5 * rng.unit()));
-            loosened = true;
-            continue;
         };
         match outcome {
             LpOutcome::Optimal { x, .. } if x.iter().all(|v| v.abs() < 0.5 * bound) => {

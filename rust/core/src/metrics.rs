@@ -243,7 +243,7 @@ pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
         req.metric,
         Metric::L1 | Metric::Linf | Metric::Hybrid | Metric::L2
     );
-    if let Some((unit, scale)) = ws.at_unit_scale().filter(|_| homogeneous) {
+    if let Some((unit, scale)) = homogeneous.then(|| ws.at_unit_scale()).flatten() {
         let task = req.task.map(|t| tol::divided_exactly(t, scale));
         let inner = Request {
             task: task.as_deref(),
