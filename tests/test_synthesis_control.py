@@ -97,9 +97,39 @@ def test_minimal_force_distribution_equals_linprog(rng):
         np.testing.assert_array_equal(ft.minimal(np.zeros(ws.dim)), 0.0)
 
 
-def test_least_max_force_distribution_equals_linprog():
+def _least_max_by_linprog(ws, w):
+    """min max_i |f_i| with grip · f = w and unisense f >= 0 (bisense g = g⁺ - g⁻), by HiGHS."""
     from scipy.optimize import linprog
 
+    bisense, unisense = ws.bisense, ws.unisense
+    k, n, d = len(bisense), len(unisense), ws.dim
+    nv = 2 * k + n  # g⁺, g⁻, f, then t
+    a_eq = np.hstack([bisense.T, -bisense.T, unisense.T, np.zeros((d, 1))])
+    # g⁺ + g⁻ <= t and f <= t (an optimum has g⁺ g⁻ = 0, so g⁺ + g⁻ = |g|).
+    a_ub = np.hstack([np.eye(nv)[:k] + np.eye(nv)[k : 2 * k], -np.ones((k, 1))])
+    a_ub = np.vstack([a_ub, np.hstack([np.eye(nv)[2 * k :], -np.ones((n, 1))])])
+    res = linprog(
+        np.r_[np.zeros(nv), 1.0],
+        A_ub=a_ub,
+        b_ub=np.zeros(len(a_ub)),
+        A_eq=a_eq,
+        b_eq=w,
+        bounds=[(0, None)] * (nv + 1),
+        method="highs",
+    )
+    assert res.status == 0
+    return res.fun
+
+
+def _assert_least_max(ws, w):
+    f = gc.ForceTargets(ws).minimal(w, metric="linf")
+    np.testing.assert_allclose(ws.grip_matrix() @ f, w, atol=1e-7 * np.abs(f).max())
+    assert np.all(f[len(ws.bisense) :] >= 0)
+    assert np.abs(f).max() == pytest.approx(_least_max_by_linprog(ws, w), rel=1e-7)
+    return f
+
+
+def test_least_max_force_distribution_equals_linprog():
     rng = np.random.default_rng(77)
     checked = 0
     for _ in range(30):
@@ -109,29 +139,10 @@ def test_least_max_force_distribution_equals_linprog():
         if not gc.closure(ws).closed:
             continue
         checked += 1
-        ft = gc.ForceTargets(ws)
         w = rng.normal(size=6)
-        f = ft.minimal(w, metric="linf")
-        grip = ws.grip_matrix()
-        np.testing.assert_allclose(grip @ f, w, atol=1e-7 * np.abs(f).max())
-        assert np.all(f >= 0)
-        n = grip.shape[1]
-        c = np.zeros(n + 1)
-        c[-1] = 1.0  # min t
-        a_ub = np.hstack([np.eye(n), -np.ones((n, 1))])  # f_i <= t
-        res = linprog(
-            c,
-            A_ub=a_ub,
-            b_ub=np.zeros(n),
-            A_eq=np.hstack([grip, np.zeros((6, 1))]),
-            b_eq=w,
-            bounds=[(0, None)] * (n + 1),
-            method="highs",
-        )
-        assert res.status == 0
-        assert np.abs(f).max() == pytest.approx(res.fun, rel=1e-7)
+        f = _assert_least_max(ws, w)
         # The l1-minimal distribution has no larger total force.
-        assert np.abs(ft.minimal(w)).sum() <= np.abs(f).sum() * (1 + 1e-9)
+        assert np.abs(gc.ForceTargets(ws).minimal(w)).sum() <= np.abs(f).sum() * (1 + 1e-9)
     assert checked > 5
 
 
@@ -148,14 +159,19 @@ def test_least_max_forces_far_above_the_wrench():
 
 def test_a_stalled_least_max_lp_finishes():
     # A fuzzed closure system whose least-max LP stalls the simplex. Its Seidel fallback in 26
-    # variables (d!-like cost) used to run for good; now a verified answer or a RuntimeError.
+    # variables (d!-like cost) used to run for good.
     data = np.load(Path(__file__).parent / "data" / "stalled_least_max.npz")
     ws = gc.WrenchSystem(data["unisense"], data["bisense"])
     assert gc.closure(ws).closed
-    ft = gc.ForceTargets(ws)
-    try:
-        f = ft.minimal(data["w"], metric="linf")
-    except RuntimeError as exc:
-        assert "did not finish" in str(exc)
-    else:
-        np.testing.assert_allclose(ws.grip_matrix() @ f, data["w"], atol=1e-7 * np.abs(f).max())
+    _assert_least_max(ws, data["w"])
+
+
+def test_degenerate_least_max_lps_finish():
+    # 34 fuzzed closure systems (d = 2..6, up to 24 wrenches, repeated and rounded rows) whose
+    # least-max LP raised "did not finish": the ratio test took pivots of 1e-12, rounding of a
+    # zero, and the next basis was singular.
+    data = np.load(Path(__file__).parent / "data" / "degenerate_least_max.npz")
+    for i in range(len(data.files) // 3):
+        ws = gc.WrenchSystem(data[f"unisense_{i}"], data[f"bisense_{i}"])
+        assert gc.closure(ws).closed
+        _assert_least_max(ws, data[f"w_{i}"])

@@ -247,7 +247,8 @@ def quality_batch(
     four latest counts), so small batches in a loop do not pay for starting threads, and a
     process forked from one that scored (``multiprocessing``) builds its own.
     The batch is scored in chunks of about 0.1 s (or one grasp, when a grasp takes longer),
-    and Ctrl-C stops it between two chunks. ``progress=True`` shows a tqdm bar. ``offset``:
+    the steps of ``progress=True``'s tqdm bar; Ctrl-C stops it (``KeyboardInterrupt``), as it
+    stops every long call of the package. ``offset``:
     one wrench every grasp must also hold (gravity, a constant load), as in :func:`quality`;
     the values are then the offset radii (0.0 when the offset is not held). One
     :class:`~graspcore.InexactWarning` lists the grasps whose values are not exact (see
@@ -304,8 +305,8 @@ def _batch_task(offset: Any, d: int) -> list[float] | None:
     return (-as_vector(offset, "offset", length=d)).tolist()
 
 
-#: Each native call of a batch scores a chunk of about this many seconds: the call cannot see
-#: signals, so Ctrl-C (KeyboardInterrupt) stops a batch between two chunks.
+#: Each native call of a batch scores a chunk of about this many seconds: the progress bar's
+#: step. (The native calls see Ctrl-C themselves, within ~20 ms.)
 _CHUNK_SECONDS = 0.1
 
 

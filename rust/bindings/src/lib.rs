@@ -7,7 +7,7 @@
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2, PyReadonlyArray3};
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 
 use graspcore_core as core;
@@ -24,17 +24,39 @@ pub(crate) fn to_py(err: core::Error) -> PyErr {
             PyValueError::new_err(err.to_string())
         }
         core::Error::Numerical(_) => PyRuntimeError::new_err(err.to_string()),
+        core::Error::Interrupted => PyKeyboardInterrupt::new_err(()),
     }
 }
 
-/// Runs `work` without the GIL; a panic becomes a `RuntimeError`, never an abort.
+/// The hook of [`core::interrupt::watched`]: runs Python's pending signal handlers (on the main
+/// thread; elsewhere Python runs none) and says stop when one raised, leaving its exception
+/// (`KeyboardInterrupt` for Ctrl-C) set for [`detached`] to return.
+fn python_signals() -> bool {
+    Python::attach(|py| match py.check_signals() {
+        Ok(()) => false,
+        Err(raised) => {
+            raised.restore(py);
+            true
+        }
+    })
+}
+
+/// Runs `work` without the GIL, watched for Ctrl-C; a panic becomes a `RuntimeError`, never
+/// an abort.
 pub(crate) fn detached<T, F>(py: Python<'_>, work: F) -> PyResult<T>
 where
     T: Send,
     F: FnOnce() -> core::Result<T> + Send,
 {
-    let outcome = py.detach(|| catch_unwind(AssertUnwindSafe(work)));
+    let outcome = py.detach(|| {
+        catch_unwind(AssertUnwindSafe(|| {
+            core::interrupt::watched(python_signals, work)
+        }))
+    });
     match outcome {
+        Ok(Err(core::Error::Interrupted)) => {
+            Err(PyErr::take(py).unwrap_or_else(|| to_py(core::Error::Interrupted)))
+        }
         Ok(result) => result.map_err(to_py),
         Err(panic) => {
             let msg = panic

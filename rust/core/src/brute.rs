@@ -122,10 +122,12 @@ where
         let mut idx = prefixes[i].clone();
         let rest = k - idx.len();
         extend(&mut idx, rest, n, &mut |s| {
+            crate::interrupt::poll()?;
             if let Some(r) = visit(s) {
                 best = better(best.take(), Some(r));
             }
-        });
+            Ok(())
+        })?;
         Ok(best)
     })?;
     Ok(results.into_iter().fold(None, better))
@@ -145,18 +147,24 @@ pub fn next_subset(idx: &mut [usize], n: usize) -> bool {
     true
 }
 
-/// Extends `idx` by `rest` more increasing indices below `n` in every way, calling `f` on each.
-fn extend(idx: &mut Vec<usize>, rest: usize, n: usize, f: &mut dyn FnMut(&[usize])) {
+/// Extends `idx` by `rest` more increasing indices below `n` in every way, calling `f` on each;
+/// the first error of `f` ends the enumeration.
+fn extend(
+    idx: &mut Vec<usize>,
+    rest: usize,
+    n: usize,
+    f: &mut dyn FnMut(&[usize]) -> Result<()>,
+) -> Result<()> {
     if rest == 0 {
-        f(idx);
-        return;
+        return f(idx);
     }
     let start = idx.last().map_or(0, |&l| l + 1);
     for i in start..=(n - rest) {
         idx.push(i);
-        extend(idx, rest - 1, n, f);
+        extend(idx, rest - 1, n, f)?;
         idx.pop();
     }
+    Ok(())
 }
 
 /// The facet of conv(points) with the smallest margin over `task` (smallest offset without a

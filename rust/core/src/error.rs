@@ -13,6 +13,9 @@ pub enum Error {
     /// A numerical routine failed to reach its tolerance; never expected on valid input.
     #[error("numerical failure: {0}")]
     Numerical(String),
+    /// The computation was stopped from outside ([`crate::interrupt`]).
+    #[error("interrupted")]
+    Interrupted,
 }
 
 /// Result alias of the core.

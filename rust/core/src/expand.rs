@@ -331,6 +331,7 @@ fn expand<const D: usize>(
     let mut best = (f64::INFINITY, axis);
     let mut point = [0.0; D];
     loop {
+        crate::interrupt::poll()?;
         let Some((lower, f)) = poly.pop() else {
             return Err(Error::Numerical("expansion lost its facets".into()));
         };
@@ -416,6 +417,7 @@ fn full_hull<const D: usize>(
     let mut poly = Polytope::<D>::new(&simplex, eps, set.scale(), BallNorm::Euclidean)
         .ok_or_else(|| Error::Numerical("degenerate initial simplex".into()))?;
     while let Some((offset, f)) = poly.pop() {
+        crate::interrupt::poll()?;
         let normal = *poly.normal(f);
         let (i, h) = set.argmax(&normal);
         if h <= offset + eps {

@@ -18,6 +18,7 @@ pub mod error;
 pub mod expand;
 #[cfg(test)]
 mod fixtures;
+pub mod interrupt;
 pub mod linalg;
 pub mod lp;
 pub mod metrics;

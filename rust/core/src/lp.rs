@@ -5,7 +5,10 @@
 //! * [`maximize`], the production solver: a dual simplex on vertices. The box's vertex in the
 //!   objective's orthant is dual feasible, so no phase 1 is needed; each pivot brings in a
 //!   violated constraint and drops an active one by the dual ratio test, O(m·d + d³) a pivot.
-//!   Most-violated entering first, Bland's rule after `2 (m + d)` pivots (no cycling).
+//!   Most-violated entering first, Bland's rule after `2 (m + d)` pivots (no cycling). The
+//!   leaving row comes from Harris's two-pass ratio test, which prefers large pivot elements
+//!   among near-ties; a pivot that still leaves the basis singular to rounding is undone and
+//!   its row set aside until the next pivot succeeds.
 //! * [`maximize_seidel`]: Seidel's randomized incremental algorithm, expected O(d! · m) — linear
 //!   in m, but its constant (about 5·10³ at d = 6) makes it 10–100× slower here; it is kept as
 //!   the independent reference the tests compare the simplex with, and as the fallback should
@@ -157,6 +160,9 @@ fn dual_simplex(
         inv[j * d + j] = rows_a[i * d + j]; // the start basis is diag(±1): its own inverse
     }
     let mut since_refresh = 0usize;
+    let c_norm = crate::linalg::norm(c);
+    // Rows whose pivot made the basis singular, skipped until the next pivot succeeds.
+    let mut set_aside: Vec<usize> = Vec::new();
     let mut x = vec![0.0; d];
     let mut y = vec![0.0; d];
     let mut w = vec![0.0; d];
@@ -165,7 +171,12 @@ fn dual_simplex(
             let row = &inv[r * d..(r + 1) * d];
             *xr = active.iter().zip(row).map(|(&i, m)| m * rows_b[i]).sum();
         }
-        let entering = price(&rows_a, &rows_b, &x, eps, iter >= bland_after);
+        let bland = iter >= bland_after;
+        let mut entering = price(&rows_a, &rows_b, &x, eps, bland);
+        if entering.is_some_and(|e| set_aside.contains(&e)) {
+            // None: only rows whose pivots are singular to rounding are violated.
+            entering = Some(price_except(&rows_a, &rows_b, &x, eps, bland, &set_aside)?);
+        }
         if entering.is_none() && since_refresh > 0 {
             // Confirm the optimum on a fresh inverse (rank-one updates accumulate rounding).
             if !refresh(&mut lu, &mut inv, &active, &rows_a) {
@@ -189,32 +200,27 @@ fn dual_simplex(
         };
         // The entering row in the basis: w = M^T a_e (A_Bᵀ w = a_e).
         transposed_product(&inv, &rows_a[e * d..(e + 1) * d], &mut w);
-        let mut leave: Option<(usize, f64)> = None;
-        for k in 0..d {
-            if w[k] > 1e-12 {
-                let ratio = y[k].max(0.0) / w[k];
-                let better = match leave {
-                    None => true,
-                    Some((l, r)) => {
-                        ratio < r - 1e-15 || (ratio <= r + 1e-15 && active[k] < active[l])
-                    }
-                };
-                if better {
-                    leave = Some((k, ratio));
-                }
-            }
-        }
-        let Some((k, _)) = leave else {
+        let Some(k) = leaving(&w, &y, &active, c_norm, bland) else {
             return Some((LpOutcome::Infeasible, Vec::new()));
         };
-        active[k] = e;
+        let left = std::mem::replace(&mut active[k], e);
         since_refresh += 1;
         if w[k] < 1e-6 || since_refresh >= REFRESH {
             if !refresh(&mut lu, &mut inv, &active, &rows_a) {
-                return None;
+                // On a degenerate program the only pivot can be 1e-12, rounding of a zero:
+                // the basis it makes is singular. Undo it and let another violated row enter.
+                active[k] = left;
+                if !refresh(&mut lu, &mut inv, &active, &rows_a) {
+                    return None;
+                }
+                set_aside.push(e);
+                since_refresh = 0;
+                continue;
             }
+            set_aside.clear();
             since_refresh = 0;
         } else {
+            set_aside.clear();
             // Row k of A_B becomes a_e: column k of M is divided by w_k and every other column j
             // loses w_j / w_k of it (Sherman–Morrison, with a_e·M e_j = w_j).
             let wk = w[k];
@@ -230,6 +236,67 @@ fn dual_simplex(
     }
     None
 }
+
+/// The dual ratio test: the basis position whose multiplier reaches zero first as the entering
+/// row comes in, or `None` when no position can leave (the program is infeasible).
+///
+/// Harris's two passes: the first finds the step the multipliers allow when each may go
+/// `DUAL_SLACK · |c|` below zero; the second takes, among the positions whose ratio is within
+/// that step, the one with the largest pivot element (under Bland's rule, the first row). A
+/// textbook ratio test takes the smallest ratio whatever its pivot, and on degenerate programs
+/// (many multipliers at zero) that pivot can be 1e-12: the next basis is singular to rounding.
+/// Positions with pivots below `STABLE_PIVOT` are used only when no other can leave.
+fn leaving(w: &[f64], y: &[f64], active: &[usize], c_norm: f64, bland: bool) -> Option<usize> {
+    let slack = DUAL_SLACK * c_norm;
+    for floor in [STABLE_PIVOT, TINY_PIVOT] {
+        let step = w
+            .iter()
+            .zip(y)
+            .filter(|(&wk, _)| wk > floor)
+            .map(|(&wk, &yk)| (yk.max(0.0) + slack) / wk)
+            .fold(f64::INFINITY, f64::min);
+        if step == f64::INFINITY {
+            continue;
+        }
+        let within = (0..w.len()).filter(|&k| w[k] > floor && y[k].max(0.0) / w[k] <= step);
+        return if bland {
+            within.min_by_key(|&k| active[k])
+        } else {
+            within.max_by(|&a, &b| w[a].total_cmp(&w[b]).then(active[b].cmp(&active[a])))
+        };
+    }
+    None
+}
+
+/// [`price`] over the rows not in `except`, without the fixed-dimension loops (rarely needed).
+fn price_except(
+    rows_a: &[f64],
+    rows_b: &[f64],
+    x: &[f64],
+    eps: f64,
+    bland: bool,
+    except: &[usize],
+) -> Option<usize> {
+    let violation = |i: usize| {
+        let row = &rows_a[i * x.len()..(i + 1) * x.len()];
+        crate::linalg::dot(row, x) - rows_b[i]
+    };
+    let mut candidates = (0..rows_b.len()).filter(|i| !except.contains(i) && violation(*i) > eps);
+    if bland {
+        candidates.next()
+    } else {
+        candidates.max_by(|&a, &b| violation(a).total_cmp(&violation(b)).then(b.cmp(&a)))
+    }
+}
+
+/// The relative amount by which [`leaving`] lets a multiplier go negative.
+const DUAL_SLACK: f64 = 1e-12;
+
+/// Pivot elements below this are avoided (the rows are unit vectors, so this is relative).
+const STABLE_PIVOT: f64 = 1e-9;
+
+/// Pivot elements at or below this never leave.
+const TINY_PIVOT: f64 = 1e-12;
 
 /// The entering row: a violated constraint (`a_i·x - b_i > eps`), the most violated one, or
 /// under Bland's rule the first. The scan is most of an iteration's cost, so the common

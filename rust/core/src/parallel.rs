@@ -19,6 +19,7 @@ use rayon::prelude::*;
 use rayon::{ThreadPool, ThreadPoolBuilder};
 
 use crate::error::{invalid, Error, Result};
+use crate::interrupt::Shared;
 
 /// How many pools of distinct sizes are kept (the oldest goes first).
 const KEPT_POOLS: usize = 4;
@@ -101,10 +102,65 @@ where
         _ => count <= 1,
     };
     if serial {
-        (0..count).map(f).collect()
-    } else {
-        run(workers, || (0..count).into_par_iter().map(f).collect())?
+        return (0..count).map(f).collect();
     }
+    match Shared::current() {
+        None => run(workers, || (0..count).into_par_iter().map(f).collect())?,
+        Some(watch) if watch.has_hook() && rayon::current_thread_index().is_none() => {
+            watched_on_pool(count, workers, &f, watch)
+        }
+        Some(watch) => run(workers, || {
+            (0..count)
+                .into_par_iter()
+                .map(|i| watch.on_worker(|| f(i)))
+                .collect()
+        })?,
+    }
+}
+
+/// [`map_indexed`] on a pool while the calling thread, which is being watched
+/// ([`crate::interrupt`]), calls the watch's hook between waits for the workers: a thread that
+/// waits inside `install` could not. The workers see the stop flag at their next poll.
+fn watched_on_pool<T, F>(
+    count: usize,
+    workers: Option<usize>,
+    f: &F,
+    watch: Shared,
+) -> Result<Vec<T>>
+where
+    T: Send,
+    F: Fn(usize) -> Result<T> + Sync + Send,
+{
+    let size = match workers {
+        Some(0) => return Err(invalid("workers", "must be at least 1")),
+        Some(w) => w,
+        None => 0,
+    };
+    let pool = pool(size)?;
+    let (done, finished) = std::sync::mpsc::channel();
+    pool.in_place_scope(|scope| {
+        let watch = &watch;
+        scope.spawn(move |_| {
+            let results: Result<Vec<T>> = (0..count)
+                .into_par_iter()
+                .map(|i| watch.on_worker(|| f(i)))
+                .collect();
+            // The receiver waits below until this arrives; it cannot have gone.
+            let _ = done.send(results);
+        });
+        loop {
+            match finished.recv_timeout(crate::interrupt::CHECK_INTERVAL) {
+                Ok(results) => return results,
+                Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
+                    watch.check();
+                }
+                Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+                    // The job panicked before sending; the scope re-raises the panic.
+                    return Err(Error::Numerical("a worker thread failed".into()));
+                }
+            }
+        }
+    })
 }
 
 /// The kept pool of `size` threads (0: rayon's default), built on first use in this process.
@@ -228,6 +284,25 @@ mod tests {
         assert!(libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0);
         // A fork is counted in the child only: the parent is still the same process.
         assert_eq!(parent, Process::current());
+    }
+
+    #[test]
+    fn a_watched_map_stops_its_workers() {
+        fn stop() -> bool {
+            true
+        }
+        let started = std::time::Instant::now();
+        for workers in [Some(1), Some(2), None] {
+            let stopped = crate::interrupt::watched(stop, || {
+                map_indexed(4, workers, |_| loop {
+                    crate::interrupt::poll()?;
+                    if started.elapsed().as_secs() > 20 {
+                        return Ok(());
+                    }
+                })
+            });
+            assert!(matches!(stopped, Err(Error::Interrupted)), "{workers:?}");
+        }
     }
 
     #[test]

@@ -65,12 +65,14 @@ pub(crate) fn ray_dual(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDual> {
         };
         let inside = x.iter().all(|v| v.abs() < 0.5 * bound);
         // On the box, either the dual is unbounded below (the line misses the hull, and s falls
-        // as the box grows), or its optimal face reaches the box (a flat hull, whose λ* is
-        // unique: s stays). The smaller box's solution is kept then.
+        // as the box grows), or its optimal face reaches the box (a flat hull, or a line that
+        // touches the hull at one face: λ* is unique, s stays). The smaller box's solution is
+        // kept then. "Stays" allows for rounding: a point on the line has a Z-coordinate of
+        // ~ε, not 0, and at |z| = bound that moves s by ~ε·bound.
         let face_on_box = !inside
-            && previous
-                .as_ref()
-                .is_some_and(|(p, _)| x[m] >= p[m] - 1e-9 * (1.0 + p[m].abs()));
+            && previous.as_ref().is_some_and(|(p, _)| {
+                x[m] >= p[m] - 1e-9 * (1.0 + p[m].abs()) - 16.0 * f64::EPSILON * bound
+            });
         let bounded = inside || face_on_box;
         if bounded || bound >= 1e12 {
             let (x, duals) = match previous {
@@ -124,7 +126,9 @@ pub(crate) fn tight_weights(
     dual: &RayDual,
 ) -> Option<Vec<(usize, f64)>> {
     if let Some(w) = &dual.weights {
-        return Some(w.iter().copied().filter(|&(_, y)| y > 0.0).collect());
+        // Multipliers at rounding level (a degenerate basis' zero, computed as 1e-16) are
+        // not support.
+        return Some(w.iter().copied().filter(|&(_, y)| y > 1e-14).collect());
     }
     let slack = 1e-9 * (1.0 + norm(&dual.a));
     let tight: Vec<usize> = rows(q, dim)
@@ -237,5 +241,24 @@ mod tests {
     fn missing_line() {
         let pts = [1.0, 1.0, 2.0, 1.0, 1.0, 2.0];
         assert!(ray_shoot(&pts, 2, &[1.0, -1.0]).unwrap().is_none());
+    }
+
+    #[test]
+    fn line_tangent_at_a_vertex() {
+        // A fuzzed triangle with all points on one side of the line through vertex 1, and
+        // vertex 0 nearly on it: the dual's optimum runs to infinity along a face whose s
+        // drifts by rounding (vertex 1's coordinate across the line is 1e-17, not 0), which
+        // once read as "the line misses the hull".
+        let pts = [
+            -0.008464939962258874,
+            -0.01632682220434973,
+            -0.005027407555576067,
+            -0.009699080589062742,
+            -0.005389190460981253,
+            -2.7596690145119626e-05,
+        ];
+        let hit = ray_shoot(&pts, 2, &pts[2..4]).unwrap().unwrap();
+        assert!((hit.lambda - 1.0).abs() < 1e-9, "{hit:?}");
+        assert_eq!(hit.support, vec![1]);
     }
 }

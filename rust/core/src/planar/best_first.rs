@@ -124,7 +124,7 @@ mod tests {
                 .unwrap();
             let meet = |t: [usize; 3]| brute::slabs_meet(&segs, t);
             let found = best_triple(&segs, meet).expect("settled within the budget");
-            let reference = brute::best_triple(&segs, meet);
+            let reference = brute::best_triple(&segs, meet).unwrap();
             assert_eq!(alpha(&segs, found), alpha(&segs, reference), "n = {n}");
         }
     }

@@ -5,6 +5,7 @@
 use super::concurrency;
 use super::polygon::Segment;
 use super::residual::{alpha_max, is_closure, OPTIMAL_TIE};
+use crate::error::Result;
 
 /// Whether slabs `a` and `b` meet (always, unless parallel with disjoint intervals): a cheap
 /// necessary condition that skips most infeasible triples of nonconvex polygons.
@@ -26,12 +27,17 @@ pub fn slabs_meet(segs: &[Segment], t: [usize; 3]) -> bool {
     concurrency::feasible([&segs[t[0]], &segs[t[1]], &segs[t[2]]])
 }
 
-/// The best feasible triple (first found among ties), or `None`.
-pub fn best_triple(segs: &[Segment], feasible: impl Fn([usize; 3]) -> bool) -> Option<[usize; 3]> {
+/// The best feasible triple (first found among ties), or `None`; an error only when
+/// interrupted ([`crate::interrupt`]).
+pub fn best_triple(
+    segs: &[Segment],
+    feasible: impl Fn([usize; 3]) -> bool,
+) -> Result<Option<[usize; 3]>> {
     let n = segs.len();
     let mut best: Option<(f64, [usize; 3])> = None;
     for i in 0..n {
         for j in i + 1..n {
+            crate::interrupt::poll()?;
             if !pair_meets(&segs[i], &segs[j]) {
                 continue;
             }
@@ -49,19 +55,21 @@ pub fn best_triple(segs: &[Segment], feasible: impl Fn([usize; 3]) -> bool) -> O
             }
         }
     }
-    best.map(|(_, t)| t)
+    Ok(best.map(|(_, t)| t))
 }
 
-/// Every feasible triple (sorted indices) with `alpha_max <= alpha_star + OPTIMAL_TIE`.
+/// Every feasible triple (sorted indices) with `alpha_max <= alpha_star + OPTIMAL_TIE`; an
+/// error only when interrupted.
 pub fn all_within(
     segs: &[Segment],
     alpha_star: f64,
     feasible: impl Fn([usize; 3]) -> bool,
-) -> Vec<[usize; 3]> {
+) -> Result<Vec<[usize; 3]>> {
     let n = segs.len();
     let mut out = Vec::new();
     for i in 0..n {
         for j in i + 1..n {
+            crate::interrupt::poll()?;
             for k in j + 1..n {
                 let a = alpha_max([segs[i].angle, segs[j].angle, segs[k].angle]);
                 if is_closure(a) && a <= alpha_star + OPTIMAL_TIE && feasible([i, j, k]) {
@@ -70,5 +78,5 @@ pub fn all_within(
             }
         }
     }
-    out
+    Ok(out)
 }

@@ -131,7 +131,7 @@ pub fn optimal_three_finger(
         let inside: Vec<bool> = segs.iter().map(|s| s.slab_contains(c, tol)).collect();
         let feas = |t: [usize; 3]| t.iter().all(|&i| inside[i]);
         let best = if opts.method == PlanarMethod::Brute {
-            brute::best_triple(&segs, feas)
+            brute::best_triple(&segs, feas)?
         } else {
             circular::best_triangle(&circular::angular_order(circular::active_at(&segs, c, tol)))
         };
@@ -143,7 +143,7 @@ pub fn optimal_three_finger(
         }
         let a = alpha_of(&segs, best);
         let all = if opts.method == PlanarMethod::Brute {
-            brute::all_within(&segs, a, feas)
+            brute::all_within(&segs, a, feas)?
         } else {
             all_optimal::enumerate(&segs, a, feas)
         };
@@ -152,7 +152,7 @@ pub fn optimal_three_finger(
 
     let meet = |t: [usize; 3]| brute::slabs_meet(&segs, t);
     let best = match opts.method {
-        PlanarMethod::Brute => brute::best_triple(&segs, meet),
+        PlanarMethod::Brute => brute::best_triple(&segs, meet)?,
         PlanarMethod::Arrangement => sweep::best_triple(&segs),
         _ => best_first::best_triple(&segs, meet).unwrap_or_else(|| sweep::best_triple(&segs)),
     };
@@ -165,7 +165,7 @@ pub fn optimal_three_finger(
     }
     let a = alpha_of(&segs, best);
     let all = if opts.method == PlanarMethod::Brute {
-        brute::all_within(&segs, a, meet)
+        brute::all_within(&segs, a, meet)?
     } else {
         all_optimal::enumerate(&segs, a, meet)
     };

@@ -1,0 +1,240 @@
+//! Stopping a long computation from outside: Ctrl-C in Python.
+//!
+//! The engine's long loops (the expansion's support queries, the reference enumerations'
+//! subsets, the planar enumeration's pairs) call [`poll`] at every step. Outside [`watched`], a
+//! poll is a thread-local read and nothing else. Inside it, every 64th poll looks at the clock,
+//! and at most every [`CHECK_INTERVAL`] it calls the watcher's hook (the Python bindings run
+//! the pending signal handlers there); once the hook says stop, every poll returns
+//! [`Error::Interrupted`].
+//!
+//! Worker threads of [`crate::parallel`] share the watching thread's stop flag (they never call
+//! the hook: Python runs signal handlers on its main thread only), and the watching thread,
+//! which waits for them, calls the hook between waits.
+
+use std::cell::RefCell;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use crate::error::{Error, Result};
+
+/// How often a watched computation calls its hook, at most.
+pub const CHECK_INTERVAL: Duration = Duration::from_millis(20);
+
+/// Polls between two looks at the clock: a poll then costs a thread-local decrement.
+const POLLS_PER_CHECK: u32 = 64;
+
+/// What the current thread's polls report to.
+struct Watch {
+    stop: Arc<AtomicBool>,
+    /// The watching thread's hook; `None` on a worker thread.
+    hook: Option<fn() -> bool>,
+    countdown: u32,
+    next_check: Option<Instant>,
+}
+
+thread_local! {
+    static WATCH: RefCell<Option<Watch>> = const { RefCell::new(None) };
+}
+
+/// Runs `work` with `hook` watching it: `hook` returns true to stop the computation, whose
+/// polls then fail with [`Error::Interrupted`]. Nested calls keep the outer watch.
+pub fn watched<T>(hook: fn() -> bool, work: impl FnOnce() -> T) -> T {
+    if WATCH.with(|w| w.borrow().is_some()) {
+        return work();
+    }
+    with_watch(
+        Watch {
+            stop: Arc::new(AtomicBool::new(false)),
+            hook: Some(hook),
+            countdown: POLLS_PER_CHECK,
+            next_check: None,
+        },
+        work,
+    )
+}
+
+/// `Err(Error::Interrupted)` once the watch of this computation says stop; `Ok` otherwise, and
+/// always outside [`watched`].
+pub fn poll() -> Result<()> {
+    WATCH.with(|w| match w.borrow_mut().as_mut() {
+        None => Ok(()),
+        Some(watch) => watch.poll(),
+    })
+}
+
+impl Watch {
+    fn poll(&mut self) -> Result<()> {
+        self.countdown -= 1;
+        if self.countdown == 0 {
+            self.countdown = POLLS_PER_CHECK;
+            if let Some(hook) = self.hook {
+                let now = Instant::now();
+                match self.next_check {
+                    None => self.next_check = Some(now + CHECK_INTERVAL),
+                    Some(at) if now >= at => {
+                        self.next_check = Some(now + CHECK_INTERVAL);
+                        if hook() {
+                            self.stop.store(true, Ordering::Relaxed);
+                        }
+                    }
+                    Some(_) => {}
+                }
+            }
+        }
+        if self.stop.load(Ordering::Relaxed) {
+            Err(Error::Interrupted)
+        } else {
+            Ok(())
+        }
+    }
+}
+
+/// The watch a parallel computation started on this thread hands to its workers.
+#[derive(Clone)]
+pub(crate) struct Shared {
+    stop: Arc<AtomicBool>,
+    hook: Option<fn() -> bool>,
+}
+
+impl Shared {
+    /// This thread's watch, if any.
+    pub(crate) fn current() -> Option<Shared> {
+        WATCH.with(|w| {
+            w.borrow().as_ref().map(|watch| Shared {
+                stop: Arc::clone(&watch.stop),
+                hook: watch.hook,
+            })
+        })
+    }
+
+    /// Whether this is the watching thread's own watch, whose hook the waiting thread calls.
+    pub(crate) fn has_hook(&self) -> bool {
+        self.hook.is_some()
+    }
+
+    /// Calls the hook (on the watching thread, while its workers run); true once stopped.
+    pub(crate) fn check(&self) -> bool {
+        if let Some(hook) = self.hook {
+            if hook() {
+                self.stop.store(true, Ordering::Relaxed);
+            }
+        }
+        self.stop.load(Ordering::Relaxed)
+    }
+
+    /// Runs `work` on a worker thread under this watch's stop flag (without its hook).
+    pub(crate) fn on_worker<T>(&self, work: impl FnOnce() -> T) -> T {
+        if WATCH.with(|w| w.borrow().is_some()) {
+            return work(); // the calling thread itself, or nested work on a worker
+        }
+        with_watch(
+            Watch {
+                stop: Arc::clone(&self.stop),
+                hook: None,
+                countdown: POLLS_PER_CHECK,
+                next_check: None,
+            },
+            work,
+        )
+    }
+}
+
+/// Installs `watch` on this thread for the duration of `work`, panics included.
+fn with_watch<T>(watch: Watch, work: impl FnOnce() -> T) -> T {
+    struct Reset;
+    impl Drop for Reset {
+        fn drop(&mut self) {
+            WATCH.with(|w| *w.borrow_mut() = None);
+        }
+    }
+    WATCH.with(|w| *w.borrow_mut() = Some(watch));
+    let _reset = Reset;
+    work()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn stop() -> bool {
+        true
+    }
+
+    fn go_on() -> bool {
+        false
+    }
+
+    /// Polls until the watch says stop; the number of polls it took, or `None` after `limit`.
+    fn polls_until_stopped(limit: usize) -> Option<usize> {
+        (1..=limit).find(|_| poll().is_err())
+    }
+
+    #[test]
+    fn unwatched_polls_never_stop() {
+        assert!(polls_until_stopped(10_000).is_none());
+    }
+
+    #[test]
+    fn a_watch_stops_once_its_hook_says_so() {
+        let started = Instant::now();
+        let polls = watched(stop, || {
+            let mut polls = None;
+            while polls.is_none() && started.elapsed() < Duration::from_secs(5) {
+                polls = polls_until_stopped(1000);
+            }
+            polls
+        });
+        assert!(polls.is_some());
+        assert!(started.elapsed() >= CHECK_INTERVAL);
+        // The watch ends with `watched`.
+        assert!(poll().is_ok());
+        let kept_going = watched(go_on, || {
+            let until = Instant::now() + 3 * CHECK_INTERVAL;
+            while Instant::now() < until {
+                if poll().is_err() {
+                    return false;
+                }
+            }
+            true
+        });
+        assert!(kept_going);
+    }
+
+    #[test]
+    fn a_watched_expansion_and_enumeration_stop() {
+        use crate::{quality, Method, Metric, Request, WrenchSystem};
+        // Seconds of work each (thousands of wrenches under linf; 5e7 subsets), stopped at the
+        // first check of the hook.
+        let mut rng = crate::lp::SplitMix::new(5);
+        let rows: Vec<f64> = (0..6 * 2000).map(|_| rng.unit() - 0.5).collect();
+        let many = WrenchSystem::new(6, Vec::new(), rows).unwrap();
+        let fewer = WrenchSystem::new(6, Vec::new(), many.unisense()[..6 * 60].to_vec()).unwrap();
+        let by_expansion = Request::new(Metric::Linf);
+        let by_brute = Request {
+            method: Method::Brute,
+            ..Request::new(Metric::L1)
+        };
+        for (ws, req) in [(&many, by_expansion), (&fewer, by_brute)] {
+            let started = Instant::now();
+            let stopped = watched(stop, || quality(ws, &req));
+            assert!(
+                matches!(stopped, Err(Error::Interrupted)),
+                "{:?}",
+                req.method
+            );
+            assert!(started.elapsed() < Duration::from_secs(10));
+        }
+    }
+
+    #[test]
+    fn workers_share_the_stop_flag() {
+        let shared = watched(stop, || Shared::current().unwrap());
+        assert!(shared.has_hook());
+        assert!(shared.check());
+        let on_worker = std::thread::spawn(move || shared.on_worker(|| polls_until_stopped(1000)))
+            .join()
+            .unwrap();
+        assert_eq!(on_worker, Some(1));
+    }
+}

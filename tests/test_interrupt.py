@@ -1,0 +1,66 @@
+"""Ctrl-C stops a long native call (the core's `interrupt` module)."""
+
+from __future__ import annotations
+
+import signal
+import sys
+import time
+
+import numpy as np
+import pytest
+from _planar_helpers import star
+
+import graspcore as gc
+
+pytestmark = pytest.mark.skipif(sys.platform == "win32", reason="needs SIGALRM")
+
+
+def _interrupted_after(seconds, call):
+    """Runs `call` with a SIGALRM after `seconds` whose handler raises KeyboardInterrupt, as
+    Python's SIGINT handler does; the time until the call raised."""
+
+    def ctrl_c(signum, frame):
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGALRM, ctrl_c)
+    started = time.perf_counter()
+    try:
+        signal.setitimer(signal.ITIMER_REAL, seconds)
+        with pytest.raises(KeyboardInterrupt):
+            call()
+        return time.perf_counter() - started
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def test_ctrl_c_stops_a_reference_enumeration():
+    # 72 wrenches in R⁶: about 1e10 steps on the worker pool, tens of seconds.
+    rng = np.random.default_rng(0)
+    p = rng.normal(size=(6, 3))
+    p /= np.linalg.norm(p, axis=1, keepdims=True)
+    ws = gc.contact_wrenches(p, -p, model="friction", mu=0.5, edges=12)
+    elapsed = _interrupted_after(0.3, lambda: gc.quality(ws, "l1", method="brute"))
+    assert elapsed < 10.0
+    # The next call runs normally.
+    assert gc.closure(ws).closed
+
+
+def test_ctrl_c_stops_the_planar_enumeration():
+    # The O(n³) reference of section 6 on a 2000-gon: ~15 s.
+    polygon = star(np.random.default_rng(1), 2000)
+    elapsed = _interrupted_after(
+        0.2, lambda: gc.planar.optimal_three_finger(polygon, method="brute")
+    )
+    assert elapsed < 3.0
+
+
+def test_ctrl_c_stops_an_expansion():
+    # Thousands of Gaussian wrenches under linf: the expansion runs to its limits on the
+    # calling thread (~2 s). Without the hook the interrupt would be raised after the call.
+    ws = gc.WrenchSystem(np.random.default_rng(1).normal(size=(3000, 6)))
+    started = time.perf_counter()
+    with pytest.warns(gc.InexactWarning):
+        gc.quality(ws, "linf")
+    whole = time.perf_counter() - started
+    assert _interrupted_after(0.1, lambda: gc.quality(ws, "linf")) < 0.1 + 0.5 * whole
