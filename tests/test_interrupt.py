@@ -64,3 +64,20 @@ def test_ctrl_c_stops_an_expansion():
         gc.quality(ws, "linf")
     whole = time.perf_counter() - started
     assert _interrupted_after(0.1, lambda: gc.quality(ws, "linf")) < 0.1 + 0.5 * whole
+
+
+def test_calls_from_other_threads_are_not_watched_and_agree():
+    # Only the main thread runs signal handlers, so other threads' calls skip the watch.
+    import threading
+
+    ws = gc.contact_wrenches(
+        np.vstack([np.eye(3), -np.eye(3)]), -np.vstack([np.eye(3), -np.eye(3)]), mu=0.5, edges=8
+    )
+    here = [gc.quality(ws, m).value for m in ("l1", "linf")]
+    there = []
+    worker = threading.Thread(
+        target=lambda: there.extend(gc.quality(ws, m).value for m in ("l1", "linf"))
+    )
+    worker.start()
+    worker.join()
+    assert there == here

@@ -306,7 +306,7 @@ def _batch_task(offset: Any, d: int) -> list[float] | None:
 
 
 #: Each native call of a batch scores a chunk of about this many seconds: the progress bar's
-#: step. (The native calls see Ctrl-C themselves, within ~20 ms.)
+#: step. (The native calls see Ctrl-C themselves, within ~50 ms.)
 _CHUNK_SECONDS = 0.1
 
 

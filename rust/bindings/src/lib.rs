@@ -4,6 +4,7 @@
 //! (`NativeForceTargets`) hold the GIL: releasing it would cost more than the work. Validation
 //! with argument names happens in the Python package; the core re-checks what it relies on.
 
+use std::cell::Cell;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2, PyReadonlyArray3};
@@ -41,16 +42,47 @@ fn python_signals() -> bool {
     })
 }
 
-/// Runs `work` without the GIL, watched for Ctrl-C; a panic becomes a `RuntimeError`, never
-/// an abort.
+/// Whether this is Python's main thread, the only one that runs signal handlers. Cached per
+/// thread and process: a thread that forks becomes the child's main thread.
+fn on_main_thread(py: Python<'_>) -> bool {
+    thread_local! {
+        static MAIN: Cell<Option<(u32, bool)>> = const { Cell::new(None) };
+    }
+    let pid = std::process::id();
+    if let Some((cached_pid, main)) = MAIN.get() {
+        if cached_pid == pid {
+            return main;
+        }
+    }
+    let main = py.import("threading").is_ok_and(|threading| {
+        match (
+            threading.call_method0("main_thread"),
+            threading.call_method0("current_thread"),
+        ) {
+            (Ok(main), Ok(current)) => main.is(&current),
+            _ => false,
+        }
+    });
+    MAIN.set(Some((pid, main)));
+    main
+}
+
+/// Runs `work` without the GIL, watched for Ctrl-C on the main thread; a panic becomes a
+/// `RuntimeError`, never an abort. Other threads are not watched: Python would run no signal
+/// handler there, and taking the GIL back to look would only wait for it.
 pub(crate) fn detached<T, F>(py: Python<'_>, work: F) -> PyResult<T>
 where
     T: Send,
     F: FnOnce() -> core::Result<T> + Send,
 {
+    let watch = on_main_thread(py);
     let outcome = py.detach(|| {
         catch_unwind(AssertUnwindSafe(|| {
-            core::interrupt::watched(python_signals, work)
+            if watch {
+                core::interrupt::watched(python_signals, work)
+            } else {
+                work()
+            }
         }))
     });
     match outcome {

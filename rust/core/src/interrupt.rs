@@ -19,7 +19,13 @@ use std::time::{Duration, Instant};
 use crate::error::{Error, Result};
 
 /// How often a watched computation calls its hook, at most.
-pub const CHECK_INTERVAL: Duration = Duration::from_millis(20);
+pub const CHECK_INTERVAL: Duration = Duration::from_millis(50);
+
+/// A hook that took `t` is not called again for `HOOK_SHARE · t` (when that is longer than
+/// [`CHECK_INTERVAL`]), so hooks take at most 1/`HOOK_SHARE` of the time. The Python bindings'
+/// hook takes the GIL, and while another Python thread computes it waits for it up to that
+/// thread's switch interval (5 ms): every 50 ms that slowed such a process by ~15 %.
+const HOOK_SHARE: u32 = 50;
 
 /// Polls between two looks at the clock: a poll then costs a thread-local decrement.
 const POLLS_PER_CHECK: u32 = 64;
@@ -73,10 +79,11 @@ impl Watch {
                 match self.next_check {
                     None => self.next_check = Some(now + CHECK_INTERVAL),
                     Some(at) if now >= at => {
-                        self.next_check = Some(now + CHECK_INTERVAL);
                         if hook() {
                             self.stop.store(true, Ordering::Relaxed);
                         }
+                        let spent = now.elapsed();
+                        self.next_check = Some(now + CHECK_INTERVAL.max(HOOK_SHARE * spent));
                     }
                     Some(_) => {}
                 }
