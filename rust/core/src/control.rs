@@ -322,6 +322,62 @@ mod tests {
     use crate::lp::SplitMix;
     use proptest::prelude::*;
 
+    #[test]
+    fn least_max_forces_of_a_well_conditioned_wide_grip_matrix() {
+        // A fuzzed closure system (grip singular values 3.5, 3.5, 2.0) whose least-squares
+        // particular solution missed w by 2e-9 (nalgebra's SVD factors of a wide matrix), which
+        // read as "w is outside the span".
+        let unisense = vec![
+            0.7983029851739362,
+            0.909654405546664,
+            0.6019724472710553,
+            0.6115020415729742,
+            0.37591581512800015,
+            0.33232388917947026,
+            -0.39135683881797656,
+            1.3005317703526005,
+            0.09780742174931062,
+            -0.6712260891526132,
+            0.5135447458098688,
+            -1.686135474791978,
+            -0.5058503404197525,
+            -0.8325726542883398,
+            1.168720764816149,
+            -0.706790954948954,
+            0.5280142603449078,
+            -0.18439237792881075,
+            0.4646502624010955,
+            0.5751941644986631,
+            -0.656695851080052,
+            -1.1425079595409509,
+            -0.1879544030599805,
+            -0.3746745384341556,
+            0.20012767011342064,
+            -2.6981806902525314,
+            -1.0858216132776224,
+            1.3431492236188205,
+            -0.4841474140798532,
+            1.7868953324966337,
+        ];
+        let bisense = vec![
+            0.9428127029231397,
+            -0.3636923698579547,
+            -0.007818731191810445,
+        ];
+        let w = [
+            -0.06042247692349912,
+            -0.8893991564113508,
+            1.0956363816430565,
+        ];
+        let ws = WrenchSystem::new(3, bisense, unisense).unwrap();
+        let (f, t) = min_max_forces(&ws, &w).unwrap();
+        let grip = ws.grip_matrix();
+        for (row, wi) in rows(&grip, f.len()).zip(w) {
+            assert!((dot(row, &f) - wi).abs() < 1e-12);
+        }
+        assert!((t - f.iter().fold(0.0f64, |m, x| m.max(x.abs()))).abs() < 1e-12);
+    }
+
     fn gaussian(rng: &mut SplitMix) -> f64 {
         let u1 = rng.unit().max(f64::MIN_POSITIVE);
         (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * rng.unit()).cos()

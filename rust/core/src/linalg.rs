@@ -205,19 +205,27 @@ fn null_vector(m: &mut [f64], rows_n: usize, dim: usize, scale: f64) -> Option<V
     Some(x)
 }
 
-/// Least-squares solution of `a x = b` (a is `rows x cols`, row-major) by SVD.
+/// Least-squares solution of `a x = b` (a is `rows x cols`, row-major) by SVD, refined twice
+/// against its residual: nalgebra's factors of a wide matrix are accurate to ~1e-9 only (a
+/// well-conditioned 3 × 11 grip matrix left residuals of 2e-9), and each refinement step
+/// gains about as many digits again.
 pub fn least_squares(a: &[f64], rows_n: usize, cols: usize, b: &[f64]) -> Vec<f64> {
     if rows_n == 0 || cols == 0 {
         return vec![0.0; cols];
     }
     let m = DMatrix::from_row_slice(rows_n, cols, a);
-    let rhs = DVector::from_column_slice(b);
-    let svd = m.svd(true, true);
+    let svd = m.clone().svd(true, true);
     let eps = svd.singular_values.max() * 1e-12;
-    match svd.solve(&rhs, eps) {
-        Ok(x) => x.iter().copied().collect(),
-        Err(_) => vec![0.0; cols],
+    let mut residual = DVector::from_column_slice(b);
+    let mut x = DVector::zeros(cols);
+    for _ in 0..3 {
+        match svd.solve(&residual, eps) {
+            Ok(step) => x += step,
+            Err(_) => return vec![0.0; cols],
+        }
+        residual = DVector::from_column_slice(b) - &m * &x;
     }
+    x.iter().copied().collect()
 }
 
 /// The inverse of a row-major `n x n` matrix, or `None` when it is singular or the inverse is
