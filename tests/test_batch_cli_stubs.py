@@ -66,8 +66,9 @@ print("finished", flush=True)
 
 @pytest.mark.skipif(sys.platform == "win32", reason="needs SIGINT")
 def test_ctrl_c_stops_a_long_batch():
-    # The native call cannot see signals: the batch is scored in chunks of ~0.1 s, between which
-    # Python raises KeyboardInterrupt. A single call would run to its end (minutes here).
+    # A real SIGINT to a child process: the native call runs Python's signal handlers
+    # (graspcore's `interrupt` module), and the batch is scored in chunks of ~0.1 s besides.
+    # Uninterrupted, it would run for minutes.
     child = subprocess.Popen(
         [sys.executable, "-c", _LONG_BATCH],
         cwd=pathlib.Path(__file__).parent,

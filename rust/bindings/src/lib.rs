@@ -85,12 +85,13 @@ where
             }
         }))
     });
-    match outcome {
-        Ok(Err(core::Error::Interrupted)) => {
-            Err(PyErr::take(py).unwrap_or_else(|| to_py(core::Error::Interrupted)))
-        }
-        Ok(result) => result.map_err(to_py),
-        Err(panic) => {
+    // A signal handler that raised during the call left its exception set: it is the call's
+    // outcome, also when the work finished before it saw the stop (the workers of a pool can).
+    let raised = if watch { PyErr::take(py) } else { None };
+    match (outcome, raised) {
+        (_, Some(raised)) => Err(raised),
+        (Ok(result), None) => result.map_err(to_py),
+        (Err(panic), None) => {
             let msg = panic
                 .downcast_ref::<&str>()
                 .map(|s| s.to_string())
