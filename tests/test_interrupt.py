@@ -46,11 +46,13 @@ def test_ctrl_c_stops_a_reference_enumeration():
     assert gc.closure(ws).closed
 
 
-def test_ctrl_c_stops_the_planar_enumeration():
-    # The O(n³) reference of section 6 on a 2000-gon: ~15 s.
-    polygon = star(np.random.default_rng(1), 2000)
+@pytest.mark.parametrize(("method", "n"), [("brute", 2000), ("arrangement", 6000)])
+def test_ctrl_c_stops_the_planar_searches(method, n):
+    # The O(n³) reference of section 6 on a 2000-gon and the arrangement sweep (O(n² log n))
+    # on a 6000-gon: ~15 s each.
+    polygon = star(np.random.default_rng(1), n)
     elapsed = _interrupted_after(
-        0.2, lambda: gc.planar.optimal_three_finger(polygon, method="brute")
+        0.2, lambda: gc.planar.optimal_three_finger(polygon, method=method)
     )
     assert elapsed < 3.0
 

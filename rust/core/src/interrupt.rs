@@ -1,11 +1,11 @@
 //! Stopping a long computation from outside: Ctrl-C in Python.
 //!
 //! The engine's long loops (the expansion's support queries, the reference enumerations'
-//! subsets, the planar enumeration's pairs) call [`poll`] at every step. Outside [`watched`], a
-//! poll is a thread-local read and nothing else. Inside it, every 64th poll looks at the clock,
-//! and at most every [`CHECK_INTERVAL`] it calls the watcher's hook (the Python bindings run
-//! the pending signal handlers there); once the hook says stop, every poll returns
-//! [`Error::Interrupted`].
+//! subsets, the planar enumeration's pairs and the arrangement sweep's lines) call [`poll`] at
+//! every step. Outside [`watched`], a poll is a thread-local read and nothing else. Inside it,
+//! every 64th poll looks at the clock, and at most every [`CHECK_INTERVAL`] it calls the
+//! watcher's hook (the Python bindings run the pending signal handlers there); once the hook
+//! says stop, every poll returns [`Error::Interrupted`].
 //!
 //! Worker threads of [`crate::parallel`] share the watching thread's stop flag (they never call
 //! the hook: Python runs signal handlers on its main thread only), and the watching thread,

@@ -153,8 +153,11 @@ pub fn optimal_three_finger(
     let meet = |t: [usize; 3]| brute::slabs_meet(&segs, t);
     let best = match opts.method {
         PlanarMethod::Brute => brute::best_triple(&segs, meet)?,
-        PlanarMethod::Arrangement => sweep::best_triple(&segs),
-        _ => best_first::best_triple(&segs, meet).unwrap_or_else(|| sweep::best_triple(&segs)),
+        PlanarMethod::Arrangement => sweep::best_triple(&segs)?,
+        _ => match best_first::best_triple(&segs, meet) {
+            Some(found) => found,
+            None => sweep::best_triple(&segs)?,
+        },
     };
     let Some(best) = best.filter(|&t| is_closure_triple(&segs, t)) else {
         return Ok(Vec::new());

@@ -38,6 +38,7 @@
 use super::active::ActiveSet;
 use super::polygon::{dot, Segment};
 use super::residual::{candidates, TEST_SLACK};
+use crate::error::Result;
 
 /// Two crossings along a line closer than this (local frame) are one event.
 pub const GROUP_TOL: f64 = 1e-10;
@@ -78,15 +79,16 @@ impl Best<'_> {
     }
 }
 
-/// The best triple of segments (indices into `segs`) whose slabs share a cell, or `None`.
-pub fn best_triple(segs: &[Segment]) -> Option<[usize; 3]> {
+/// The best triple of segments (indices into `segs`) whose slabs share a cell, or `None`; an
+/// error only when interrupted ([`crate::interrupt`]).
+pub fn best_triple(segs: &[Segment]) -> Result<Option<[usize; 3]>> {
     if segs.len() < 3 {
-        return None;
+        return Ok(None);
     }
     let angles: Vec<f64> = segs.iter().map(|s| s.angle).collect();
     let cand = candidates(&angles);
     if cand.is_empty() {
-        return None;
+        return Ok(None);
     }
     let mut hps = Vec::with_capacity(2 * segs.len());
     let mut point_lines = Vec::new();
@@ -125,15 +127,17 @@ pub fn best_triple(segs: &[Segment]) -> Option<[usize; 3]> {
         if best.done() {
             break;
         }
+        crate::interrupt::poll()?;
         walk.run(line, &hps, &angles, &mut best);
     }
     for line in &point_lines {
         if best.done() {
             break;
         }
+        crate::interrupt::poll()?;
         walk.run_on_point_line(line, &hps, &point_lines, &angles, &mut best);
     }
-    best.triple
+    Ok(best.triple)
 }
 
 /// What a crossing along the walked line does to a segment's activity.
