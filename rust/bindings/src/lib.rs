@@ -1,6 +1,7 @@
 //! PyO3 bindings of graspcore-core. No algorithm lives here: each function extracts read-only
-//! numpy arrays, runs the core with the GIL released (`py.detach`) inside a panic guard, and
-//! converts the core's error enum into Python exceptions. The O(d²) queries of a handle class
+//! numpy arrays, runs the core with the GIL released (`py.detach`) inside a panic guard and,
+//! on the main thread, watched for Ctrl-C (`core::interrupt`), and converts the core's error
+//! enum into Python exceptions. The O(d²) queries of a handle class
 //! (`NativeForceTargets`) hold the GIL: releasing it would cost more than the work. Validation
 //! with argument names happens in the Python package; the core re-checks what it relies on.
 

@@ -78,13 +78,19 @@ static KEPT: Mutex<Kept> = Mutex::new(Kept {
 /// inside `f` then use. On a thread of such a pool already (nested parallel work), `None` runs
 /// `f` where it is, on that pool.
 pub fn run<R: Send>(workers: Option<usize>, f: impl FnOnce() -> R + Send) -> Result<R> {
-    let size = match workers {
-        Some(0) => return Err(invalid("workers", "must be at least 1")),
-        Some(w) => w,
-        None if rayon::current_thread_index().is_some() => return Ok(f()),
-        None => 0,
-    };
-    Ok(pool(size)?.install(f))
+    if workers.is_none() && rayon::current_thread_index().is_some() {
+        return Ok(f());
+    }
+    Ok(pool(pool_size(workers)?)?.install(f))
+}
+
+/// The size of the kept pool for `workers` threads (0: one per core).
+fn pool_size(workers: Option<usize>) -> Result<usize> {
+    match workers {
+        Some(0) => Err(invalid("workers", "must be at least 1")),
+        Some(w) => Ok(w),
+        None => Ok(0),
+    }
 }
 
 /// `f(0..count)` collected in order: on the calling thread for `workers == Some(1)` or at most
@@ -131,12 +137,7 @@ where
     T: Send,
     F: Fn(usize) -> Result<T> + Sync + Send,
 {
-    let size = match workers {
-        Some(0) => return Err(invalid("workers", "must be at least 1")),
-        Some(w) => w,
-        None => 0,
-    };
-    let pool = pool(size)?;
+    let pool = pool(pool_size(workers)?)?;
     let (done, finished) = std::sync::mpsc::channel();
     pool.in_place_scope(|scope| {
         let watch = &watch;
