@@ -22,10 +22,14 @@ use crate::error::{Error, Result};
 pub const CHECK_INTERVAL: Duration = Duration::from_millis(50);
 
 /// A hook that took `t` is not called again for `HOOK_SHARE · t` (when that is longer than
-/// [`CHECK_INTERVAL`]), so hooks take at most 1/`HOOK_SHARE` of the time. The Python bindings'
-/// hook takes the GIL, and while another Python thread computes it waits for it up to that
-/// thread's switch interval (5 ms): every 50 ms that slowed such a process by ~15 %.
+/// [`CHECK_INTERVAL`], and at most [`LONGEST_INTERVAL`]), so hooks take at most 1/`HOOK_SHARE`
+/// of the time. The Python bindings' hook takes the GIL, and while another Python thread
+/// computes it waits for it up to that thread's switch interval (5 ms): every 50 ms that
+/// slowed such a process by ~15 %.
 const HOOK_SHARE: u32 = 50;
+
+/// The longest wait between two calls of the hook (one that runs a slow signal handler, say).
+const LONGEST_INTERVAL: Duration = Duration::from_secs(1);
 
 /// Polls between two looks at the clock: a poll then costs a thread-local decrement.
 const POLLS_PER_CHECK: u32 = 64;
@@ -83,7 +87,8 @@ impl Watch {
                             self.stop.store(true, Ordering::Relaxed);
                         }
                         let spent = now.elapsed();
-                        self.next_check = Some(now + CHECK_INTERVAL.max(HOOK_SHARE * spent));
+                        let wait = (HOOK_SHARE * spent).clamp(CHECK_INTERVAL, LONGEST_INTERVAL);
+                        self.next_check = Some(now + wait);
                     }
                     Some(_) => {}
                 }
