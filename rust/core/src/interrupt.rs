@@ -36,9 +36,7 @@ const POLLS_PER_CHECK: u32 = 64;
 
 /// What the current thread's polls report to.
 struct Watch {
-    stop: Arc<AtomicBool>,
-    /// The watching thread's hook; `None` on a worker thread.
-    hook: Option<fn() -> bool>,
+    shared: Shared,
     countdown: u32,
     next_check: Option<Instant>,
 }
@@ -50,18 +48,11 @@ thread_local! {
 /// Runs `work` with `hook` watching it: `hook` returns true to stop the computation, whose
 /// polls then fail with [`Error::Interrupted`]. Nested calls keep the outer watch.
 pub fn watched<T>(hook: fn() -> bool, work: impl FnOnce() -> T) -> T {
-    if WATCH.with(|w| w.borrow().is_some()) {
-        return work();
-    }
-    with_watch(
-        Watch {
-            stop: Arc::new(AtomicBool::new(false)),
-            hook: Some(hook),
-            countdown: POLLS_PER_CHECK,
-            next_check: None,
-        },
-        work,
-    )
+    let shared = Shared {
+        stop: Arc::new(AtomicBool::new(false)),
+        hook: Some(hook),
+    };
+    with_watch(shared, work)
 }
 
 /// `Err(Error::Interrupted)` once the watch of this computation says stop; `Ok` otherwise, and
@@ -78,14 +69,12 @@ impl Watch {
         self.countdown -= 1;
         if self.countdown == 0 {
             self.countdown = POLLS_PER_CHECK;
-            if let Some(hook) = self.hook {
+            if self.shared.has_hook() {
                 let now = Instant::now();
                 match self.next_check {
                     None => self.next_check = Some(now + CHECK_INTERVAL),
                     Some(at) if now >= at => {
-                        if hook() {
-                            self.stop.store(true, Ordering::Relaxed);
-                        }
+                        self.shared.check();
                         let spent = now.elapsed();
                         let wait = (HOOK_SHARE * spent).clamp(CHECK_INTERVAL, LONGEST_INTERVAL);
                         self.next_check = Some(now + wait);
@@ -94,7 +83,7 @@ impl Watch {
                 }
             }
         }
-        if self.stop.load(Ordering::Relaxed) {
+        if self.shared.stopped() {
             Err(Error::Interrupted)
         } else {
             Ok(())
@@ -102,22 +91,18 @@ impl Watch {
     }
 }
 
-/// The watch a parallel computation started on this thread hands to its workers.
+/// A watch's stop flag and hook, which a parallel computation hands to its workers.
 #[derive(Clone)]
 pub(crate) struct Shared {
     stop: Arc<AtomicBool>,
+    /// The watching thread's hook; `None` on a worker thread.
     hook: Option<fn() -> bool>,
 }
 
 impl Shared {
     /// This thread's watch, if any.
     pub(crate) fn current() -> Option<Shared> {
-        WATCH.with(|w| {
-            w.borrow().as_ref().map(|watch| Shared {
-                stop: Arc::clone(&watch.stop),
-                hook: watch.hook,
-            })
-        })
+        WATCH.with(|w| w.borrow().as_ref().map(|watch| watch.shared.clone()))
     }
 
     /// Whether this is the watching thread's own watch, whose hook the waiting thread calls.
@@ -125,41 +110,45 @@ impl Shared {
         self.hook.is_some()
     }
 
-    /// Calls the hook (on the watching thread, while its workers run); true once stopped.
-    pub(crate) fn check(&self) -> bool {
-        if let Some(hook) = self.hook {
-            if hook() {
-                self.stop.store(true, Ordering::Relaxed);
-            }
+    /// Calls the hook, if any, and raises the stop flag when it says so.
+    pub(crate) fn check(&self) {
+        if self.hook.is_some_and(|hook| hook()) {
+            self.stop.store(true, Ordering::Relaxed);
         }
+    }
+
+    fn stopped(&self) -> bool {
         self.stop.load(Ordering::Relaxed)
     }
 
     /// Runs `work` on a worker thread under this watch's stop flag (without its hook).
     pub(crate) fn on_worker<T>(&self, work: impl FnOnce() -> T) -> T {
-        if WATCH.with(|w| w.borrow().is_some()) {
-            return work(); // the calling thread itself, or nested work on a worker
-        }
-        with_watch(
-            Watch {
-                stop: Arc::clone(&self.stop),
-                hook: None,
-                countdown: POLLS_PER_CHECK,
-                next_check: None,
-            },
-            work,
-        )
+        let worker = Shared {
+            stop: Arc::clone(&self.stop),
+            hook: None,
+        };
+        with_watch(worker, work)
     }
 }
 
-/// Installs `watch` on this thread for the duration of `work`, panics included.
-fn with_watch<T>(watch: Watch, work: impl FnOnce() -> T) -> T {
+/// Installs a watch of `shared` on this thread for the duration of `work`, panics included;
+/// a thread watched already (nested work, or the calling thread running a worker's share)
+/// keeps its watch.
+fn with_watch<T>(shared: Shared, work: impl FnOnce() -> T) -> T {
     struct Reset;
     impl Drop for Reset {
         fn drop(&mut self) {
             WATCH.with(|w| *w.borrow_mut() = None);
         }
     }
+    if WATCH.with(|w| w.borrow().is_some()) {
+        return work();
+    }
+    let watch = Watch {
+        shared,
+        countdown: POLLS_PER_CHECK,
+        next_check: None,
+    };
     WATCH.with(|w| *w.borrow_mut() = Some(watch));
     let _reset = Reset;
     work()
@@ -243,7 +232,8 @@ mod tests {
     fn workers_share_the_stop_flag() {
         let shared = watched(stop, || Shared::current().unwrap());
         assert!(shared.has_hook());
-        assert!(shared.check());
+        shared.check();
+        assert!(shared.stopped());
         let on_worker = std::thread::spawn(move || shared.on_worker(|| polls_until_stopped(1000)))
             .join()
             .unwrap();

@@ -94,7 +94,8 @@ fn pool_size(workers: Option<usize>) -> Result<usize> {
 }
 
 /// `f(0..count)` collected in order: on the calling thread for `workers == Some(1)` or at most
-/// one item, by [`run`] otherwise.
+/// one item, on a pool otherwise, the workers under the calling thread's watch
+/// ([`crate::interrupt`]) if it has one.
 pub fn map_indexed<T, F>(count: usize, workers: Option<usize>, f: F) -> Result<Vec<T>>
 where
     T: Send,
@@ -110,51 +111,43 @@ where
     if serial {
         return (0..count).map(f).collect();
     }
-    match Shared::current() {
-        None => run(workers, || (0..count).into_par_iter().map(f).collect())?,
-        Some(watch) if watch.has_hook() && rayon::current_thread_index().is_none() => {
-            watched_on_pool(count, workers, &f, watch)
+    let watch = Shared::current();
+    let all = || {
+        (0..count)
+            .into_par_iter()
+            .map(|i| match &watch {
+                Some(w) => w.on_worker(|| f(i)),
+                None => f(i),
+            })
+            .collect()
+    };
+    match &watch {
+        Some(w) if w.has_hook() && rayon::current_thread_index().is_none() => {
+            watched_on_pool(workers, all, w)
         }
-        Some(watch) => run(workers, || {
-            (0..count)
-                .into_par_iter()
-                .map(|i| watch.on_worker(|| f(i)))
-                .collect()
-        })?,
+        _ => run(workers, all)?,
     }
 }
 
-/// [`map_indexed`] on a pool while the calling thread, which is being watched
-/// ([`crate::interrupt`]), calls the watch's hook between waits for the workers: a thread that
-/// waits inside `install` could not. The workers see the stop flag at their next poll.
-fn watched_on_pool<T, F>(
-    count: usize,
+/// `job` on a pool of `workers` threads while the calling thread, which is being watched
+/// ([`crate::interrupt`]), calls the watch's hook between waits for it: a thread that waits
+/// inside `install` could not. The workers see the stop flag at their next poll.
+fn watched_on_pool<T: Send>(
     workers: Option<usize>,
-    f: &F,
-    watch: Shared,
-) -> Result<Vec<T>>
-where
-    T: Send,
-    F: Fn(usize) -> Result<T> + Sync + Send,
-{
+    job: impl FnOnce() -> Result<T> + Send,
+    watch: &Shared,
+) -> Result<T> {
     let pool = pool(pool_size(workers)?)?;
     let (done, finished) = std::sync::mpsc::channel();
     pool.in_place_scope(|scope| {
-        let watch = &watch;
         scope.spawn(move |_| {
-            let results: Result<Vec<T>> = (0..count)
-                .into_par_iter()
-                .map(|i| watch.on_worker(|| f(i)))
-                .collect();
             // The receiver waits below until this arrives; it cannot have gone.
-            let _ = done.send(results);
+            let _ = done.send(job());
         });
         loop {
             match finished.recv_timeout(crate::interrupt::CHECK_INTERVAL) {
                 Ok(results) => return results,
-                Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
-                    watch.check();
-                }
+                Err(std::sync::mpsc::RecvTimeoutError::Timeout) => watch.check(),
                 Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
                     // The job panicked before sending; the scope re-raises the panic.
                     return Err(Error::Numerical("a worker thread failed".into()));
