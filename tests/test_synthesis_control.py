@@ -167,9 +167,10 @@ def test_a_stalled_least_max_lp_finishes():
 
 
 def test_degenerate_least_max_lps_finish():
-    # 34 fuzzed closure systems (d = 2..6, up to 24 wrenches, repeated and rounded rows) whose
+    # 35 fuzzed closure systems (d = 2..6, up to 24 wrenches, repeated and rounded rows) whose
     # least-max LP raised "did not finish": the ratio test took pivots of 1e-12, rounding of a
-    # zero, and the next basis was singular.
+    # zero, and the next basis was singular; the last one raised "w is outside the span" (a
+    # wrong SVD of its wide grip matrix).
     data = np.load(Path(__file__).parent / "data" / "degenerate_least_max.npz")
     for i in range(len(data.files) // 3):
         ws = gc.WrenchSystem(data[f"unisense_{i}"], data[f"bisense_{i}"])

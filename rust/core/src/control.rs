@@ -39,11 +39,9 @@
 use crate::closure::closure;
 use crate::error::{invalid, Error, Result};
 use crate::linalg::{dot, inverse, least_squares, norm, pivoted_rows, rows, span_split};
-use crate::lp::{maximize_by_simplex, maximize_seidel, LpOutcome, SplitMix};
+use crate::lp::{maximize_by_simplex, LpOutcome};
 use crate::ray::ray_shoot;
 use crate::wrench::WrenchSystem;
-
-const CONTROL_SEED: u64 = 0x6d61_7866;
 
 /// Residual (relative to the largest wrench) below which a grip-matrix column counts as
 /// dependent on the basis columns already chosen.
@@ -189,10 +187,6 @@ pub fn min_sum_forces(ws: &WrenchSystem, w: &[f64]) -> Result<Vec<f64>> {
     Ok(f)
 }
 
-/// The most variables for which the least-max LP falls back on Seidel's algorithm, whose cost
-/// grows like d! (milliseconds at 8).
-const SEIDEL_VARIABLES: usize = 8;
-
 /// Forces `f` (grip-matrix order, bisense first) generating `w` with the least largest
 /// magnitude, and that magnitude. An error when the grasp cannot generate `w`.
 pub fn min_max_forces(ws: &WrenchSystem, w: &[f64]) -> Result<(Vec<f64>, f64)> {
@@ -236,26 +230,14 @@ pub fn min_max_forces(ws: &WrenchSystem, w: &[f64]) -> Result<(Vec<f64>, f64)> {
     let mut c = vec![0.0; nv];
     c[m] = -1.0;
     let mut bound = 1e3;
-    let mut loosened = false;
     loop {
-        // n - d + 1 variables, too many for Seidel's fallback: when the simplex stalls on a
-        // degenerate vertex (many forces at 0 or at t), every row is loosened by a distinct
-        // amount below 1e-10 once, which breaks the ties; `check` verifies the forces after.
-        let outcome = match maximize_by_simplex(&c, &a, &b, bound) {
-            Some(outcome) => outcome,
-            None if !loosened => {
-                let mut rng = SplitMix::new(CONTROL_SEED);
-                b.iter_mut()
-                    .for_each(|bi| *bi += 1e-10 * (0.5 + 0.5 * rng.unit()));
-                loosened = true;
-                continue;
-            }
-            None if nv <= SEIDEL_VARIABLES => maximize_seidel(&c, &a, &b, bound, CONTROL_SEED),
-            None => {
-                return Err(Error::Numerical(format!(
-                    "the least-max force LP ({nv} variables) did not finish"
-                )))
-            }
+        // n - d + 1 variables, too many for Seidel's algorithm (d!-like cost). The simplex's
+        // ratio test survives the degenerate vertices these programs have (many forces at 0
+        // or at t); should it still give up, the error says so.
+        let Some(outcome) = maximize_by_simplex(&c, &a, &b, bound) else {
+            return Err(Error::Numerical(format!(
+                "the least-max force LP ({nv} variables) did not finish"
+            )));
         };
         match outcome {
             LpOutcome::Optimal { x, .. } if x.iter().all(|v| v.abs() < 0.5 * bound) => {

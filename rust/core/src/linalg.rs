@@ -205,28 +205,46 @@ fn null_vector(m: &mut [f64], rows_n: usize, dim: usize, scale: f64) -> Option<V
     Some(x)
 }
 
-/// Least-squares solution of `a x = b` (a is `rows x cols`, row-major) by SVD, refined twice
-/// against its residual: nalgebra's factors of a wide matrix are accurate to ~1e-9 only (a
-/// well-conditioned 3 × 11 grip matrix left residuals of 2e-9), and each refinement step
-/// gains about as many digits again.
+/// The least-squares solution of least norm of `a x = b` (a is `rows x cols`, row-major): the
+/// SVD's pseudo-inverse, refined against the residual until a step no longer changes x.
+///
+/// nalgebra's SVD factors can be inaccurate (its issue #1172): a well-conditioned 6 × 23 grip
+/// matrix recomposed with an error of 2.5e-3 (4e-15 for its transpose, which is why a wide
+/// matrix is factored through it), and an 11 × 3 one with 4e-9 either way; the residuals of
+/// the unrefined solutions were 1e-9. Refinement converges as long as the factors are roughly
+/// right, and gains as many digits per step as they have.
 pub fn least_squares(a: &[f64], rows_n: usize, cols: usize, b: &[f64]) -> Vec<f64> {
     if rows_n == 0 || cols == 0 {
         return vec![0.0; cols];
     }
     let m = DMatrix::from_row_slice(rows_n, cols, a);
-    let svd = m.clone().svd(true, true);
-    let eps = svd.singular_values.max() * 1e-12;
-    let mut residual = DVector::from_column_slice(b);
-    let mut x = DVector::zeros(cols);
-    for _ in 0..3 {
-        match svd.solve(&residual, eps) {
-            Ok(step) => x += step,
-            Err(_) => return vec![0.0; cols],
+    let pseudo_inverse = |tall: DMatrix<f64>| {
+        let svd = tall.svd(true, true);
+        let eps = svd.singular_values.max() * 1e-12;
+        svd.pseudo_inverse(eps).ok()
+    };
+    let pinv = if rows_n >= cols {
+        pseudo_inverse(m.clone())
+    } else {
+        pseudo_inverse(m.transpose()).map(|p| p.transpose())
+    };
+    let Some(pinv) = pinv else {
+        return vec![0.0; cols];
+    };
+    let rhs = DVector::from_column_slice(b);
+    let mut x = &pinv * &rhs;
+    for _ in 0..REFINEMENTS {
+        let step = &pinv * (&rhs - &m * &x);
+        x += &step;
+        if step.norm() <= f64::EPSILON * x.norm() {
+            break;
         }
-        residual = DVector::from_column_slice(b) - &m * &x;
     }
     x.iter().copied().collect()
 }
+
+/// The most refinement steps of [`least_squares`] (two sufficed on every case seen).
+const REFINEMENTS: usize = 8;
 
 /// The inverse of a row-major `n x n` matrix, or `None` when it is singular or the inverse is
 /// not finite ([`inverse_into`] on heap copies).
