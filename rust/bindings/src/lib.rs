@@ -295,9 +295,7 @@ fn exact_cone_quality<'py>(
     let (q, short) = detached(py, || {
         let cones =
             core::support_sets::CoulombCones::new(&p, &n, s, mu, &center, torque_scale, slice)?;
-        let q = core::metrics::exact_cone_quality(&cones, tolerance)?;
-        let short = core::metrics::exact_cone_stopped_short(&cones, tolerance, &q);
-        Ok((q, short))
+        core::metrics::exact_cone_quality(&cones, tolerance)
     })?;
     Ok(quality_out(py, q, short))
 }

@@ -32,6 +32,7 @@ pub mod screw;
 pub mod selection;
 pub mod support;
 pub mod support_sets;
+pub mod svd;
 pub mod tol;
 pub mod wrench;
 

@@ -2,7 +2,7 @@
 //! bases of spans and their complements, hyperplanes through d points, pivoted choices of
 //! independent rows and small inverses.
 
-use nalgebra::{DMatrix, DVector};
+use crate::svd::right_svd;
 
 /// Dot product of two equally long slices.
 #[inline]
@@ -58,36 +58,13 @@ pub fn span_split(data: &[f64], dim: usize, scale: f64, rel_tol: f64) -> SpanSpl
     }
     // The eigenvectors of the d x d Gram matrix would square the condition number; the SVD of
     // the n x d matrix itself does not.
-    let m = DMatrix::from_row_slice(n, dim, data);
-    let m = if n < dim {
-        // Pad with zero rows so that the SVD returns all d right singular vectors.
-        let mut padded = DMatrix::zeros(dim, dim);
-        padded.rows_mut(0, n).copy_from(&m);
-        padded
-    } else {
-        m
-    };
-    let svd = m.svd(false, true);
-    let v_t = svd.v_t.expect("requested V^T");
-    let sv = &svd.singular_values;
-    let mut order: Vec<usize> = (0..sv.len()).collect();
-    order.sort_by(|&a, &b| sv[b].total_cmp(&sv[a]));
+    let svd = right_svd(data, n, dim);
     let cutoff = rel_tol * scale * (n.max(dim) as f64).sqrt();
-    let mut span = Vec::new();
-    let mut complement = Vec::new();
-    let mut rank = 0;
-    for &i in &order {
-        let row: Vec<f64> = v_t.row(i).iter().copied().collect();
-        if sv[i] > cutoff {
-            span.extend_from_slice(&row);
-            rank += 1;
-        } else {
-            complement.extend_from_slice(&row);
-        }
-    }
+    let rank = svd.values.iter().take_while(|&&s| s > cutoff).count();
+    let (span, complement) = svd.vectors.split_at(rank * dim);
     SpanSplit {
-        span,
-        complement,
+        span: span.to_vec(),
+        complement: complement.to_vec(),
         rank,
         dim,
     }
@@ -206,41 +183,28 @@ fn null_vector(m: &mut [f64], rows_n: usize, dim: usize, scale: f64) -> Option<V
 }
 
 /// The least-squares solution of least norm of `a x = b` (a is `rows x cols`, row-major): the
-/// SVD's pseudo-inverse, refined against the residual until a step no longer changes x.
-///
-/// nalgebra's SVD factors can be inaccurate (its issue #1172): a well-conditioned 6 × 23 grip
-/// matrix recomposed with an error of 2.5e-3 (4e-15 for its transpose, which is why a wide
-/// matrix is factored through it), and an 11 × 3 one with 4e-9 either way; the residuals of
-/// the unrefined solutions were 1e-9. Refinement converges as long as the factors are roughly
-/// right, and gains as many digits per step as they have.
+/// SVD's pseudo-inverse ([`crate::svd`], singular values below 1e-12 of the largest dropped),
+/// refined against the residual until a step no longer changes x (residuals of 1e-17 on the
+/// grip matrices where nalgebra's factors had left 1e-9).
 pub fn least_squares(a: &[f64], rows_n: usize, cols: usize, b: &[f64]) -> Vec<f64> {
     if rows_n == 0 || cols == 0 {
         return vec![0.0; cols];
     }
-    let m = DMatrix::from_row_slice(rows_n, cols, a);
-    let pseudo_inverse = |tall: DMatrix<f64>| {
-        let svd = tall.svd(true, true);
-        let eps = svd.singular_values.max() * 1e-12;
-        svd.pseudo_inverse(eps).ok()
-    };
-    let pinv = if rows_n >= cols {
-        pseudo_inverse(m.clone())
-    } else {
-        pseudo_inverse(m.transpose()).map(|p| p.transpose())
-    };
-    let Some(pinv) = pinv else {
-        return vec![0.0; cols];
-    };
-    let rhs = DVector::from_column_slice(b);
-    let mut x = &pinv * &rhs;
+    let svd = right_svd(a, rows_n, cols);
+    let cutoff = svd.values[0] * 1e-12;
+    let mut x = svd.solve(b, cutoff);
     for _ in 0..REFINEMENTS {
-        let step = &pinv * (&rhs - &m * &x);
-        x += &step;
-        if step.norm() <= f64::EPSILON * x.norm() {
+        let residual: Vec<f64> = rows(a, cols)
+            .zip(b)
+            .map(|(r, bi)| bi - dot(r, &x))
+            .collect();
+        let step = svd.solve(&residual, cutoff);
+        x.iter_mut().zip(&step).for_each(|(xi, si)| *xi += si);
+        if norm(&step) <= f64::EPSILON * norm(&x) {
             break;
         }
     }
-    x.iter().copied().collect()
+    x
 }
 
 /// The most refinement steps of [`least_squares`] (two sufficed on every case seen).
@@ -354,15 +318,15 @@ pub fn pivoted_rows(
     chosen
 }
 
-/// Singular values of a row-major `rows x cols` matrix, largest first.
+/// Singular values of a row-major `rows x cols` matrix, largest first (the `min(rows, cols)`
+/// that can be non-zero).
 pub fn singular_values(a: &[f64], rows_n: usize, cols: usize) -> Vec<f64> {
     if rows_n == 0 || cols == 0 {
         return Vec::new();
     }
-    let m = DMatrix::from_row_slice(rows_n, cols, a);
-    let mut sv: Vec<f64> = m.singular_values().iter().copied().collect();
-    sv.sort_by(|a, b| b.total_cmp(a));
-    sv
+    let mut values = right_svd(a, rows_n, cols).values;
+    values.truncate(rows_n.min(cols));
+    values
 }
 
 /// An orthonormal basis (`dim - 1` rows) of the orthogonal complement of the unit vector `b`,
@@ -438,7 +402,7 @@ mod tests {
     fn inverse_matches_the_lu_inverse() {
         let a = [0.0, 2.0, 1.0, 1.0, 1.0, 0.0, 3.0, 0.0, 1.0];
         let ours = inverse(&a, 3).unwrap();
-        let lu = DMatrix::from_row_slice(3, 3, &a)
+        let lu = nalgebra::DMatrix::from_row_slice(3, 3, &a)
             .lu()
             .try_inverse()
             .unwrap();

@@ -196,7 +196,9 @@ impl Quality {
     /// Whether the engine stopped before its bracket closed: at the expansion's limits (2 000 000
     /// facets, 100 000 support queries) or on insertions that kept failing their checks.
     /// `value` is then not exact: it is the upper bound of `bounds`, or 0 for a grasp whose
-    /// closure went unproven, with bounds `(0, upper)`.
+    /// closure went unproven, with bounds `(0, upper)`. (The exact cones promise a wider
+    /// bracket where linearisations complete it: [`exact_cone_quality`] returns its own
+    /// verdict.)
     pub fn stopped_short(&self) -> bool {
         let (lower, upper) = self.bounds;
         upper - lower > FINISHED_GAP * upper.abs()
@@ -798,32 +800,19 @@ pub fn sigma_min(ws: &WrenchSystem) -> Quality {
     let all = ws.all_rows();
     let n = ws.len();
     let scale = ws.scale();
-    let sv = crate::linalg::singular_values(&all, n, d);
-    let sigma = if n >= d { sv[d - 1] } else { 0.0 };
     let closed = closure(ws).closed;
+    let (sigma, direction) = if n >= d && scale > 0.0 {
+        // The right singular vector of the `(n, d)` row matrix for its smallest singular
+        // value: the unit wrench u minimising |Wᵀu| (the grip matrix's left singular vector).
+        let svd = crate::svd::right_svd(&all, n, d);
+        (svd.values[d - 1], svd.vector(d - 1).to_vec())
+    } else {
+        (0.0, orthogonal_direction(&all, d, scale))
+    };
     let value = if closed { sigma } else { 0.0 };
-    let direction = weakest_left_singular_vector(&all, n, d, scale);
     let mut q = Quality::exact(value, value, direction, (0..n).collect());
     q.closed = closed;
     q
-}
-
-/// The unit wrench u minimising |Wᵀu|: the right singular vector of the `(n, d)` row matrix
-/// for its smallest singular value (the left singular vector of the grip matrix).
-fn weakest_left_singular_vector(all: &[f64], n: usize, d: usize, scale: f64) -> Vec<f64> {
-    if n < d || scale == 0.0 {
-        return orthogonal_direction(all, d, scale);
-    }
-    let m = nalgebra::DMatrix::from_row_slice(n, d, all);
-    let svd = m.svd(false, true);
-    let v_t = svd.v_t.expect("requested V^T");
-    let (i, _) = svd
-        .singular_values
-        .iter()
-        .enumerate()
-        .min_by(|a, b| a.1.total_cmp(b.1))
-        .expect("d >= 1");
-    v_t.row(i).iter().copied().collect()
 }
 
 /// The χ_con radius of exact (non-linearised) Coulomb cones, with a bracket `(lower, upper)`
@@ -831,12 +820,13 @@ fn weakest_left_singular_vector(all: &[f64], n: usize, d: usize, scale: f64) -> 
 /// `support` is empty: the set has no finite list of wrenches. When the expansion stops short
 /// (a rounding failure on the cones' dense, nearly coplanar support points), the bracket comes
 /// from inscribed linearisations of up to 1024 edges instead (about 5e-6 of the scale), and a
-/// circumscribed one decides an open grasp. [`exact_cone_stopped_short`] tells a bracket that
-/// is wider than that.
+/// circumscribed one decides an open grasp. The flag says whether the bracket is wider than
+/// the tolerance or, where linearisations completed it, than their finest gap (which the test
+/// of [`Quality::stopped_short`] does not know).
 pub fn exact_cone_quality(
     cones: &crate::support_sets::CoulombCones,
     tolerance: f64,
-) -> Result<Quality> {
+) -> Result<(Quality, bool)> {
     if !(tolerance.is_finite() && tolerance > 0.0) {
         return Err(invalid("tolerance", "must be finite and > 0"));
     }
@@ -849,29 +839,31 @@ pub fn exact_cone_quality(
     if (e.undecided() || wide) && e.iterations < opts.max_iterations {
         e = bracket_by_linearisations(cones, e, tolerance)?;
     }
-    if e.closed() {
+    let q = if e.closed() {
         let value = e.value();
-        Ok(Quality {
+        Quality {
             value,
             signed: value,
             closed: true,
             direction: e.direction,
             support: Vec::new(),
             bounds: (e.lower.min(value), value),
-        })
+        }
     } else {
         let signed = e.signed.min(0.0);
-        Ok(Quality::exact(0.0, signed, e.direction, Vec::new()))
-    }
+        Quality::exact(0.0, signed, e.direction, Vec::new())
+    };
+    let short = exact_cone_stopped_short(cones, tolerance, &q);
+    Ok((q, short))
 }
 
-/// Whether the bracket of [`exact_cone_quality`] is wider than it promises: the relative
+/// Whether the bracket of an [`exact_cone_quality`] is wider than it promises: the relative
 /// `tolerance`, or, where linearisations had to complete it, about their finest gap
 /// (`1 − cos(π / edges)` of the scale, with a factor 2 of slack). It is wider when the
 /// expansion, or a linearisation's, reached its limits: as on contacts in one plane with wide
 /// cones, whose linearisations' facets hold whole cone polygons and are triangulated into
 /// millions of simplices.
-pub fn exact_cone_stopped_short(
+fn exact_cone_stopped_short(
     cones: &crate::support_sets::CoulombCones,
     tolerance: f64,
     q: &Quality,
@@ -1006,7 +998,8 @@ mod tests {
     #[test]
     fn a_stopped_expansion_is_completed_by_linearisations() {
         let set = cones(&STOPS, STOPS_MU);
-        let q = exact_cone_quality(&set, 1e-9).unwrap();
+        let (q, short) = exact_cone_quality(&set, 1e-9).unwrap();
+        assert!(!short, "{q:?}");
         let inner = expand::residual_radius(
             &PointHull::new(&set.linearisation(256, false), 6),
             &ExpandOptions::default(),
@@ -1043,7 +1036,7 @@ mod tests {
         let set = cones_of(&STOPS, STOPS_MU, ConeSlice::Cap);
         let u = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
         let e = bracket_by_linearisations(&set, stopped(&set, &u), 1e-9).unwrap();
-        let disc = exact_cone_quality(&cones(&STOPS, STOPS_MU), 1e-9).unwrap();
+        let (disc, _) = exact_cone_quality(&cones(&STOPS, STOPS_MU), 1e-9).unwrap();
         assert!(e.closed() && disc.value <= e.upper * (1.0 + 1e-9));
         assert!(e.upper - e.lower <= 2e-3 * set.scale(), "{e:?}");
     }
