@@ -9,7 +9,9 @@ distinct hyperplanes they lie on (a non-simplicial complex would have one facet 
 hyperplane), and how many of each lie within 1.5 r of the origin (the region the expansion's
 inner polytope must match before its nearest facet is certified). Then the same for the
 zonotope of ``linf`` on the 4 x 8 grasp, whose facets are enumerated directly: every
-hyperplane spanned by d - 1 wrenches, with h(±normal) = sum of max(0, ±normal·w_i).
+hyperplane spanned by d - 1 wrenches, with h(±normal) = sum of max(0, ±normal·w_i). Last, the
+set of ``hybrid`` (per contact) on that grasp, the Minkowski sum of the contacts' conv({0} ∪
+W_c): Qhull on the sums of one point per contact (9⁴ = 6561 points, about 10 s).
 """
 
 from __future__ import annotations
@@ -66,6 +68,21 @@ def main_linf() -> None:
     print(f"linf (zonotope, {distinct(normals)} facets): {near_counts(normals, offsets)}")
 
 
+def main_hybrid() -> None:
+    ws = fibonacci_grasp(4, 8)
+    contact = np.asarray(ws.contact)
+    summands = [
+        np.vstack([np.zeros(ws.dim), ws.unisense[contact == c]]) for c in np.unique(contact)
+    ]
+    sums = np.array([np.sum(p, axis=0) for p in itertools.product(*summands)])
+    eq = ConvexHull(sums).equations
+    print(
+        f"hybrid (Minkowski sum, {len(eq)} simplicial, {distinct(eq)} facets): "
+        f"{near_counts(eq[:, :-1], -eq[:, -1])}"
+    )
+
+
 if __name__ == "__main__":
     main()
     main_linf()
+    main_hybrid()
