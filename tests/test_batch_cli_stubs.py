@@ -159,3 +159,18 @@ def test_score_contacts_and_wrenches(tmp_path, capsys):
     bad = tmp_path / "bad.txt"
     bad.write_text("1 2 x\n")
     assert main(["score", str(bad)]) == 2
+
+
+@pytest.mark.parametrize("command", ["score", "planar"])
+def test_unreadable_files_are_named_errors(tmp_path, capsys, command):
+    """A missing file, a directory, binary text and a pickled .npy: exit status 2 and one line
+    naming the argument, not a traceback."""
+    binary = tmp_path / "binary.txt"
+    binary.write_bytes(bytes(range(128, 256)))
+    pickled = tmp_path / "objects.npy"
+    np.save(pickled, np.array([{"a": 1}], dtype=object), allow_pickle=True)
+    name = "file" if command == "score" else "polygon"
+    for path in [tmp_path / "missing.txt", tmp_path, binary, pickled]:
+        assert main([command, str(path)]) == 2, path
+        err = capsys.readouterr().err
+        assert err.startswith(f"graspcore: error: {name}: ") and err.count("\n") == 1, err

@@ -50,7 +50,7 @@ def test_cli_file(capsys, tmp_path):
     assert abs(d["rho"] - 2**-0.5) < 1e-12 and len(d["contacts"]) == 3
     f.write_text("0 0\n1 x\n")
     assert _cli_planar.run(_parse([str(f)])) == 2
-    assert "polygon" in capsys.readouterr().out
+    assert "polygon" in capsys.readouterr().err
     assert _cli_planar.run(_parse([])) == 2
     assert _cli_planar.run(_parse(["--example", "nope"])) == 2
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from typing import Any
 
 from . import _planar_examples
@@ -52,7 +53,10 @@ def _describe(g: Any) -> dict[str, Any]:
 def run(args: argparse.Namespace) -> int:
     """Runs the sub-command; returns the exit status (0, or 2 on bad input)."""
     if (args.polygon is None) == (args.example is None):
-        print("graspcore planar: give a polygon file or --example NAME (not both)")
+        print(
+            "graspcore: error: polygon: give a polygon file or --example NAME (not both)",
+            file=sys.stderr,
+        )
         return 2
     try:
         poly = (
@@ -63,8 +67,8 @@ def run(args: argparse.Namespace) -> int:
         res = optimal_three_finger(
             poly, metric=args.metric, method=args.method, all_optimal=args.all
         )
-    except (ValueError, OSError) as exc:
-        print(f"graspcore planar: {exc}")
+    except ValueError as exc:
+        print(f"graspcore: error: {exc}", file=sys.stderr)
         return 2
     grasps = res if isinstance(res, list) else [res]
     if args.json:

@@ -19,6 +19,18 @@ class InexactWarning(RuntimeWarning):
     bracket closed: the result is not exact, and its ``bounds`` say how far it is from it."""
 
 
+def text_lines(path: str, name: str) -> list[str]:
+    """The lines of a UTF-8 text file; a file that cannot be read or decoded is a
+    :class:`GraspError` naming ``name``."""
+    try:
+        with open(path, encoding="utf-8") as handle:
+            return handle.readlines()
+    except OSError as exc:
+        raise GraspError(f"{name}: cannot read {path!r} ({exc.strerror or exc})") from None
+    except UnicodeDecodeError:
+        raise GraspError(f"{name}: {path!r} is not a UTF-8 text file") from None
+
+
 def _as_float(x: Any, name: str) -> np.ndarray:
     try:
         a = np.asarray(x, dtype=np.float64)

@@ -13,6 +13,7 @@ import numpy as np
 import graspcore as gc
 
 from . import __version__, _cli_planar, _cli_synth, examples
+from ._validate import GraspError, text_lines
 from .closure import closure
 from .quality import quality_batch
 from .wrench import contact_wrenches
@@ -83,9 +84,13 @@ def _demo(args: argparse.Namespace) -> int:
 def _load_rows(path: str) -> np.ndarray:
     """A 2-D float array from a .npy file or a text file (whitespace or commas, '#' comments)."""
     if path.endswith(".npy"):
-        return np.load(path, allow_pickle=False)
-    with open(path) as f:
-        lines = [ln.split("#", 1)[0].replace(",", " ").split() for ln in f]
+        try:
+            return np.load(path, allow_pickle=False)
+        except OSError as exc:
+            raise GraspError(f"file: cannot read {path!r} ({exc.strerror or exc})") from None
+        except ValueError:
+            raise GraspError(f"file: {path!r} is not a numeric .npy array") from None
+    lines = [ln.split("#", 1)[0].replace(",", " ").split() for ln in text_lines(path, "file")]
     rows = [ln for ln in lines if ln]
     if not rows:
         raise ValueError(f"file: {path} holds no rows")

@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from . import _native
+from ._validate import text_lines
 
 __all__ = ["PlanarGrasp", "optimal_three_finger", "read_polygon"]
 
@@ -186,17 +187,14 @@ def read_polygon(path: str) -> np.ndarray:
     """Reads a polygon file: one vertex ``x y`` per line (whitespace or comma separated),
     ``#`` starts a comment, blank lines are ignored."""
     rows = []
-    with open(path, encoding="utf-8") as fh:
-        for lineno, line in enumerate(fh, 1):
-            text = line.split("#", 1)[0].replace(",", " ").split()
-            if not text:
-                continue
-            if len(text) != 2:
-                raise ValueError(f"polygon: {path}:{lineno}: expected 'x y', got {line.strip()!r}")
-            try:
-                rows.append((float(text[0]), float(text[1])))
-            except ValueError:
-                raise ValueError(
-                    f"polygon: {path}:{lineno}: not a number: {line.strip()!r}"
-                ) from None
+    for lineno, line in enumerate(text_lines(path, "polygon"), 1):
+        text = line.split("#", 1)[0].replace(",", " ").split()
+        if not text:
+            continue
+        if len(text) != 2:
+            raise ValueError(f"polygon: {path}:{lineno}: expected 'x y', got {line.strip()!r}")
+        try:
+            rows.append((float(text[0]), float(text[1])))
+        except ValueError:
+            raise ValueError(f"polygon: {path}:{lineno}: not a number: {line.strip()!r}") from None
     return _as_polygon(rows) if rows else _as_polygon(np.zeros((0, 2)))
