@@ -82,6 +82,35 @@ def test_wrench_system_is_frozen_and_picklable():
         q.value = 1.0
 
 
+def test_results_compare_by_value():
+    """Every result kind equals its pickled copy, field by field (arrays element-wise), and
+    differs from a result with another value; results hold arrays, so they are unhashable."""
+    from graspcore import examples, planar, qst, synthesis
+
+    octa = np.vstack([np.eye(3), -np.eye(3)])
+    ws = gc.WrenchSystem(octa)
+    box = examples.object("box")
+    results = [
+        gc.quality(ws, "l1"),
+        gc.closure(ws),
+        gc.closure(gc.WrenchSystem(np.eye(3))),  # open: an escape twist, no force
+        planar.optimal_three_finger(examples.polygon("star")),
+        qst.select(np.vstack([octa, 0.5 * octa]), 6, method="greedy"),
+        synthesis.wrench_map(box, 50, seed=0),
+        synthesis.is_exceptional(box),
+        synthesis.closure_grasp(box),
+    ]
+    for r in results:
+        copy = pickle.loads(pickle.dumps(r))
+        assert copy == r and not (copy != r), r
+        with pytest.raises(TypeError):
+            hash(r)
+    assert gc.quality(ws, "l1") != gc.quality(gc.WrenchSystem(2 * octa), "l1")
+    assert gc.quality(ws, "l1") != gc.quality(ws, "linf")
+    assert gc.closure(ws) != gc.closure(gc.WrenchSystem(np.eye(3)))
+    assert results[0] != results[1]
+
+
 def test_screw_basics():
     w = np.array([0.0, 0.0, 1.0, 2.0, 0.0, 0.5])
     assert screw.pitch(w) == pytest.approx(0.5)

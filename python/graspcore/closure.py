@@ -7,13 +7,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _native
+from ._results import ValueEquality
 from .wrench import WrenchSystem
 
 __all__ = ["Closure", "closure"]
 
 
 @dataclass(frozen=True, eq=False)
-class Closure:
+class Closure(ValueEquality):
     """Result of :func:`closure`.
 
     ``internal_force``: when closed, ``f`` with ``ws.grip_matrix() @ f == 0`` and every unisense

@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from . import _native
+from ._results import ValueEquality
 from ._validate import text_lines
 
 __all__ = ["PlanarGrasp", "optimal_three_finger", "read_polygon"]
@@ -27,7 +28,7 @@ _METHODS = ("sweep", "arrangement", "brute", "circular")
 
 
 @dataclass(frozen=True, repr=False, eq=False)
-class PlanarGrasp:
+class PlanarGrasp(ValueEquality):
     """A three-finger frictionless grasp of a polygon.
 
     ``rho`` is the residual radius (0.0 when no three-finger closure exists, and then every
@@ -58,18 +59,6 @@ class PlanarGrasp:
             f"PlanarGrasp(rho={self.rho:.6g}, edges={self.edges}, "
             f"center=({c[0]:.4g}, {c[1]:.4g}), metric={self.metric!r})"
         )
-
-    def __eq__(self, other: object) -> bool:
-        if not isinstance(other, PlanarGrasp):
-            return NotImplemented
-        if (self.rho, self.edges, self.metric) != (other.rho, other.edges, other.metric):
-            return False
-        for a, b in ((self.contacts, other.contacts), (self.center, other.center)):
-            if (a is None) != (b is None) or (a is not None and not np.array_equal(a, b)):
-                return False
-        return True
-
-    __hash__ = None  # type: ignore[assignment]
 
 
 def _none(metric: str) -> PlanarGrasp:

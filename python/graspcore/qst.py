@@ -38,6 +38,7 @@ from typing import Any
 import numpy as np
 
 from . import _native
+from ._results import ValueEquality
 from ._validate import GraspError, as_choice, as_matrix, as_positive_int
 
 __all__ = [
@@ -147,7 +148,7 @@ def kmy_threshold(d: int) -> float:
 
 
 @dataclass(frozen=True, eq=False)
-class Selection:
+class Selection(ValueEquality):
     """Result of :func:`select`: sorted ``indices`` of the chosen points, their residual
     ``radius`` r(Y), ``ratio`` r(Y) / r(X) and the guaranteed ratio ``bound`` of the method
     (:func:`guaranteed_ratio`: r(Y) >= bound · r(X); ``0.0`` where nothing is guaranteed)."""

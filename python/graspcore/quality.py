@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 
 from . import _native
+from ._results import ValueEquality
 from ._validate import GraspError, InexactWarning, as_choice, as_matrix, as_vector
 from .closure import _require_system
 from .wrench import WrenchSystem
@@ -47,7 +48,7 @@ METHODS = ("auto", "brute", "expand")
 
 
 @dataclass(frozen=True, eq=False)
-class Quality:
+class Quality(ValueEquality):
     """The quality of a grasp under one metric.
 
     ``value``: the residual radius, 0.0 when the grasp is not force closure. ``signed``: the

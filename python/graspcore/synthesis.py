@@ -31,6 +31,7 @@ from typing import Any
 
 import numpy as np
 
+from ._results import ValueEquality
 from ._validate import GraspError, as_choice, as_positive_int, as_scalar
 from .closure import closure
 from .qst import steinitz
@@ -64,7 +65,7 @@ def _require_object(obj: Any) -> None:
 
 
 @dataclass(frozen=True, eq=False)
-class WrenchMap:
+class WrenchMap(ValueEquality):
     """Samples of Γ(∂B): ``points`` and inward ``normals`` ``(n, 3)``, ``wrenches`` ``(n, 6)``
     about ``center`` with torques divided by ``torque_scale``."""
 
@@ -79,7 +80,7 @@ class WrenchMap:
 
 
 @dataclass(frozen=True, eq=False)
-class Exceptional:
+class Exceptional(ValueEquality):
     """Result of :func:`is_exceptional`: ``exceptional`` when 0 is not interior to conv Γ(∂B)
     (no frictionless closure grasp exists); then ``escape_twist`` is a unit twist
     ``(omega, v)`` about the centre of mass, in the scaled wrench coordinates, with
@@ -105,7 +106,7 @@ class Exceptional:
 
 
 @dataclass(frozen=True, eq=False)
-class ClosureGrasp:
+class ClosureGrasp(ValueEquality):
     """Result of :func:`closure_grasp`: ``contacts`` and inward ``normals`` ``(m, 3)`` on the
     surface, their ``wrench_system`` (about the centre of mass, torques / characteristic length),
     ``closed`` and, when no closure grasp exists among the candidates, ``escape_twist``."""
@@ -255,7 +256,7 @@ def nasty(ws: WrenchSystem, boundary_wrenches: Any) -> float:
 
 
 @dataclass(frozen=True, eq=False)
-class OptimalGrasp:
+class OptimalGrasp(ValueEquality):
     """Result of :func:`optimal_grasp`: ``contacts``/``normals`` ``(m, 3)``, their
     ``wrench_system``, the metric ``value`` (0.0 when no candidate subset is closure) and the
     ``indices`` of the chosen candidates."""

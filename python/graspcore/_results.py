@@ -1,0 +1,29 @@
+"""Value equality for the frozen result objects: two results are equal when every field is,
+arrays compared element by element (a pickled and reloaded result equals the original)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+
+class ValueEquality:
+    """Mixin for ``@dataclass(frozen=True, eq=False)`` results holding numpy arrays, which the
+    generated ``__eq__`` cannot compare. Unhashable, as the arrays are."""
+
+    def __eq__(self, other: object) -> bool:
+        if type(other) is not type(self):
+            return NotImplemented
+        return all(
+            _same(getattr(self, f.name), getattr(other, f.name))
+            for f in dataclasses.fields(self)  # type: ignore[arg-type]
+        )
+
+    __hash__ = None  # type: ignore[assignment]
+
+
+def _same(a: object, b: object) -> bool:
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return isinstance(a, np.ndarray) and isinstance(b, np.ndarray) and np.array_equal(a, b)
+    return bool(a == b)
