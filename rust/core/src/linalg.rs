@@ -184,8 +184,7 @@ fn null_vector(m: &mut [f64], rows_n: usize, dim: usize, scale: f64) -> Option<V
 
 /// The least-squares solution of least norm of `a x = b` (a is `rows x cols`, row-major): the
 /// SVD's pseudo-inverse ([`crate::svd`], singular values below 1e-12 of the largest dropped),
-/// refined against the residual until a step no longer changes x (residuals of 1e-17 on the
-/// grip matrices where nalgebra's factors had left 1e-9).
+/// refined against the residual until a step no longer changes x.
 pub fn least_squares(a: &[f64], rows_n: usize, cols: usize, b: &[f64]) -> Vec<f64> {
     if rows_n == 0 || cols == 0 {
         return vec![0.0; cols];
