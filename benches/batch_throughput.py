@@ -5,9 +5,11 @@ Usage::
     python benches/batch_throughput.py            # 100 000 grasps of 4 x 8, 1 and 2 workers
     python benches/batch_throughput.py --repeat 5 # the best of 5 runs each (default 3)
     python benches/batch_throughput.py --memory   # peak RSS of a 1 000 000-grasp batch
+    python benches/batch_throughput.py --closure  # building the wrenches, and closure_batch
 
 Grasps: 4 Coulomb contacts (mu = 0.5, 8-edge cones) at random points of the unit sphere with
-inward normals, torques about the centre: about 75 % are force closure.
+inward normals, torques about the centre: about 75 % are force closure. ``--closure`` also
+takes ``graspcore demo``'s candidates on the embedded box (about 30 % closure).
 """
 
 from __future__ import annotations
@@ -25,19 +27,66 @@ def random_grasps(count: int, seed: int = 0) -> np.ndarray:
     rng = np.random.default_rng(seed)
     p = rng.normal(size=(count, 4, 3))
     p /= np.linalg.norm(p, axis=2, keepdims=True)
-    one = gc.contact_wrenches(p[0], -p[0], model="friction", mu=0.5, edges=8)
-    out = np.empty((count, one.unisense.shape[0], 6))
-    for i in range(count):  # wrench construction is not what is measured
-        out[i] = gc.contact_wrenches(p[i], -p[i], model="friction", mu=0.5, edges=8).unisense
-    return out
+    return gc.contact_wrenches_batch(p, -p, model="friction", mu=0.5, edges=8)[0]
+
+
+def best_of(repeat: int, run) -> tuple[float, list[float]]:
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        run()
+        times.append(time.perf_counter() - t)
+    return min(times), times
+
+
+def closure_throughput(count: int, repeat: int) -> None:
+    box = gc.examples.primitive("box")
+    pts, nrm = box.sample_surface(4 * count, seed=0)
+    kw = dict(
+        model="friction",
+        mu=0.5,
+        edges=8,
+        center=box.center_of_mass,
+        torque_scale=box.characteristic_length,
+    )
+    shape = (count, 4, 3)
+    dt, _ = best_of(
+        repeat, lambda: gc.contact_wrenches_batch(*(a.reshape(shape) for a in (pts, nrm)), **kw)
+    )
+    print(
+        f"contact_wrenches_batch, {count} box grasps: {dt:.3f} s "
+        f"({1e6 * dt / count:.1f} us a grasp)"
+    )
+    loop = min(count, 10_000)
+    dt, _ = best_of(
+        1,
+        lambda: [
+            gc.contact_wrenches(pts[4 * b : 4 * b + 4], nrm[4 * b : 4 * b + 4], **kw)
+            for b in range(loop)
+        ],
+    )
+    print(f"contact_wrenches in a loop, {loop} grasps: {1e6 * dt / loop:.1f} us a grasp")
+    boxes = gc.contact_wrenches_batch(pts.reshape(shape), nrm.reshape(shape), **kw)[0]
+    for name, arr in [("box", boxes), ("sphere", random_grasps(count))]:
+        for workers in (1, 2):
+            dt, times = best_of(repeat, lambda a=arr, w=workers: gc.closure_batch(a, workers=w))
+            closed = gc.closure_batch(arr).mean()
+            print(
+                f"closure_batch, {count} {name} grasps ({100 * closed:.0f} % closure), "
+                f"workers={workers}: {dt:.3f} s (runs {', '.join(f'{x:.3f}' for x in times)})"
+            )
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--count", type=int, default=100_000)
     ap.add_argument("--memory", action="store_true")
+    ap.add_argument("--closure", action="store_true")
     ap.add_argument("--repeat", type=int, default=3, help="runs per worker count; best shown")
     args = ap.parse_args()
+    if args.closure:
+        closure_throughput(args.count, args.repeat)
+        return
     if args.memory:
         base = random_grasps(10_000)
         arr = np.concatenate([base] * 100)  # 1 000 000 grasps, 1.5 GB of input

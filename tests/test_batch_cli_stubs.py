@@ -174,3 +174,18 @@ def test_unreadable_files_are_named_errors(tmp_path, capsys, command):
         assert main([command, str(path)]) == 2, path
         err = capsys.readouterr().err
         assert err.startswith(f"graspcore: error: {name}: ") and err.count("\n") == 1, err
+
+
+def test_a_reader_that_leaves_early_gets_no_traceback():
+    """`graspcore demo | head -1`: the demo's 3000 lines outgrow the pipe's buffer, so the
+    process writes into a closed pipe."""
+    import subprocess
+    import sys
+
+    args = [sys.executable, "-m", "graspcore", "demo", "--grasps", "3000", "--top", "3000"]
+    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    assert proc.stdout.readline().startswith(b"graspcore")
+    proc.stdout.close()
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=120) == 141
+    assert "Traceback" not in err and "BrokenPipe" not in err, err

@@ -114,3 +114,29 @@ def test_empty_and_trivial_systems():
     assert c.closed
     c = gc.closure(gc.WrenchSystem(np.zeros((2, 3))))
     assert not c.closed
+
+
+def test_closure_batch_equals_closure_grasp_by_grasp(rng):
+    """Dense batches with and without bisense wrenches, near the closure threshold (d + 1 to
+    2d + 2 Gaussian wrenches), whatever the worker count."""
+    for d, k in [(3, 0), (6, 0), (6, 2)]:
+        n = rng.integers(d + 1, 2 * d + 3)
+        uni = rng.normal(size=(300, n, d))
+        bi = rng.normal(size=(300, k, d)) if k else None
+        expected = [
+            gc.closure(gc.WrenchSystem(u, None if bi is None else bi[b])).closed
+            for b, u in enumerate(uni)
+        ]
+        assert 0 < sum(expected) < len(expected)
+        for workers in (1, 2, None):
+            closed = gc.closure_batch(uni, bisense=bi, workers=workers)
+            assert closed.dtype == bool and closed.tolist() == expected
+    assert gc.closure_batch(np.zeros((0, 4, 6))).shape == (0,)
+    with pytest.raises(ValueError, match="^wrenches: must be a"):
+        gc.closure_batch(np.zeros((4, 6)))
+    bad = rng.normal(size=(3, 8, 6))
+    bad[2, 1, 1] = np.inf
+    with pytest.raises(ValueError, match="^wrenches: contains NaN or inf"):
+        gc.closure_batch(bad)
+    with pytest.raises(ValueError, match="^workers:"):
+        gc.closure_batch(bad, workers=0)

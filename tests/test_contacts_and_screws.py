@@ -126,3 +126,46 @@ def test_screw_basics():
     assert screw.classify(force, [0, 0, 1.0, 0, 0, 0]) == "reciprocal"
     many = screw.pitch(np.tile(w, (4, 1)))
     assert many.shape == (4,)
+
+
+@pytest.mark.parametrize(
+    "space, model",
+    [(3, "frictionless"), (3, "friction"), (3, "soft"), (2, "frictionless"), (2, "friction")],
+)
+def test_contact_wrenches_batch_equals_one_grasp_at_a_time(rng, space, model):
+    points, normals = rng.normal(size=(2, 40, 4, space))
+    kw = dict(model=model, mu=0.7, edges=5, center=rng.normal(size=space), torque_scale=0.3)
+    if model == "soft":
+        kw["torsion"] = 0.2
+    wrenches, contact = gc.contact_wrenches_batch(points, normals, **kw)
+    for b in range(len(points)):
+        ws = gc.contact_wrenches(points[b], normals[b], **kw)
+        np.testing.assert_array_equal(wrenches[b], ws.unisense)
+        np.testing.assert_array_equal(contact, ws.contact)
+    systems = [gc.WrenchSystem(w, contact=contact) for w in wrenches]
+    np.testing.assert_array_equal(
+        gc.quality_batch(wrenches, "hybrid", groups=contact), gc.quality_batch(systems, "hybrid")
+    )
+
+
+def test_contact_wrenches_batch_rejects_bad_input_by_name(rng):
+    points = rng.normal(size=(3, 4, 3))
+    assert gc.contact_wrenches_batch(points[:0], points[:0], model="friction")[0].shape == (
+        0,
+        32,
+        6,
+    )
+    for bad in [points[0], points[:, :0], np.zeros((3, 4, 4))]:
+        with pytest.raises(ValueError, match="^points: must be a"):
+            gc.contact_wrenches_batch(bad, bad)
+    with pytest.raises(ValueError, match="^normals: must have the shape"):
+        gc.contact_wrenches_batch(points, points[:, :3])
+    normals = points.copy()
+    normals[2, 1] = 0.0
+    with pytest.raises(ValueError, match="^normals: normal 1 of grasp 2 is zero"):
+        gc.contact_wrenches_batch(points, normals)
+    points[1, 0, 0] = np.nan
+    with pytest.raises(ValueError, match="^points: contains NaN"):
+        gc.contact_wrenches_batch(points, points)
+    with pytest.raises(ValueError, match="^edges:"):
+        gc.contact_wrenches_batch(normals, normals + 1, model="friction", edges=2)

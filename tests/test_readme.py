@@ -21,3 +21,5 @@ def test_the_usage_example_runs_and_its_comments_hold():
     assert np.all(c.internal_force > 0)
     assert scope["q"].closed and scope["q"].value > 0
     assert values.shape == (1000,)
+    closed = scope["closed"]
+    assert closed.dtype == bool and np.array_equal(values > 0, closed)  # r_hyb > 0 iff closure

@@ -9,7 +9,7 @@ from __future__ import annotations
 from . import examples, planar, qst, screw, synthesis
 from ._native import __version__
 from ._validate import GraspError, InexactWarning
-from .closure import Closure, closure
+from .closure import Closure, closure, closure_batch
 from .control import ForceTargets
 from .objects import Object
 from .quality import (
@@ -22,7 +22,7 @@ from .quality import (
     residual_radius,
 )
 from .synthesis import nasty
-from .wrench import WrenchSystem, contact_wrenches
+from .wrench import WrenchSystem, contact_wrenches, contact_wrenches_batch
 
 __all__ = [
     "__version__",
@@ -30,8 +30,10 @@ __all__ = [
     "InexactWarning",
     "WrenchSystem",
     "contact_wrenches",
+    "contact_wrenches_batch",
     "Closure",
     "closure",
+    "closure_batch",
     "Quality",
     "quality",
     "quality_batch",

@@ -53,6 +53,9 @@ def quality_batch_dense(
     groups: Sequence[int] | None = None,
     task: Sequence[float] | None = None,
 ) -> tuple[Array, list[int]]: ...
+def closure_batch_dense(
+    wrenches: Array, bisense: Array, workers: int | None = None
+) -> npt.NDArray[np.bool_]: ...
 def quality_batch_ragged(
     systems: Sequence[tuple[Array, Array, Sequence[int]]],
     metric: str,

@@ -31,7 +31,8 @@ def text_lines(path: str, name: str) -> list[str]:
         raise GraspError(f"{name}: {path!r} is not a UTF-8 text file") from None
 
 
-def _as_float(x: Any, name: str) -> np.ndarray:
+def as_float_array(x: Any, name: str) -> np.ndarray:
+    """``x`` as a float64 array of any shape, or a :class:`GraspError` naming ``name``."""
     try:
         a = np.asarray(x, dtype=np.float64)
     except (TypeError, ValueError) as exc:
@@ -53,7 +54,7 @@ def as_matrix(
     min_cols: int = 1,
 ) -> np.ndarray:
     """A C-contiguous float64 ``(rows, cols)`` array, finite, with the requested column count."""
-    a = _as_float(x, name)
+    a = as_float_array(x, name)
     if a.ndim == 1 and a.size == 0:
         a = a.reshape(0, cols if isinstance(cols, int) else 0)
     if a.ndim != 2:
@@ -73,7 +74,7 @@ def as_matrix(
 
 def as_vector(x: Any, name: str, *, length: int | None = None) -> np.ndarray:
     """A finite float64 vector, optionally of a given length."""
-    a = _as_float(x, name)
+    a = as_float_array(x, name)
     if a.ndim != 1:
         raise GraspError(f"{name}: must be a 1-D array, got shape {a.shape}")
     if length is not None and a.shape[0] != length:

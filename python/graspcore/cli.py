@@ -4,6 +4,7 @@ object; ``graspcore --help`` lists every command."""
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from collections.abc import Sequence
@@ -16,7 +17,7 @@ from . import __version__, _cli_planar, _cli_synth, examples
 from ._validate import GraspError, text_lines
 from .closure import closure
 from .quality import quality_batch
-from .wrench import contact_wrenches
+from .wrench import WrenchSystem, contact_wrenches_batch
 
 
 def _progress(count: int) -> bool:
@@ -39,22 +40,19 @@ def _demo(args: argparse.Namespace) -> int:
     nrm = nrm.reshape(args.grasps, m, 3)
     del rng
     start = time.perf_counter()
-    systems = [
-        contact_wrenches(
-            p,
-            n,
-            model="friction",
-            mu=args.mu,
-            edges=args.edges,
-            center=obj.center_of_mass,
-            torque_scale=obj.characteristic_length,
-        )
-        for p, n in zip(pts, nrm)
-    ]
+    wrenches, contact = contact_wrenches_batch(
+        pts,
+        nrm,
+        model="friction",
+        mu=args.mu,
+        edges=args.edges,
+        center=obj.center_of_mass,
+        torque_scale=obj.characteristic_length,
+    )
     built = time.perf_counter()
-    closed = np.array([closure(ws).closed for ws in systems])
+    closed = np.array([closure(WrenchSystem(w, contact=contact)).closed for w in wrenches])
     closed_t = time.perf_counter()
-    values = quality_batch(systems, "l1", workers=args.workers, progress=_progress(args.grasps))
+    values = quality_batch(wrenches, "l1", workers=args.workers, progress=_progress(args.grasps))
     end = time.perf_counter()
     print(f"graspcore {__version__} demo")
     print(
@@ -67,7 +65,7 @@ def _demo(args: argparse.Namespace) -> int:
     )
     print(
         f"time: wrenches {1e3 * (built - start):.1f} ms, closure {1e3 * (closed_t - built):.1f} ms"
-        f", l1 quality {1e3 * (end - closed_t):.1f} ms "
+        f" (one call a grasp), l1 quality {1e3 * (end - closed_t):.1f} ms (one batch) "
         f"({1e6 * (end - closed_t) / max(1, args.grasps):.1f} us/grasp)"
     )
     order = np.argsort(-values, kind="stable")[: args.top]
@@ -205,6 +203,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ValueError as exc:
         print(f"graspcore: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:
+        # The reader left (`graspcore demo | head`): no traceback, and none at exit either,
+        # when Python flushes the dead stdout.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
 
 
 if __name__ == "__main__":  # pragma: no cover

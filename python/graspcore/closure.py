@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from . import _native
+from ._batch import chunked, dense_arrays, workers_argument
 from ._results import ValueEquality
 from .wrench import WrenchSystem
 
@@ -44,12 +46,34 @@ def _require_system(ws: object) -> WrenchSystem:
 def closure(ws: WrenchSystem) -> Closure:
     """Decides force/torque closure of ``ws`` exactly. Alternating projections between the
     internal forces and ``{f >= 1}`` certify most clearly closed grasps (when the force they
-    find proves the origin at least 1e-6 of the scale inside); otherwise one fixed-dimension
-    LP decides: ray shooting from the origin along minus the sum of the (projected) unisense
-    wrenches."""
+    find proves the origin at least 1e-6 of the scale inside), and Wolfe's nearest point of the
+    (projected) unisense wrenches' hull, when it is clearly away from the origin, most open
+    ones; otherwise one fixed-dimension LP decides: ray shooting from the origin along minus
+    the sum of the (projected) unisense wrenches."""
     ws = _require_system(ws)
     closed, force, twist = _native.closure(ws.unisense, ws.bisense)
     for a in (force, twist):
         if a is not None:
             a.setflags(write=False)
     return Closure(bool(closed), force, twist)
+
+
+def closure_batch(
+    wrenches: Any, *, bisense: Any = None, workers: Any = None, progress: bool = False
+) -> np.ndarray:
+    """Force/torque closure of many grasps, in parallel with the GIL released: a ``(B,)`` bool
+    array, entry ``b`` equal to ``closure(WrenchSystem(wrenches[b], bisense[b])).closed``.
+
+    ``wrenches``: ``(B, n, d)`` unisense wrenches (``bisense`` ``(B, k, d)``), as for
+    :func:`~graspcore.quality_batch`, whose ``workers`` and ``progress`` this shares; the
+    certificates are not returned (:func:`closure` gives them for one grasp).
+    """
+    w = workers_argument(workers)
+    arr, bi = dense_arrays(wrenches, bisense)
+    closed, _ = chunked(
+        arr.shape[0],
+        lambda a, b: (_native.closure_batch_dense(arr[a:b], bi[a:b], w), []),
+        progress,
+        dtype=bool,
+    )
+    return closed

@@ -17,7 +17,6 @@ coordinates, an orthogonal map.
 from __future__ import annotations
 
 import math
-import time
 import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -26,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from . import _native
+from ._batch import chunked, dense_arrays, workers_argument
 from ._results import ValueEquality
 from ._validate import GraspError, InexactWarning, as_choice, as_matrix, as_vector
 from .closure import _require_system
@@ -219,14 +219,6 @@ def residual_radius(points: Any, *, method: str = "auto") -> float:
     return _as_quality(_native.quality(pts, empty, "l1", method, None), "l1").value
 
 
-def _workers(workers: Any) -> int | None:
-    if workers is None:
-        return None
-    if isinstance(workers, bool) or not isinstance(workers, (int, np.integer)) or workers < 1:
-        raise GraspError(f"workers: must be None or an integer >= 1, got {workers!r}")
-    return int(workers)
-
-
 def quality_batch(
     wrenches: Any,
     metric: str = "l1",
@@ -260,7 +252,7 @@ def quality_batch(
     metric = as_choice(metric, "metric", METRICS)
     if groups is not None and metric != "hybrid":
         raise GraspError("groups: only the 'hybrid' metric takes groups")
-    w = _workers(workers)
+    w = workers_argument(workers)
     if isinstance(wrenches, WrenchSystem):
         raise GraspError("wrenches: pass a (B, n, d) array or a sequence of WrenchSystem")
     if isinstance(wrenches, Sequence) and all(isinstance(x, WrenchSystem) for x in wrenches):
@@ -273,30 +265,35 @@ def quality_batch(
         if offset is not None and len(dims) > 1:
             raise GraspError("offset: the wrench systems have different dimensions")
         task = _batch_task(offset, dims.pop() if dims else 0)
-        return _chunked(
-            len(systems),
-            lambda a, b: _native.quality_batch_ragged(systems[a:b], metric, "auto", w, task),
-            progress,
-        )
-    arr = np.asarray(wrenches, dtype=np.float64)
-    if arr.ndim != 3:
-        raise GraspError(f"wrenches: must be a (B, n, d) array, got shape {arr.shape}")
-    arr = np.ascontiguousarray(arr)
-    if bisense is None:
-        bi = np.zeros((arr.shape[0], 0, arr.shape[2]))
-    else:
-        bi = np.ascontiguousarray(np.asarray(bisense, dtype=np.float64))
-        if bi.ndim != 3 or bi.shape[0] != arr.shape[0] or bi.shape[2] != arr.shape[2]:
-            raise GraspError(
-                f"bisense: must be a (B, k, d) array matching wrenches {arr.shape}, got {bi.shape}"
+        return _warned(
+            chunked(
+                len(systems),
+                lambda a, b: _native.quality_batch_ragged(systems[a:b], metric, "auto", w, task),
+                progress,
             )
+        )
+    arr, bi = dense_arrays(wrenches, bisense)
     g = _groups(groups, metric, None, arr.shape[1] + bi.shape[1])
     task = _batch_task(offset, arr.shape[2])
-    return _chunked(
-        arr.shape[0],
-        lambda a, b: _native.quality_batch_dense(arr[a:b], bi[a:b], metric, "auto", w, g, task),
-        progress,
+    return _warned(
+        chunked(
+            arr.shape[0],
+            lambda a, b: _native.quality_batch_dense(arr[a:b], bi[a:b], metric, "auto", w, g, task),
+            progress,
+        )
     )
+
+
+def _warned(scored: tuple[np.ndarray, list[int]]) -> np.ndarray:
+    """The values of a batch, after one warning listing the grasps whose engine stopped short."""
+    values, short = scored
+    if short:
+        shown = ", ".join(map(str, short[:10])) + (", ..." if len(short) > 10 else "")
+        _warn_inexact(
+            f"{len(short)} of {len(values)} grasps (at {shown}) have values that are not exact; "
+            "quality() gives each one's bounds"
+        )
+    return values
 
 
 def _batch_task(offset: Any, d: int) -> list[float] | None:
@@ -304,56 +301,6 @@ def _batch_task(offset: Any, d: int) -> list[float] | None:
     if offset is None:
         return None
     return (-as_vector(offset, "offset", length=d)).tolist()
-
-
-#: Each native call of a batch scores a chunk of about this many seconds: the progress bar's
-#: step. (The native calls see Ctrl-C themselves, within ~50 ms.)
-_CHUNK_SECONDS = 0.1
-
-
-def _chunked(count: int, score: Any, progress: bool) -> np.ndarray:
-    """The values of ``score(a, b)`` (values, positions stopped short) over ``0..count``, in
-    chunks sized to take about ``_CHUNK_SECONDS`` (doubled from 16 grasps while they take less
-    than half of it, halved above twice it; at most 1 % of the batch each with a progress bar).
-    Grasps are scored independently, so the chunks do not change the values. One warning lists
-    the grasps whose engine stopped short."""
-    if count == 0:
-        return score(0, 0)[0]
-    bar = None
-    if progress:
-        try:
-            from tqdm import tqdm
-        except ImportError:  # pragma: no cover - depends on the environment
-            raise GraspError("progress: needs tqdm (pip install 'graspcore[progress]')") from None
-        bar = tqdm(total=count, unit="grasp")
-    largest = max(1, count // 100) if progress else count
-    out = np.empty(count)
-    short: list[int] = []
-    size, a = 16, 0
-    try:
-        while a < count:
-            b = min(count, a + min(size, largest))
-            start = time.perf_counter()
-            out[a:b], chunk_short = score(a, b)
-            short.extend(a + i for i in chunk_short)
-            took = time.perf_counter() - start
-            if took < _CHUNK_SECONDS / 2:
-                size *= 2
-            elif took > 2 * _CHUNK_SECONDS:
-                size = max(1, size // 2)
-            if bar is not None:
-                bar.update(b - a)
-            a = b
-    finally:
-        if bar is not None:
-            bar.close()
-    if short:
-        shown = ", ".join(map(str, short[:10])) + (", ..." if len(short) > 10 else "")
-        _warn_inexact(
-            f"{len(short)} of {count} grasps (at {shown}) have values that are not exact; "
-            "quality() gives each one's bounds"
-        )
-    return out
 
 
 def exact_cone_quality(

@@ -12,9 +12,17 @@ from typing import Any
 import numpy as np
 
 from . import _native
-from ._validate import GraspError, as_choice, as_matrix, as_positive_int, as_scalar, as_vector
+from ._validate import (
+    GraspError,
+    as_choice,
+    as_float_array,
+    as_matrix,
+    as_positive_int,
+    as_scalar,
+    as_vector,
+)
 
-__all__ = ["WrenchSystem", "contact_wrenches"]
+__all__ = ["WrenchSystem", "contact_wrenches", "contact_wrenches_batch"]
 
 
 def _frozen(a: np.ndarray) -> np.ndarray:
@@ -166,15 +174,76 @@ def contact_wrenches(
     torque_scale:
         Torques are divided by it (a characteristic length of the object).
     """
-    model = as_choice(model, "model", ("frictionless", "friction", "soft"))
     pts, nrm, c = _contacts(points, normals, center)
+    bi, uni, contact = _native.contact_wrenches(
+        pts, nrm, *_contact_model(model, mu, edges, torsion, torque_scale, c)
+    )
+    return WrenchSystem(uni, bi if bi.shape[0] else None, contact)
+
+
+def contact_wrenches_batch(
+    points: Any,
+    normals: Any,
+    *,
+    model: str = "frictionless",
+    mu: float = 0.5,
+    edges: int = 8,
+    torsion: float = 0.0,
+    center: Any = None,
+    torque_scale: float = 1.0,
+) -> tuple[np.ndarray, np.ndarray]:
+    """The wrenches of ``B`` grasps of ``m`` contacts each, for :func:`quality_batch`.
+
+    ``points`` and ``normals`` are ``(B, m, 3)`` (or ``(B, m, 2)`` for planar objects); the
+    other arguments are those of :func:`contact_wrenches`, shared by every grasp. Returns
+    ``(wrenches, contact)``: the ``(B, n, d)`` unisense wrenches, grasp ``b``'s rows equal to
+    ``contact_wrenches(points[b], normals[b], ...).unisense``, and the ``(n,)`` contact of
+    every row, the same for every grasp (pass it as ``groups=`` for the per-finger
+    ``"hybrid"`` metric). The whole batch is validated once and built by one native call,
+    where :func:`contact_wrenches` costs tens of µs of Python a grasp.
+    """
+    pts = _as_grasps(points, "points")
+    nrm = _as_grasps(normals, "normals")
+    if nrm.shape != pts.shape:
+        raise GraspError(f"normals: must have the shape of points {pts.shape}, got {nrm.shape}")
+    batch, m, s = pts.shape
+    zero = np.linalg.norm(nrm, axis=2) == 0.0
+    if zero.any():
+        b, i = np.argwhere(zero)[0]
+        raise GraspError(f"normals: normal {int(i)} of grasp {int(b)} is zero")
+    c = np.zeros(s) if center is None else as_vector(center, "center", length=s)
+    arguments = _contact_model(model, mu, edges, torsion, torque_scale, c)
+    # Every contact's wrenches depend on that contact alone: one call for all B·m of them
+    # (and for one placeholder grasp when B = 0, for the layout).
+    flat = (max(batch, 1) * m, s)
+    _, uni, contact = _native.contact_wrenches(
+        pts.reshape(flat) if batch else np.ones(flat),
+        nrm.reshape(flat) if batch else np.ones(flat),
+        *arguments,
+    )
+    per_grasp = uni.shape[0] // max(batch, 1)
+    return uni.reshape(-1, per_grasp, uni.shape[1])[:batch], np.asarray(contact[:per_grasp])
+
+
+def _as_grasps(x: Any, name: str) -> np.ndarray:
+    """A finite float64 ``(B, m, s)`` array of contacts: s = 2 or 3, m >= 1."""
+    a = as_float_array(x, name)
+    if a.ndim != 3 or a.shape[1] == 0 or a.shape[2] not in (2, 3):
+        raise GraspError(f"{name}: must be a (B, m, 3) or (B, m, 2) array, got shape {a.shape}")
+    flat = as_matrix(a.reshape(-1, a.shape[2]), name, cols=(2, 3))
+    return flat.reshape(a.shape)
+
+
+def _contact_model(
+    model: str, mu: Any, edges: Any, torsion: Any, torque_scale: Any, center: np.ndarray
+) -> tuple[Any, ...]:
+    """The validated arguments of the native contact builder after the contacts themselves:
+    ``(model, mu, edges, torsion, center, torque_scale)``."""
+    model = as_choice(model, "model", ("frictionless", "friction", "soft"))
     mu = as_scalar(mu, "mu", minimum=0.0)
     edges = as_positive_int(edges, "edges", minimum=1)
-    if model != "frictionless" and pts.shape[1] == 3 and edges < 3:
+    if model != "frictionless" and center.shape[0] == 3 and edges < 3:
         raise GraspError(f"edges: must be at least 3 for a 3-D friction cone, got {edges}")
     torsion = as_scalar(torsion, "torsion", minimum=0.0)
     torque_scale = as_scalar(torque_scale, "torque_scale", minimum=0.0, strict=True)
-    bi, uni, contact = _native.contact_wrenches(
-        pts, nrm, model, mu, edges, torsion, [float(x) for x in c], torque_scale
-    )
-    return WrenchSystem(uni, bi if bi.shape[0] else None, contact)
+    return model, mu, edges, torsion, [float(x) for x in center], torque_scale

@@ -333,22 +333,7 @@ fn quality_batch_dense<'py>(
     task: Option<Vec<f64>>,
 ) -> PyResult<ScoresOut<'py>> {
     let (metric, method) = metric_and_method(metric, method)?;
-    let (count, n, dim) = wrenches.as_array().dim();
-    let (_, k, _) = bisense.as_array().dim();
-    let uni = wrenches
-        .as_slice()
-        .map_err(|_| PyValueError::new_err("wrenches: must be C-contiguous"))?;
-    let bi = bisense
-        .as_slice()
-        .map_err(|_| PyValueError::new_err("bisense: must be C-contiguous"))?;
-    let batch = core::batch::DenseBatch {
-        unisense: uni,
-        bisense: bi,
-        count,
-        n,
-        k,
-        dim,
-    };
+    let batch = dense_batch(&wrenches, &bisense)?;
     let scores = detached(py, || {
         let req = core::Request::new(metric).method(method);
         let req = match groups.as_deref() {
@@ -362,6 +347,43 @@ fn quality_batch_dense<'py>(
         core::batch::quality_dense(&batch, &req, workers)
     })?;
     Ok(scores_out(py, scores))
+}
+
+/// Force closure of every grasp of a dense batch `(B, n, d)` with bisense `(B, k, d)`.
+#[pyfunction]
+#[pyo3(signature = (wrenches, bisense, workers=None))]
+fn closure_batch_dense<'py>(
+    py: Python<'py>,
+    wrenches: PyReadonlyArray3<'py, f64>,
+    bisense: PyReadonlyArray3<'py, f64>,
+    workers: Option<usize>,
+) -> PyResult<Bound<'py, PyArray1<bool>>> {
+    let batch = dense_batch(&wrenches, &bisense)?;
+    let closed = detached(py, || core::batch::closure_dense(&batch, workers))?;
+    Ok(closed.into_pyarray(py))
+}
+
+/// A view of C-contiguous `(B, n, d)` unisense and `(B, k, d)` bisense arrays.
+fn dense_batch<'a>(
+    wrenches: &'a PyReadonlyArray3<'_, f64>,
+    bisense: &'a PyReadonlyArray3<'_, f64>,
+) -> PyResult<core::batch::DenseBatch<'a>> {
+    let (count, n, dim) = wrenches.as_array().dim();
+    let (_, k, _) = bisense.as_array().dim();
+    let unisense = wrenches
+        .as_slice()
+        .map_err(|_| PyValueError::new_err("wrenches: must be C-contiguous"))?;
+    let bisense = bisense
+        .as_slice()
+        .map_err(|_| PyValueError::new_err("bisense: must be C-contiguous"))?;
+    Ok(core::batch::DenseBatch {
+        unisense,
+        bisense,
+        count,
+        n,
+        k,
+        dim,
+    })
 }
 
 type RaggedSystem<'py> = (
@@ -425,6 +447,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(closure, m)?)?;
     m.add_function(wrap_pyfunction!(quality, m)?)?;
     m.add_function(wrap_pyfunction!(quality_batch_dense, m)?)?;
+    m.add_function(wrap_pyfunction!(closure_batch_dense, m)?)?;
     m.add_function(wrap_pyfunction!(quality_batch_ragged, m)?)?;
     m.add_function(wrap_pyfunction!(exact_cone_quality, m)?)?;
     m.add_function(wrap_pyfunction!(null_bound, m)?)?;

@@ -3,6 +3,7 @@
 //! system per worker. Results do not depend on the number of workers: every grasp is scored
 //! independently, by the same deterministic code.
 
+use crate::closure::closure;
 use crate::error::{invalid, Error, Result};
 use crate::metrics::{quality, Request};
 use crate::parallel::map_indexed;
@@ -20,6 +21,16 @@ pub struct DenseBatch<'a> {
 }
 
 impl DenseBatch<'_> {
+    fn check_lengths(&self) -> Result<()> {
+        if self.unisense.len() != self.count * self.n * self.dim {
+            return Err(invalid("wrenches", "length does not match (B, n, d)"));
+        }
+        if self.bisense.len() != self.count * self.k * self.dim {
+            return Err(invalid("bisense", "length does not match (B, k, d)"));
+        }
+        Ok(())
+    }
+
     fn system(&self, i: usize) -> Result<WrenchSystem> {
         let (n, k, d) = (self.n, self.k, self.dim);
         let uni = self.unisense[i * n * d..(i + 1) * n * d].to_vec();
@@ -57,6 +68,15 @@ fn score(ws: &WrenchSystem, req: &Request<'_>) -> Result<(f64, bool)> {
     Ok((q.value, q.stopped_short()))
 }
 
+/// Force closure of every grasp of a dense batch ([`crate::closure()`] of each, without its
+/// certificates).
+pub fn closure_dense(batch: &DenseBatch<'_>, workers: Option<usize>) -> Result<Vec<bool>> {
+    batch.check_lengths()?;
+    map_indexed(batch.count, workers, |i| {
+        Ok(closure(&batch.system(i).map_err(in_batch_terms)?).closed)
+    })
+}
+
 /// Quality values of every grasp of a dense batch. `req.groups`, when given, holds one group
 /// per wrench of a grasp and serves every grasp.
 pub fn quality_dense(
@@ -64,14 +84,7 @@ pub fn quality_dense(
     req: &Request<'_>,
     workers: Option<usize>,
 ) -> Result<Scores> {
-    let expect_u = batch.count * batch.n * batch.dim;
-    let expect_b = batch.count * batch.k * batch.dim;
-    if batch.unisense.len() != expect_u {
-        return Err(invalid("wrenches", "length does not match (B, n, d)"));
-    }
-    if batch.bisense.len() != expect_b {
-        return Err(invalid("bisense", "length does not match (B, k, d)"));
-    }
+    batch.check_lengths()?;
     // Each grasp's system checks its own entries (a NaN fails as `wrenches` or `bisense`), in
     // the workers: a first pass over the whole input would be serial (20 ms for 10⁵ 4 × 8
     // grasps), and a numpy-side isfinite would allocate a byte per input element.
@@ -123,5 +136,38 @@ mod tests {
         let s = Scores::of(vec![(1.0, false), (2.0, true), (0.0, false), (3.0, true)]);
         assert_eq!(s.values, vec![1.0, 2.0, 0.0, 3.0]);
         assert_eq!(s.stopped_short, vec![1, 3]);
+    }
+
+    #[test]
+    fn closure_of_a_dense_batch_grasp_by_grasp() {
+        // The octahedron ±e_i holds the origin inside; e_1, e_2, e_3 and their sum do not.
+        let octahedron = [
+            1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0,
+            -1.0,
+        ];
+        let orthant = [
+            1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 2.0, 0.0, 0.0, 0.0, 2.0,
+            0.0,
+        ];
+        let unisense = [octahedron, orthant, octahedron].concat();
+        let batch = DenseBatch {
+            unisense: &unisense,
+            bisense: &[],
+            count: 3,
+            n: 6,
+            k: 0,
+            dim: 3,
+        };
+        for workers in [Some(1), Some(2)] {
+            assert_eq!(closure_dense(&batch, workers).unwrap(), [true, false, true]);
+        }
+        let short = DenseBatch { count: 4, ..batch };
+        assert!(matches!(
+            closure_dense(&short, None),
+            Err(Error::InvalidInput {
+                name: "wrenches",
+                ..
+            })
+        ));
     }
 }

@@ -20,7 +20,10 @@
 //! it succeeds on 36–74 % of random closure grasps of 3–10 Coulomb contacts, four steps on
 //! 49–92 %), with the Gram factor the rank test already computed. They answer only when the
 //! force proves the origin clearly inside (a margin of 1e-6 of the scale); the LP decides the
-//! rest, so grasps near the boundary of closure are decided as before.
+//! rest, so grasps near the boundary of closure are decided as before. Most open grasps are
+//! decided before it too: when the projections fail, the nearest point x of conv{p_i} to the
+//! origin (Wolfe's algorithm, [`crate::distance`]) has `x·p_i >= |x|² > 0` for every i, so
+//! `y = x` is an escape whenever x is clearly away from the origin.
 //!
 //! Should the LP's certificate fail numerically (a grasp on the boundary of closure), ε is
 //! halved until `-ε c` lies in conv{p_i} by Wolfe's algorithm.
@@ -111,6 +114,14 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
         // Σ p_i = 0 with full rank: f = 1 is a strictly positive internal force.
         return closed_with(ws, vec![1.0; p.len() / dp]);
     }
+    // An origin clearly outside conv{p_i} is certified by its nearest point x there (Wolfe's
+    // algorithm, 1–3 µs where the LP takes 10 or more): x·p_i >= |x|² > 0 for every i.
+    let nearest = crate::distance::nearest_point(&crate::support::PointHull::new(&p, dp));
+    if nearest.distance > tol::RADIUS * scale {
+        if let Some(open) = certified_open(ws, lift(&nearest.point, &free, d), scale) {
+            return open;
+        }
+    }
     // Ray shooting from the origin along -Σ p_i: closure iff the ray gets a positive length.
     let q: Vec<f64> = p.iter().map(|x| x / scale).collect();
     let b: Vec<f64> = c.iter().map(|x| -x / cn).collect();
@@ -133,12 +144,8 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
         } else {
             // max_i a*·q_i = s* <= 0: every projected unisense wrench repels -a*.
             let t: Vec<f64> = dual.a.iter().map(|x| -x).collect();
-            let y = lift(&t, &free, d);
-            let worst = rows(ws.unisense(), d)
-                .map(|u| dot(u, &y) / norm(&y))
-                .fold(f64::INFINITY, f64::min);
-            if worst >= -1e-9 * scale {
-                return Closure::open(y);
+            if let Some(open) = certified_open(ws, lift(&t, &free, d), scale) {
+                return open;
             }
         }
     }
@@ -156,6 +163,16 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
             Closure::open(y)
         }
     }
+}
+
+/// The open verdict with the escape along the wrench direction `y` (orthogonal to the bisense
+/// span), when every unisense wrench has `u·y >= 0` (to 1e-9 of the scale, after rounding).
+fn certified_open(ws: &WrenchSystem, y: Vec<f64>, scale: f64) -> Option<Closure> {
+    let length = norm(&y);
+    let worst = rows(ws.unisense(), ws.dim())
+        .map(|u| dot(u, &y) / length)
+        .fold(f64::INFINITY, f64::min);
+    (worst >= -1e-9 * scale).then(|| Closure::open(y))
 }
 
 /// A fast sufficient test of full rank: the Gram matrix G = PᵀP is far from singular,

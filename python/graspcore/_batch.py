@@ -1,0 +1,86 @@
+"""What the batch calls share (:func:`~graspcore.quality_batch`,
+:func:`~graspcore.closure_batch`): their array and ``workers`` arguments, and scoring in
+chunks, the steps of a progress bar."""
+
+from __future__ import annotations
+
+import time
+from typing import Any, Callable
+
+import numpy as np
+
+from ._validate import GraspError
+
+#: Each native call of a batch scores a chunk of about this many seconds: the progress bar's
+#: step. (The native calls see Ctrl-C themselves, within ~50 ms.)
+_CHUNK_SECONDS = 0.1
+
+
+def workers_argument(workers: Any) -> int | None:
+    """``None`` (every core) or a validated worker count."""
+    if workers is None:
+        return None
+    if isinstance(workers, bool) or not isinstance(workers, (int, np.integer)) or workers < 1:
+        raise GraspError(f"workers: must be None or an integer >= 1, got {workers!r}")
+    return int(workers)
+
+
+def dense_arrays(wrenches: Any, bisense: Any) -> tuple[np.ndarray, np.ndarray]:
+    """C-contiguous float64 ``(B, n, d)`` unisense and ``(B, k, d)`` bisense arrays (``k = 0``
+    when ``bisense`` is None). Their entries are checked by the native call, grasp by grasp."""
+    arr = np.asarray(wrenches, dtype=np.float64)
+    if arr.ndim != 3:
+        raise GraspError(f"wrenches: must be a (B, n, d) array, got shape {arr.shape}")
+    arr = np.ascontiguousarray(arr)
+    if bisense is None:
+        return arr, np.zeros((arr.shape[0], 0, arr.shape[2]))
+    bi = np.ascontiguousarray(np.asarray(bisense, dtype=np.float64))
+    if bi.ndim != 3 or bi.shape[0] != arr.shape[0] or bi.shape[2] != arr.shape[2]:
+        raise GraspError(
+            f"bisense: must be a (B, k, d) array matching wrenches {arr.shape}, got {bi.shape}"
+        )
+    return arr, bi
+
+
+def chunked(
+    count: int,
+    score: Callable[[int, int], tuple[np.ndarray, list[int]]],
+    progress: bool,
+    dtype: Any = np.float64,
+) -> tuple[np.ndarray, list[int]]:
+    """The results of ``score(a, b)`` (results, positions stopped short) over ``0..count``, in
+    chunks sized to take about ``_CHUNK_SECONDS`` (doubled from 16 grasps while they take less
+    than half of it, halved above twice it; at most 1 % of the batch each with a progress bar),
+    with the positions of every grasp stopped short. Grasps are scored independently, so the
+    chunks do not change the results."""
+    if count == 0:
+        return np.asarray(score(0, 0)[0], dtype=dtype), []
+    bar = None
+    if progress:
+        try:
+            from tqdm import tqdm
+        except ImportError:  # pragma: no cover - depends on the environment
+            raise GraspError("progress: needs tqdm (pip install 'graspcore[progress]')") from None
+        bar = tqdm(total=count, unit="grasp")
+    largest = max(1, count // 100) if progress else count
+    out = np.empty(count, dtype=dtype)
+    short: list[int] = []
+    size, a = 16, 0
+    try:
+        while a < count:
+            b = min(count, a + min(size, largest))
+            start = time.perf_counter()
+            out[a:b], chunk_short = score(a, b)
+            short.extend(a + i for i in chunk_short)
+            took = time.perf_counter() - start
+            if took < _CHUNK_SECONDS / 2:
+                size *= 2
+            elif took > 2 * _CHUNK_SECONDS:
+                size = max(1, size // 2)
+            if bar is not None:
+                bar.update(b - a)
+            a = b
+    finally:
+        if bar is not None:
+            bar.close()
+    return out, short
