@@ -114,10 +114,11 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
         // Σ p_i = 0 with full rank: f = 1 is a strictly positive internal force.
         return closed_with(ws, vec![1.0; p.len() / dp]);
     }
-    // An origin clearly outside conv{p_i} is certified by its nearest point x there (Wolfe's
-    // algorithm, 1–3 µs where the LP takes 10 or more): x·p_i >= |x|² > 0 for every i.
+    // An origin clearly outside conv{p_i} (as far as the projections' margin) is certified by
+    // its nearest point x there (Wolfe's algorithm, 1–3 µs where the LP takes 10 or more):
+    // x·p_i >= |x|² > 0 for every i. Grasps nearer the boundary go to the LP as before.
     let nearest = crate::distance::nearest_point(&crate::support::PointHull::new(&p, dp));
-    if nearest.distance > tol::RADIUS * scale {
+    if nearest.distance > CLEAR_MARGIN * scale {
         if let Some(open) = certified_open(ws, lift(&nearest.point, &free, d), scale) {
             return open;
         }
