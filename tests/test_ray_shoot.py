@@ -66,6 +66,32 @@ def test_ray_shoot_on_flat_point_sets(d):
     assert hits > 60
 
 
+@pytest.mark.parametrize("d", [2, 3, 6])
+def test_ray_shoot_through_thin_hulls(d):
+    """Hulls 1e-7 to 1e-3 of their size thick across some direction, rays along them: the
+    dual LP's coefficients across the line are that small and its optimum that large; it used
+    to miss the optimum (a hull 1e-7 thick, hit at λ = 0.48, read as a missed line, or a
+    λ 3e-3 short). λ does not change under a linear map of points and ray, so the oracle
+    solves the unflattened set. (A line through a vertex of such a hull can still read as a
+    miss: 3 in 600 at 1e-7.)"""
+    rng = np.random.default_rng(20 + d)
+    hits = 0
+    for _ in range(200):
+        pts = rng.normal(size=(int(rng.integers(d + 1, 3 * d + 3)), d))
+        b = -pts.sum(axis=0)  # along -Σ x_i, as the closure test shoots
+        flatten = np.diag(np.r_[np.ones(d - 1), 10.0 ** rng.uniform(-7, -3)])
+        flatten = flatten @ np.linalg.qr(rng.normal(size=(d, d)))[0]
+        lam, support = gc.ray_shoot(pts @ flatten, b @ flatten)
+        ref = linprog_ray(pts, b)
+        if np.isinf(ref):
+            assert lam == -np.inf
+            continue
+        hits += 1
+        assert lam == pytest.approx(ref, rel=1e-7, abs=1e-9)
+        assert linprog_ray(pts[support], b) == pytest.approx(lam, rel=1e-7, abs=1e-9)
+    assert hits > 60
+
+
 def test_ray_shoot_square_and_errors():
     sq = np.array([[1.0, 1], [1, -1], [-1, 1], [-1, -1]])
     lam, support = gc.ray_shoot(sq, [2.0, 2.0])

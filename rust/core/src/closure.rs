@@ -30,7 +30,7 @@
 
 use crate::distance::nearest_point_of;
 use crate::linalg::{dot, least_squares, lift, norm, project_rows, rows, span_split};
-use crate::ray::{ray_dual, tight_weights};
+use crate::ray::{dual_feasible, ray_dual, ray_dual_scaled, tight_weights, RayDual};
 use crate::screw::twist_from_wrench_direction;
 use crate::tol;
 use crate::wrench::WrenchSystem;
@@ -126,20 +126,17 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
     // Ray shooting from the origin along -Σ p_i: closure iff the ray gets a positive length.
     let q: Vec<f64> = p.iter().map(|x| x / scale).collect();
     let b: Vec<f64> = c.iter().map(|x| -x / cn).collect();
-    if let Some(dual) = ray_dual(&q, dp, &b) {
-        if dual.bounded && dual.s > tol::RADIUS {
-            // -s b·cn... : Σ α_i q_i = s b = -(s/cn) Σ q_i, so f_i = s/cn + α_i > 0.
-            let f = match tight_weights(&q, dp, &b, &dual) {
-                Some(w) => {
-                    let mut f = vec![dual.s / cn * scale; q.len() / dp];
-                    for (i, wi) in w {
-                        f[i] += wi;
-                    }
-                    Some(f)
+    // The LP of a set thin across the ray can fail both certificates; its scaled form is the
+    // second try ([`ray_dual_scaled`]).
+    let duals = [ray_dual as DualLp, ray_dual_scaled];
+    for dual in duals.iter().filter_map(|lp| lp(&q, dp, &b)) {
+        if dual.bounded && dual.s > tol::RADIUS && dual_feasible(&q, dp, &dual) {
+            // Σ α_i q_i = s b = -(s/cn) Σ q_i, so f_i = s/cn + α_i > 0.
+            if let Some(w) = tight_weights(&q, dp, &b, &dual) {
+                let mut f = vec![dual.s / cn * scale; q.len() / dp];
+                for (i, wi) in w {
+                    f[i] += wi;
                 }
-                None => strictly_positive_combination(&p, dp, &c),
-            };
-            if let Some(f) = f {
                 return closed_with(ws, f);
             }
         } else {
@@ -165,6 +162,9 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
         }
     }
 }
+
+/// [`ray_dual`] or [`ray_dual_scaled`].
+type DualLp = fn(&[f64], usize, &[f64]) -> Option<RayDual>;
 
 /// The open verdict with the escape along the wrench direction `y` (orthogonal to the bisense
 /// span), when every unisense wrench has `u·y >= 0` (to 1e-9 of the scale, after rounding).

@@ -41,13 +41,62 @@ pub(crate) struct RayDual {
 }
 
 pub(crate) fn ray_dual(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDual> {
+    ray_dual_along(q, dim, b, false)
+}
+
+/// [`ray_dual`] along the principal axes of the points' projections onto `b^⊥`, each scaled
+/// by the points' spread: for a hull thin across the line (1e-7 of its size, in any direction
+/// of `b^⊥`), whose LP in the `Z` coordinates has coefficients of that size and an optimum
+/// `|z*|` of their inverse, which the simplex takes for zeros. It is the second try, after a
+/// certificate of [`ray_dual`]'s fails: its rounding, ~ε / w_j, is coarser where the line
+/// touches the hull at a face.
+pub(crate) fn ray_dual_scaled(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDual> {
+    (dim >= 2)
+        .then(|| ray_dual_along(q, dim, b, true))
+        .flatten()
+}
+
+/// [`ray_dual`] with z in the coordinates of `Z` (`scaled == false`), or along the principal
+/// axes v_j of the points' projections onto b^⊥, each scaled by the points' spread w_j
+/// along it: `z = Σ_j (z'_j / w_j) v_j`.
+fn ray_dual_along(q: &[f64], dim: usize, b: &[f64], scaled: bool) -> Option<RayDual> {
     let z_basis = crate::linalg::complement_of_unit(b);
     let m = dim - 1;
     let n = q.len() / dim;
+    let projected: Vec<f64> = rows(q, dim)
+        .flat_map(|x| rows(&z_basis, dim).map(move |zr| dot(zr, x)))
+        .collect();
+    // Unscaled, the coordinates are the projections themselves (axes e_j, spreads 1).
+    let (axes, coordinates, spread) = if scaled && m > 0 && n > 0 {
+        let axes = crate::svd::right_svd(&projected, n, m).vectors;
+        let coordinates: Vec<f64> = (0..n)
+            .flat_map(|i| {
+                let y = &projected[i * m..(i + 1) * m];
+                rows(&axes, m).map(move |v| dot(y, v))
+            })
+            .collect();
+        let spread: Vec<f64> = (0..m)
+            .map(|j| {
+                let width = (0..n).fold(0.0, |w: f64, i| w.max(coordinates[i * m + j].abs()));
+                if width > THINNEST {
+                    width
+                } else {
+                    1.0
+                }
+            })
+            .collect();
+        (axes, coordinates, spread)
+    } else {
+        (crate::linalg::identity(m), projected, vec![1.0; m])
+    };
+    // A coordinate's rounding (~ε) is divided by its spread: the drift allowance below grows
+    // by the same factor.
+    let thinnest = spread.iter().copied().fold(1.0, f64::min);
     let mut a = Vec::with_capacity(n * dim);
     let mut rhs = Vec::with_capacity(n);
-    for x in rows(q, dim) {
-        a.extend(rows(&z_basis, dim).map(|zr| dot(zr, x)));
+    for (i, x) in rows(q, dim).enumerate() {
+        let y = &coordinates[i * m..(i + 1) * m];
+        a.extend(y.iter().zip(&spread).map(|(yj, wj)| yj / wj));
         a.push(-1.0);
         rhs.push(-dot(x, b));
     }
@@ -68,10 +117,10 @@ pub(crate) fn ray_dual(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDual> {
         // as the box grows), or its optimal face reaches the box (a flat hull, or a line that
         // touches the hull at one face: λ* is unique, s stays). The smaller box's solution is
         // kept then. "Stays" allows for rounding: a point on the line has a Z-coordinate of
-        // ~ε, not 0, and at |z| = bound that moves s by ~ε·bound.
+        // ~ε, not 0 (~ε / w_j once scaled), and at |z'| = bound that moves s by ~ε·bound / w_j.
         let face_on_box = !inside
             && previous.as_ref().is_some_and(|(p, _)| {
-                x[m] >= p[m] - 1e-9 * (1.0 + p[m].abs()) - 16.0 * f64::EPSILON * bound
+                x[m] >= p[m] - 1e-9 * (1.0 + p[m].abs()) - 16.0 * f64::EPSILON * bound / thinnest
             });
         let bounded = inside || face_on_box;
         if bounded || bound >= 1e12 {
@@ -79,10 +128,14 @@ pub(crate) fn ray_dual(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDual> {
                 Some(p) if face_on_box => p,
                 _ => (x, duals),
             };
-            // a* = b + Zᵀ z*
+            // a* = b + Zᵀ z*, z* = Σ_j (z'_j / w_j) v_j
+            let mut z = vec![0.0; m];
+            for ((zj, wj), v) in x[..m].iter().zip(&spread).zip(rows(&axes, m.max(1))) {
+                z.iter_mut().zip(v).for_each(|(zk, vk)| *zk += zj / wj * vk);
+            }
             let mut astar = b.to_vec();
-            for (zj, zr) in x[..m].iter().zip(rows(&z_basis, dim)) {
-                astar.iter_mut().zip(zr).for_each(|(ai, zi)| *ai += zj * zi);
+            for (zk, zr) in z.iter().zip(rows(&z_basis, dim)) {
+                astar.iter_mut().zip(zr).for_each(|(ai, zi)| *ai += zk * zi);
             }
             // Σ y_i = 1 and Σ y_i q_i = s* b at the optimum (stationarity in s and z).
             let weights = duals.filter(|w| {
@@ -112,6 +165,10 @@ pub(crate) fn ray_dual(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDual> {
         bound *= 1e3;
     }
 }
+
+/// Spreads below this (of points of norm <= 1) are rounding, and such an axis of `b^⊥` is left
+/// unscaled: the hull is flat there.
+const THINNEST: f64 = 1e-12;
 
 /// An LP solution and, when the solver gave them, its multipliers of the point rows.
 type Solved = (Vec<f64>, Option<Vec<(usize, f64)>>);
@@ -195,19 +252,43 @@ pub fn ray_shoot(points: &[f64], dim: usize, direction: &[f64]) -> Result<Option
     }))
 }
 
-/// `(λ, support, weights)` for points `q` of norm <= 1 and a unit `b`.
-fn shoot(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usize>, Vec<f64>)> {
-    let dual = ray_dual(q, dim, b)?;
-    if !dual.bounded {
-        return None;
+/// Whether `s >= max_i a·q_i` (to 1e-9, and the rounding of products with a large `a`): the
+/// LP's optimum is feasible for the dual, so s bounds λ* from above. The LP's own rows hold
+/// that to its tolerance while `|a|` stays moderate; only a large `a` (a hull thin across the
+/// line, |z*| up to the inverse of its thickness) is measured.
+pub(crate) fn dual_feasible(q: &[f64], dim: usize, dual: &RayDual) -> bool {
+    let length = norm(&dual.a);
+    if length <= WELL_SCALED {
+        return true;
     }
-    let (support, weights) = tight_weights(q, dim, b, &dual)?.into_iter().unzip();
-    Some((dual.s, support, weights))
+    let slack = 1e-9 + 64.0 * f64::EPSILON * length;
+    rows(q, dim).all(|x| dot(x, &dual.a) <= dual.s + slack)
+}
+
+/// `|a*|` up to which the LP's rows vouch for its dual feasibility ([`dual_feasible`]).
+const WELL_SCALED: f64 = 1e3;
+
+/// `(λ, support, weights)` for points `q` of norm <= 1 and a unit `b`.
+/// The dual's s is λ* once weights on its tight points place s·b in their hull (checked to
+/// 1e-9) and its a* has every `a*·q_i <= s` ([`dual_feasible`]): a miss, or a certificate that fails,
+/// gets the scaled LP's second try.
+fn shoot(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usize>, Vec<f64>)> {
+    let hit = |dual: RayDual| -> Option<(f64, Vec<usize>, Vec<f64>)> {
+        if !dual.bounded || !dual_feasible(q, dim, &dual) {
+            return None;
+        }
+        let (support, weights) = tight_weights(q, dim, b, &dual)?.into_iter().unzip();
+        Some((dual.s, support, weights))
+    };
+    ray_dual(q, dim, b)
+        .and_then(hit)
+        .or_else(|| ray_dual_scaled(q, dim, b).and_then(hit))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::wrench::WrenchSystem;
 
     #[test]
     fn flat_point_sets() {
@@ -260,5 +341,35 @@ mod tests {
         let hit = ray_shoot(&pts, 2, &pts[2..4]).unwrap().unwrap();
         assert!((hit.lambda - 1.0).abs() < 1e-9, "{hit:?}");
         assert_eq!(hit.support, vec![1]);
+    }
+
+    #[test]
+    fn a_hull_thin_across_the_line() {
+        // A fuzzed closure set 1e-7 of its size thick across the ray, which meets the far side
+        // at λ = 0.48160481727 (scipy's linprog): the dual's coefficients across the line are
+        // ~1e-9 and its optimum |z*| ~ 1e8, and the LP had returned a box corner, so the line
+        // read as a miss (and the closed set as open).
+        let pts = [
+            -1.0,
+            1.9039176042948083e-08,
+            -0.44226780738064514,
+            -2.1548139204614877e-08,
+            -0.2738067703564078,
+            6.82555991709822e-08,
+            -0.690476865346416,
+            -3.6659497018620696e-08,
+            0.5000770210897358,
+            -1.733572221644023e-08,
+            0.2740533023534273,
+            4.802504660447548e-08,
+        ];
+        let b = [0.9999999999999993, -3.661828596771726e-08];
+        let hit = ray_shoot(&pts, 2, &b).unwrap().unwrap();
+        assert!(
+            (hit.lambda - 0.481_604_817_273_317_9).abs() < 1e-9,
+            "{hit:?}"
+        );
+        let ws = WrenchSystem::unisense_only(2, pts.to_vec()).unwrap();
+        assert!(crate::closure(&ws).closed);
     }
 }
