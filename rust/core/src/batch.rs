@@ -73,6 +73,7 @@ fn score(ws: &WrenchSystem, req: &Request<'_>) -> Result<(f64, bool)> {
 pub fn closure_dense(batch: &DenseBatch<'_>, workers: Option<usize>) -> Result<Vec<bool>> {
     batch.check_lengths()?;
     map_indexed(batch.count, workers, |i| {
+        crate::interrupt::poll()?; // a closure takes microseconds: Ctrl-C is seen per grasp
         Ok(closure(&batch.system(i).map_err(in_batch_terms)?).closed)
     })
 }
