@@ -15,9 +15,9 @@ import graspcore as gc
 
 from . import __version__, _cli_planar, _cli_synth, examples
 from ._validate import GraspError, text_lines
-from .closure import closure
+from .closure import closure_batch
 from .quality import quality_batch
-from .wrench import WrenchSystem, contact_wrenches_batch
+from .wrench import contact_wrenches_batch
 
 
 def _progress(count: int) -> bool:
@@ -40,7 +40,7 @@ def _demo(args: argparse.Namespace) -> int:
     nrm = nrm.reshape(args.grasps, m, 3)
     del rng
     start = time.perf_counter()
-    wrenches, contact = contact_wrenches_batch(
+    wrenches, _ = contact_wrenches_batch(
         pts,
         nrm,
         model="friction",
@@ -50,7 +50,7 @@ def _demo(args: argparse.Namespace) -> int:
         torque_scale=obj.characteristic_length,
     )
     built = time.perf_counter()
-    closed = np.array([closure(WrenchSystem(w, contact=contact)).closed for w in wrenches])
+    closed = closure_batch(wrenches, workers=args.workers)
     closed_t = time.perf_counter()
     values = quality_batch(wrenches, "l1", workers=args.workers, progress=_progress(args.grasps))
     end = time.perf_counter()
@@ -65,7 +65,7 @@ def _demo(args: argparse.Namespace) -> int:
     )
     print(
         f"time: wrenches {1e3 * (built - start):.1f} ms, closure {1e3 * (closed_t - built):.1f} ms"
-        f" (one call a grasp), l1 quality {1e3 * (end - closed_t):.1f} ms (one batch) "
+        f", l1 quality {1e3 * (end - closed_t):.1f} ms "
         f"({1e6 * (end - closed_t) / max(1, args.grasps):.1f} us/grasp)"
     )
     order = np.argsort(-values, kind="stable")[: args.top]
