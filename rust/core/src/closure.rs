@@ -152,7 +152,7 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
         None => {
             // Neither certificate could be built numerically: the grasp is on the boundary of
             // closure; report it open with the weakest direction of the projected set.
-            let own_weak = crate::distance::nearest_point_of(&p, dp).0.point;
+            let own_weak = nearest.point;
             let y = if norm(&own_weak) > 0.0 {
                 lift(&own_weak.iter().map(|x| -x).collect::<Vec<_>>(), &free, d)
             } else {

@@ -193,7 +193,7 @@ fn orthogonalise(
     let alpha = dot(ap, ap);
     let beta = dot(aq, aq);
     let gamma = dot(ap, aq);
-    if gamma.abs() <= f64::EPSILON * (alpha * beta).sqrt() || gamma == 0.0 {
+    if gamma.abs() <= f64::EPSILON * (alpha * beta).sqrt() {
         return false;
     }
     // The smaller root t of t² + 2ζt − 1 = 0 (a rotation by at most 45°), ζ = (β − α) / 2γ.
