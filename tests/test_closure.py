@@ -140,3 +140,34 @@ def test_closure_batch_equals_closure_grasp_by_grasp(rng):
         gc.closure_batch(bad)
     with pytest.raises(ValueError, match="^workers:"):
         gc.closure_batch(bad, workers=0)
+
+
+def test_closure_and_l1_agree_on_a_thin_set_just_inside():
+    # Ten points within ~1e-9 of their size of a line, the origin 8.13e-10 of the scale inside
+    # their hull (rational arithmetic on these doubles). Closure took an escape that ten
+    # wrenches opposed by that much, as good to its former 1e-9 tolerance; l1 called it closed.
+    w = np.array(
+        [
+            [1.0840116785944094, -2.186515989442688],
+            [1.2917563038644417, -2.6055492578116093],
+            [0.09797787483478537, -0.1976271902333208],
+            [-0.7225212020091254, 1.4573682089531745],
+            [0.13212269705245203, -0.26649933824840616],
+            [-0.9301229430358685, 1.8761132575410702],
+            [1.457827773687375, -2.940525305256667],
+            [0.23834841119400052, -0.4807629293452068],
+            [1.3148042102348259, -2.6520382590700815],
+            [0.40450458020757624, -0.8159097958215218],
+        ]
+    )
+    ws = gc.WrenchSystem(w)
+    scale = np.linalg.norm(w, axis=1).max()
+    q = gc.quality(ws, "l1")
+    assert q.closed and q.value == pytest.approx(8.128297069168789e-10 * scale, abs=1e-10 * scale)
+    c = gc.closure(ws)
+    assert c.closed
+    assert np.all(c.internal_force > 0)
+    assert (
+        np.linalg.norm(ws.grip_matrix() @ c.internal_force)
+        <= 1e-12 * scale * np.abs(c.internal_force).sum()
+    )

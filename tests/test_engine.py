@@ -588,3 +588,21 @@ def test_cones_whose_expansion_reaches_its_limits_warn():
     with pytest.warns(gc.InexactWarning, match="l1: bounds"):
         q = gc.quality(fine, "l1")
     assert inscribed.value <= q.value and q.bounds[0] <= hi
+
+
+def test_a_small_distance_to_a_thin_set_keeps_its_digits():
+    # Four points 2.6e-8 of their size from collinear; the origin is 1.66e-9 of the scale
+    # outside (rational arithmetic on these doubles). Wolfe's iteration used to stop at a gap
+    # measured against the scale squared and report a distance 9x too large.
+    w = np.array(
+        [
+            [-9.77093511189626e-05, -0.00020253666898143097],
+            [9.764476250002226e-05, 0.00020240274279390643],
+            [0.00019341617824607666, 0.000400922362978729],
+            [9.024083964512756e-05, 0.00018705557389666773],
+        ]
+    )
+    scale = np.linalg.norm(w, axis=1).max()
+    q = gc.quality(gc.WrenchSystem(w), "l1")
+    assert not q.closed and q.value == 0.0
+    assert q.signed == pytest.approx(-7.378945892249478e-13, abs=1e-12 * scale)

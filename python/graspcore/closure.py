@@ -49,7 +49,13 @@ def closure(ws: WrenchSystem) -> Closure:
     find proves the origin at least 1e-6 of the scale inside), and Wolfe's nearest point of the
     (projected) unisense wrenches' hull, when it is clearly away from the origin, most open
     ones; otherwise one fixed-dimension LP decides: ray shooting from the origin along minus
-    the sum of the (projected) unisense wrenches."""
+    the sum of the (projected) unisense wrenches.
+
+    An escape twist is accepted when no unisense wrench opposes it by more than 1e-10 of the
+    scale, the tolerance below which ``quality`` calls a radius zero: ``closure`` and
+    ``quality(ws, "l1").closed`` agree except for grasps whose origin is within about that
+    tolerance of the boundary (a few times it on sets thinner than 1e-8 of their size), where
+    either verdict comes with its certificate."""
     ws = _require_system(ws)
     closed, force, twist = _native.closure(ws.unisense, ws.bisense)
     for a in (force, twist):

@@ -27,6 +27,14 @@
 //!
 //! Should the LP's certificate fail numerically (a grasp on the boundary of closure), ε is
 //! halved until `-ε c` lies in conv{p_i} by Wolfe's algorithm.
+//!
+//! An escape is accepted when every unisense wrench has `u·y >= -1e-10` of the scale
+//! ([`tol::RADIUS`], below which [`crate::quality`] calls a radius zero). So a grasp whose `l1`
+//! radius is above that tolerance is reported closed, and one whose origin is farther than
+//! that outside is reported open, as `l1` reports them. Within the band between (a few times
+//! wider on sets thinner than 1e-8 of their size, whose radius is that ill-conditioned), either
+//! verdict can come, each with its certificate: 0.6 % of random sets built to lie near that
+//! band, thin ones among them.
 
 use crate::distance::nearest_point_of;
 use crate::linalg::{dot, least_squares, lift, norm, project_rows, rows, span_split};
@@ -167,13 +175,16 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
 type DualLp = fn(&[f64], usize, &[f64]) -> Option<RayDual>;
 
 /// The open verdict with the escape along the wrench direction `y` (orthogonal to the bisense
-/// span), when every unisense wrench has `u·y >= 0` (to 1e-9 of the scale, after rounding).
+/// span), when every unisense wrench has `u·y >= 0` to the radius tolerance of the scale
+/// ([`tol::RADIUS`]). A grasp whose `l1` radius exceeds that tolerance has a wrench with
+/// `u·y <= -r` for every unit y, so no escape passes: `closure` and `l1` draw the boundary of
+/// closure at the same tolerance.
 fn certified_open(ws: &WrenchSystem, y: Vec<f64>, scale: f64) -> Option<Closure> {
     let length = norm(&y);
     let worst = rows(ws.unisense(), ws.dim())
         .map(|u| dot(u, &y) / length)
         .fold(f64::INFINITY, f64::min);
-    (worst >= -1e-9 * scale).then(|| Closure::open(y))
+    (worst >= -tol::RADIUS * scale).then(|| Closure::open(y))
 }
 
 /// A fast sufficient test of full rank: the Gram matrix G = PᵀP is far from singular,

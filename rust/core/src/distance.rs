@@ -4,7 +4,8 @@
 //!
 //! For a polytope it ends after finitely many support queries with the exact nearest point and
 //! its convex weights on at most d + 1 support points; for smooth sets it stops when the duality
-//! gap `|x|² - min_{p in G} x·p` falls below the relative tolerance [`crate::tol::DISTANCE`].
+//! gap `|x|² - min_{p in G} x·p` falls below `|x|` times the relative tolerance
+//! [`crate::tol::DISTANCE`] of the scale, so that the distance is within that tolerance.
 
 use crate::linalg::{dot, least_squares, norm};
 use crate::support::SupportSet;
@@ -31,6 +32,9 @@ impl NearestPoint {
 
 const MAX_MAJOR: usize = 10_000;
 
+/// Major cycles without progress after which Wolfe's iteration stops.
+const STALLED_CYCLES: usize = 4;
+
 /// Wolfe's algorithm on a support oracle.
 pub fn nearest_point(set: &dyn SupportSet) -> NearestPoint {
     // Monomorphised for the dimensions of wrench spaces and their subspaces, so that the
@@ -50,7 +54,10 @@ pub fn nearest_point(set: &dyn SupportSet) -> NearestPoint {
 fn wolfe<const D: usize>(set: &dyn SupportSet) -> NearestPoint {
     let d = if D == 0 { set.dim() } else { D };
     let scale = set.scale().max(f64::MIN_POSITIVE);
-    let gap_tol = tol::DISTANCE * scale * scale;
+    // The gap bounds the distance from below, `dist >= |x| - gap / |x|`: it is measured
+    // against `|x|`, so that a small distance is as accurate as a large one (against `scale²`
+    // alone, a distance below 1e-6 of the scale would carry no digit).
+    let touching = tol::DISTANCE * scale;
     let mut p = vec![0.0; d];
     // Start from a vertex: the support point of an arbitrary direction, then of its opposite.
     let mut neg = vec![0.0; d];
@@ -62,24 +69,37 @@ fn wolfe<const D: usize>(set: &dyn SupportSet) -> NearestPoint {
     corral.push(&p);
     corral.weights[0] = 1.0;
     let mut x = p.clone();
-    let mut last_norm2 = f64::INFINITY;
+    // |x|² decreases at every major cycle in exact arithmetic; a few cycles in a row without a
+    // relative decrease of 1e-13 mean that rounding (of a thin corral, say) decides the rest.
+    let (mut least_norm2, mut stalled) = (f64::INFINITY, 0);
     for _ in 0..MAX_MAJOR {
         let xx = dot(&x, &x);
-        if xx <= gap_tol {
+        if xx <= touching * touching {
             break;
         }
         neg.iter_mut().zip(&x).for_each(|(n, v)| *n = -v);
         let hv = set.support(&neg, &mut p); // = max -x·p
         let gap = xx + hv; // |x|² - min x·p
-        if gap <= gap_tol.max(1e-14 * xx) {
+        if gap <= (touching * xx.sqrt()).max(1e-14 * xx) {
             break;
         }
-        if xx >= last_norm2 * (1.0 - 1e-15) && corral.points().any(|q| same(q, &p, scale)) {
-            break; // no progress possible in floating point
+        if corral.points().any(|q| same(q, &p, scale)) {
+            // In exact arithmetic the corral's points have x·q = |x|² > min x·p: a support
+            // point already there means that rounding decides the gap.
+            break;
         }
-        last_norm2 = xx;
+        if xx < least_norm2 * (1.0 - 1e-13) {
+            (least_norm2, stalled) = (xx, 0);
+        } else if stalled == STALLED_CYCLES {
+            break;
+        } else {
+            stalled += 1;
+        }
         corral.push(&p);
         corral.minor_cycle(&mut x);
+        if dot(&x, &x) < 1e-6 * scale * scale {
+            corral.refine(&mut x);
+        }
     }
     NearestPoint {
         distance: norm(&x),
@@ -256,6 +276,64 @@ impl<const D: usize> Corral<D> {
         }
     }
 
+    /// The affine minimiser `x = Σ w_i s_i` has rounding errors of about ε·scale. Across the
+    /// corral's affine hull they only move the distance by as much; along it they turn x's
+    /// direction by ε·scale/|x|, which for a small x is enough to pick the wrong support point
+    /// (a polygon 1e-9 of its size thick, the origin 1e-9 from it: the direction is off by
+    /// ~1e-7 rad, the distance by 6×). So a small x is made orthogonal to the corral's
+    /// directions `s_i - s_0` again, to working precision: the residuals `(s_i - s_0)·x` are
+    /// small products, accurate where the sum was not.
+    fn refine(&self, x: &mut [f64]) {
+        let d = self.dim();
+        if self.len() < 2 {
+            return;
+        }
+        let along = if self.factor_is_safe() {
+            let mut y: Vec<f64> = self.diffs.chunks_exact(d).map(|c| dot(c, x)).collect();
+            self.solve_normal(&mut y);
+            y
+        } else {
+            self.least_squares(x)
+        };
+        for (col, m) in self.diffs.chunks_exact(d).zip(&along) {
+            x.iter_mut().zip(col).for_each(|(xi, ci)| *xi -= m * ci);
+        }
+    }
+
+    /// Whether the factor of `DᵀD` is safely positive definite (every pivot above 1e-6 of the
+    /// largest diagonal entry).
+    fn factor_is_safe(&self) -> bool {
+        let tiny = 1e-6 * self.max_diag;
+        self.pivots.iter().all(|&p| p > tiny)
+    }
+
+    /// Solves `DᵀD y = y` in place by the factor.
+    fn solve_normal(&self, y: &mut [f64]) {
+        let l = |i: usize, k: usize| self.factor[i * (i + 1) / 2 + k];
+        let cols = y.len();
+        for i in 0..cols {
+            let s: f64 = (0..i).map(|k| l(i, k) * y[k]).sum();
+            y[i] = (y[i] - s) / l(i, i);
+        }
+        for i in (0..cols).rev() {
+            let s: f64 = ((i + 1)..cols).map(|k| l(k, i) * y[k]).sum();
+            y[i] = (y[i] - s) / l(i, i);
+        }
+    }
+
+    /// The least-squares λ of `D λ = b` by the SVD, for a factor that is not safe.
+    fn least_squares(&self, b: &[f64]) -> Vec<f64> {
+        let d = self.dim();
+        let cols = self.len() - 1;
+        let mut a = vec![0.0; d * cols];
+        for (i, col) in self.diffs.chunks_exact(d).enumerate() {
+            for (r, &v) in col.iter().enumerate() {
+                a[r * cols + i] = v;
+            }
+        }
+        least_squares(&a, d, cols, b)
+    }
+
     /// `self.affine` (summing to 1): the weights of the point of the corral's affine hull
     /// nearest the origin, `s_0 + D λ` for the least-squares λ of `D λ = -s_0`: from the factor
     /// when it is safely positive definite, else by the SVD.
@@ -266,30 +344,15 @@ impl<const D: usize> Corral<D> {
         if m == 1 {
             return;
         }
-        let cols = m - 1;
-        let tiny = 1e-6 * self.max_diag;
-        if self.pivots.iter().all(|&p| p > tiny) {
-            let l = |i: usize, k: usize| self.factor[i * (i + 1) / 2 + k];
-            let y = &mut self.affine;
+        if self.factor_is_safe() {
+            let mut y = std::mem::take(&mut self.affine);
             y.extend_from_slice(&self.rhs);
-            for i in 0..cols {
-                let s: f64 = (0..i).map(|k| l(i, k) * y[1 + k]).sum();
-                y[1 + i] = (y[1 + i] - s) / l(i, i);
-            }
-            for i in (0..cols).rev() {
-                let s: f64 = ((i + 1)..cols).map(|k| l(k, i) * y[1 + k]).sum();
-                y[1 + i] = (y[1 + i] - s) / l(i, i);
-            }
+            self.solve_normal(&mut y[1..]);
+            self.affine = y;
         } else {
-            let d = self.dim();
-            let mut a = vec![0.0; d * cols];
-            for (i, col) in self.diffs.chunks_exact(d).enumerate() {
-                for (r, &v) in col.iter().enumerate() {
-                    a[r * cols + i] = v;
-                }
-            }
-            let neg_s0: Vec<f64> = self.pts[..d].iter().map(|x| -x).collect();
-            self.affine.extend(least_squares(&a, d, cols, &neg_s0));
+            let neg_s0: Vec<f64> = self.pts[..self.dim()].iter().map(|x| -x).collect();
+            let lambda = self.least_squares(&neg_s0);
+            self.affine.extend(lambda);
         }
         let total: f64 = self.affine[1..].iter().sum::<f64>();
         self.affine[0] = 1.0 - total;
@@ -361,6 +424,35 @@ mod tests {
                 }
                 corral.refactor();
             }
+        }
+    }
+
+    /// Four points 2.6e-8 of their size from collinear, the origin 1.66e-9 of it outside (the
+    /// distance by exact rational arithmetic on the same doubles). Wolfe's iteration once
+    /// stopped 9× too far, at a gap measured against the scale squared. A corral must not
+    /// repeat a point either: it would start the expansion on a degenerate simplex.
+    #[test]
+    fn a_small_distance_to_a_thin_set_keeps_its_digits() {
+        let pts = [
+            -9.77093511189626e-05,
+            -0.00020253666898143097,
+            9.764476250002226e-05,
+            0.00020240274279390643,
+            0.00019341617824607666,
+            0.000400922362978729,
+            9.024083964512756e-05,
+            0.00018705557389666773,
+        ];
+        let hull = PointHull::new(&pts, 2);
+        let np = nearest_point(&hull);
+        assert!(
+            (np.distance - 7.378945892249478e-13).abs() <= 1e-12 * hull.scale(),
+            "{}",
+            np.distance
+        );
+        let corral: Vec<&[f64]> = np.corral_points().collect();
+        for (i, a) in corral.iter().enumerate() {
+            assert!(corral[..i].iter().all(|b| a != b), "{corral:?}");
         }
     }
 

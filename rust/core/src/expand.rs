@@ -236,7 +236,7 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
     let mut start = None;
     let mut probe = None;
     if opts.probe_outside {
-        // Wolfe's point x is only a candidate (it stops within ~1e-6 of the scale); the
+        // Wolfe's point x is only a candidate (it is rounded, and stops at a tolerance); the
         // certificate is the hyperplane: every point of G beyond x·u > 0 by more than eps,
         // u = x/|x|, i.e. h(-u) < -eps, the same test the expansion applies to its normals.
         let mut np = nearest_point(set);
@@ -816,7 +816,7 @@ fn position<const D: usize>(ids: &[u32; D], x: u32) -> Option<usize> {
 }
 
 impl<'b, const D: usize> Polytope<'b, D> {
-    /// The simplex on D + 1 points (row-major); `None` if a facet is degenerate.
+    /// The simplex on D + 1 points (row-major); `None` if a facet or the simplex is degenerate.
     fn new(simplex: &[f64], eps: f64, scale: f64, ball: BallNorm<'b>) -> Option<Self> {
         let Buffers {
             mut pts,
@@ -880,6 +880,12 @@ impl<'b, const D: usize> Polytope<'b, D> {
                 Some(id) => id,
                 None => poly.add_facet(&vs)?,
             };
+            // A facet on repeated or collinear points fits any plane through them; its
+            // vertex then fails to stand off the opposite facet's.
+            let apex = poly.pts[k as usize];
+            if poly.distance(id, &apex) >= -poly.flat {
+                return None;
+            }
             poly.facets[id as usize].nbrs = vs;
         }
         for k in 0..=D as u32 {

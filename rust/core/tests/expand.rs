@@ -607,3 +607,71 @@ proptest! {
         prop_assert!((plain.signed - probed.signed).abs() <= 1e-12 * (1.0 + plain.signed.abs()));
     }
 }
+
+/// `min_{|u|=1} h(u)` of a convex polygon conv(pts) from its edges: the origin's smallest edge
+/// offset when it is inside, minus its distance to the nearest edge segment when outside. Only
+/// cross products and projections onto segments, accurate to rounding on thin polygons too.
+fn polygon_signed_distance(pts: &[[f64; 2]]) -> f64 {
+    let scale = pts.iter().map(|p| p[0].hypot(p[1])).fold(0.0, f64::max);
+    let cross = |o: &[f64; 2], a: &[f64; 2], b: &[f64; 2]| {
+        (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    };
+    let (mut offset, mut distance) = (f64::INFINITY, f64::INFINITY);
+    for p in pts {
+        for q in pts {
+            let (ex, ey) = (q[0] - p[0], q[1] - p[1]);
+            let len = ex.hypot(ey);
+            // An edge (or a chord within rounding of one) has every point on its left.
+            if len == 0.0 || pts.iter().any(|r| cross(p, q, r) < -1e-13 * scale * scale) {
+                continue;
+            }
+            offset = offset.min(cross(p, q, &[0.0, 0.0]) / len);
+            let t = (-(p[0] * ex + p[1] * ey) / (len * len)).clamp(0.0, 1.0);
+            distance = distance.min((p[0] + t * ex).hypot(p[1] + t * ey));
+        }
+    }
+    if offset > 0.0 {
+        offset
+    } else {
+        -distance
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+
+    /// Polygons 1e-9 to 1e-4 of their size thick, the origin often within that of their
+    /// boundary: the expansion's `signed` (radius inside, minus Wolfe's distance outside) is
+    /// the edges'. Wolfe once stopped at a gap measured against the scale squared, which left
+    /// distances below 1e-6 of the scale without a correct digit, and then picked support
+    /// points along a direction its rounding had turned.
+    #[test]
+    fn thin_polygons_against_their_edges(seed in any::<u64>()) {
+        let mut rng = Rng::new(seed);
+        let n = rng.int(3, 12);
+        let thickness = 10f64.powf(rng.range(-9.0, -4.0));
+        let (c, s) = rng.range(0.0, std::f64::consts::TAU).sin_cos();
+        let shift = [rng.gauss() * thickness, rng.gauss() * thickness];
+        let k = rng.scale();
+        let pts: Vec<[f64; 2]> = (0..n)
+            .map(|_| {
+                let (x, y) = (rng.gauss(), rng.gauss() * thickness);
+                [(c * x - s * y + shift[0]) * k, (s * x + c * y + shift[1]) * k]
+            })
+            .collect();
+        let flat: Vec<f64> = pts.iter().flatten().copied().collect();
+        let hull = PointHull::new(&flat, 2);
+        let scale = hull.scale();
+        let e = residual_radius(&hull, &opts()).unwrap();
+        let truth = polygon_signed_distance(&pts);
+        // Inside, a support point within the side tolerance of the nearest facet ends the
+        // expansion (`tol::SIDE`); outside, Wolfe's distance is within `tol::DISTANCE`.
+        let tolerance = if truth > 0.0 { 1.01e-10 } else { 1e-11 };
+        if truth.abs() > 1e-10 * scale {
+            prop_assert!(
+                (e.signed - truth).abs() <= tolerance * scale,
+                "signed {} against the edges' {} (scale {scale})", e.signed / scale, truth / scale
+            );
+        }
+    }
+}
