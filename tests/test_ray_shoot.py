@@ -72,8 +72,7 @@ def test_ray_shoot_through_thin_hulls(d):
     dual LP's coefficients across the line are that small and its optimum that large; it used
     to miss the optimum (a hull 1e-7 thick, hit at λ = 0.48, read as a missed line, or a
     λ 3e-3 short). λ does not change under a linear map of points and ray, so the oracle
-    solves the unflattened set. (A line through a vertex of such a hull can still read as a
-    miss: 3 in 600 at 1e-7.)"""
+    solves the unflattened set."""
     rng = np.random.default_rng(20 + d)
     hits = 0
     for _ in range(200):
@@ -90,6 +89,23 @@ def test_ray_shoot_through_thin_hulls(d):
         assert lam == pytest.approx(ref, rel=1e-7, abs=1e-9)
         assert linprog_ray(pts[support], b) == pytest.approx(lam, rel=1e-7, abs=1e-9)
     assert hits > 60
+
+
+@pytest.mark.parametrize("d", [2, 3, 4, 6])
+def test_ray_shoot_through_a_point_of_a_thin_hull(d):
+    """Rays through one of the points of a hull 1e-8 to 1e-3 of its size thick: where the line
+    touches a vertex, both LPs can fail their certificates, and such a line used to read as a
+    miss (about 1 in 400). Where the line leaves the hull along its thin direction, λ is only
+    determined to about rounding over that thickness; the oracle solves the unflattened set."""
+    rng = np.random.default_rng(40 + d)
+    for _ in range(400):
+        pts = rng.normal(size=(int(rng.integers(d + 1, 3 * d + 3)), d))
+        b = pts[rng.integers(0, len(pts))]
+        flatten = np.diag(np.r_[np.ones(d - 1), 10.0 ** rng.uniform(-8, -3)])
+        flatten = flatten @ np.linalg.qr(rng.normal(size=(d, d)))[0]
+        lam, support = gc.ray_shoot(pts @ flatten, b @ flatten)
+        assert lam == pytest.approx(linprog_ray(pts, b), rel=1e-5)
+        assert len(support) > 0
 
 
 def test_ray_shoot_square_and_errors():

@@ -60,32 +60,12 @@ pub(crate) fn ray_dual_scaled(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDua
 /// axes v_j of the points' projections onto b^⊥, each scaled by the points' spread w_j
 /// along it: `z = Σ_j (z'_j / w_j) v_j`.
 fn ray_dual_along(q: &[f64], dim: usize, b: &[f64], scaled: bool) -> Option<RayDual> {
-    let z_basis = crate::linalg::complement_of_unit(b);
     let m = dim - 1;
     let n = q.len() / dim;
-    let projected: Vec<f64> = rows(q, dim)
-        .flat_map(|x| rows(&z_basis, dim).map(move |zr| dot(zr, x)))
-        .collect();
+    let (z_basis, projected) = across(q, dim, b);
     // Unscaled, the coordinates are the projections themselves (axes e_j, spreads 1).
     let (axes, coordinates, spread) = if scaled && m > 0 && n > 0 {
-        let axes = crate::svd::right_svd(&projected, n, m).vectors;
-        let coordinates: Vec<f64> = (0..n)
-            .flat_map(|i| {
-                let y = &projected[i * m..(i + 1) * m];
-                rows(&axes, m).map(move |v| dot(y, v))
-            })
-            .collect();
-        let spread: Vec<f64> = (0..m)
-            .map(|j| {
-                let width = (0..n).fold(0.0, |w: f64, i| w.max(coordinates[i * m + j].abs()));
-                if width > THINNEST {
-                    width
-                } else {
-                    1.0
-                }
-            })
-            .collect();
-        (axes, coordinates, spread)
+        principal_axes(&projected, n, m)
     } else {
         (crate::linalg::identity(m), projected, vec![1.0; m])
     };
@@ -164,6 +144,38 @@ fn ray_dual_along(q: &[f64], dim: usize, b: &[f64], scaled: bool) -> Option<RayD
         previous = Some((x, duals));
         bound *= 1e3;
     }
+}
+
+/// An orthonormal basis Z of `b^⊥` (rows) and the points' coordinates in it, `(n, d - 1)`.
+fn across(q: &[f64], dim: usize, b: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let z_basis = crate::linalg::complement_of_unit(b);
+    let projected = rows(q, dim)
+        .flat_map(|x| rows(&z_basis, dim).map(move |zr| dot(zr, x)))
+        .collect();
+    (z_basis, projected)
+}
+
+/// The principal axes v_j of `(n, m)` coordinates (rows), the coordinates along them, and the
+/// points' spread `w_j = max_i |y_i·v_j|` along each (1 where it is rounding, [`THINNEST`]).
+fn principal_axes(projected: &[f64], n: usize, m: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let axes = crate::svd::right_svd(projected, n, m).vectors;
+    let coordinates: Vec<f64> = (0..n)
+        .flat_map(|i| {
+            let y = &projected[i * m..(i + 1) * m];
+            rows(&axes, m).map(move |v| dot(y, v))
+        })
+        .collect();
+    let spread: Vec<f64> = (0..m)
+        .map(|j| {
+            let width = (0..n).fold(0.0, |w: f64, i| w.max(coordinates[i * m + j].abs()));
+            if width > THINNEST {
+                width
+            } else {
+                1.0
+            }
+        })
+        .collect();
+    (axes, coordinates, spread)
 }
 
 /// Spreads below this (of points of norm <= 1) are rounding, and such an axis of `b^⊥` is left
@@ -283,6 +295,86 @@ fn shoot(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usize>, Vec<f64>)
     ray_dual(q, dim, b)
         .and_then(hit)
         .or_else(|| ray_dual_scaled(q, dim, b).and_then(hit))
+        .or_else(|| shoot_by_distances(q, dim, b))
+}
+
+/// Distances below this (of points of norm <= 1) put a point in the hull.
+const MEMBERSHIP: f64 = 1e-11;
+
+/// The last word when neither LP certifies its answer (a line through a vertex or along a
+/// face of a hull thin across it): whether the line meets conv(q), then λ* by bisection on
+/// whether `λ·b` is in the hull, from a point of the hull on the line up to `max_i b·q_i`.
+///
+/// A point is in the hull when Wolfe's distance is within [`MEMBERSHIP`] twice: as given, and
+/// in a frame where the hull is not thin (across b, the coordinates along the principal axes
+/// of the projections onto `b^⊥`, each divided by the points' spread there, as
+/// [`ray_dual_scaled`]; that map fixes every `λ·b`, so λ* is the same). There the allowance
+/// grows by the inputs' rounding divided by the thinnest spread: where the line touches a
+/// vertex, only rounding separates them. The given frame alone would take points beyond a
+/// thin hull's face for points in it (λ 3 % too long, where the line leaves the hull along
+/// its thin direction); the scaled frame alone would take a line through a vertex for a miss.
+/// About 45 pairs of nearest-point runs: slow beside the LP, but only where the LP's
+/// certificates failed. A miss is certified by a nearest point, which separates the line
+/// from the hull.
+fn shoot_by_distances(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usize>, Vec<f64>)> {
+    let (m, n) = (dim - 1, q.len() / dim);
+    let (_, projected) = across(q, dim, b);
+    let (coordinates, spread) = if m > 0 {
+        let (_, coordinates, spread) = principal_axes(&projected, n, m);
+        (coordinates, spread)
+    } else {
+        (Vec::new(), Vec::new())
+    };
+    let thinnest = spread.iter().copied().fold(1.0, f64::min);
+    let allowance = MEMBERSHIP + 8.0 * f64::EPSILON / thinnest;
+    let along_b: Vec<f64> = rows(q, dim).map(|x| dot(x, b)).collect();
+    // The points as given (λ·b moved to the origin), and in the scaled frame (λ·b there is
+    // λ·e_0).
+    let given = |lambda: f64| -> Vec<f64> {
+        rows(q, dim)
+            .flat_map(|x| x.iter().zip(b).map(move |(xi, bi)| xi - lambda * bi))
+            .collect()
+    };
+    let scaled = |lambda: Option<f64>| -> Vec<f64> {
+        (0..n)
+            .flat_map(|i| {
+                let y = &coordinates[i * m..(i + 1) * m];
+                let first = lambda.map(|l| along_b[i] - l);
+                first
+                    .into_iter()
+                    .chain(y.iter().zip(&spread).map(|(c, w)| c / w))
+            })
+            .collect()
+    };
+    let near = |points: &[f64], d: usize, within: f64| {
+        let (np, w) = nearest_point_of(points, d);
+        (np.distance <= within).then_some(w)
+    };
+    let on_line = if m == 0 {
+        vec![(0, 1.0)]
+    } else {
+        near(&scaled(None), m, allowance)?;
+        near(&projected, m, MEMBERSHIP)?
+    };
+    let member = |lambda: f64| {
+        near(&scaled(Some(lambda)), dim, allowance)?;
+        near(&given(lambda), dim, MEMBERSHIP)
+    };
+    let mut lo: f64 = on_line.iter().map(|&(i, wi)| wi * along_b[i]).sum();
+    let mut best = on_line;
+    let mut hi = along_b.iter().copied().fold(lo, f64::max);
+    for _ in 0..64 {
+        if hi - lo <= 1e-13 * (1.0 + hi.abs()) {
+            break;
+        }
+        let mid = 0.5 * (lo + hi);
+        match member(mid) {
+            Some(w) => (lo, best) = (mid, w),
+            None => hi = mid,
+        }
+    }
+    let (support, weights) = best.into_iter().unzip();
+    Some((lo, support, weights))
 }
 
 #[cfg(test)]
@@ -306,6 +398,34 @@ mod tests {
         assert_eq!(hit.lambda, 0.0);
         let shifted: Vec<f64> = tri.iter().map(|x| x + 2.0).collect();
         assert!(ray_shoot(&shifted, 3, &[0.0, 0.0, 1.0]).unwrap().is_none());
+    }
+
+    /// A triangle 1e-8 of its size thin, nearly on a line through the origin, and the ray
+    /// through its first vertex (which the unflattened triangle has λ* = 1 at). Both LPs fail
+    /// their certificates here, and the line was reported as missing the hull.
+    #[test]
+    fn a_line_through_a_vertex_of_a_thin_hull() {
+        let pts = [
+            -0.427447283768711,
+            -0.309496604743549,
+            -0.7852227075172952,
+            -0.5685467791095435,
+            -1.4040693130666697,
+            -1.0166276205053437,
+        ];
+        let hit = ray_shoot(&pts, 2, &pts[..2])
+            .unwrap()
+            .expect("the ray hits its vertex");
+        assert!((hit.lambda - 1.0).abs() < 1e-6, "{}", hit.lambda);
+        let mut at = [0.0; 2];
+        for (&i, &w) in hit.support.iter().zip(&hit.weights) {
+            at.iter_mut()
+                .zip(&pts[2 * i..2 * i + 2])
+                .for_each(|(a, p)| *a += w * p);
+        }
+        for (a, p) in at.iter().zip(&pts[..2]) {
+            assert!((a - hit.lambda * p).abs() < 1e-9, "{at:?}");
+        }
     }
 
     #[test]
