@@ -606,3 +606,24 @@ def test_a_small_distance_to_a_thin_set_keeps_its_digits():
     q = gc.quality(gc.WrenchSystem(w), "l1")
     assert not q.closed and q.value == 0.0
     assert q.signed == pytest.approx(-7.378945892249478e-13, abs=1e-12 * scale)
+
+
+@pytest.mark.parametrize("metric", ["linf", "hybrid", "l2"])
+def test_open_grasps_are_on_the_boundary_of_the_sets_that_hold_the_origin(rng, metric):
+    # These sets hold the origin (all forces zero), so an open grasp has r = 0 and a weakest
+    # direction u along which the set's support is 0: no wrench has u·w > 0. The closure
+    # test's escape gives it (an expansion had to close its bracket on 0: 0.4-1.3 ms).
+    seen = 0
+    for _ in range(60):
+        ws = sphere_grasp(rng, int(rng.integers(2, 5)), int(rng.integers(3, 9)))
+        if gc.closure(ws).closed:
+            continue
+        seen += 1
+        q = gc.quality(ws, metric)
+        assert (q.value, q.signed, q.closed, q.bounds) == (0.0, 0.0, False, (0.0, 0.0))
+        assert np.linalg.norm(q.direction) == pytest.approx(1.0)
+        scale = np.linalg.norm(ws.unisense, axis=1).max()
+        assert np.max(ws.unisense @ q.direction) <= 1e-9 * scale
+        if metric == "linf" and len(ws) <= 16:
+            assert gc.quality(ws, metric, method="brute").value == 0.0
+    assert seen > 10

@@ -51,6 +51,10 @@ pub struct Closure {
     pub internal_force: Option<Vec<f64>>,
     /// A unit twist no wrench resists, when not closed.
     pub escape_twist: Option<Vec<f64>>,
+    /// The escape as a unit wrench direction y, when not closed: `u·y >= 0` for every
+    /// unisense and `b·y = 0` for every bisense wrench (to the tolerances above), so the
+    /// support of every metric's set along -y is 0.
+    pub escape_direction: Option<Vec<f64>>,
 }
 
 impl Closure {
@@ -63,6 +67,7 @@ impl Closure {
             closed: false,
             internal_force: None,
             escape_twist: Some(t.iter().map(|x| x / tn).collect()),
+            escape_direction: Some(y),
         }
     }
 }
@@ -356,6 +361,7 @@ fn closed_with(ws: &WrenchSystem, f_uni: Vec<f64>) -> Closure {
         closed: true,
         internal_force: Some(f),
         escape_twist: None,
+        escape_direction: None,
     }
 }
 

@@ -307,7 +307,7 @@ impl<const D: usize> Corral<D> {
         self.pivots.iter().all(|&p| p > tiny)
     }
 
-    /// Solves `DᵀD y = y` in place by the factor.
+    /// Overwrites `y` with the solution z of `DᵀD z = y`, by the factor.
     fn solve_normal(&self, y: &mut [f64]) {
         let l = |i: usize, k: usize| self.factor[i * (i + 1) / 2 + k];
         let cols = y.len();

@@ -543,7 +543,10 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         probe_outside: metric == Metric::L1 || shift.is_some(),
         ..ExpandOptions::default()
     };
-    let mut e = expand::residual_radius(set, &opts)?;
+    let mut e = match origin_on_the_boundary(ws, metric, shift.is_some()) {
+        Some(e) => e,
+        None => expand::residual_radius(set, &opts)?,
+    };
     let scale = set.scale().max(f64::MIN_POSITIVE);
     let side = tol::SIDE * scale;
     let direction = match engine.value_only {
@@ -600,6 +603,31 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         }
         Ok(q)
     }
+}
+
+/// The sets of `linf`, `hybrid` and `l2` hold the origin (all forces zero), so for a grasp
+/// that is not closure the origin is on their boundary: r = 0, and the support along minus
+/// the escape direction y is 0 (every wrench has `w·y >= 0`), which makes -y a weakest
+/// direction. The closure test (microseconds) says so where an expansion would have to
+/// close its bracket on 0 (0.1–2 ms on 4 × 8 grasps). `None` for the other metrics, for a
+/// shifted set (a task), and for closure grasps.
+fn origin_on_the_boundary(
+    ws: &WrenchSystem,
+    metric: Metric,
+    shifted: bool,
+) -> Option<expand::Expansion> {
+    if shifted || !matches!(metric, Metric::Linf | Metric::Hybrid | Metric::L2) {
+        return None;
+    }
+    let y = closure(ws).escape_direction?;
+    Some(expand::Expansion {
+        lower: 0.0,
+        upper: 0.0,
+        signed: 0.0,
+        direction: y.iter().map(|v| -v).collect(),
+        iterations: 0,
+        exact: true,
+    })
 }
 
 /// A task T of several wrenches (2.4 (4)): `r = min_u (h_G(u) - max_t u·t)`, and the two

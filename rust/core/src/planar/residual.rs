@@ -14,6 +14,8 @@
 
 use std::f64::consts::{PI, TAU};
 
+use crate::error::Result;
+
 /// A triple is a closure only if `alpha_max <= π − CLOSURE_ANGLE` (radians). Below this margin
 /// the residual radius (about `CLOSURE_ANGLE / 2`) counts as zero: an exact rectangle, whose
 /// opposite normals are antiparallel up to rounding, has no three-finger closure.
@@ -111,12 +113,14 @@ pub fn is_closure(alpha: f64) -> bool {
 
 /// The possible optimal values of `alpha_max` (section 6.1): pair separations in
 /// `[2π/3, π − CLOSURE_ANGLE]`, in decreasing order (increasing residual radius), with values
-/// closer than `TEST_SLACK / 4` merged.
-pub fn candidates(angles: &[f64]) -> Vec<f64> {
+/// closer than `TEST_SLACK / 4` merged. O(n²) of them, which take seconds for thousands of
+/// edges: the work polls for Ctrl-C ([`crate::interrupt`]), which is its only error.
+pub fn candidates(angles: &[f64]) -> Result<Vec<f64>> {
     let lo = 2.0 * PI / 3.0 - 1e-9;
     let hi = PI - CLOSURE_ANGLE;
     let mut out = Vec::new();
     for (i, &a) in angles.iter().enumerate() {
+        crate::interrupt::poll()?;
         for &b in &angles[i + 1..] {
             let s = separation(a, b);
             if s >= lo && s <= hi {
@@ -124,14 +128,71 @@ pub fn candidates(angles: &[f64]) -> Vec<f64> {
             }
         }
     }
-    out.sort_unstable_by(|x, y| y.total_cmp(x));
+    let mut out = sorted_descending(out)?;
     out.dedup_by(|next, kept| *kept - *next <= TEST_SLACK / 4.0);
-    out
+    Ok(out)
+}
+
+/// `v` in decreasing order: runs sorted one by one, then merged pass by pass, with a poll
+/// between steps (one sort of millions of values could not be stopped). Equal values are
+/// equal bit for bit (`total_cmp`), so the result is the one sort's.
+fn sorted_descending(mut v: Vec<f64>) -> Result<Vec<f64>> {
+    const RUN: usize = 1 << 14;
+    for run in v.chunks_mut(RUN) {
+        crate::interrupt::poll()?;
+        run.sort_unstable_by(|x, y| y.total_cmp(x));
+    }
+    let mut merged = vec![0.0; v.len()];
+    let mut width = RUN;
+    while width < v.len() {
+        for start in (0..v.len()).step_by(2 * width) {
+            crate::interrupt::poll()?;
+            let mid = (start + width).min(v.len());
+            let end = (start + 2 * width).min(v.len());
+            merge_descending(&v[start..mid], &v[mid..end], &mut merged[start..end]);
+        }
+        std::mem::swap(&mut v, &mut merged);
+        width *= 2;
+    }
+    Ok(v)
+}
+
+/// Merges two decreasing runs into `out`.
+fn merge_descending(x: &[f64], y: &[f64], out: &mut [f64]) {
+    let (mut i, mut j) = (0, 0);
+    for o in out.iter_mut() {
+        if j == y.len() || (i < x.len() && x[i].total_cmp(&y[j]).is_ge()) {
+            *o = x[i];
+            i += 1;
+        } else {
+            *o = y[j];
+            j += 1;
+        }
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The passes of merges give what one sort gives, at run boundaries and ragged ends.
+    #[test]
+    fn merged_runs_are_the_one_sort() {
+        let mut state = 11u64;
+        for n in [0, 1, 5, 1 << 14, (1 << 14) + 1, 3 * (1 << 14) + 7, 1 << 17] {
+            let v: Vec<f64> = (0..n)
+                .map(|_| {
+                    state ^= state << 13;
+                    state ^= state >> 7;
+                    state ^= state << 17;
+                    (state % 1000) as f64 / 7.0
+                })
+                .collect();
+            let mut once = v.clone();
+            once.sort_unstable_by(|x, y| y.total_cmp(x));
+            assert_eq!(sorted_descending(v).unwrap(), once, "n = {n}");
+        }
+    }
 
     #[test]
     fn equilateral_values() {

@@ -86,7 +86,7 @@ pub fn best_triple(segs: &[Segment]) -> Result<Option<[usize; 3]>> {
         return Ok(None);
     }
     let angles: Vec<f64> = segs.iter().map(|s| s.angle).collect();
-    let cand = candidates(&angles);
+    let cand = candidates(&angles)?;
     if cand.is_empty() {
         return Ok(None);
     }
