@@ -32,6 +32,11 @@ impl NearestPoint {
 
 const MAX_MAJOR: usize = 10_000;
 
+/// `|x|`, relative to the scale, below which x is refined ([`Corral::refine`]): there the
+/// rounding of `Σ w_i s_i` turns x's direction by more than ~1e-13 rad. Larger points skip
+/// the O(m d) step (the outside probe runs once per scored grasp).
+const REFINED_BELOW: f64 = 1e-3;
+
 /// Major cycles without progress after which Wolfe's iteration stops.
 const STALLED_CYCLES: usize = 4;
 
@@ -97,7 +102,7 @@ fn wolfe<const D: usize>(set: &dyn SupportSet) -> NearestPoint {
         }
         corral.push(&p);
         corral.minor_cycle(&mut x);
-        if dot(&x, &x) < 1e-6 * scale * scale {
+        if dot(&x, &x) < (REFINED_BELOW * scale).powi(2) {
             corral.refine(&mut x);
         }
     }
