@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pytest
+from scipy.spatial import ConvexHull
 
 import graspcore as gc
 from graspcore.screw import wrench_on_twist
@@ -171,3 +174,34 @@ def test_closure_and_l1_agree_on_a_thin_set_just_inside():
         np.linalg.norm(ws.grip_matrix() @ c.internal_force)
         <= 1e-12 * scale * np.abs(c.internal_force).sum()
     )
+
+
+def _near_the_boundary_of_closure(rng):
+    """Gaussian wrenches moved so that one facet of their hull passes within 1e-13 to 1e-9 of
+    their scale of the origin, on either side."""
+    d = int(rng.integers(2, 6))
+    w = rng.normal(size=(int(rng.integers(d + 1, 3 * d + 2)), d))
+    hull = ConvexHull(w)
+    facet = hull.equations[rng.integers(len(hull.equations))]
+    normal, offset = facet[:d], facet[d]
+    off = np.abs(w).max() * rng.choice([-1.0, 1.0]) * 10.0 ** rng.uniform(-13, -9)
+    return w + (offset + off) * normal
+
+
+@pytest.mark.parametrize("metric", ["l1", "linf", "hybrid"])
+def test_quality_takes_the_closure_verdict_near_the_boundary_of_closure(metric):
+    # The expansion and the closure test each decide with a tolerance of ~1e-10 of the scale;
+    # before quality took closure's verdict there, they disagreed on a third of these sets
+    # (l1) and more (linf, hybrid: an expansion that cannot enclose the origin).
+    rng = np.random.default_rng(7)
+    for _ in range(150):
+        ws = gc.WrenchSystem(_near_the_boundary_of_closure(rng))
+        c = gc.closure(ws)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", gc.InexactWarning)  # an unproven radius
+            q = gc.quality(ws, metric)
+            (v,) = gc.quality_batch(ws.unisense[None], metric)
+        assert q.closed == c.closed
+        assert q.value >= 0.0 and (q.closed or q.value == 0.0)
+        assert (q.signed >= 0.0) == q.closed or q.signed == 0.0
+        assert v == q.value

@@ -52,10 +52,11 @@ def closure(ws: WrenchSystem) -> Closure:
     the sum of the (projected) unisense wrenches.
 
     An escape twist is accepted when no unisense wrench opposes it by more than 1e-10 of the
-    scale, the tolerance below which ``quality`` calls a radius zero: ``closure`` and
-    ``quality(ws, "l1").closed`` agree except for grasps whose origin is within about that
-    tolerance of the boundary (a few times it on sets thinner than 1e-8 of their size), where
-    either verdict comes with its certificate."""
+    scale, the tolerance below which ``quality`` calls a radius zero. Within about that
+    tolerance of the boundary of closure (a few times it on sets thinner than 1e-8 of their
+    size) either verdict can come, each with its certificate; ``quality`` takes its ``closed``
+    from this test there (within 1e-8 of the scale), so ``quality(ws, m).closed ==
+    closure(ws).closed`` for every metric without a task."""
     ws = _require_system(ws)
     closed, force, twist = _native.closure(ws.unisense, ws.bisense)
     for a in (force, twist):

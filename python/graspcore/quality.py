@@ -54,11 +54,14 @@ class Quality(ValueEquality):
     ``value``: the residual radius, 0.0 when the grasp is not force closure. ``signed``: the
     radius when closed, otherwise minus the distance from the origin to the feasible wrench set
     (for ``"l1"`` the hull of the wrench points; the sets of ``"linf"``, ``"hybrid"`` and
-    ``"l2"`` always hold the origin, so there it is 0.0). ``direction``: unit wrench direction in
-    which the grasp is weakest (the limiting facet's outer normal; for an open grasp, one along
-    which the set's support is at most 0, such as minus the escape direction). ``support``:
-    indices (bisense first) of the wrenches on that facet. ``bounds``: ``(lower, upper)`` of
-    ``value``, equal for exact results.
+    ``"l2"`` always hold the origin, so there it is 0.0). ``closed``: force closure, as
+    :func:`~graspcore.closure` decides it; the engines agree with that test except within
+    1e-8 of the scale of the boundary of closure, where the test decides (a closed grasp's
+    ``value`` can then be 0.0, a radius below the 1e-10 tolerance). ``direction``: unit
+    wrench direction in which the grasp is weakest (the limiting facet's outer normal; for an
+    open grasp, one along which the set's support is at most 0, such as minus the escape
+    direction). ``support``: indices (bisense first) of the wrenches on that facet.
+    ``bounds``: ``(lower, upper)`` of ``value``, equal for exact results.
     """
 
     value: float

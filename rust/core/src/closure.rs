@@ -33,8 +33,10 @@
 //! radius is above that tolerance is reported closed, and one whose origin is farther than
 //! that outside is reported open, as `l1` reports them. Within the band between (a few times
 //! wider on sets thinner than 1e-8 of their size, whose radius is that ill-conditioned), either
-//! verdict can come, each with its certificate: 0.6 % of random sets built to lie near that
-//! band, thin ones among them.
+//! verdict can come, each with its certificate: the expansion's and this test's disagreed on
+//! 0.6 % of random sets built to lie near that band, thin ones among them. So
+//! [`crate::quality`] takes its `closed` verdict from this test within
+//! [`tol::CLOSURE_BAND`] of the boundary, and the two always agree.
 
 use crate::distance::nearest_point_of;
 use crate::linalg::{dot, least_squares, lift, norm, project_rows, rows, span_split};

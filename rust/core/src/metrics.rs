@@ -178,6 +178,8 @@ pub struct Quality {
     /// `min_{|u|=1} h_G(u)`: the radius when closed, otherwise minus the distance from the
     /// origin to G (see the module docs).
     pub signed: f64,
+    /// Force closure, as [`closure()`] decides it: the expansion agrees with that test except
+    /// within [`tol::CLOSURE_BAND`] of the boundary of closure, where the test decides.
     pub closed: bool,
     /// Unit wrench direction in which the grasp is weakest: the limiting facet's outer normal.
     pub direction: Vec<f64>,
@@ -196,12 +198,29 @@ impl Quality {
     /// Whether the engine stopped before its bracket closed: at the expansion's limits (2 000 000
     /// facets, 100 000 support queries) or on insertions that kept failing their checks.
     /// `value` is then not exact: it is the upper bound of `bounds`, or 0 for a grasp whose
-    /// closure went unproven, with bounds `(0, upper)`. (The exact cones promise a wider
+    /// radius went unproven positive, with bounds `(0, upper)` (`closed` is then the closure
+    /// test's verdict). (The exact cones promise a wider
     /// bracket where linearisations complete it: [`exact_cone_quality`] returns its own
     /// verdict.)
     pub fn stopped_short(&self) -> bool {
         let (lower, upper) = self.bounds;
         upper - lower > FINISHED_GAP * upper.abs()
+    }
+
+    /// Takes the closure test's verdict, which decides near the boundary of closure (see
+    /// [`tol::CLOSURE_BAND`]): an open grasp's radius is 0 and its `signed` at most 0; a
+    /// closure grasp keeps its bounds and a `signed` of at least 0, so its radius can be 0,
+    /// below the radius tolerance.
+    fn with_closure(mut self, closed: bool) -> Self {
+        self.closed = closed;
+        if closed {
+            self.signed = self.signed.max(0.0);
+        } else {
+            self.value = 0.0;
+            self.bounds = (0.0, 0.0);
+            self.signed = self.signed.min(0.0);
+        }
+        self
     }
 
     fn exact(value: f64, signed: f64, direction: Vec<f64>, support: Vec<usize>) -> Self {
@@ -543,8 +562,13 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         probe_outside: metric == Metric::L1 || shift.is_some(),
         ..ExpandOptions::default()
     };
-    let mut e = match origin_on_the_boundary(ws, metric, shift.is_some()) {
-        Some(e) => e,
+    // The sets of linf, hybrid and l2 hold the origin (all forces zero): the closure test
+    // decides first whether it is on their boundary ([`on_the_boundary`]).
+    let holds_origin =
+        shift.is_none() && matches!(metric, Metric::Linf | Metric::Hybrid | Metric::L2);
+    let mut verdict = holds_origin.then(|| closure(ws));
+    let mut e = match verdict.as_ref().and_then(|c| c.escape_direction.as_deref()) {
+        Some(y) => on_the_boundary(y),
         None => expand::residual_radius(set, &opts)?,
     };
     let scale = set.scale().max(f64::MIN_POSITIVE);
@@ -575,6 +599,24 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
                 .collect()
         }
     };
+    let q = expansion_quality(e, metric, scale, direction, support);
+    if verdict.is_none() && shift.is_none() && near_the_boundary_of_closure(&q, scale) {
+        verdict = Some(closure(ws));
+    }
+    Ok(match verdict {
+        Some(c) => q.with_closure(c.closed),
+        None => q,
+    })
+}
+
+/// The quality an expansion reports.
+fn expansion_quality(
+    e: expand::Expansion,
+    metric: Metric,
+    scale: f64,
+    direction: Vec<f64>,
+    support: Vec<usize>,
+) -> Quality {
     let polytope = !matches!(metric, Metric::L2);
     if e.closed() {
         let value = e.value();
@@ -583,14 +625,14 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         } else {
             (e.lower.min(value), value)
         };
-        Ok(Quality {
+        Quality {
             value,
             signed: value,
             closed: true,
             direction,
             support,
             bounds,
-        })
+        }
     } else {
         let signed = if e.signed.abs() <= tol::RADIUS * scale {
             0.0
@@ -601,33 +643,31 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         if e.undecided() {
             q.bounds = (0.0, e.upper); // no inner polytope around the origin: closure unproven
         }
-        Ok(q)
+        q
     }
+}
+
+/// Whether an unshifted quality lies within [`tol::CLOSURE_BAND`] of the boundary of closure
+/// (or its expansion stopped with closure unproven), where the closure test has the last word.
+fn near_the_boundary_of_closure(q: &Quality, scale: f64) -> bool {
+    let band = tol::CLOSURE_BAND * scale;
+    (q.bounds.0 <= band && q.signed >= -band) || (q.bounds.0 <= 0.0 && q.bounds.1 > 0.0)
 }
 
 /// The sets of `linf`, `hybrid` and `l2` hold the origin (all forces zero), so for a grasp
 /// that is not closure the origin is on their boundary: r = 0, and the support along minus
 /// the escape direction y is 0 (every wrench has `w·y >= 0`), which makes -y a weakest
 /// direction. The closure test (microseconds) says so where an expansion would have to
-/// close its bracket on 0 (0.1–2 ms on 4 × 8 grasps). `None` for the other metrics, for a
-/// shifted set (a task), and for closure grasps.
-fn origin_on_the_boundary(
-    ws: &WrenchSystem,
-    metric: Metric,
-    shifted: bool,
-) -> Option<expand::Expansion> {
-    if shifted || !matches!(metric, Metric::Linf | Metric::Hybrid | Metric::L2) {
-        return None;
-    }
-    let y = closure(ws).escape_direction?;
-    Some(expand::Expansion {
+/// close its bracket on 0 (0.1–2 ms on 4 × 8 grasps).
+fn on_the_boundary(y: &[f64]) -> expand::Expansion {
+    expand::Expansion {
         lower: 0.0,
         upper: 0.0,
         signed: 0.0,
         direction: y.iter().map(|v| -v).collect(),
         iterations: 0,
         exact: true,
-    })
+    }
 }
 
 /// A task T of several wrenches (2.4 (4)): `r = min_u (h_G(u) - max_t u·t)`, and the two
@@ -1079,5 +1119,42 @@ mod tests {
         let outside = expand::outside(&set, 0).unwrap();
         assert!(!e.closed() && e.signed < 0.0);
         assert_eq!(e.signed, outside.signed);
+    }
+
+    /// Triangles with the origin within ~1e-13 of the scale of an edge (from a fuzz near the
+    /// boundary of closure): the closure test calls them closed, and the expansion alone
+    /// called them open (`l1`, `linf`, `hybrid`: value 0, closed false).
+    #[test]
+    fn quality_and_closure_agree_on_the_boundary_of_closure() {
+        let triangles: [[f64; 6]; 2] = [
+            [
+                0.00047634992048497957,
+                0.009624948296731712,
+                -0.00011092328449049457,
+                -0.002241274377408573,
+                0.0002284807251144018,
+                0.0035605545035450096,
+            ],
+            [
+                0.0031268622665455415,
+                0.004263327635391003,
+                0.0031336778702050153,
+                0.004272620384222308,
+                -0.0012249408714856559,
+                -0.0016701484845207102,
+            ],
+        ];
+        for t in &triangles {
+            let ws = WrenchSystem::new(2, Vec::new(), t.to_vec()).unwrap();
+            let closed = closure(&ws).closed;
+            for metric in [Metric::L1, Metric::Linf, Metric::Hybrid, Metric::L2] {
+                let q = quality(&ws, &Request::new(metric)).unwrap();
+                assert_eq!(q.closed, closed, "{metric:?} on {t:?}");
+                assert!(q.value >= 0.0 && (q.closed || q.value == 0.0), "{q:?}");
+                assert!(q.signed >= 0.0 || !q.closed, "{q:?}");
+                let v = quality(&ws, &Request::new(metric).value_only()).unwrap();
+                assert_eq!(v.value, q.value, "{metric:?}");
+            }
+        }
     }
 }

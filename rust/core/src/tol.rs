@@ -16,6 +16,13 @@ pub const RANK: f64 = 1e-10;
 /// Relative tolerance below which a residual radius counts as zero (origin on the boundary).
 pub const RADIUS: f64 = 1e-10;
 
+/// Relative width of the band around the boundary of closure (`|signed|` and the lower bound
+/// below it) in which [`crate::quality`] takes its `closed` verdict from [`crate::closure()`].
+/// There the expansion's [`RADIUS`] and the closure test's certificates can disagree (by a few
+/// RADIUS on sets thinner than 1e-8 of their size, whose radius is that ill-conditioned);
+/// outside it they agree by construction. So `quality(...).closed == closure(...).closed`.
+pub const CLOSURE_BAND: f64 = 1e-8;
+
 /// Relative tolerance of the minimum-norm-point (Wolfe/GJK) iteration.
 pub const DISTANCE: f64 = 1e-12;
 
