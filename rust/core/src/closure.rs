@@ -39,7 +39,7 @@
 //! [`tol::CLOSURE_BAND`] of the boundary, and the two always agree.
 
 use crate::distance::nearest_point_of;
-use crate::linalg::{dot, least_squares, lift, norm, project_rows, rows, span_split};
+use crate::linalg::{dot, least_squares, lift, norm, project_rows, rows, span_split, translated};
 use crate::ray::{dual_feasible, ray_dual, ray_dual_scaled, tight_weights, RayDual};
 use crate::screw::twist_from_wrench_direction;
 use crate::tol;
@@ -387,14 +387,7 @@ fn strictly_positive_combination(p: &[f64], dp: usize, c: &[f64]) -> Option<Vec<
     let mut eps = 1.0 / n as f64;
     for _ in 0..80 {
         // conv{p_i + ε c}: the origin is in it iff -ε c is in conv{p_i}.
-        let shifted: Vec<f64> = rows(p, dp)
-            .flat_map(|r| {
-                r.iter()
-                    .zip(c)
-                    .map(|(a, b)| a + eps * b)
-                    .collect::<Vec<_>>()
-            })
-            .collect();
+        let shifted = translated(rows(p, dp), c, eps);
         let (np, weights) = nearest_point_of(&shifted, dp);
         if np.distance <= 1e-11 * scale.max(tol::scale(&shifted, dp)) {
             let mut f = vec![eps; n];

@@ -33,6 +33,14 @@ pub fn rows(data: &[f64], dim: usize) -> impl Iterator<Item = &[f64]> {
     data.chunks_exact(dim.max(1))
 }
 
+/// The points, each moved by `t·by`, flattened: the sets `{x_i + t·by}` in which ray shooting
+/// and the closure test look for the origin.
+pub fn translated<'a>(points: impl Iterator<Item = &'a [f64]>, by: &[f64], t: f64) -> Vec<f64> {
+    points
+        .flat_map(|x| x.iter().zip(by).map(move |(xi, bi)| xi + t * bi))
+        .collect()
+}
+
 /// An orthonormal basis of the span of some vectors in R^d, and of its orthogonal complement.
 #[derive(Debug, Clone)]
 pub struct SpanSplit {

@@ -368,10 +368,13 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
                 ..inner
             },
         )?;
-        q.closed = closure(ws).closed;
-        if !q.closed {
-            q.value = 0.0;
-            q.bounds = (0.0, 0.0);
+        // The expansion of a set that holds the origin has taken the closure test's verdict.
+        if req.task.is_some() || !holds_origin(req.metric) {
+            q.closed = closure(ws).closed;
+            if !q.closed {
+                q.value = 0.0;
+                q.bounds = (0.0, 0.0);
+            }
         }
         return Ok(q);
     }
@@ -562,11 +565,9 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         probe_outside: metric == Metric::L1 || shift.is_some(),
         ..ExpandOptions::default()
     };
-    // The sets of linf, hybrid and l2 hold the origin (all forces zero): the closure test
-    // decides first whether it is on their boundary ([`on_the_boundary`]).
-    let holds_origin =
-        shift.is_none() && matches!(metric, Metric::Linf | Metric::Hybrid | Metric::L2);
-    let mut verdict = holds_origin.then(|| closure(ws));
+    // The closure test decides first whether the origin is on the boundary of a set that holds
+    // it ([`on_the_boundary`]).
+    let mut verdict = (shift.is_none() && holds_origin(metric)).then(|| closure(ws));
     let mut e = match verdict.as_ref().and_then(|c| c.escape_direction.as_deref()) {
         Some(y) => on_the_boundary(y),
         None => expand::residual_radius(set, &opts)?,
@@ -645,6 +646,11 @@ fn expansion_quality(
         }
         q
     }
+}
+
+/// Whether the metric's set holds the origin (all forces zero): `linf`, `hybrid` and `l2`.
+fn holds_origin(metric: Metric) -> bool {
+    matches!(metric, Metric::Linf | Metric::Hybrid | Metric::L2)
 }
 
 /// Whether an unshifted quality lies within [`tol::CLOSURE_BAND`] of the boundary of closure

@@ -10,7 +10,7 @@
 
 use crate::distance::nearest_point_of;
 use crate::error::{invalid, Result};
-use crate::linalg::{dot, norm, rows};
+use crate::linalg::{dot, norm, rows, translated};
 use crate::lp::{maximize, maximize_with_duals, LpOutcome};
 use crate::tol;
 
@@ -206,16 +206,11 @@ pub(crate) fn tight_weights(
         .map(|(i, _)| i)
         .collect();
     // Σ α_i q_i = s b  <=>  the origin is in conv{q_i - s b : i tight}.
-    let shifted: Vec<f64> = tight
-        .iter()
-        .flat_map(|&i| {
-            q[i * dim..(i + 1) * dim]
-                .iter()
-                .zip(b)
-                .map(|(x, bj)| x - dual.s * bj)
-                .collect::<Vec<_>>()
-        })
-        .collect();
+    let shifted = translated(
+        tight.iter().map(|&i| &q[i * dim..(i + 1) * dim]),
+        b,
+        -dual.s,
+    );
     let (np, w) = nearest_point_of(&shifted, dim);
     if np.distance > 1e-9 {
         return None;
@@ -330,11 +325,7 @@ fn shoot_by_distances(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usiz
     let along_b: Vec<f64> = rows(q, dim).map(|x| dot(x, b)).collect();
     // The points as given (λ·b moved to the origin), and in the scaled frame (λ·b there is
     // λ·e_0).
-    let given = |lambda: f64| -> Vec<f64> {
-        rows(q, dim)
-            .flat_map(|x| x.iter().zip(b).map(move |(xi, bi)| xi - lambda * bi))
-            .collect()
-    };
+    let given = |lambda: f64| translated(rows(q, dim), b, -lambda);
     let scaled = |lambda: Option<f64>| -> Vec<f64> {
         (0..n)
             .flat_map(|i| {
