@@ -188,20 +188,39 @@ def _near_the_boundary_of_closure(rng):
     return w + (offset + off) * normal
 
 
-@pytest.mark.parametrize("metric", ["l1", "linf", "hybrid"])
-def test_quality_takes_the_closure_verdict_near_the_boundary_of_closure(metric):
+@pytest.mark.parametrize(
+    "metric, method, ball",
+    [
+        ("l1", "auto", None),
+        ("linf", "auto", None),
+        ("hybrid", "auto", None),
+        ("l1", "brute", None),
+        ("linf", "brute", None),
+        ("l1", "auto", "ellipsoid"),
+        ("hybrid", "auto", "ellipsoid"),
+        ("linf", "auto", "box"),
+    ],
+)
+def test_quality_takes_the_closure_verdict_near_the_boundary_of_closure(metric, method, ball):
     # The expansion and the closure test each decide with a tolerance of ~1e-10 of the scale;
     # before quality took closure's verdict there, they disagreed on a third of these sets
-    # (l1) and more (linf, hybrid: an expansion that cannot enclose the origin).
+    # (l1) and more (linf, hybrid: an expansion that cannot enclose the origin), and an
+    # ellipsoid's closure test on the mapped wrenches disagreed with the one on the given.
     rng = np.random.default_rng(7)
     for _ in range(150):
         ws = gc.WrenchSystem(_near_the_boundary_of_closure(rng))
         c = gc.closure(ws)
+        shape = ball
+        if ball == "ellipsoid":
+            rotation, _ = np.linalg.qr(rng.normal(size=(ws.dim, ws.dim)))
+            shape = rotation @ np.diag(10.0 ** rng.uniform(-2, 2, ws.dim)) @ rotation.T
+            shape = (shape + shape.T) / 2
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", gc.InexactWarning)  # an unproven radius
-            q = gc.quality(ws, metric)
-            (v,) = gc.quality_batch(ws.unisense[None], metric)
+            q = gc.quality(ws, metric, method=method, ball=shape)
+            if method == "auto" and ball is None:
+                (v,) = gc.quality_batch(ws.unisense[None], metric)
+                assert v == q.value
         assert q.closed == c.closed
         assert q.value >= 0.0 and (q.closed or q.value == 0.0)
         assert (q.signed >= 0.0) == q.closed or q.signed == 0.0
-        assert v == q.value

@@ -357,7 +357,13 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
                 q.direction = back.iter().map(|x| x / n).collect();
             }
         }
-        return Ok(q);
+        // Closure is invariant under A⁻¹, but near its boundary the test on the mapped
+        // wrenches can decide otherwise than on the given ones, which decide.
+        let closed = closure(ws).closed;
+        return Ok(match req.task {
+            Some(_) => Quality { closed, ..q },
+            None => q.with_closure(closed),
+        });
     }
     if req.method != Method::Brute {
         // A flat ellipsoid: the expansion ranks facets by `c_f / |A n_f|` (BallNorm::Shape).
@@ -473,6 +479,8 @@ fn quality_in_ball(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
     };
     if req.task.is_some() {
         q.closed = closure(ws).closed;
+    } else if req.method == Method::Brute {
+        q = decided_near_the_boundary_of_closure(q, ws, ws.scale());
     }
     Ok(q)
 }
@@ -567,7 +575,7 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     };
     // The closure test decides first whether the origin is on the boundary of a set that holds
     // it ([`on_the_boundary`]).
-    let mut verdict = (shift.is_none() && holds_origin(metric)).then(|| closure(ws));
+    let verdict = (shift.is_none() && holds_origin(metric)).then(|| closure(ws));
     let mut e = match verdict.as_ref().and_then(|c| c.escape_direction.as_deref()) {
         Some(y) => on_the_boundary(y),
         None => expand::residual_radius(set, &opts)?,
@@ -601,11 +609,9 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         }
     };
     let q = expansion_quality(e, metric, scale, direction, support);
-    if verdict.is_none() && shift.is_none() && near_the_boundary_of_closure(&q, scale) {
-        verdict = Some(closure(ws));
-    }
     Ok(match verdict {
         Some(c) => q.with_closure(c.closed),
+        None if shift.is_none() => decided_near_the_boundary_of_closure(q, ws, scale),
         None => q,
     })
 }
@@ -641,8 +647,10 @@ fn expansion_quality(
             e.signed.min(0.0)
         };
         let mut q = Quality::exact(0.0, signed, direction, support);
-        if e.undecided() {
-            q.bounds = (0.0, e.upper); // no inner polytope around the origin: closure unproven
+        // No inner polytope around the origin: a radius unproven, unless the smallest support
+        // is itself below the radius tolerance (a radius of 0, whatever closure decides).
+        if e.undecided() && e.upper > tol::RADIUS * scale {
+            q.bounds = (0.0, e.upper);
         }
         q
     }
@@ -653,11 +661,17 @@ fn holds_origin(metric: Metric) -> bool {
     matches!(metric, Metric::Linf | Metric::Hybrid | Metric::L2)
 }
 
-/// Whether an unshifted quality lies within [`tol::CLOSURE_BAND`] of the boundary of closure
-/// (or its expansion stopped with closure unproven), where the closure test has the last word.
-fn near_the_boundary_of_closure(q: &Quality, scale: f64) -> bool {
+/// An unshifted quality with the closure test's verdict when it lies within
+/// [`tol::CLOSURE_BAND`] of the set's `scale` of the boundary of closure, where that test has
+/// the last word. (An expansion stopped with closure unproven is there too: its lower bound
+/// and its `signed` are 0.)
+fn decided_near_the_boundary_of_closure(q: Quality, ws: &WrenchSystem, scale: f64) -> Quality {
     let band = tol::CLOSURE_BAND * scale;
-    (q.bounds.0 <= band && q.signed >= -band) || (q.bounds.0 <= 0.0 && q.bounds.1 > 0.0)
+    if q.bounds.0 <= band && q.signed >= -band {
+        q.with_closure(closure(ws).closed)
+    } else {
+        q
+    }
 }
 
 /// The sets of `linf`, `hybrid` and `l2` hold the origin (all forces zero), so for a grasp
