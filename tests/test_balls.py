@@ -71,6 +71,29 @@ def test_force_and_torque_subspace_radii(rng):
     assert q.value == pytest.approx(section_radius(big.unisense, np.diag([1.0] * 3 + [0] * 3)))
 
 
+def test_section_radii_around_an_offset_do_not_need_closure(rng):
+    """Wrenches around (0, 1, 0): not closure, yet G holds balls and sections around it. With
+    an offset the value measures the task set, closure or not, whatever the ball (the flat
+    sections scored 0 here)."""
+    w = np.array([0.0, 1.0, 0.0]) + 0.5 * rng.normal(size=(20, 3)) / np.sqrt(3)
+    ws = gc.WrenchSystem(w)
+    assert not gc.closure(ws).closed
+    offset = np.array([0.0, -1.0, 0.0])
+    shapes = {
+        "force": np.diag([1.0, 1.0, 0.0]),
+        "torque": np.diag([0.0, 0.0, 1.0]),
+        "weighted": np.diag([1.0, 2.0, 3.0]),
+    }
+    for name, shape in shapes.items():
+        ball = shape if name == "weighted" else name
+        ref = section_radius(w + offset, shape)
+        assert ref > 0.1
+        for method in ("auto", "brute"):
+            q = gc.quality(ws, "l1", offset=offset, ball=ball, method=method)
+            assert not q.closed
+            assert q.value == pytest.approx(ref, rel=1e-9)
+
+
 def test_ball_rejects_bad_shapes():
     ws = gc.WrenchSystem(np.vstack([np.eye(3), -np.eye(3)]))
     with pytest.raises(ValueError, match="ball"):

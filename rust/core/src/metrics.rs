@@ -359,11 +359,7 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
         }
         // Closure is invariant under A⁻¹, but near its boundary the test on the mapped
         // wrenches can decide otherwise than on the given ones, which decide.
-        let closed = closure(ws).closed;
-        return Ok(match req.task {
-            Some(_) => Quality { closed, ..q },
-            None => q.with_closure(closed),
-        });
+        return Ok(with_closure_of(q, ws, req.task.is_some()));
     }
     if req.method != Method::Brute {
         // A flat ellipsoid: the expansion ranks facets by `c_f / |A n_f|` (BallNorm::Shape).
@@ -376,11 +372,7 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
         )?;
         // The expansion of a set that holds the origin has taken the closure test's verdict.
         if req.task.is_some() || !holds_origin(req.metric) {
-            q.closed = closure(ws).closed;
-            if !q.closed {
-                q.value = 0.0;
-                q.bounds = (0.0, 0.0);
-            }
+            q = with_closure_of(q, ws, req.task.is_some());
         }
         return Ok(q);
     }
@@ -389,7 +381,7 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
         shape: Some(a),
         ..Default::default()
     };
-    let mut q = match req.metric {
+    let q = match req.metric {
         Metric::L1 => {
             let (pts, origin) = ws.hull_points();
             let scale = tol::scale(&pts, d);
@@ -427,12 +419,7 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
             ))
         }
     };
-    q.closed = closure(ws).closed;
-    if !q.closed {
-        q.value = 0.0;
-        q.bounds = (0.0, 0.0);
-    }
-    Ok(q)
+    Ok(with_closure_of(q, ws, req.task.is_some()))
 }
 
 /// [`quality`] of a validated request without an ellipsoid (the Euclidean or a p-norm ball).
@@ -478,7 +465,7 @@ fn quality_in_ball(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
         _ => by_expansion(ws, &engine, single_task)?,
     };
     if req.task.is_some() {
-        q.closed = closure(ws).closed;
+        q = with_closure_of(q, ws, true);
     } else if req.method == Method::Brute {
         q = decided_near_the_boundary_of_closure(q, ws, ws.scale());
     }
@@ -653,6 +640,16 @@ fn expansion_quality(
             q.bounds = (0.0, e.upper);
         }
         q
+    }
+}
+
+/// `q` with the closure test's verdict on `ws`: for a task, `closed` alone (the value and
+/// `signed` measure the task set, closure or not), otherwise by [`Quality::with_closure`].
+fn with_closure_of(q: Quality, ws: &WrenchSystem, task: bool) -> Quality {
+    let closed = closure(ws).closed;
+    match task {
+        true => Quality { closed, ..q },
+        false => q.with_closure(closed),
     }
 }
 

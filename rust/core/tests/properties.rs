@@ -4,7 +4,7 @@
 use graspcore_core::linalg::dot;
 use graspcore_core::lp::{maximize, maximize_seidel, LpOutcome};
 use graspcore_core::metrics::{l1_brute, linf_brute};
-use graspcore_core::{closure, WrenchSystem};
+use graspcore_core::{closure, quality, Method, Metric, Request, WrenchSystem};
 use nalgebra::{DMatrix, DVector};
 use proptest::prelude::*;
 
@@ -43,8 +43,77 @@ fn coords(n: usize) -> impl Strategy<Value = Vec<f64>> {
     prop::collection::vec(-5.0f64..5.0, n)
 }
 
+/// A pyramid in R^d whose base facet lies on `x_0 = -delta`, so the origin is `|delta|` inside
+/// it (delta > 0) or outside it (delta < 0), the base facet nearest: the base is a simplex
+/// around the axis (`d` points, jittered by `raw`), the apexes have `x_0` in [0.5, 1]. A
+/// Householder reflection by `raw` turns it off the axes.
+fn pyramid(d: usize, delta: f64, apexes: usize, raw: &[f64]) -> Vec<f64> {
+    let mut jitter = raw.iter().map(|x| x / 25.0).cycle();
+    let mut points = Vec::new();
+    for j in 0..d {
+        points.push(-delta);
+        for i in 1..d {
+            let c = match (j + 1 == d, i == j + 1) {
+                (true, _) => -2.0 / (d - 1) as f64,
+                (false, true) => 2.0,
+                (false, false) => 0.0,
+            };
+            points.push(c + jitter.next().unwrap());
+        }
+    }
+    for _ in 0..apexes {
+        points.push(0.75 + jitter.next().unwrap());
+        points.extend((1..d).map(|_| 2.0 * jitter.next().unwrap()));
+    }
+    let v: Vec<f64> = raw[raw.len() - d..].to_vec();
+    let vv = dot(&v, &v).max(1e-3);
+    points
+        .chunks(d)
+        .flat_map(|p| {
+            let k = 2.0 * dot(p, &v) / vv;
+            p.iter()
+                .zip(&v)
+                .map(move |(x, vi)| x - k * vi)
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// Within 1e-8 of the boundary of closure the closure test decides every engine's
+    /// `closed`; beyond it, both decide as the geometry does and `l1` measures the distance.
+    #[test]
+    fn quality_and_closure_agree_near_the_boundary_of_closure(
+        d in 2usize..6,
+        apexes in 1usize..4,
+        exponent in -13.0f64..-3.0,
+        inside in any::<bool>(),
+        raw in coords(40),
+    ) {
+        let delta = if inside { 1.0 } else { -1.0 } * 10f64.powf(exponent);
+        let ws = WrenchSystem::unisense_only(d, pyramid(d, delta, apexes, &raw)).unwrap();
+        let closed = closure(&ws).closed;
+        if delta.abs() > 1e-8 {
+            prop_assert_eq!(closed, inside);
+        }
+        let requests = [
+            Request::new(Metric::L1),
+            Request::new(Metric::L1).method(Method::Brute),
+            Request::new(Metric::Linf),
+            Request::new(Metric::Hybrid),
+            Request::new(Metric::L2),
+        ];
+        for req in &requests {
+            let q = quality(&ws, req).unwrap();
+            prop_assert_eq!(q.closed, closed, "{:?} {:?}", req.metric, q);
+            prop_assert!(q.value >= 0.0 && (q.closed || q.value == 0.0), "{:?}", q);
+            if req.metric == Metric::L1 && delta > 1e-8 {
+                prop_assert!((q.value - delta).abs() <= 1e-9 * delta + 1e-13, "{:?}", q);
+            }
+        }
+    }
 
     #[test]
     fn simplex_and_seidel_match_vertex_enumeration(
