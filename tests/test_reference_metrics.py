@@ -6,6 +6,8 @@ import itertools
 
 import numpy as np
 import pytest
+from scipy.optimize import lsq_linear, nnls
+from scipy.spatial import ConvexHull
 
 import graspcore as gc
 from oracles import hull_radius, sphere_grasp
@@ -193,6 +195,49 @@ def test_offset_is_the_ball_around_minus_w(rng):
         # Largest ball at -w inside conv(P) = residual radius of conv(P + w).
         assert q.value == pytest.approx(hull_radius(pts + w), rel=1e-9, abs=1e-12)
         assert q.closed == gc.closure(ws).closed
+
+
+def _hull_distance(points: np.ndarray, t: np.ndarray) -> float:
+    """Independent: the distance from t to conv(points), by non-negative least squares with
+    the weights' sum held to 1 by a heavy row."""
+    heavy = 1e6
+    a = np.vstack([points.T, heavy * np.ones(len(points))])
+    weights, _ = nnls(a, np.append(t, heavy))
+    return float(np.linalg.norm(points.T @ weights - t))
+
+
+def _zonotope_distance(w: np.ndarray, t: np.ndarray) -> float:
+    """Independent: the distance from t to the zonotope sum of [0, w_i], by bounded least
+    squares."""
+    f = lsq_linear(w.T, t, bounds=(0.0, 1.0), tol=1e-14).x
+    return float(np.linalg.norm(w.T @ f - t))
+
+
+def test_a_task_outside_g_is_minus_its_farthest_distance(rng):
+    # signed = min_u (h_G(u) - h_T(u)) = -max_t dist(t, G) for a task set that leaves G. The
+    # reference enumeration reported the smallest facet margin instead, which is smaller in
+    # magnitude when the nearest point of G is on a lower face, and 0 for a flat zonotope.
+    lower_faces = 0
+    for i in range(45):
+        pts = rng.normal(size=(8, 3))
+        flat = i % 3 == 0  # G in a plane: no facets at all
+        if flat:
+            pts[:, 2] = 0.0
+        ws = gc.WrenchSystem(pts)
+        task = rng.normal(size=(2, 3)) * 3.0
+        for metric, distance in (("l1", _hull_distance), ("linf", _zonotope_distance)):
+            want = -max(distance(pts, t) for t in task)
+            if want > -1e-3:
+                continue
+            for method in ("auto", "brute"):
+                q = gc.quality(ws, metric, task=task, method=method)
+                assert q.value == 0.0
+                assert q.signed == pytest.approx(want, rel=1e-7)
+            if metric == "l1" and not flat:
+                eq = ConvexHull(pts).equations
+                margin = np.min(-eq[:, -1] - np.max(task @ eq[:, :-1].T, axis=0))
+                lower_faces += margin > want * (1 - 1e-6)
+    assert lower_faces > 5
 
 
 def test_task_set_margin(rng):

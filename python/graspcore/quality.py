@@ -104,8 +104,9 @@ def quality(
     also hold (for example gravity): the radius of the largest ball centred at ``-w`` inside G.
     ``task``: ``(t, d)`` task wrenches: the largest ``r`` with ``conv(task) ⊕ r·Ball ⊆ G``, for
     every support-function metric: r is the smallest of the offset radii of the task wrenches
-    (one expansion each). With ``task``, ``signed`` is negative when the task leaves G and
-    ``closed`` still reports force closure. ``"l2"`` is a smooth set: ``bounds`` bracket its
+    (one expansion each). With ``task``, ``signed`` is minus the largest distance from a task
+    wrench to G when the task leaves G (with a Euclidean ball; every method) and ``closed``
+    still reports force closure. ``"l2"`` is a smooth set: ``bounds`` bracket its
     radius to 1e-9 relative.
     ``ball`` (2.4 (3)): measure the largest ``r·A·Ball`` instead of ``r·Ball``, with ``A`` a
     symmetric positive semi-definite ``(d, d)`` matrix (an ellipsoid or a weighted norm),

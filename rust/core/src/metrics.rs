@@ -16,7 +16,7 @@
 //! negative number; the zonotope always holds the origin (zero forces are feasible), so its
 //! signed value of a non-closure grasp is 0.
 
-use crate::brute::{min_offset_facet_for, min_zonotope_support_for, task_support, Target};
+use crate::brute::{min_offset_facet_for, min_zonotope_support_for, Target};
 use crate::closure::closure;
 use crate::distance::nearest_point;
 use crate::error::{invalid, Result};
@@ -237,8 +237,9 @@ impl Quality {
 
 /// Computes the quality of `ws` as `req` asks. With a `task` (rows of length d), the value is
 /// the largest r with `task ⊕ r·Ball ⊆ G` (paper 2.4 (4); an offset wrench w is the task
-/// `{-w}`), and `signed` is the smallest facet margin `offset_f - max_t n_f·t`, negative when
-/// the task set leaves G; `closed` still reports force closure of the grasp.
+/// `{-w}`), and `signed` is `min_{|u|=1} (h_G(u) - h_T(u))`: that r when the task set fits in
+/// G, otherwise minus the largest distance from a task wrench to G; `closed` still reports
+/// force closure of the grasp.
 pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
     let d = ws.dim();
     if let Some(t) = req.task {
@@ -810,12 +811,7 @@ pub fn residual_radius_brute(
         let direction: Vec<f64> = u.iter().map(|x| -x).collect();
         let signed = match task {
             None => signed_outside(),
-            Some(_) => {
-                // A flat G holds no ball; report the margin across its hyperplane.
-                let up = dot(&u, first) - task_support(task, &u);
-                let down = -dot(&u, first) - task_support(task, &direction);
-                up.min(down).min(0.0)
-            }
+            Some(t) => task_outside(&PointHull::new(pts, d), t, scale), // a flat G holds no ball
         };
         return Ok(Quality::exact(
             0.0,
@@ -835,8 +831,8 @@ pub fn residual_radius_brute(
     if r > tol::RADIUS * scale {
         Ok(Quality::exact(r, r, facet.normal, support))
     } else {
-        let signed = if task.is_some() {
-            r.min(0.0)
+        let signed = if let Some(t) = task {
+            task_outside(&PointHull::new(pts, d), t, scale)
         } else if r < -tol::RADIUS * scale {
             signed_outside()
         } else {
@@ -853,10 +849,12 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
     let scale = ws.scale();
     let facet = min_zonotope_support_for(ws.unisense(), ws.bisense(), d, target)?;
     let all = ws.all_rows();
+    let outside = |t| task_outside(&Zonotope::new(ws.unisense(), ws.bisense(), d), t, scale);
     let Some(facet) = facet else {
+        // A flat zonotope holds no ball.
         return Ok(Quality::exact(
             0.0,
-            0.0,
+            task.map_or(0.0, outside),
             orthogonal_direction(&all, d, scale),
             Vec::new(),
         ));
@@ -873,8 +871,29 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
         Ok(Quality::exact(r, r, facet.normal, support))
     } else {
         // Without a task the zonotope holds the origin: min h = 0 exactly.
-        let signed = if task.is_some() { r.min(0.0) } else { 0.0 };
+        let signed = task.map_or(0.0, outside);
         Ok(Quality::exact(0.0, signed, facet.normal, support))
+    }
+}
+
+/// `min_{|u|=1} (h_G(u) - h_T(u))` for a task set T not inside G with a positive radius:
+/// minus the largest distance from a task wrench to G (the minima over u and over the task
+/// wrenches commute, as in [`by_expansion_of_task`]), 0 within the radius tolerance.
+fn task_outside(set: &dyn SupportSet, task: &[f64], scale: f64) -> f64 {
+    let farthest = rows(task, set.dim())
+        .map(|t| {
+            let minus: Vec<f64> = t.iter().map(|x| -x).collect();
+            let shifted = Shifted {
+                inner: set,
+                shift: &minus,
+            };
+            nearest_point(&shifted).distance
+        })
+        .fold(0.0, f64::max);
+    if farthest <= tol::RADIUS * scale {
+        0.0
+    } else {
+        -farthest
     }
 }
 

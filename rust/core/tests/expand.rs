@@ -516,6 +516,29 @@ proptest! {
         }
     }
 
+    /// A task set that leaves G: the expansion and the reference enumeration agree on
+    /// `signed`, minus the largest distance from a task wrench to G (full and flat sets).
+    #[test]
+    fn tasks_outside_g_have_the_same_signed_value(seed in any::<u64>(), flat in any::<bool>()) {
+        use graspcore_core::metrics::{quality, Method, Metric, Request};
+        let mut rng = Rng::new(seed);
+        let d = rng.int(2, 4);
+        let n = rng.int(d + 1, 8);
+        let mut pts: Vec<f64> = (0..n * d).map(|_| rng.gauss()).collect();
+        if flat {
+            (0..n).for_each(|i| pts[i * d + d - 1] = 0.0);
+        }
+        let ws = WrenchSystem::unisense_only(d, pts).unwrap();
+        let task: Vec<f64> = (0..2 * d).map(|_| 3.0 * rng.gauss()).collect();
+        for metric in [Metric::L1, Metric::Linf] {
+            let req = Request::new(metric).task(&task);
+            let fast = quality(&ws, &req).unwrap();
+            let slow = quality(&ws, &req.method(Method::Brute)).unwrap();
+            prop_assert!(close(fast.signed, slow.signed, 1.0), "{metric:?}: {} vs {}", fast.signed, slow.signed);
+            prop_assert!(close(fast.value, slow.value, 1.0));
+        }
+    }
+
     /// `value_only` (what the batch asks) changes nothing but the direction and support, which
     /// come back empty: the same value, signed value, closure and bounds, bit for bit, for the
     /// support-function metrics, with and without an offset, a task set or an ellipsoid.
