@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from scipy.spatial import ConvexHull
@@ -11,12 +13,14 @@ from oracles import sphere_grasp
 
 
 def section_radius(points: np.ndarray, shape: np.ndarray) -> float:
-    """Independent: largest r with r·A·B inside conv(points), from Qhull's facets."""
+    """Independent: largest r with r·A·B inside conv(points), from Qhull's facets (-inf when
+    the origin is beyond a facet parallel to the section)."""
     eq = ConvexHull(points).equations  # n·x + e <= 0 inside, |n| = 1
     c = -eq[:, -1]
     an = np.linalg.norm(eq[:, :-1] @ shape, axis=1)
-    with np.errstate(divide="ignore"):
-        return float(np.min(np.where(an > 1e-12, c / an, np.inf)))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        parallel = np.where(c < 0, -np.inf, np.inf)
+        return float(np.min(np.where(an > 1e-12, c / an, parallel)))
 
 
 def test_ellipsoid_equals_qhull_and_mapped_engine(rng):
@@ -92,6 +96,34 @@ def test_section_radii_around_an_offset_do_not_need_closure(rng):
             q = gc.quality(ws, "l1", offset=offset, ball=ball, method=method)
             assert not q.closed
             assert q.value == pytest.approx(ref, rel=1e-9)
+
+
+def test_a_section_outside_g_scores_zero_with_every_method():
+    """The reference enumeration let a facet parallel to the section (|A n| = 0) put no limit
+    on r even with the task beyond it, and took one side of a flat G for a facet: both scored
+    a task outside G positive."""
+    cube = np.array(list(itertools.product([-1.0, 1.0], repeat=3)))
+    triangle = np.array(
+        [
+            [0.11389588, -0.16673134, -0.27869013],
+            [0.11389588, -0.16673134, -0.27869013],
+            [0.07463564, 0.09291599, -2.35821734],
+            [0.52714146, -0.32915493, -0.28922846],
+        ]
+    )
+    cases = [
+        # beyond the facet x = 1 of the cube, and of the zonotope [0, 1]^3 of the axes
+        (cube, "l1", np.array([2.0, 0.0, 0.0]), "torque", -1.0),
+        (np.eye(3), "linf", np.array([2.0, 0.5, 0.5]), "torque", -1.0),
+        (triangle, "l1", np.array([0.04583881, -0.63875176, 0.55395834]), "force", None),
+    ]
+    for w, metric, t, ball, signed in cases:
+        ws = gc.WrenchSystem(w)
+        for method in ("auto", "brute"):
+            q = gc.quality(ws, metric, task=t[None], ball=ball, method=method)
+            assert q.value == 0.0 and q.signed < 0.0, (method, metric, q)
+            if signed is not None:
+                assert q.signed == pytest.approx(signed, rel=1e-9)
 
 
 def test_ball_rejects_bad_shapes():

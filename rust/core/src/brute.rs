@@ -32,7 +32,8 @@ pub struct Facet {
 
 /// What a facet's margin is measured against: a task set T (default {0}) and the shape A of
 /// the ball (default the unit ball): the facet `{n·x <= c}` admits `T ⊕ r·A·B` exactly when
-/// `r <= (c - max_T n·t) / |A n|` (A symmetric; `|A n| = 0` puts no limit on r).
+/// `r <= (c - max_T n·t) / |A n|` (A symmetric; `|A n| = 0` puts no limit on r, unless T is
+/// beyond the facet: then no r does, and the margin is -inf).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Target<'a> {
     pub task: Option<&'a [f64]>,
@@ -45,7 +46,8 @@ pub struct Target<'a> {
 impl Target<'_> {
     /// The facet's margin `(offset - h_T(normal)) / |A normal|`.
     pub fn margin(&self, offset: f64, normal: &[f64]) -> f64 {
-        let m = offset - task_support(self.task, normal);
+        let reach = task_support(self.task, normal);
+        let m = offset - reach;
         match self.shape {
             None => m / self.ball.support(normal),
             Some(a) => {
@@ -55,7 +57,12 @@ impl Target<'_> {
                         .collect::<Vec<f64>>(),
                 );
                 if an <= 1e-12 {
-                    f64::INFINITY
+                    // The section is parallel to the facet: T beyond it (by more than the
+                    // rounding of m) leaves G whatever r is.
+                    match m < -1e-12 * (offset.abs() + reach.abs()) {
+                        true => f64::NEG_INFINITY,
+                        false => f64::INFINITY,
+                    }
                 } else {
                     m / an
                 }
@@ -193,6 +200,9 @@ pub fn min_offset_facet_for(
     if n < dim || scale == 0.0 {
         return Ok(None);
     }
+    if span_split(&differences(points, dim), dim, scale, tol::RANK).rank < dim {
+        return Ok(None); // flat: every hyperplane through d of the points holds them all
+    }
     check_work(binomial(n, dim), n + dim * dim, "hull")?;
     let side = tol::SIDE * scale;
     let all: Vec<&[f64]> = rows(points, dim).collect();
@@ -222,6 +232,14 @@ pub fn min_offset_facet_for(
         offset,
         margin,
     }))
+}
+
+/// The points less the first, row-major: their span is the affine hull's direction.
+pub fn differences(points: &[f64], dim: usize) -> Vec<f64> {
+    let first = &points[..dim.min(points.len())];
+    rows(points, dim)
+        .flat_map(|p| p.iter().zip(first).map(|(a, b)| a - b).collect::<Vec<_>>())
+        .collect()
 }
 
 /// The minimum of the zonotope's support function (less the task's) over the normals of all

@@ -16,7 +16,7 @@
 //! negative number; the zonotope always holds the origin (zero forces are feasible), so its
 //! signed value of a non-closure grasp is 0.
 
-use crate::brute::{min_offset_facet_for, min_zonotope_support_for, Target};
+use crate::brute::{differences, min_offset_facet_for, min_zonotope_support_for, Target};
 use crate::closure::closure;
 use crate::distance::nearest_point;
 use crate::error::{invalid, Result};
@@ -382,6 +382,9 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
         shape: Some(a),
         ..Default::default()
     };
+    // A task set beyond a facet parallel to the section: minus its distance (the origin's
+    // without a task).
+    let task = req.task.map_or_else(|| vec![0.0; d], <[f64]>::to_vec);
     let q = match req.metric {
         Metric::L1 => {
             let (pts, origin) = ws.hull_points();
@@ -399,7 +402,16 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
                     let v = f.margin.max(0.0);
                     Quality::exact(v, f.margin, f.normal, support)
                 }
-                _ => Quality::exact(0.0, 0.0, orthogonal_direction(&pts, d, scale), Vec::new()),
+                Some(f) if f.margin == f64::NEG_INFINITY => {
+                    let signed = task_outside(&PointHull::new(&pts, d), &task, scale);
+                    Quality::exact(0.0, signed, f.normal, Vec::new())
+                }
+                _ => {
+                    // A flat G holds no ball.
+                    let signed = task_outside(&PointHull::new(&pts, d), &task, scale);
+                    let direction = orthogonal_direction(&pts, d, scale);
+                    Quality::exact(0.0, signed, direction, Vec::new())
+                }
             }
         }
         Metric::Linf => {
@@ -409,6 +421,11 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
                 Some(f) if f.margin.is_finite() => {
                     let v = f.margin.max(0.0);
                     Quality::exact(v, f.margin, f.normal, Vec::new())
+                }
+                Some(f) if f.margin == f64::NEG_INFINITY => {
+                    let zonotope = Zonotope::new(ws.unisense(), ws.bisense(), d);
+                    let signed = task_outside(&zonotope, &task, scale);
+                    Quality::exact(0.0, signed, f.normal, Vec::new())
                 }
                 _ => Quality::exact(0.0, 0.0, orthogonal_direction(&all, d, scale), Vec::new()),
             }
@@ -785,15 +802,8 @@ pub fn residual_radius_brute(
     }
     let side = tol::SIDE * scale;
     let first = &pts[..d];
-    let diffs: Vec<f64> = rows(pts, d)
-        .flat_map(|p| p.iter().zip(first).map(|(a, b)| a - b).collect::<Vec<_>>())
-        .collect();
-    let flat = span_split(&diffs, d, scale, tol::RANK).rank < d;
-    let facet = if flat {
-        None
-    } else {
-        min_offset_facet_for(pts, d, target)?
-    };
+    let diffs = differences(pts, d);
+    let facet = min_offset_facet_for(pts, d, target)?; // None for a flat G
     let signed_outside = || -> f64 {
         let np = nearest_point(&PointHull::new(pts, d));
         if np.distance <= tol::RADIUS * scale {
