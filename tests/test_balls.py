@@ -101,7 +101,7 @@ def test_section_radii_around_an_offset_do_not_need_closure(rng):
 def test_a_section_outside_g_scores_zero_with_every_method():
     """The reference enumeration let a facet parallel to the section (|A n| = 0) put no limit
     on r even with the task beyond it, and took one side of a flat G for a facet: both scored
-    a task outside G positive."""
+    a task outside G positive (and a flat zonotope's `signed` 0)."""
     cube = np.array(list(itertools.product([-1.0, 1.0], repeat=3)))
     triangle = np.array(
         [
@@ -116,6 +116,14 @@ def test_a_section_outside_g_scores_zero_with_every_method():
         (cube, "l1", np.array([2.0, 0.0, 0.0]), "torque", -1.0),
         (np.eye(3), "linf", np.array([2.0, 0.5, 0.5]), "torque", -1.0),
         (triangle, "l1", np.array([0.04583881, -0.63875176, 0.55395834]), "force", None),
+        # a flat zonotope in z = 0, the task 1 above it
+        (
+            np.array([[1.0, 0, 0], [0, 1, 0], [1, 1, 0]]),
+            "linf",
+            np.array([0.5, 0.5, 1]),
+            "force",
+            -1.0,
+        ),
     ]
     for w, metric, t, ball, signed in cases:
         ws = gc.WrenchSystem(w)

@@ -382,8 +382,8 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
         shape: Some(a),
         ..Default::default()
     };
-    // A task set beyond a facet parallel to the section: minus its distance (the origin's
-    // without a task).
+    // A task set beyond a facet parallel to the section, or a flat G (which holds no ball):
+    // value 0, and `signed` minus the task's distance (the origin's without a task).
     let task = req.task.map_or_else(|| vec![0.0; d], <[f64]>::to_vec);
     let q = match req.metric {
         Metric::L1 => {
@@ -402,14 +402,10 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
                     let v = f.margin.max(0.0);
                     Quality::exact(v, f.margin, f.normal, support)
                 }
-                Some(f) if f.margin == f64::NEG_INFINITY => {
+                beyond_or_flat => {
                     let signed = task_outside(&PointHull::new(&pts, d), &task, scale);
-                    Quality::exact(0.0, signed, f.normal, Vec::new())
-                }
-                _ => {
-                    // A flat G holds no ball.
-                    let signed = task_outside(&PointHull::new(&pts, d), &task, scale);
-                    let direction = orthogonal_direction(&pts, d, scale);
+                    let direction = beyond_or_flat
+                        .map_or_else(|| orthogonal_direction(&pts, d, scale), |f| f.normal);
                     Quality::exact(0.0, signed, direction, Vec::new())
                 }
             }
@@ -422,12 +418,13 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
                     let v = f.margin.max(0.0);
                     Quality::exact(v, f.margin, f.normal, Vec::new())
                 }
-                Some(f) if f.margin == f64::NEG_INFINITY => {
+                beyond_or_flat => {
                     let zonotope = Zonotope::new(ws.unisense(), ws.bisense(), d);
                     let signed = task_outside(&zonotope, &task, scale);
-                    Quality::exact(0.0, signed, f.normal, Vec::new())
+                    let direction = beyond_or_flat
+                        .map_or_else(|| orthogonal_direction(&all, d, scale), |f| f.normal);
+                    Quality::exact(0.0, signed, direction, Vec::new())
                 }
-                _ => Quality::exact(0.0, 0.0, orthogonal_direction(&all, d, scale), Vec::new()),
             }
         }
         _ => {
