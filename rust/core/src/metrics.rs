@@ -18,7 +18,6 @@
 
 use crate::brute::{differences, min_offset_facet_for, min_zonotope_support_for, Target};
 use crate::closure::closure;
-use crate::distance::nearest_point;
 use crate::error::{invalid, Result};
 use crate::expand::{self, BallNorm, ExpandOptions};
 use crate::linalg::{dot, rows, span_split};
@@ -384,7 +383,6 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
     };
     // A task set beyond a facet parallel to the section, or a flat G (which holds no ball):
     // value 0, and `signed` minus the task's distance (the origin's without a task).
-    let task = req.task.map_or_else(|| vec![0.0; d], <[f64]>::to_vec);
     let q = match req.metric {
         Metric::L1 => {
             let (pts, origin) = ws.hull_points();
@@ -403,7 +401,7 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
                     Quality::exact(v, f.margin, f.normal, support)
                 }
                 beyond_or_flat => {
-                    let signed = task_outside(&PointHull::new(&pts, d), &task, scale);
+                    let signed = task_outside(&PointHull::new(&pts, d), req.task)?;
                     let direction = beyond_or_flat
                         .map_or_else(|| orthogonal_direction(&pts, d, scale), |f| f.normal);
                     Quality::exact(0.0, signed, direction, Vec::new())
@@ -420,7 +418,7 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
                 }
                 beyond_or_flat => {
                     let zonotope = Zonotope::new(ws.unisense(), ws.bisense(), d);
-                    let signed = task_outside(&zonotope, &task, scale);
+                    let signed = task_outside(&zonotope, req.task)?;
                     let direction = beyond_or_flat
                         .map_or_else(|| orthogonal_direction(&all, d, scale), |f| f.normal);
                     Quality::exact(0.0, signed, direction, Vec::new())
@@ -801,14 +799,7 @@ pub fn residual_radius_brute(
     let first = &pts[..d];
     let diffs = differences(pts, d);
     let facet = min_offset_facet_for(pts, d, target)?; // None for a flat G
-    let signed_outside = || -> f64 {
-        let np = nearest_point(&PointHull::new(pts, d));
-        if np.distance <= tol::RADIUS * scale {
-            0.0
-        } else {
-            -np.distance
-        }
-    };
+    let hull = PointHull::new(pts, d);
     let Some(facet) = facet else {
         // Flat: the hull lies in a hyperplane u·x = c (c >= 0); -u is the weakest direction.
         let mut u = orthogonal_direction(&diffs, d, scale);
@@ -816,13 +807,9 @@ pub fn residual_radius_brute(
             u.iter_mut().for_each(|x| *x = -*x);
         }
         let direction: Vec<f64> = u.iter().map(|x| -x).collect();
-        let signed = match task {
-            None => signed_outside(),
-            Some(t) => task_outside(&PointHull::new(pts, d), t, scale), // a flat G holds no ball
-        };
         return Ok(Quality::exact(
             0.0,
-            signed,
+            task_outside(&hull, task)?, // a flat G holds no ball
             direction,
             dedup_sorted(origin.to_vec()),
         ));
@@ -838,10 +825,8 @@ pub fn residual_radius_brute(
     if r > tol::RADIUS * scale {
         Ok(Quality::exact(r, r, facet.normal, support))
     } else {
-        let signed = if let Some(t) = task {
-            task_outside(&PointHull::new(pts, d), t, scale)
-        } else if r < -tol::RADIUS * scale {
-            signed_outside()
+        let signed = if task.is_some() || r < -tol::RADIUS * scale {
+            task_outside(&hull, task)?
         } else {
             0.0
         };
@@ -856,12 +841,16 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
     let scale = ws.scale();
     let facet = min_zonotope_support_for(ws.unisense(), ws.bisense(), d, target)?;
     let all = ws.all_rows();
-    let outside = |t| task_outside(&Zonotope::new(ws.unisense(), ws.bisense(), d), t, scale);
+    // Without a task the zonotope holds the origin: min h = 0 exactly.
+    let signed = || match task {
+        Some(_) => task_outside(&Zonotope::new(ws.unisense(), ws.bisense(), d), task),
+        None => Ok(0.0),
+    };
     let Some(facet) = facet else {
         // A flat zonotope holds no ball.
         return Ok(Quality::exact(
             0.0,
-            task.map_or(0.0, outside),
+            signed()?,
             orthogonal_direction(&all, d, scale),
             Vec::new(),
         ));
@@ -877,31 +866,26 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
     if r > tol::RADIUS * zonotope_scale {
         Ok(Quality::exact(r, r, facet.normal, support))
     } else {
-        // Without a task the zonotope holds the origin: min h = 0 exactly.
-        let signed = task.map_or(0.0, outside);
-        Ok(Quality::exact(0.0, signed, facet.normal, support))
+        Ok(Quality::exact(0.0, signed()?, facet.normal, support))
     }
 }
 
-/// `min_{|u|=1} (h_G(u) - h_T(u))` for a task set T not inside G with a positive radius:
-/// minus the largest distance from a task wrench to G (the minima over u and over the task
-/// wrenches commute, as in [`by_expansion_of_task`]), 0 within the radius tolerance.
-fn task_outside(set: &dyn SupportSet, task: &[f64], scale: f64) -> f64 {
-    let farthest = rows(task, set.dim())
-        .map(|t| {
-            let minus: Vec<f64> = t.iter().map(|x| -x).collect();
-            let shifted = Shifted {
-                inner: set,
-                shift: &minus,
-            };
-            nearest_point(&shifted).distance
-        })
-        .fold(0.0, f64::max);
-    if farthest <= tol::RADIUS * scale {
-        0.0
-    } else {
-        -farthest
-    }
+/// `min_{|u|=1} (h_G(u) - h_T(u))` for a task set T (the origin without one) not inside G with
+/// a positive radius: minus the largest distance from a task wrench to G, each as the
+/// expansion reports an outside origin ([`expand::outside`] of `G - t`; the minima over u and
+/// over the task wrenches commute, as in [`by_expansion_of_task`]).
+fn task_outside(set: &dyn SupportSet, task: Option<&[f64]>) -> Result<f64> {
+    let Some(task) = task else {
+        return Ok(expand::outside(set, 0)?.signed);
+    };
+    rows(task, set.dim()).try_fold(0.0, |least: f64, t| {
+        let minus: Vec<f64> = t.iter().map(|x| -x).collect();
+        let shifted = Shifted {
+            inner: set,
+            shift: &minus,
+        };
+        Ok(least.min(expand::outside(&shifted, 0)?.signed))
+    })
 }
 
 /// χ̃_2: the smallest singular value of the grip matrix (paper 2.4 (1)), reported as 0 when the
