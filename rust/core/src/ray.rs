@@ -272,16 +272,28 @@ pub(crate) fn dual_feasible(q: &[f64], dim: usize, dual: &RayDual) -> bool {
     rows(q, dim).all(|x| dot(x, &dual.a) <= dual.s + slack)
 }
 
+/// Whether a large dual `a* = b + Zᵀz*` (a hull thin across the line: `|z*|` up to the inverse
+/// of its thickness) still meets the LP's normalisation `a*·b = 1` to 1e-7. Z is orthogonal to
+/// b only to rounding, so `a*·b` drifts by ~ε|z*|, and the LP's rows are rounded as much (of
+/// points of norm <= 1): where the drift is larger than a thin hull's λ is determined anyway,
+/// s is not λ*. It was 1.8e-5 below λ* on a tetrahedron 1.4e-8 thin (the line through a
+/// vertex, `a*·b - 1 = -1.5e-5`) while passing [`dual_feasible`] and the weights' check, which
+/// cannot tell a point of a line along such a hull from a point of the hull. The next try (the
+/// scaled LP, then distances) answers those. Moderate `a*` pass, as in [`dual_feasible`].
+fn normalised(b: &[f64], dual: &RayDual) -> bool {
+    norm(&dual.a) <= WELL_SCALED || (dot(&dual.a, b) - 1.0).abs() <= 1e-7
+}
+
 /// `|a*|` up to which the LP's rows vouch for its dual feasibility ([`dual_feasible`]).
 const WELL_SCALED: f64 = 1e3;
 
 /// `(λ, support, weights)` for points `q` of norm <= 1 and a unit `b`.
 /// The dual's s is λ* once weights on its tight points place s·b in their hull (checked to
-/// 1e-9) and its a* has every `a*·q_i <= s` ([`dual_feasible`]): a miss, or a certificate that fails,
-/// gets the scaled LP's second try.
+/// 1e-9) and its a* has every `a*·q_i <= s` ([`dual_feasible`]) with `a*·b = 1` to 1e-7
+/// ([`normalised`]): a miss, or a certificate that fails, gets the scaled LP's second try.
 fn shoot(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usize>, Vec<f64>)> {
     let hit = |dual: RayDual| -> Option<(f64, Vec<usize>, Vec<f64>)> {
-        if !dual.bounded || !dual_feasible(q, dim, &dual) {
+        if !dual.bounded || !dual_feasible(q, dim, &dual) || !normalised(b, &dual) {
             return None;
         }
         let (support, weights) = tight_weights(q, dim, b, &dual)?.into_iter().unzip();
@@ -389,6 +401,26 @@ mod tests {
         assert_eq!(hit.lambda, 0.0);
         let shifted: Vec<f64> = tri.iter().map(|x| x + 2.0).collect();
         assert!(ray_shoot(&shifted, 3, &[0.0, 0.0, 1.0]).unwrap().is_none());
+    }
+
+    /// A tetrahedron 1.4e-8 of its size thin and the ray through (the rounding of) its last
+    /// vertex: λ* = 1 + 4.7e-11 on these numbers, in exact arithmetic. The first LP's a* is
+    /// 1e9 long and fails its weights; the scaled LP's is 1.8e11 long, with `a*·b = 1 - 1.5e-5`,
+    /// and its s (λ = 1 - 1.8e-5) passed both of its checks.
+    #[test]
+    fn a_dual_that_lost_its_normalisation_is_not_taken() {
+        #[rustfmt::skip]
+        let pts = [
+            0.06982351554688329, 0.9481642892879913, 0.055421418349077434,
+            1.8186301587720588, 0.33206247136891925, 1.2251771705942052,
+            -1.140898158504302, -1.8194106250747608, -0.7830394490507976,
+            0.35072047054121747, 0.3003490555534206, 0.2383915133885794,
+        ];
+        let b = [0.35072047054121747, 0.3003490555534207, 0.2383915133885794];
+        let hit = ray_shoot(&pts, 3, &b)
+            .unwrap()
+            .expect("the ray hits its vertex");
+        assert!((hit.lambda - 1.0).abs() < 5e-6, "{}", hit.lambda);
     }
 
     /// A triangle 1e-8 of its size thin, nearly on a line through the origin, and the ray
