@@ -184,6 +184,38 @@ def test_metric_chain_and_smooth_brackets(rng):
     assert checked > 20
 
 
+def _pyramid(rng, height: float) -> np.ndarray:
+    """Seven wrenches in R^6: a simplex base whose facet passes ``height`` from the origin
+    (inside when positive) and an apex at distance 1 on the other side."""
+    n = rng.normal(size=6)
+    n /= np.linalg.norm(n)
+    across = np.linalg.qr(np.column_stack([n, rng.normal(size=(6, 5))]))[0][:, 1:]
+    base = rng.normal(size=(6, 5))
+    base -= base.mean(axis=0)
+    return np.vstack([base @ across.T + height * n, -n]) * 10.0 ** rng.uniform(-3, 3)
+
+
+def test_l2_brackets_a_tiny_radius_to_its_geometric_tolerance(rng):
+    # A radius below ~1e-4 of the scale cannot be bracketed to 1e-9 relative: the smooth
+    # set's expansion ends within a few of its tolerance (1e-13 of the scale). Those bounds
+    # are finished, and were warned about as a stopped engine (pytest makes the warning an
+    # error). sqrt(n)·h_con >= h_2 >= h_con bounds the radius both ways.
+    for _ in range(30):
+        height = 10.0 ** rng.uniform(-9, -5)
+        w = _pyramid(rng, height)
+        ws = gc.WrenchSystem(w)
+        r_con = gc.quality(ws, "l1").value
+        q = gc.quality(ws, "l2")
+        lo, hi = q.bounds
+        assert q.closed and q.value == hi
+        assert r_con * (1 - 1e-9) <= lo <= hi <= np.sqrt(len(w)) * r_con * (1 + 1e-9)
+        assert hi - lo <= 1e-12 * np.linalg.norm(w)
+        (v,) = gc.quality_batch(w[None], "l2")
+        assert v == q.value
+        open_grasp = gc.quality(gc.WrenchSystem(_pyramid(rng, -height)), "l2")
+        assert not open_grasp.closed and open_grasp.value == 0.0
+
+
 def test_bisense_only_l2_equals_sigma_min(rng):
     for _ in range(20):
         b = rng.normal(size=(int(rng.integers(3, 9)), 3))

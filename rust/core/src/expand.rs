@@ -26,8 +26,9 @@
 //! paper's O(n^7) enumeration of 7.1 computes. For smooth sets (χ_2 of 2.4 (1), exact Coulomb
 //! cones) it stops when the relative gap `(upper - lower) / upper` reaches
 //! [`ExpandOptions::tolerance`]; the gap cannot close below about `eps` (below), so a smooth set
-//! whose radius is tiny against its scale gets a bracket of width a few `eps` and
-//! `exact == false`. χ_2 is strictly convex (its support points are in general position) and
+//! whose radius is tiny against its scale ends with a bracket of width one to a few `eps`
+//! (`exact` when it ends on a facet within `eps` of its support), relatively wider than the
+//! tolerance. χ_2 is strictly convex (its support points are in general position) and
 //! runs with `eps = 1e-13 · scale` ([`ExpandOptions::side`]), which lets its bracket reach 1e-9;
 //! the exact cones' flat discs need the polytope tolerance.
 //!
@@ -187,6 +188,9 @@ pub struct Expansion {
     /// Whether the bracket closed within the geometric tolerance (always, for polytopes, unless a
     /// cap was hit or a numerical check failed).
     pub exact: bool,
+    /// Whether the run ended on an insertion that failed its checks (a rounding accident on
+    /// nearly coplanar support points), not on a final facet, its tolerance or a limit.
+    pub stuck: bool,
 }
 
 impl Expansion {
@@ -227,6 +231,7 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
             direction: unit_axis(d, 0),
             iterations: 0,
             exact: true,
+            stuck: false,
         });
     }
     if !(opts.side > 0.0 && opts.side < 1e-3) {
@@ -266,12 +271,14 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
         dispatch!(1 2 3 4 5 6 7 8 9 10 11 12)
     };
     // An insertion can fail its checks on a rounding accident (dense, nearly coplanar support
-    // points, as exact cones have), which stops the expansion. Stopped before its inner
-    // polytope enclosed the origin, it would report an open grasp whose upper bound is positive.
-    // Two more runs round differently: the other start (the ±v simplex instead of Wolfe's
-    // corral, or the corral instead of it), then a coarser tolerance (16 eps: fewer slivers).
-    // The better bracket is kept; its exactness is judged at the requested eps.
-    let unresolved = |e: &Expansion| e.undecided() && e.iterations < opts.max_iterations;
+    // points, as exact cones and the smooth set of a thin simplex have), which stops the
+    // expansion. Stopped before its inner polytope enclosed the origin, it would report an open
+    // grasp whose upper bound is positive; after, a bracket wider than the set allows. More
+    // runs round differently: the other start (the ±v simplex instead of Wolfe's corral, or the
+    // corral instead of it), then coarser tolerances (4 and 16 eps: fewer slivers). Their
+    // brackets are intersected; exactness is judged at the requested eps.
+    let unresolved =
+        |e: &Expansion| (e.undecided() || e.stuck) && e.iterations < opts.max_iterations;
     let mut best = run(start.as_deref(), eps)?;
     if !unresolved(&best) {
         return Ok(best);
@@ -283,22 +290,35 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
             (np.weights.len() == d + 1).then_some(np.corral)
         }
     };
-    let coarse = (16.0 * eps).min(1e-3 * scale);
+    let coarse = |k: f64| (k * eps).min(1e-3 * scale);
     let retries = [
         other.as_deref().map(|o| (Some(o), eps)),
-        Some((start.as_deref(), coarse)),
+        Some((start.as_deref(), coarse(4.0))),
+        Some((start.as_deref(), coarse(16.0))),
     ];
     for (begin, tolerance) in retries.into_iter().flatten() {
         if !unresolved(&best) {
             break;
         }
-        let mut next = run(begin, tolerance)?;
-        next.exact = next.upper - next.lower <= eps;
-        if next.lower > best.lower {
-            best = next;
-        }
+        best = narrowed(best, run(begin, tolerance)?, eps);
     }
     Ok(best)
+}
+
+/// The intersection of two runs' brackets of one radius, with the direction and iterations
+/// of the one with the smaller upper bound; stuck only if both were. A run that found the
+/// origin outside (a rounding accident when the other proved it inside) is ignored.
+fn narrowed(best: Expansion, next: Expansion, eps: f64) -> Expansion {
+    if next.upper <= 0.0 {
+        return best;
+    }
+    let lower = best.lower.max(next.lower);
+    let stuck = best.stuck && next.stuck;
+    let mut e = if next.upper < best.upper { next } else { best };
+    e.lower = lower.min(e.upper);
+    e.exact = e.upper - e.lower <= eps;
+    e.stuck = stuck;
+    e
 }
 
 /// The largest dimension the engine is compiled for (wrench spaces have d = 3 or 6).
@@ -365,6 +385,7 @@ fn expand<const D: usize>(
                 direction: best.1.to_vec(),
                 iterations: oracle.calls,
                 exact,
+                stuck,
             });
         }
     }
@@ -516,6 +537,7 @@ fn outside_at(set: &dyn SupportSet, np: NearestPoint, calls: usize) -> Result<Ex
         direction,
         iterations: calls,
         exact: true,
+        stuck: false,
     })
 }
 
@@ -1579,6 +1601,30 @@ mod tests {
             proptest::prop_assert_eq!(planes.len(), brute.len());
             proptest::prop_assert!(brute.iter().all(|h| planes.iter().any(|g| same(g, h))));
         }
+    }
+
+    /// The smooth set of seven wrenches, a thin simplex's (found by a fuzz): the first run
+    /// stops on a failed insertion with a bracket ~5e6 eps wide, the retries close it.
+    #[test]
+    fn a_stuck_run_is_run_again() {
+        #[rustfmt::skip]
+        let w = [
+            0.02000140868356727, -0.23624409835336851, 0.2575421761201314, 0.12080479779694009, 0.02577119228687701, -0.23543767896783052,
+            0.1942668338981063, 0.060985575564467445, 0.14320607748347328, 0.43526544254459326, -0.26976376234493227, -0.2896494293440211,
+            -0.6915910982370336, 0.24291047581594466, -0.08534550276507892, -0.8785589176071237, 0.44075088562894393, 0.18747580313598597,
+            -0.5832680650639668, 0.13430585145049465, -0.28860629678049077, 0.5479523694262673, -0.3175775635077016, -0.12788477586140964,
+            1.0, -0.08819982337488211, -0.31274810959624205, 0.11341051459202446, -0.22797023564123417, 0.48301522080625475,
+            0.06069732798878709, -0.11377161450365877, 0.2856050879028713, -0.3388795773289207, 0.34902801026764424, -0.017852384149795012,
+            -0.08372066653293338, 0.010726686483410283, 0.27267754896952057, 0.004225540444803444, -0.18767151473953428, 0.2621948840679649,
+        ];
+        let set = crate::support_sets::Smooth2::new(&w, &[], 6);
+        let opts = ExpandOptions {
+            side: tol::SMOOTH_SIDE,
+            ..ExpandOptions::default()
+        };
+        let e = residual_radius(&set, &opts).unwrap();
+        assert!(e.closed() && !e.stuck);
+        assert!(e.upper - e.lower <= 4.0 * tol::SMOOTH_SIDE * set.scale());
     }
 
     #[test]

@@ -186,6 +186,12 @@ pub struct Quality {
     pub support: Vec<usize>,
     /// Lower and upper bounds of `value`; equal for exact results.
     pub bounds: (f64, f64),
+    /// Whether the engine closed `bounds` as far as rounding lets it, short of its relative
+    /// promise: `l2`'s expansion, whose bracket cannot close much below its geometric
+    /// tolerance, so a radius far below the set's scale is bracketed to
+    /// [`tol::SMOOTH_FLOOR`] of the scale instead of 1e-9 relative. Such bounds are finished,
+    /// not [`Quality::stopped_short`].
+    pub resolved: bool,
 }
 
 /// The widest relative bracket `(upper - lower) / upper` of a finished [`quality`]: the
@@ -203,7 +209,7 @@ impl Quality {
     /// verdict.)
     pub fn stopped_short(&self) -> bool {
         let (lower, upper) = self.bounds;
-        upper - lower > FINISHED_GAP * upper.abs()
+        !self.resolved && upper - lower > FINISHED_GAP * upper.abs()
     }
 
     /// Takes the closure test's verdict, which decides near the boundary of closure (see
@@ -230,6 +236,7 @@ impl Quality {
             direction,
             support,
             bounds: (value, value),
+            resolved: false,
         }
     }
 }
@@ -639,6 +646,7 @@ fn expansion_quality(
             direction,
             support,
             bounds,
+            resolved: !polytope && value - e.lower <= tol::SMOOTH_FLOOR * scale,
         }
     } else {
         let signed = if e.signed.abs() <= tol::RADIUS * scale {
@@ -697,6 +705,7 @@ fn on_the_boundary(y: &[f64]) -> expand::Expansion {
         direction: y.iter().map(|v| -v).collect(),
         iterations: 0,
         exact: true,
+        stuck: false,
     }
 }
 
@@ -712,16 +721,21 @@ fn by_expansion_of_task(
     let d = ws.dim();
     let mut weakest: Option<Quality> = None;
     let (mut lower, mut upper) = (f64::INFINITY, f64::INFINITY);
+    // The minima's gap is at most the widest gap of one task's bounds, so they are finished
+    // when every task's are.
+    let mut finished = true;
     for t in rows(task.unwrap_or_default(), d) {
         let q = by_expansion(ws, engine, Some(t))?;
         lower = lower.min(q.bounds.0);
         upper = upper.min(q.bounds.1);
+        finished &= !q.stopped_short();
         if weakest.as_ref().is_none_or(|w| q.signed < w.signed) {
             weakest = Some(q);
         }
     }
     let mut q = weakest.ok_or_else(|| invalid("task", "must be a non-empty (t, d) array"))?;
     q.bounds = (lower, upper);
+    q.resolved = finished;
     Ok(q)
 }
 
@@ -943,6 +957,7 @@ pub fn exact_cone_quality(
             direction: e.direction,
             support: Vec::new(),
             bounds: (e.lower.min(value), value),
+            resolved: false,
         }
     } else {
         let signed = e.signed.min(0.0);
@@ -1053,6 +1068,12 @@ mod tests {
         assert!(!with_bounds(2.0 - 1e-9, 2.0).stopped_short()); // l2's bracket
         assert!(with_bounds(1.9, 2.0).stopped_short());
         assert!(with_bounds(0.0, 0.5).stopped_short()); // closure unproven
+                                                        // l2's bracket of a tiny radius, closed to its geometric tolerance.
+        let resolved = Quality {
+            resolved: true,
+            ..with_bounds(1e-11, 1.1e-11)
+        };
+        assert!(!resolved.stopped_short());
     }
 
     fn cones_of(points: &[f64], mu: f64, slice: ConeSlice) -> CoulombCones {
@@ -1070,6 +1091,7 @@ mod tests {
             direction: u.to_vec(),
             iterations: 1,
             exact: false,
+            stuck: true,
         }
     }
 

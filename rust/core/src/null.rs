@@ -46,6 +46,7 @@ pub fn null_metric(ws: &WrenchSystem) -> Result<Quality> {
         },
         support: Vec::new(),
         bounds: (0.0, 0.0),
+        resolved: false,
     };
     if !closure(ws).closed {
         return Ok(zero());
@@ -96,6 +97,7 @@ pub fn null_metric(ws: &WrenchSystem) -> Result<Quality> {
                         direction,
                         support,
                         bounds,
+                        resolved: false,
                     });
                 }
                 bound *= 1e3;

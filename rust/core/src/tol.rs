@@ -10,6 +10,12 @@ pub const SIDE: f64 = 1e-10;
 /// general position, so the bracket can close to the requested 1e-9.
 pub const SMOOTH_SIDE: f64 = 1e-13;
 
+/// The width, relative to the scale, within which a smooth set's bracket counts as closed
+/// whatever its relative width: its expansion ends within one to a few [`SMOOTH_SIDE`] (a
+/// final facet, or an insertion that rounding defeats), so a radius below ~1e-4 of the scale
+/// is bracketed to this absolute width rather than to its relative tolerance.
+pub const SMOOTH_FLOOR: f64 = 1e-12;
+
 /// Relative tolerance on singular values when deciding the rank of a set of vectors.
 pub const RANK: f64 = 1e-10;
 
