@@ -296,7 +296,11 @@ fn shoot(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usize>, Vec<f64>)
         if !dual.bounded || !dual_feasible(q, dim, &dual) || !normalised(b, &dual) {
             return None;
         }
-        let (support, weights) = tight_weights(q, dim, b, &dual)?.into_iter().unzip();
+        let weights = tight_weights(q, dim, b, &dual)?;
+        if norm(&dual.a) > WELL_SCALED && !placed_in_the_scaled_frame(q, dim, b, &weights) {
+            return None;
+        }
+        let (support, weights) = weights.into_iter().unzip();
         Some((dual.s, support, weights))
     };
     ray_dual(q, dim, b)
@@ -307,6 +311,52 @@ fn shoot(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usize>, Vec<f64>)
 
 /// Distances below this (of points of norm <= 1) put a point in the hull.
 const MEMBERSHIP: f64 = 1e-11;
+
+/// The points' coordinates across b in the frame where a hull thin across the line is not
+/// (along the principal axes of their projections onto `b^⊥`, each divided by the spread
+/// there, as [`ray_dual_scaled`]), the spreads, and the distance that counts as membership
+/// there: [`MEMBERSHIP`] and the inputs' rounding divided by the thinnest spread.
+struct ScaledFrame {
+    coordinates: Vec<f64>,
+    spread: Vec<f64>,
+    allowance: f64,
+}
+
+fn scaled_frame(projected: &[f64], n: usize, m: usize) -> ScaledFrame {
+    let (coordinates, spread) = if m > 0 {
+        let (_, coordinates, spread) = principal_axes(projected, n, m);
+        (coordinates, spread)
+    } else {
+        (Vec::new(), Vec::new())
+    };
+    let thinnest = spread.iter().copied().fold(1.0, f64::min);
+    ScaledFrame {
+        coordinates,
+        spread,
+        allowance: MEMBERSHIP + 8.0 * f64::EPSILON / thinnest,
+    }
+}
+
+/// Whether `weights` place `s·b` among the points in the [`scaled_frame`] too, where only
+/// the part across b can miss (`s·b` has none): `|Σ w_i y_i / spread| <= allowance`. The check
+/// on the points as given (to 1e-9) cannot tell a point of a line along a hull thin across
+/// it from a point of the hull; a triangle 2e-9 thin, the line along it, got λ 2.4× too long.
+fn placed_in_the_scaled_frame(q: &[f64], dim: usize, b: &[f64], weights: &[(usize, f64)]) -> bool {
+    let (m, n) = (dim - 1, q.len() / dim);
+    if m == 0 {
+        return true;
+    }
+    let (_, projected) = across(q, dim, b);
+    let frame = scaled_frame(&projected, n, m);
+    let mut across_b = vec![0.0; m];
+    for &(i, wi) in weights {
+        let y = &frame.coordinates[i * m..(i + 1) * m];
+        for ((r, yj), wj) in across_b.iter_mut().zip(y).zip(&frame.spread) {
+            *r += wi * yj / wj;
+        }
+    }
+    norm(&across_b) <= frame.allowance
+}
 
 /// The last word when neither LP certifies its answer (a line through a vertex or along a
 /// face of a hull thin across it): whether the line meets conv(q), then λ* by bisection on
@@ -326,14 +376,11 @@ const MEMBERSHIP: f64 = 1e-11;
 fn shoot_by_distances(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usize>, Vec<f64>)> {
     let (m, n) = (dim - 1, q.len() / dim);
     let (_, projected) = across(q, dim, b);
-    let (coordinates, spread) = if m > 0 {
-        let (_, coordinates, spread) = principal_axes(&projected, n, m);
-        (coordinates, spread)
-    } else {
-        (Vec::new(), Vec::new())
-    };
-    let thinnest = spread.iter().copied().fold(1.0, f64::min);
-    let allowance = MEMBERSHIP + 8.0 * f64::EPSILON / thinnest;
+    let ScaledFrame {
+        coordinates,
+        spread,
+        allowance,
+    } = scaled_frame(&projected, n, m);
     let along_b: Vec<f64> = rows(q, dim).map(|x| dot(x, b)).collect();
     // The points as given (λ·b moved to the origin), and in the scaled frame (λ·b there is
     // λ·e_0).
@@ -421,6 +468,26 @@ mod tests {
             .unwrap()
             .expect("the ray hits its vertex");
         assert!((hit.lambda - 1.0).abs() < 5e-6, "{}", hit.lambda);
+    }
+
+    /// A triangle 2e-9 of its size thin, the line along it: λ* = 4.0083285 on these numbers, in
+    /// exact arithmetic. The first LP's s (λ = 9.70) passed its checks, the weights' among them:
+    /// the point they weigh is within 1e-9 of the line there.
+    #[test]
+    fn weights_are_checked_across_a_thin_hull() {
+        let pts = [
+            -1.6367225433803663,
+            -2.3562069175039237,
+            0.11340453768614167,
+            0.16325586659898456,
+            -0.6060258205696106,
+            -0.8724277922141729,
+        ];
+        let b = [-0.12288556379234776, -0.17690464182342683];
+        let hit = ray_shoot(&pts, 2, &b)
+            .unwrap()
+            .expect("the line meets the hull");
+        assert!((hit.lambda - 4.0083285).abs() < 1e-5, "{}", hit.lambda);
     }
 
     /// A triangle 1e-8 of its size thin, nearly on a line through the origin, and the ray
