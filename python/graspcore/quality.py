@@ -365,7 +365,10 @@ def ray_shoot(points: Any, direction: Any) -> tuple[float, np.ndarray]:
     """Ray shooting (section 7.2): the largest ``lam`` with ``lam * direction`` in conv(points),
     and the indices of the (at most d) points whose hull holds that point. Solved as the
     d-variable dual LP; ``lam`` may be negative when the origin is outside the hull, and is
-    ``-inf`` (with no support) when the line through the origin misses the hull."""
+    ``-inf`` (with no support) when the line through the origin misses the hull. On a hull
+    thin across the line, ``t`` of its size, ``lam`` is only as determined as rounding over
+    that thickness allows: within about 1e-14 / t of the points' scale (at most 2e-5 of it
+    for t = 1e-9, against ``lam`` of the same floats in exact arithmetic)."""
     pts = as_matrix(points, "points", allow_empty=False)
     b = as_vector(direction, "direction", length=pts.shape[1])
     if not np.any(b):

@@ -277,8 +277,9 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
     // runs round differently: the other start (the ±v simplex instead of Wolfe's corral, or the
     // corral instead of it), then coarser tolerances (4 and 16 eps: fewer slivers). Their
     // brackets are intersected; exactness is judged at the requested eps.
-    let unresolved =
-        |e: &Expansion| (e.undecided() || e.stuck) && e.iterations < opts.max_iterations;
+    let unresolved = |e: &Expansion| {
+        (e.undecided() || (e.stuck && !e.exact)) && e.iterations < opts.max_iterations
+    };
     let mut best = run(start.as_deref(), eps)?;
     if !unresolved(&best) {
         return Ok(best);
@@ -306,7 +307,8 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
 }
 
 /// The intersection of two runs' brackets of one radius, with the direction and iterations
-/// of the one with the smaller upper bound; stuck only if both were. A run that found the
+/// of the one with the smaller upper bound; stuck only if both were (a run whose bracket had
+/// closed within eps when an insertion failed is exact, and not run again). A run that found the
 /// origin outside (a rounding accident when the other proved it inside) is ignored.
 fn narrowed(best: Expansion, next: Expansion, eps: f64) -> Expansion {
     if next.upper <= 0.0 {
