@@ -307,9 +307,9 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
 }
 
 /// The intersection of two runs' brackets of one radius, with the direction and iterations
-/// of the one with the smaller upper bound; stuck only if both were (a run whose bracket had
-/// closed within eps when an insertion failed is exact, and not run again). A run that found the
-/// origin outside (a rounding accident when the other proved it inside) is ignored.
+/// of the one with the smaller upper bound; stuck only if both were (a stuck run whose bracket
+/// had closed within eps is exact, and not run again). A run that found the origin outside (a
+/// rounding accident when the other proved it inside) is ignored.
 fn narrowed(best: Expansion, next: Expansion, eps: f64) -> Expansion {
     if next.upper <= 0.0 {
         return best;

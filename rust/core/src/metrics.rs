@@ -1068,7 +1068,8 @@ mod tests {
         assert!(!with_bounds(2.0 - 1e-9, 2.0).stopped_short()); // l2's bracket
         assert!(with_bounds(1.9, 2.0).stopped_short());
         assert!(with_bounds(0.0, 0.5).stopped_short()); // closure unproven
-                                                        // l2's bracket of a tiny radius, closed to its geometric tolerance.
+
+        // l2's bracket of a tiny radius, closed to its geometric tolerance.
         let resolved = Quality {
             resolved: true,
             ..with_bounds(1e-11, 1.1e-11)

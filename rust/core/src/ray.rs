@@ -272,14 +272,14 @@ pub(crate) fn dual_feasible(q: &[f64], dim: usize, dual: &RayDual) -> bool {
     rows(q, dim).all(|x| dot(x, &dual.a) <= dual.s + slack)
 }
 
-/// Whether a large dual `a* = b + Zᵀz*` (a hull thin across the line: `|z*|` up to the inverse
-/// of its thickness) still meets the LP's normalisation `a*·b = 1` to 1e-7. Z is orthogonal to
-/// b only to rounding, so `a*·b` drifts by ~ε|z*|, and the LP's rows are rounded as much (of
-/// points of norm <= 1): where the drift is larger than a thin hull's λ is determined anyway,
-/// s is not λ*. It was 1.8e-5 below λ* on a tetrahedron 1.4e-8 thin (the line through a
-/// vertex, `a*·b - 1 = -1.5e-5`) while passing [`dual_feasible`] and the weights' check, which
-/// cannot tell a point of a line along such a hull from a point of the hull. The next try (the
-/// scaled LP, then distances) answers those. Moderate `a*` pass, as in [`dual_feasible`].
+/// Whether a large dual `a* = b + Zᵀz*` (a hull thin across the line: `|z*|` up to the inverse of
+/// its thickness) still meets the LP's normalisation `a*·b = 1` to 1e-7. Z is orthogonal to b only
+/// to rounding, so `a*·b` drifts by ~ε|z*|, and the LP's rows (of points of norm <= 1) are rounded
+/// as much: a drift beyond what a thin hull's λ is determined to anyway leaves s the optimum of
+/// another problem. It was 1.8e-5 below λ* on a tetrahedron 1.4e-8 thin (the line through a vertex,
+/// `a*·b - 1 = -1.5e-5`) while passing [`dual_feasible`] and the weights' check, which cannot tell
+/// a point of a line along such a hull from a point of the hull. The next try (the scaled LP, then
+/// distances) answers those. Moderate `a*` pass, as in [`dual_feasible`].
 fn normalised(b: &[f64], dual: &RayDual) -> bool {
     norm(&dual.a) <= WELL_SCALED || (dot(&dual.a, b) - 1.0).abs() <= 1e-7
 }
