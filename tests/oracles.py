@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import itertools
+from fractions import Fraction
+
 import numpy as np
 from scipy.optimize import linprog
 from scipy.spatial import ConvexHull, QhullError
@@ -65,3 +68,35 @@ def linprog_ray(points: np.ndarray, b: np.ndarray) -> float:
     b_eq[d] = 1.0
     res = linprog(c, A_eq=a_eq, b_eq=b_eq, bounds=[(0, None)] * n + [(None, None)], method="highs")
     return float(-res.fun) if res.status == 0 else -np.inf
+
+
+def exact_ray(points: np.ndarray, b: np.ndarray) -> Fraction | None:
+    """λ* of the given floats in exact arithmetic: the largest λ over the d-subsets of points
+    whose hull holds λ·b (None when the line misses every one)."""
+    n, d = points.shape
+    p = [[Fraction(float(x)) for x in row] for row in points]
+    direction = [Fraction(float(x)) for x in b]
+    best = None
+    for subset in itertools.combinations(range(n), d):
+        # Unknowns: the d weights and λ; rows: Σ α_i p_i - λ b = 0 and Σ α_i = 1.
+        rows = [[p[i][r] for i in subset] + [-direction[r], Fraction(0)] for r in range(d)]
+        rows.append([Fraction(1)] * d + [Fraction(0), Fraction(1)])
+        solution = _solve_exactly(rows)
+        if solution is not None and all(w >= 0 for w in solution[:d]):
+            best = solution[d] if best is None else max(best, solution[d])
+    return best
+
+
+def _solve_exactly(rows: list[list[Fraction]]) -> list[Fraction] | None:
+    """The solution of a square system given as augmented rows, or None when singular."""
+    k = len(rows)
+    for c in range(k):
+        pivot = next((r for r in range(c, k) if rows[r][c] != 0), None)
+        if pivot is None:
+            return None
+        rows[c], rows[pivot] = rows[pivot], rows[c]
+        for r in range(k):
+            if r != c and rows[r][c] != 0:
+                f = rows[r][c] / rows[c][c]
+                rows[r] = [a - f * e for a, e in zip(rows[r], rows[c])]
+    return [rows[i][k] / rows[i][i] for i in range(k)]

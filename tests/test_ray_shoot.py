@@ -2,14 +2,11 @@
 
 from __future__ import annotations
 
-import itertools
-from fractions import Fraction
-
 import numpy as np
 import pytest
 
 import graspcore as gc
-from oracles import linprog_ray
+from oracles import exact_ray, linprog_ray
 
 
 @pytest.mark.parametrize("d", [2, 3, 6])
@@ -123,38 +120,6 @@ def test_ray_shoot_square_and_errors():
         gc.ray_shoot([[np.nan, 1.0]], [1.0, 0.0])
 
 
-def _exact_ray(points: np.ndarray, b: np.ndarray) -> Fraction | None:
-    """λ* of the given floats in exact arithmetic: the largest λ over the d-subsets of points
-    whose hull holds λ·b (None when the line misses every one)."""
-    n, d = points.shape
-    p = [[Fraction(float(x)) for x in row] for row in points]
-    direction = [Fraction(float(x)) for x in b]
-    best = None
-    for subset in itertools.combinations(range(n), d):
-        # Unknowns: the d weights and λ; rows: Σ α_i p_i - λ b = 0 and Σ α_i = 1.
-        rows = [[p[i][r] for i in subset] + [-direction[r], Fraction(0)] for r in range(d)]
-        rows.append([Fraction(1)] * d + [Fraction(0), Fraction(1)])
-        solution = _solve_exactly(rows)
-        if solution is not None and all(w >= 0 for w in solution[:d]):
-            best = solution[d] if best is None else max(best, solution[d])
-    return best
-
-
-def _solve_exactly(rows: list[list[Fraction]]) -> list[Fraction] | None:
-    """The solution of a square system given as augmented rows, or None when singular."""
-    k = len(rows)
-    for c in range(k):
-        pivot = next((r for r in range(c, k) if rows[r][c] != 0), None)
-        if pivot is None:
-            return None
-        rows[c], rows[pivot] = rows[pivot], rows[c]
-        for r in range(k):
-            if r != c and rows[r][c] != 0:
-                f = rows[r][c] / rows[c][c]
-                rows[r] = [a - f * e for a, e in zip(rows[r], rows[c])]
-    return [rows[i][k] / rows[i][i] for i in range(k)]
-
-
 @pytest.mark.parametrize("d", [2, 3])
 def test_ray_shoot_on_very_thin_hulls_against_exact_arithmetic(d):
     """Hulls 1e-9 to 1e-6 thin, rays through a point or along a random direction, against λ*
@@ -169,7 +134,7 @@ def test_ray_shoot_on_very_thin_hulls_against_exact_arithmetic(d):
         flatten = np.diag(np.r_[np.ones(d - 1), 10.0 ** rng.uniform(-9, -6)])
         flatten = flatten @ np.linalg.qr(rng.normal(size=(d, d)))[0]
         p, direction = pts @ flatten, b @ flatten
-        exact = _exact_ray(p, direction)
+        exact = exact_ray(p, direction)
         lam, _ = gc.ray_shoot(p, direction)
         if exact is None:
             continue  # a line through a vertex that rounding moved off it, or a miss

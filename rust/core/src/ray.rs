@@ -279,9 +279,9 @@ pub(crate) fn dual_feasible(q: &[f64], dim: usize, dual: &RayDual) -> bool {
 /// another problem. It was 1.8e-5 below λ* on a tetrahedron 1.4e-8 thin (the line through a vertex,
 /// `a*·b - 1 = -1.5e-5`) while passing [`dual_feasible`] and the weights' check, which cannot tell
 /// a point of a line along such a hull from a point of the hull. The next try (the scaled LP, then
-/// distances) answers those. Moderate `a*` pass, as in [`dual_feasible`].
+/// distances) answers those. Asked only of an `a*` longer than [`WELL_SCALED`].
 fn normalised(b: &[f64], dual: &RayDual) -> bool {
-    norm(&dual.a) <= WELL_SCALED || (dot(&dual.a, b) - 1.0).abs() <= 1e-7
+    (dot(&dual.a, b) - 1.0).abs() <= 1e-7
 }
 
 /// `|a*|` up to which the LP's rows vouch for its dual feasibility ([`dual_feasible`]).
@@ -292,12 +292,16 @@ const WELL_SCALED: f64 = 1e3;
 /// 1e-9) and its a* has every `a*·q_i <= s` ([`dual_feasible`]) with `a*·b = 1` to 1e-7
 /// ([`normalised`]): a miss, or a certificate that fails, gets the scaled LP's second try.
 fn shoot(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usize>, Vec<f64>)> {
+    // Built once, and only for a hull thin across the line (an SVD of the projections).
+    let frame = std::cell::OnceCell::new();
+    let frame = || frame.get_or_init(|| ScaledFrame::of(q, dim, b));
     let hit = |dual: RayDual| -> Option<(f64, Vec<usize>, Vec<f64>)> {
-        if !dual.bounded || !dual_feasible(q, dim, &dual) || !normalised(b, &dual) {
+        let large = norm(&dual.a) > WELL_SCALED;
+        if !dual.bounded || !dual_feasible(q, dim, &dual) || (large && !normalised(b, &dual)) {
             return None;
         }
         let weights = tight_weights(q, dim, b, &dual)?;
-        if norm(&dual.a) > WELL_SCALED && !placed_in_the_scaled_frame(q, dim, b, &weights) {
+        if large && !frame().places(&weights) {
             return None;
         }
         let (support, weights) = weights.into_iter().unzip();
@@ -306,56 +310,58 @@ fn shoot(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usize>, Vec<f64>)
     ray_dual(q, dim, b)
         .and_then(hit)
         .or_else(|| ray_dual_scaled(q, dim, b).and_then(hit))
-        .or_else(|| shoot_by_distances(q, dim, b))
+        .or_else(|| shoot_by_distances(q, dim, b, frame()))
 }
 
 /// Distances below this (of points of norm <= 1) put a point in the hull.
 const MEMBERSHIP: f64 = 1e-11;
 
-/// The points' coordinates across b in the frame where a hull thin across the line is not
-/// (along the principal axes of their projections onto `b^⊥`, each divided by the spread
-/// there, as [`ray_dual_scaled`]), the spreads, and the distance that counts as membership
-/// there: [`MEMBERSHIP`] and the inputs' rounding divided by the thinnest spread.
+/// The points' projections onto `b^⊥` (`(n, d - 1)`), and their coordinates in the frame where
+/// a hull thin across the line is not (along the principal axes of the projections, each
+/// divided by the spread there, as [`ray_dual_scaled`]), the spreads, and the distance that
+/// counts as membership there: [`MEMBERSHIP`] and the inputs' rounding divided by the
+/// thinnest spread.
 struct ScaledFrame {
+    projected: Vec<f64>,
     coordinates: Vec<f64>,
     spread: Vec<f64>,
     allowance: f64,
 }
 
-fn scaled_frame(projected: &[f64], n: usize, m: usize) -> ScaledFrame {
-    let (coordinates, spread) = if m > 0 {
-        let (_, coordinates, spread) = principal_axes(projected, n, m);
-        (coordinates, spread)
-    } else {
-        (Vec::new(), Vec::new())
-    };
-    let thinnest = spread.iter().copied().fold(1.0, f64::min);
-    ScaledFrame {
-        coordinates,
-        spread,
-        allowance: MEMBERSHIP + 8.0 * f64::EPSILON / thinnest,
-    }
-}
-
-/// Whether `weights` place `s·b` among the points in the [`scaled_frame`] too, where only
-/// the part across b can miss (`s·b` has none): `|Σ w_i y_i / spread| <= allowance`. The check
-/// on the points as given (to 1e-9) cannot tell a point of a line along a hull thin across
-/// it from a point of the hull; a triangle 2e-9 thin, the line along it, got λ 2.4× too long.
-fn placed_in_the_scaled_frame(q: &[f64], dim: usize, b: &[f64], weights: &[(usize, f64)]) -> bool {
-    let (m, n) = (dim - 1, q.len() / dim);
-    if m == 0 {
-        return true;
-    }
-    let (_, projected) = across(q, dim, b);
-    let frame = scaled_frame(&projected, n, m);
-    let mut across_b = vec![0.0; m];
-    for &(i, wi) in weights {
-        let y = &frame.coordinates[i * m..(i + 1) * m];
-        for ((r, yj), wj) in across_b.iter_mut().zip(y).zip(&frame.spread) {
-            *r += wi * yj / wj;
+impl ScaledFrame {
+    fn of(q: &[f64], dim: usize, b: &[f64]) -> Self {
+        let (m, n) = (dim - 1, q.len() / dim);
+        let (_, projected) = across(q, dim, b);
+        let (coordinates, spread) = if m > 0 {
+            let (_, coordinates, spread) = principal_axes(&projected, n, m);
+            (coordinates, spread)
+        } else {
+            (Vec::new(), Vec::new())
+        };
+        let thinnest = spread.iter().copied().fold(1.0, f64::min);
+        ScaledFrame {
+            projected,
+            coordinates,
+            spread,
+            allowance: MEMBERSHIP + 8.0 * f64::EPSILON / thinnest,
         }
     }
-    norm(&across_b) <= frame.allowance
+
+    /// Whether `weights` place `s·b` among the points here too, where only the part across b
+    /// can miss (`s·b` has none): `|Σ w_i y_i / spread| <= allowance`. The check on the points
+    /// as given (to 1e-9) cannot tell a point of a line along a hull thin across it from a
+    /// point of the hull; a triangle 2e-9 thin, the line along it, got λ 2.4× too long.
+    fn places(&self, weights: &[(usize, f64)]) -> bool {
+        let m = self.spread.len();
+        let mut across_b = vec![0.0; m];
+        for &(i, wi) in weights {
+            let y = &self.coordinates[i * m..(i + 1) * m];
+            for ((r, yj), wj) in across_b.iter_mut().zip(y).zip(&self.spread) {
+                *r += wi * yj / wj;
+            }
+        }
+        norm(&across_b) <= self.allowance
+    }
 }
 
 /// The last word when neither LP certifies its answer (a line through a vertex or along a
@@ -373,14 +379,15 @@ fn placed_in_the_scaled_frame(q: &[f64], dim: usize, b: &[f64], weights: &[(usiz
 /// About 45 pairs of nearest-point runs: slow beside the LP, but only where the LP's
 /// certificates failed. A miss is certified by a nearest point, which separates the line
 /// from the hull.
-fn shoot_by_distances(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usize>, Vec<f64>)> {
+fn shoot_by_distances(
+    q: &[f64],
+    dim: usize,
+    b: &[f64],
+    frame: &ScaledFrame,
+) -> Option<(f64, Vec<usize>, Vec<f64>)> {
     let (m, n) = (dim - 1, q.len() / dim);
-    let (_, projected) = across(q, dim, b);
-    let ScaledFrame {
-        coordinates,
-        spread,
-        allowance,
-    } = scaled_frame(&projected, n, m);
+    let (projected, coordinates, spread) = (&frame.projected, &frame.coordinates, &frame.spread);
+    let allowance = frame.allowance;
     let along_b: Vec<f64> = rows(q, dim).map(|x| dot(x, b)).collect();
     // The points as given (λ·b moved to the origin), and in the scaled frame (λ·b there is
     // λ·e_0).
@@ -392,7 +399,7 @@ fn shoot_by_distances(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usiz
                 let first = lambda.map(|l| along_b[i] - l);
                 first
                     .into_iter()
-                    .chain(y.iter().zip(&spread).map(|(c, w)| c / w))
+                    .chain(y.iter().zip(spread).map(|(c, w)| c / w))
             })
             .collect()
     };
@@ -404,7 +411,7 @@ fn shoot_by_distances(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usiz
         vec![(0, 1.0)]
     } else {
         near(&scaled(None), m, allowance)?;
-        near(&projected, m, MEMBERSHIP)?
+        near(projected, m, MEMBERSHIP)?
     };
     let member = |lambda: f64| {
         near(&scaled(Some(lambda)), dim, allowance)?;
@@ -464,10 +471,16 @@ mod tests {
             0.35072047054121747, 0.3003490555534206, 0.2383915133885794,
         ];
         let b = [0.35072047054121747, 0.3003490555534207, 0.2383915133885794];
-        let hit = ray_shoot(&pts, 3, &b)
+        let lambda = lambda_of(&pts, 3, &b);
+        assert!((lambda - 1.0).abs() < 5e-6, "{lambda}");
+    }
+
+    /// λ of a ray that meets the hull.
+    fn lambda_of(pts: &[f64], dim: usize, b: &[f64]) -> f64 {
+        ray_shoot(pts, dim, b)
             .unwrap()
-            .expect("the ray hits its vertex");
-        assert!((hit.lambda - 1.0).abs() < 5e-6, "{}", hit.lambda);
+            .expect("the line meets the hull")
+            .lambda
     }
 
     /// A triangle 2e-9 of its size thin, the line along it: λ* = 4.0083285 on these numbers, in
@@ -475,19 +488,14 @@ mod tests {
     /// the point they weigh is within 1e-9 of the line there.
     #[test]
     fn weights_are_checked_across_a_thin_hull() {
+        #[rustfmt::skip]
         let pts = [
-            -1.6367225433803663,
-            -2.3562069175039237,
-            0.11340453768614167,
-            0.16325586659898456,
-            -0.6060258205696106,
-            -0.8724277922141729,
+            -1.6367225433803663, -2.3562069175039237,
+            0.11340453768614167, 0.16325586659898456,
+            -0.6060258205696106, -0.8724277922141729,
         ];
-        let b = [-0.12288556379234776, -0.17690464182342683];
-        let hit = ray_shoot(&pts, 2, &b)
-            .unwrap()
-            .expect("the line meets the hull");
-        assert!((hit.lambda - 4.0083285).abs() < 1e-5, "{}", hit.lambda);
+        let lambda = lambda_of(&pts, 2, &[-0.12288556379234776, -0.17690464182342683]);
+        assert!((lambda - 4.0083285).abs() < 1e-5, "{lambda}");
     }
 
     /// A triangle 1e-8 of its size thin, nearly on a line through the origin, and the ray
