@@ -61,6 +61,14 @@ def test_quality_rejects():
         gc.quality(ws, task=[[np.nan, 0, 0]])
     with pytest.raises(ValueError, match="task"):
         gc.quality(ws, "sigma_min", task=[[0, 0, 0.0]])
+    for metric in ("sigma_min", "null"):
+        # offset is a task of one wrench inside, but the message names what the caller gave.
+        with pytest.raises(ValueError, match="^offset: is not defined"):
+            gc.quality(ws, metric, offset=[0, 0, 0.0])
+        with pytest.raises(ValueError, match="^offset: is not defined"):
+            gc.quality_batch(ws.unisense[None], metric, offset=[0, 0, 0.0])
+        with pytest.raises(ValueError, match="^offset: is not defined"):
+            gc.quality_batch([ws], metric, offset=[0, 0, 0.0])
     with pytest.raises(ValueError, match="points"):
         gc.residual_radius([[1.0, np.inf]])
     with pytest.raises(ValueError, match="ws"):

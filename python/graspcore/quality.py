@@ -132,8 +132,10 @@ def quality(
         raise GraspError("offset: give either offset or task, not both")
     t = None
     if offset is not None:
+        _takes_a_task(metric, "offset")
         t = -as_vector(offset, "offset", length=d).reshape(1, d)
     elif task is not None:
+        _takes_a_task(metric, "task")
         t = as_matrix(task, "task", cols=d, allow_empty=False)
     p = _p_norm(ball)
     a = None if p is not None else _ball(ball, d)
@@ -271,7 +273,7 @@ def quality_batch(
         dims = {x.dim for x in wrenches}
         if offset is not None and len(dims) > 1:
             raise GraspError("offset: the wrench systems have different dimensions")
-        task = _batch_task(offset, dims.pop() if dims else 0)
+        task = _batch_task(offset, dims.pop() if dims else 0, metric)
         return _warned(
             chunked(
                 len(systems),
@@ -281,7 +283,7 @@ def quality_batch(
         )
     arr, bi = dense_arrays(wrenches, bisense)
     g = _groups(groups, metric, None, arr.shape[1] + bi.shape[1])
-    task = _batch_task(offset, arr.shape[2])
+    task = _batch_task(offset, arr.shape[2], metric)
     return _warned(
         chunked(
             arr.shape[0],
@@ -303,11 +305,18 @@ def _warned(scored: tuple[np.ndarray, list[int]]) -> np.ndarray:
     return values
 
 
-def _batch_task(offset: Any, d: int) -> list[float] | None:
+def _batch_task(offset: Any, d: int, metric: str) -> list[float] | None:
     """The task {-offset} of a batch, as the native call takes it."""
     if offset is None:
         return None
+    _takes_a_task(metric, "offset")
     return (-as_vector(offset, "offset", length=d)).tolist()
+
+
+def _takes_a_task(metric: str, name: str) -> None:
+    """Only the support-function metrics measure a task set (``offset`` is the task {-w})."""
+    if metric in ("sigma_min", "null"):
+        raise GraspError(f"{name}: is not defined for metric {metric!r}")
 
 
 def exact_cone_quality(
