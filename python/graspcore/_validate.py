@@ -15,8 +15,9 @@ class GraspError(ValueError):
 
 
 class InexactWarning(RuntimeWarning):
-    """An engine stopped at its limits (2 000 000 facets, 100 000 support queries) before its
-    bracket closed: the result is not exact, and its ``bounds`` say how far it is from it."""
+    """An engine stopped before its bracket closed, at its limits (2 000 000 facets, 100 000
+    support queries) or on a set too thin for its tolerances: the result is not exact, and its
+    ``bounds`` say how far it is."""
 
 
 def text_lines(path: str, name: str) -> list[str]:

@@ -120,8 +120,10 @@ def quality(
     ``math.inf`` is ``"box"``), by the expansion for every support-function metric.
     Should the expansion reach its limits (2 000 000 facets, 100 000 support queries: thousands
     of Gaussian wrenches under ``"linf"`` or ``"l2"``, and ``"l2"`` on rare, mostly degenerate
-    grasps), ``bounds`` are a wider bracket, ``value`` is its upper bound, and an
-    :class:`~graspcore.InexactWarning` says so.
+    grasps), or the set be too thin for its tolerances (a few 1e-11 of its size, which for
+    ``"linf"`` and ``"hybrid"`` sums the wrenches' or groups' norms: a closure grasp's radius
+    below that is bracketed by the paper's chain, ``l1 <= r <= n·l1``), ``bounds`` are a wider
+    bracket, ``value`` is its upper bound, and an :class:`~graspcore.InexactWarning` says so.
     """
     ws = _require_system(ws)
     metric = as_choice(metric, "metric", METRICS)
@@ -164,7 +166,8 @@ def _as_quality(native: tuple, metric: str) -> Quality:
 
 def _warn_inexact(what: str) -> None:
     warnings.warn(
-        f"the engine stopped at its limits before its bracket closed: {what}",
+        "the engine stopped before its bracket closed (at its limits, or on a set too thin "
+        f"for its tolerances): {what}",
         InexactWarning,
         stacklevel=4,
     )

@@ -35,7 +35,8 @@
 //! # Degenerate geometry
 //! The friction cones of a grasp put all edges of one cone on a 2-plane, so the facets of G carry
 //! many coplanar points. A point is *visible* from a facet only when it lies beyond the facet's
-//! hyperplane by more than `eps = 1e-10 · scale` ([`crate::tol::SIDE`]); a point within eps of
+//! hyperplane by more than `eps = 1e-10 · scale` ([`crate::tol::SIDE`]; 1e-11 for χ_max and
+//! χ_hyb, whose scale sums the wrenches' norms: [`crate::tol::SUMMED_SIDE`]); a point within eps of
 //! the hyperplane of the nearest facet makes that facet final instead of being inserted. Points
 //! coplanar with a non-visible facet extend it (the new facet is coplanar with it), which keeps the
 //! complex a valid triangulation. Every insertion is checked before it is committed:
@@ -153,6 +154,12 @@ pub struct ExpandOptions<'a> {
     /// points need). A smooth set's bracket cannot close below a few times it, so smooth sets
     /// may ask for less.
     pub side: f64,
+    /// How far a facet's vertices may lie off its hyperplane, relative to the set's scale, at
+    /// least: the flatness is otherwise 1e-3 of the geometric tolerance, and never below the
+    /// rounding of a plane (1e-14 of the points' size). A set whose `side` is small against
+    /// its points' size (χ_max and χ_hyb: [`crate::tol::SUMMED_SIDE`]) keeps its flatness
+    /// above that floor, where the planes coned from their parents' can still be bounded.
+    pub flatness: f64,
     /// Decide first whether the origin is outside G, by Wolfe's nearest point (a few µs): for
     /// sets that need not hold the origin (a hull of wrenches, any shifted set) an outside
     /// origin then costs no expansion at all. Sets that always hold it skip the probe.
@@ -167,6 +174,7 @@ impl Default for ExpandOptions<'_> {
             max_facets: 2_000_000,
             ball: BallNorm::Euclidean,
             side: tol::SIDE,
+            flatness: 0.0,
             probe_outside: false,
         }
     }
@@ -334,7 +342,8 @@ fn expand<const D: usize>(
     eps: f64,
     mut oracle: Oracle,
 ) -> Result<Expansion> {
-    let given = start.and_then(|s| Polytope::<D>::new(s, eps, set.scale(), opts.ball));
+    let flatness = opts.flatness * set.scale();
+    let given = start.and_then(|s| Polytope::<D>::new(s, eps, flatness, set.scale(), opts.ball));
     let mut poly = match given {
         Some(p) => p,
         None => {
@@ -342,7 +351,7 @@ fn expand<const D: usize>(
                 Start::Flat(normal) => return flat(set, normal, oracle.calls),
                 Start::Full(points) => points,
             };
-            Polytope::<D>::new(&simplex, eps, set.scale(), opts.ball)
+            Polytope::<D>::new(&simplex, eps, flatness, set.scale(), opts.ball)
                 .ok_or_else(|| Error::Numerical("degenerate initial simplex".into()))?
         }
     };
@@ -437,7 +446,7 @@ fn full_hull<const D: usize>(
     eps: f64,
     max_facets: usize,
 ) -> Result<Vec<Vec<usize>>> {
-    let mut poly = Polytope::<D>::new(&simplex, eps, set.scale(), BallNorm::Euclidean)
+    let mut poly = Polytope::<D>::new(&simplex, eps, 0.0, set.scale(), BallNorm::Euclidean)
         .ok_or_else(|| Error::Numerical("degenerate initial simplex".into()))?;
     while let Some((offset, f)) = poly.pop() {
         crate::interrupt::poll()?;
@@ -714,8 +723,8 @@ struct Polytope<'b, const D: usize> {
     eps: f64,
     /// Facets are queued by `offset / h_B(normal)` (the offset itself for the Euclidean ball).
     ball: BallNorm<'b>,
-    /// How far a facet's vertices may lie off its hyperplane: 1e-3 eps, but not below the
-    /// rounding of the plane computation at the points' scale.
+    /// How far a facet's vertices may lie off its hyperplane: 1e-3 eps, or the flatness the
+    /// options ask for, but not below the rounding of the plane computation at the points' scale.
     flat: f64,
     /// A bound on the rounding of a dot product with a point of the set, and of a pencil
     /// combination, per unit weight: `ROUNDING · scale`.
@@ -840,8 +849,9 @@ fn position<const D: usize>(ids: &[u32; D], x: u32) -> Option<usize> {
 }
 
 impl<'b, const D: usize> Polytope<'b, D> {
-    /// The simplex on D + 1 points (row-major); `None` if a facet or the simplex is degenerate.
-    fn new(simplex: &[f64], eps: f64, scale: f64, ball: BallNorm<'b>) -> Option<Self> {
+    /// The simplex on D + 1 points (row-major), its facets flat to `(1e-3 eps).max(flat)` at
+    /// least; `None` if a facet or the simplex is degenerate.
+    fn new(simplex: &[f64], eps: f64, flat: f64, scale: f64, ball: BallNorm<'b>) -> Option<Self> {
         let Buffers {
             mut pts,
             facets,
@@ -863,7 +873,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
         let mut poly = Polytope {
             eps,
             ball,
-            flat: (1e-3 * eps).max(1e-14 * size),
+            flat: (1e-3 * eps).max(flat).max(1e-14 * size),
             rounding: ROUNDING * size.max(scale),
             center,
             pts,

@@ -522,6 +522,8 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     let hull;
     let zonotope;
     let smooth;
+    // `k` of the paper's chain `r <= k·r_con` (2.3): the wrenches, the groups, or √n for χ_2.
+    let mut chain = ws.len() as f64;
     let set: &dyn SupportSet = match metric {
         Metric::L1 => {
             // With no bisense wrenches the hull's points are the unisense rows themselves.
@@ -547,10 +549,12 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
                 }
             };
             hybrid = Hybrid::from_system(ws, g)?;
+            chain = hybrid.n_groups() as f64;
             &hybrid
         }
         Metric::L2 => {
             smooth = Smooth2::from_system(ws);
+            chain = (ws.len() as f64).sqrt();
             &smooth
         }
         Metric::SigmaMin | Metric::Null => {
@@ -571,10 +575,14 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     };
     let opts = ExpandOptions {
         ball: engine.ball,
-        side: if metric == Metric::L2 {
-            tol::SMOOTH_SIDE
-        } else {
-            tol::SIDE
+        side: match metric {
+            Metric::L2 => tol::SMOOTH_SIDE,
+            Metric::Linf | Metric::Hybrid => tol::SUMMED_SIDE,
+            _ => tol::SIDE,
+        },
+        flatness: match metric {
+            Metric::Linf | Metric::Hybrid => 1e-3 * tol::SIDE,
+            _ => 0.0,
         },
         // The other sets hold the origin (f = 0) unless shifted.
         probe_outside: metric == Metric::L1 || shift.is_some(),
@@ -617,9 +625,43 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     };
     let q = expansion_quality(e, metric, scale, direction, support);
     Ok(match verdict {
+        Some(c) if c.closed && q.value == 0.0 && engine.ball == BallNorm::Euclidean => {
+            bracketed_by_the_chain(q, ws, chain, opts.side * scale)?
+        }
         Some(c) => q.with_closure(c.closed),
         None if shift.is_none() => decided_near_the_boundary_of_closure(q, ws, scale),
         None => q,
+    })
+}
+
+/// A closure grasp whose χ_max, χ_hyb or χ_2 radius r the expansion could not tell from 0: a
+/// set thinner than the expansion's tolerance `eps`, which is relative to the set's scale, up to
+/// n times the input's. The paper's chain brackets r instead (2.3: `G_con ⊆ G`, and
+/// `G ⊆ k·G_con` with `k` the wrenches, the groups, or √n for χ_2), measured on the hull, whose
+/// tolerance is the input's scale; and `r <= eps`, the support that ended the expansion (or
+/// the upper bound of an expansion stopped undecided). The bracket is not exact: `value` is its
+/// upper end, as for any result short of exact. Should the hull not prove a radius either, `q`
+/// stands (a radius of 0).
+fn bracketed_by_the_chain(q: Quality, ws: &WrenchSystem, chain: f64, eps: f64) -> Result<Quality> {
+    let points = ws.hull_points().0;
+    let hull = PointHull::with_scale(&points, ws.dim(), ws.scale());
+    let opts = ExpandOptions {
+        probe_outside: true,
+        ..ExpandOptions::default()
+    };
+    let con = expand::residual_radius(&hull, &opts)?;
+    if !con.closed() {
+        return Ok(q.with_closure(true));
+    }
+    let known = if q.bounds.1 > 0.0 { q.bounds.1 } else { eps };
+    let upper = known.min(chain * con.upper).max(con.lower);
+    Ok(Quality {
+        value: upper,
+        signed: upper,
+        closed: true,
+        bounds: (con.lower, upper),
+        resolved: false,
+        ..q
     })
 }
 
@@ -649,7 +691,8 @@ fn expansion_quality(
             resolved: !polytope && value - e.lower <= tol::SMOOTH_FLOOR * scale,
         }
     } else {
-        let signed = if e.signed.abs() <= tol::RADIUS * scale {
+        let zero = radius_tolerance(metric) * scale;
+        let signed = if e.signed.abs() <= zero {
             0.0
         } else {
             e.signed.min(0.0)
@@ -657,10 +700,19 @@ fn expansion_quality(
         let mut q = Quality::exact(0.0, signed, direction, support);
         // No inner polytope around the origin: a radius unproven, unless the smallest support
         // is itself below the radius tolerance (a radius of 0, whatever closure decides).
-        if e.undecided() && e.upper > tol::RADIUS * scale {
+        if e.undecided() && e.upper > zero {
             q.bounds = (0.0, e.upper);
         }
         q
+    }
+}
+
+/// The radius below which the metric's value is 0, relative to its set's scale: the
+/// expansion's own tolerance for the summed sets of χ_max and χ_hyb ([`tol::SUMMED_SIDE`]).
+fn radius_tolerance(metric: Metric) -> f64 {
+    match metric {
+        Metric::Linf | Metric::Hybrid => tol::SUMMED_SIDE,
+        _ => tol::RADIUS,
     }
 }
 
@@ -877,7 +929,7 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
         .collect();
     let r = facet.margin;
     let zonotope_scale = rows(&all, d).map(crate::linalg::norm).sum::<f64>();
-    if r > tol::RADIUS * zonotope_scale {
+    if r > radius_tolerance(Metric::Linf) * zonotope_scale {
         Ok(Quality::exact(r, r, facet.normal, support))
     } else {
         Ok(Quality::exact(0.0, signed()?, facet.normal, support))

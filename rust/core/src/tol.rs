@@ -10,6 +10,14 @@ pub const SIDE: f64 = 1e-10;
 /// general position, so the bracket can close to the requested 1e-9.
 pub const SMOOTH_SIDE: f64 = 1e-13;
 
+/// [`SIDE`] for the expansion of χ_max and χ_hyb, and their radius tolerance. Their sets' scale
+/// sums the wrenches' (or groups') norms, so it is up to n times the input's; a tenth of
+/// [`SIDE`] keeps the tolerance nearer the input's scale (DESIGN.md, "Numerics"), while the
+/// flatness of the expansion's facets (1e-3 of it, floored at 1e-14 of the points' size, the
+/// rounding of a plane) stays a thousand times below it. At [`SIDE`], 1000 Gaussian wrenches of
+/// norm about 4 had a tolerance of 2.4e-7: a slab that thin counted as flat, with radius 0.
+pub const SUMMED_SIDE: f64 = 1e-11;
+
 /// The width, relative to the scale, within which a smooth set's bracket counts as closed
 /// whatever its relative width: its expansion ends within one to a few [`SMOOTH_SIDE`] (a
 /// final facet, or an insertion that rounding defeats), so a radius below ~1e-4 of the scale
