@@ -224,3 +224,22 @@ def test_quality_takes_the_closure_verdict_near_the_boundary_of_closure(metric, 
         assert q.closed == c.closed
         assert q.value >= 0.0 and (q.closed or q.value == 0.0)
         assert (q.signed >= 0.0) == q.closed or q.signed == 0.0
+
+
+def test_a_set_thin_but_not_flat_across_a_direction_is_closure():
+    # n Gaussian wrenches in the hyperplane x6 = 0 but for two at x6 = 1e-8 and two at -1e-8:
+    # the smallest singular value (2e-8) is below the rank's cutoff (1e-10 of the scale times
+    # sqrt(n)), yet four wrenches resist the escape ±e6 by 1e-8, beyond the radius tolerance
+    # (1e-10 of the scale, ~6e-10). The rank test alone reported such sets open, and l1 0.
+    n = 3000
+    w = np.random.default_rng(n).normal(size=(n, 6))
+    w[:, 5] = 0.0
+    w[:2, 5] = 1e-8
+    w[2:4, 5] = -1e-8
+    ws = gc.WrenchSystem(w)
+    assert lp_closure(w, np.zeros((0, 6)))
+    c = gc.closure(ws)
+    assert c.closed
+    check_certificate(ws, c)
+    q = gc.quality(ws, "l1")
+    assert q.closed and 0 < q.value <= 1e-8  # the support along ±e6

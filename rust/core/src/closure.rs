@@ -115,9 +115,17 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
     if gram.is_none() {
         let own = span_split(&p, dp, scale, tol::RANK);
         if own.rank < dp {
-            // Some direction of L^⊥ is orthogonal to every projected unisense wrench.
-            let t = &own.complement[..dp];
-            return Closure::open(lift(t, &free, d));
+            // Some direction of L^⊥ is orthogonal to every projected unisense wrench, to the
+            // rank's tolerance, which grows with √n: it is an escape when no wrench resists it
+            // beyond the radius tolerance, on one side or the other. A set only thin across it
+            // (a few wrenches off a hyperplane that holds the rest) goes on to the LP.
+            let y = lift(&own.complement[..dp], &free, d);
+            let minus: Vec<f64> = y.iter().map(|x| -x).collect();
+            if let Some(open) =
+                certified_open(ws, y, scale).or_else(|| certified_open(ws, minus, scale))
+            {
+                return open;
+            }
         }
     }
     let c = combine(&p, dp, &vec![1.0; p.len() / dp]);
