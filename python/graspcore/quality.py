@@ -106,9 +106,10 @@ def quality(
     every support-function metric: r is the smallest of the offset radii of the task wrenches
     (one expansion each). With ``task``, ``signed`` is minus the largest distance from a task
     wrench to G when the task leaves G (with a Euclidean ball; every method) and ``closed``
-    still reports force closure. ``"l2"`` is a smooth set: ``bounds`` bracket its
-    radius to 1e-9 relative, or to 1e-12 of the wrenches' scale where that is wider (a radius
-    below ~1e-4 of the scale, as near the boundary of closure: rounding stops it there).
+    still reports force closure. ``"l2"`` is a smooth set: ``bounds`` bracket its radius to
+    1e-9 relative, or to 1e-12 of its set's scale (the wrenches' Frobenius norm) where that is
+    wider (a radius below ~1e-4 of the scale, as near the boundary of closure: rounding stops
+    it there).
     ``ball`` (2.4 (3)): measure the largest ``r·A·Ball`` instead of ``r·Ball``, with ``A`` a
     symmetric positive semi-definite ``(d, d)`` matrix (an ellipsoid or a weighted norm),
     ``"force"`` / ``"torque"``: the radius of the force-only or torque-only section (d = 6 or
