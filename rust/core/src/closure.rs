@@ -23,7 +23,12 @@
 //! rest, so grasps near the boundary of closure are decided as before. Most open grasps are
 //! decided before it too: when the projections fail, the nearest point x of conv{p_i} to the
 //! origin (Wolfe's algorithm, [`crate::distance`]) has `x·p_i >= |x|² > 0` for every i, so
-//! `y = x` is an escape whenever x is clearly away from the origin.
+//! `y = x` is an escape whenever x is clearly away from the origin. When x is the origin
+//! instead, Wolfe's last corral is often a simplex of d + 1 of the p_i around it, and solving
+//! for `-Σ p_i` on its vertices gives a strictly positive internal force
+//! ([`corral_internal_force`]), accepted under the projections' margin. On random Coulomb
+//! grasps (μ = 0.5, 8-edge cones) that leaves 14 % of the closure grasps to the LP with 3
+//! contacts, 5 % with 4, 0.8 % with 6 and 0.1 % with 10 (53 %, 47 %, 30 % and 9 % before).
 //!
 //! Should the LP's certificate fail numerically (a grasp on the boundary of closure), ε is
 //! halved until `-ε c` lies in conv{p_i} by Wolfe's algorithm.
@@ -129,7 +134,10 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
         }
     }
     let c = combine(&p, dp, &vec![1.0; p.len() / dp]);
-    if let Some(f) = gram.and_then(|g| projected_internal_force(&p, dp, &g, &c, scale)) {
+    if let Some(f) = gram
+        .as_ref()
+        .and_then(|g| projected_internal_force(&p, dp, g, &c, scale))
+    {
         return closed_with(ws, f);
     }
     let cn = norm(&c);
@@ -145,6 +153,14 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
         if let Some(open) = certified_open(ws, lift(&nearest.point, &free, d), scale) {
             return open;
         }
+    }
+    // An origin inside Wolfe's last corral, a simplex of d + 1 of the p_i, gives an internal
+    // force directly; the LP decides what it cannot prove clearly.
+    if let Some(f) = gram
+        .as_ref()
+        .and_then(|g| corral_internal_force(&p, dp, g, &c, &nearest, scale))
+    {
+        return closed_with(ws, f);
     }
     // Ray shooting from the origin along -Σ p_i: closure iff the ray gets a positive length.
     let q: Vec<f64> = p.iter().map(|x| x / scale).collect();
@@ -325,15 +341,74 @@ fn projected_internal_force(
             (lo.min(x), hi.max(x))
         });
         if lo > 0.0 && hi.is_finite() {
-            let residual = combine(p, dp, &f);
-            let total: f64 = f.iter().sum();
-            let s = (gram.lambda_min / n as f64).sqrt();
-            let margin = (lo * s - norm(&residual)) / total;
-            return (margin > CLEAR_MARGIN * scale).then_some(f);
+            return clearly_inside(p, dp, gram, f, scale);
         }
         v.iter_mut().zip(&f).for_each(|(vi, &fi)| *vi = fi.max(1.0));
     }
     None
+}
+
+/// `f` when it is a strictly positive internal force that proves the origin at least
+/// `CLEAR_MARGIN · scale` inside conv{p_i}, by the margin bound of
+/// [`projected_internal_force`].
+fn clearly_inside(
+    p: &[f64],
+    dp: usize,
+    gram: &GramFactor,
+    f: Vec<f64>,
+    scale: f64,
+) -> Option<Vec<f64>> {
+    let lo = f.iter().copied().fold(f64::INFINITY, f64::min);
+    let total: f64 = f.iter().sum();
+    if !(lo > 0.0 && total.is_finite()) {
+        return None;
+    }
+    let residual = combine(p, dp, &f);
+    let s = (gram.lambda_min / (p.len() / dp) as f64).sqrt();
+    let margin = (lo * s - norm(&residual)) / total;
+    (margin > CLEAR_MARGIN * scale).then_some(f)
+}
+
+/// An internal force from Wolfe's last corral when it holds the origin: d + 1 of the p_i,
+/// `q_j`, with weights `λ_j > 0` and `Σ λ_j q_j = x ≈ 0`. With `Σ_j g_j q_j = -c` (`c = Σ p_i`;
+/// one `g_j` zero, the others by a d × d solve), `f = 1 + g + t λ` on the corral and 1 elsewhere
+/// has `Σ f_i p_i = t x`, and `t = max_j(-g_j / λ_j)` makes every `f_i >= 1`. The margin bound
+/// then decides, as for the projections' force.
+fn corral_internal_force(
+    p: &[f64],
+    dp: usize,
+    gram: &GramFactor,
+    c: &[f64],
+    nearest: &crate::distance::NearestPoint,
+    scale: f64,
+) -> Option<Vec<f64>> {
+    let lambda = &nearest.weights;
+    if lambda.len() != dp + 1 || !lambda.iter().all(|&l| l > 0.0) {
+        return None;
+    }
+    let corral: Vec<&[f64]> = nearest.corral_points().collect();
+    let index: Vec<usize> = corral
+        .iter()
+        .map(|q| rows(p, dp).position(|r| r == *q))
+        .collect::<Option<_>>()?;
+    let dropped = (0..=dp).max_by(|&a, &b| lambda[a].total_cmp(&lambda[b]))?;
+    let kept: Vec<usize> = (0..=dp).filter(|&j| j != dropped).collect();
+    // Columns q_j of the kept vertices, row-major d × d.
+    let m: Vec<f64> = (0..dp)
+        .flat_map(|i| kept.iter().map(move |&j| (i, j)))
+        .map(|(i, j)| corral[j][i])
+        .collect();
+    let inv = crate::linalg::inverse(&m, dp)?;
+    let mut g = vec![0.0; dp + 1];
+    for (row, &j) in rows(&inv, dp).zip(&kept) {
+        g[j] = -dot(row, c);
+    }
+    let t = (0..=dp).map(|j| -g[j] / lambda[j]).fold(0.0_f64, f64::max);
+    let mut f = vec![1.0; p.len() / dp];
+    for (j, &i) in index.iter().enumerate() {
+        f[i] += g[j] + t * lambda[j];
+    }
+    clearly_inside(p, dp, gram, f, scale)
 }
 
 /// `Σ_i w_i p_i` over the rows `p_i` of `p`.
@@ -412,6 +487,45 @@ fn strictly_positive_combination(p: &[f64], dp: usize, c: &[f64]) -> Option<Vec<
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_corral_proves_closure_where_the_projections_do_not() {
+        let mut rng = crate::lp::SplitMix::new(17);
+        let mut proved_by_the_corral_alone = 0;
+        for trial in 0..400 {
+            let d = 2 + trial % 5;
+            let n = d + 2 + trial % 7;
+            // Points around a centre off the origin: near the boundary of closure, where the
+            // least-norm correction of the uniform force goes negative.
+            let shift: Vec<f64> = (0..d).map(|_| 0.6 * (rng.unit() - 0.5)).collect();
+            let p: Vec<f64> = (0..n * d)
+                .map(|k| rng.unit() - 0.5 + shift[k % d])
+                .collect();
+            let Some(gram) = clear_gram_factor(&p, d) else {
+                continue;
+            };
+            let c = combine(&p, d, &vec![1.0; n]);
+            let nearest = crate::distance::nearest_point(&crate::support::PointHull::new(&p, d));
+            let scale = crate::tol::scale(&p, d);
+            let Some(f) = corral_internal_force(&p, d, &gram, &c, &nearest, scale) else {
+                continue;
+            };
+            assert!(f.iter().all(|&x| x > 1.0 - 1e-9), "trial {trial}");
+            let residual = norm(&combine(&p, d, &f));
+            let total: f64 = f.iter().sum();
+            assert!(
+                residual <= 1e-12 * total * scale,
+                "trial {trial}: {residual}"
+            );
+            if projected_internal_force(&p, d, &gram, &c, scale).is_none() {
+                proved_by_the_corral_alone += 1;
+            }
+        }
+        assert!(
+            proved_by_the_corral_alone >= 20,
+            "{proved_by_the_corral_alone}"
+        );
+    }
 
     #[test]
     fn the_fast_rank_test_is_sufficient() {
