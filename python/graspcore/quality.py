@@ -381,7 +381,10 @@ def ray_shoot(points: Any, direction: Any) -> tuple[float, np.ndarray]:
     ``-inf`` (with no support) when the line through the origin misses the hull. On a hull
     thin across the line, ``t`` of its size, ``lam`` is only as determined as rounding over
     that thickness allows: within about 1e-14 / t of the points' scale (at most 2e-5 of it
-    for t = 1e-9, against ``lam`` of the same floats in exact arithmetic)."""
+    for t = 1e-9, against ``lam`` of the same floats in exact arithmetic). A hull thin along
+    the line itself (a small ``lam``) is stretched along it first: ``lam`` then has the
+    relative accuracy of the points' coordinates along the line (to rounding, 1e-16, for a
+    slab 1e-13 thin shot across)."""
     pts = as_matrix(points, "points", allow_empty=False)
     b = as_vector(direction, "direction", length=pts.shape[1])
     if not np.any(b):

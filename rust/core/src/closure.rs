@@ -26,7 +26,7 @@
 //! `y = x` is an escape whenever x is clearly away from the origin. When x is the origin
 //! instead, Wolfe's last corral is often a simplex of d + 1 of the p_i around it, and solving
 //! for `-Σ p_i` on its vertices gives a strictly positive internal force
-//! ([`corral_internal_force`]), accepted under the projections' margin. On random Coulomb
+//! (`corral_internal_force`), accepted under the projections' margin. On random Coulomb
 //! grasps (μ = 0.5, 8-edge cones) that leaves 14 % of the closure grasps to the LP with 3
 //! contacts, 5 % with 4, 0.8 % with 6 and 0.1 % with 10 (53 %, 47 %, 30 % and 9 % before).
 //!

@@ -7,6 +7,10 @@
 //! `min s subject to (Z x_i)·z - s <= -x_i·b/|b|²`, solved by Seidel's algorithm
 //! ([`crate::lp`]). By complementary slackness the points with `a*·x_i = s*` carry the primal
 //! weights, which Wolfe's algorithm recovers on that small set.
+//!
+//! λ is linear in the points' coordinate along b, and the LP's tolerances are absolute (of
+//! points of norm <= 1): a hull thin along the line, whose λ is as small as it is thin, is
+//! stretched along b to its extent before the LP ([`ray_shoot`]), and λ shrunk back after.
 
 use crate::distance::nearest_point_of;
 use crate::error::{invalid, Result};
@@ -250,14 +254,34 @@ pub fn ray_shoot(points: &[f64], dim: usize, direction: &[f64]) -> Result<Option
     }
     // Unit direction and points of norm <= 1: the LP's tolerances are then absolute.
     let b: Vec<f64> = direction.iter().map(|x| x / bn).collect();
-    let q: Vec<f64> = points.iter().map(|x| x / scale).collect();
+    let mut q: Vec<f64> = points.iter().map(|x| x / scale).collect();
+    // A hull thin along the line itself has a λ* as small as it is thin, below the LP's
+    // absolute tolerances. λ is linear in the points' coordinate along b, so that coordinate
+    // is stretched to the points' extent first (the same support and weights), and λ shrunk
+    // back after.
+    let along = rows(&q, dim)
+        .map(|x| dot(x, &b).abs())
+        .fold(0.0_f64, f64::max);
+    let stretch = if along > 0.0 && along < THIN_ALONG {
+        for x in q.chunks_exact_mut(dim) {
+            let t = dot(x, &b) * (1.0 / along - 1.0);
+            x.iter_mut().zip(&b).for_each(|(xi, bi)| *xi += t * bi);
+        }
+        along
+    } else {
+        1.0
+    };
     let hit = shoot(&q, dim, &b);
     Ok(hit.map(|(lambda, support, weights)| RayHit {
-        lambda: lambda * scale / bn,
+        lambda: lambda * stretch * scale / bn,
         support,
         weights,
     }))
 }
+
+/// The points' extent along the line, relative to their scale, below which [`ray_shoot`]
+/// stretches it to 1.
+const THIN_ALONG: f64 = 1e-3;
 
 /// Whether `s >= max_i a·q_i` (to 1e-9, and the rounding of products with a large `a`): the
 /// LP's optimum is feasible for the dual, so s bounds λ* from above. The LP's own rows hold
@@ -481,6 +505,31 @@ mod tests {
             .unwrap()
             .expect("the line meets the hull")
             .lambda
+    }
+
+    /// Points in the plane z = 0 but for two at z = t and two at -t, shot along z: the hull is
+    /// the t = 1 hull under diag(1, 1, t), so λ* = t λ*(1) exactly. λ of such a hull thin along
+    /// the line fell below the LP's absolute tolerances (0 at t = 1e-8 in R^6).
+    #[test]
+    fn a_hull_thin_along_the_line_scales_exactly() {
+        let mut rng = crate::lp::SplitMix::new(23);
+        let mut pts: Vec<f64> = (0..40 * 3).map(|_| rng.unit() - 0.5).collect();
+        pts.chunks_exact_mut(3).for_each(|p| p[2] = 0.0);
+        let mut at = |t: f64| {
+            for (k, p) in pts.chunks_exact_mut(3).take(4).enumerate() {
+                p[2] = if k < 2 { t } else { -t };
+            }
+            lambda_of(&pts, 3, &[0.0, 0.0, 1.0])
+        };
+        let unit = at(1.0);
+        assert!(unit > 0.0);
+        for t in [1e-4, 1e-8, 1e-10, 1e-13] {
+            let lambda = at(t);
+            assert!(
+                (lambda / t - unit).abs() <= 1e-12 * unit,
+                "t = {t}: {lambda}"
+            );
+        }
     }
 
     /// A triangle 2e-9 of its size thin, the line along it: λ* = 4.0083285 on these numbers, in
