@@ -31,6 +31,7 @@ from typing import Any
 
 import numpy as np
 
+from . import _native
 from ._results import ValueEquality
 from ._validate import GraspError, as_choice, as_positive_int, as_scalar
 from .closure import closure
@@ -233,8 +234,6 @@ def nasty(ws: WrenchSystem, boundary_wrenches: Any) -> float:
     anywhere on ∂B can push. ``boundary_wrenches`` ``(t, d)``: samples of Γ(∂B), e.g.
     :func:`wrench_map`'s ``wrenches`` (with the grasp built about the same centre and scale).
     Each sample costs one ray-shooting LP; 0.0 when ``ws`` is not closure."""
-    from .quality import ray_shoot
-
     if not isinstance(ws, WrenchSystem):
         raise GraspError(f"ws: must be a WrenchSystem, got {type(ws).__name__}")
     b = np.asarray(boundary_wrenches, dtype=float) if boundary_wrenches is not None else None
@@ -246,13 +245,7 @@ def nasty(ws: WrenchSystem, boundary_wrenches: Any) -> float:
     if not closure(ws).closed:
         return 0.0
     pts = np.vstack([ws.unisense, ws.bisense, -ws.bisense])
-    best = np.inf
-    for row in b:
-        if not np.any(row):
-            continue
-        lam, _ = ray_shoot(pts, row)
-        best = min(best, float(lam))
-    return float(best) if np.isfinite(best) else 0.0
+    return float(_native.nasty(pts, np.ascontiguousarray(b)))
 
 
 @dataclass(frozen=True, eq=False)

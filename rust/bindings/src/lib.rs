@@ -440,6 +440,24 @@ fn ray_shoot<'py>(
     Ok((lam, support.into_pyarray(py), weights.into_pyarray(py)))
 }
 
+/// The nasty-finger metric: the shortest ray from the origin along the boundary wrenches to
+/// the boundary of conv(points).
+#[pyfunction]
+fn nasty(
+    py: Python<'_>,
+    points: PyReadonlyArray2<'_, f64>,
+    boundary: PyReadonlyArray2<'_, f64>,
+) -> PyResult<f64> {
+    let (_, d, p) = rows_of(&points);
+    let (_, db, b) = rows_of(&boundary);
+    if db != d {
+        return Err(PyValueError::new_err(format!(
+            "boundary_wrenches: must have {d} columns, got {db}"
+        )));
+    }
+    detached(py, || core::nasty::nasty(&p, d, &b))
+}
+
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
@@ -452,6 +470,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(exact_cone_quality, m)?)?;
     m.add_function(wrap_pyfunction!(null_bound, m)?)?;
     m.add_function(wrap_pyfunction!(ray_shoot, m)?)?;
+    m.add_function(wrap_pyfunction!(nasty, m)?)?;
     screw::register(m)?;
     planar::register(m)?;
     objects::register(m)?;

@@ -22,6 +22,7 @@ pub mod interrupt;
 pub mod linalg;
 pub mod lp;
 pub mod metrics;
+pub mod nasty;
 pub mod null;
 pub mod object;
 pub mod parallel;
