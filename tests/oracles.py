@@ -31,6 +31,18 @@ def sphere_grasp(rng: np.random.Generator, m: int, edges: int, mu: float = 0.5, 
     return gc.contact_wrenches(p, -p, model="friction", mu=mu, edges=edges)
 
 
+def slab(n: int, t: float) -> np.ndarray:
+    """``(n, 6)`` Gaussian wrenches (seeded by n) in the hyperplane x6 = 0, but for two at
+    x6 = t and two at -t: the t = 1 set under diag(1, ..., 1, t), exactly, so every radius and
+    ray length along e6 scales with t, and the zonotope's nearest facets are the slab's sides
+    (r_linf = r_hyb = 2t)."""
+    w = np.random.default_rng(n).normal(size=(n, 6))
+    w[:, 5] = 0.0
+    w[:2, 5] = t
+    w[2:4, 5] = -t
+    return w
+
+
 def lp_closure(uni: np.ndarray, bi: np.ndarray) -> bool:
     """Closure by scipy's LP: max s with W f = 0, s <= f_uni <= 1, |f_bi| <= 1, plus rank."""
     d = uni.shape[1] if uni.size else bi.shape[1]

@@ -10,7 +10,7 @@ from scipy.spatial import ConvexHull
 
 import graspcore as gc
 from graspcore.screw import wrench_on_twist
-from oracles import lp_closure, sphere_grasp
+from oracles import lp_closure, slab, sphere_grasp
 
 
 def check_certificate(ws: gc.WrenchSystem, c: gc.Closure) -> None:
@@ -227,15 +227,11 @@ def test_quality_takes_the_closure_verdict_near_the_boundary_of_closure(metric, 
 
 
 def test_a_set_thin_but_not_flat_across_a_direction_is_closure():
-    # n Gaussian wrenches in the hyperplane x6 = 0 but for two at x6 = 1e-8 and two at -1e-8:
-    # the smallest singular value (2e-8) is below the rank's cutoff (1e-10 of the scale times
-    # sqrt(n)), yet four wrenches resist the escape ±e6 by 1e-8, beyond the radius tolerance
-    # (1e-10 of the scale, ~6e-10). The rank test alone reported such sets open, and l1 0.
-    n = 3000
-    w = np.random.default_rng(n).normal(size=(n, 6))
-    w[:, 5] = 0.0
-    w[:2, 5] = 1e-8
-    w[2:4, 5] = -1e-8
+    # 3000 wrenches in a slab 2e-8 thick: the smallest singular value (2e-8) is below the
+    # rank's cutoff (1e-10 of the scale times sqrt(n)), yet four wrenches resist the escape
+    # ±e6 by 1e-8, beyond the radius tolerance (1e-10 of the scale, ~6e-10). The rank test
+    # alone reported such sets open, and l1 0.
+    w = slab(3000, 1e-8)
     ws = gc.WrenchSystem(w)
     assert lp_closure(w, np.zeros((0, 6)))
     c = gc.closure(ws)

@@ -10,7 +10,7 @@ import pytest
 
 import graspcore as gc
 from graspcore.screw import wrench_on_twist
-from oracles import hull_radius, lp_closure, sphere_grasp
+from oracles import hull_radius, lp_closure, slab, sphere_grasp
 
 
 def hull_points(ws: gc.WrenchSystem) -> np.ndarray:
@@ -412,22 +412,12 @@ def test_a_result_short_of_exact_warns_with_its_bounds(rng):
     assert v[1] == hi and v[0] == v[2] == gc.quality(small, "linf").value
 
 
-def _slab(n: int, t: float) -> gc.WrenchSystem:
-    """n Gaussian wrenches in the hyperplane x6 = 0, but for two at x6 = t and two at -t: the
-    zonotope's nearest facets are the slab's sides, so r_linf = r_hyb = 2t exactly."""
-    w = np.random.default_rng(n).normal(size=(n, 6))
-    w[:, 5] = 0.0
-    w[:2, 5] = t
-    w[2:4, 5] = -t
-    return gc.WrenchSystem(w)
-
-
 @pytest.mark.parametrize(("n", "t"), [(100, 1e-8), (1000, 1e-7), (3000, 1e-7)])
 def test_a_thin_slab_of_many_wrenches_has_its_exact_linf_radius(n, t):
     # The zonotope's scale sums the n norms (~2.4 n here); at a tolerance of 1e-10 of it the
     # slab counted as flat (radius 0, the hull's l1 radius positive) or its radius came out
     # 67 % high, both reported exact.
-    ws = _slab(n, t)
+    ws = gc.WrenchSystem(slab(n, t))
     for metric in ("linf", "hybrid"):
         q = gc.quality(ws, metric)
         assert q.closed and q.bounds == (q.value, q.value)
@@ -439,7 +429,7 @@ def test_a_radius_below_the_tolerance_is_bracketed_by_the_chain():
     # 1000 wrenches in a slab 2e-8 thick: r_linf = 2e-8 lies below the zonotope's tolerance
     # (1e-11 of ~2100), but the hull's l1 radius, at the input's scale, does not: the paper's
     # chain l1 <= r <= n l1 brackets it, with the support bound of the tolerance.
-    ws = _slab(1000, 1e-8)
+    ws = gc.WrenchSystem(slab(1000, 1e-8))
     l1 = gc.quality(ws, "l1").value
     assert l1 > 0
     for metric in ("linf", "hybrid"):

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import graspcore as gc
-from oracles import exact_ray, linprog_ray
+from oracles import exact_ray, linprog_ray, slab
 
 
 @pytest.mark.parametrize("d", [2, 3, 6])
@@ -147,19 +147,15 @@ def test_ray_shoot_on_very_thin_hulls_against_exact_arithmetic(d):
 
 @pytest.mark.parametrize("n", [30, 300, 1000])
 def test_ray_shoot_along_a_hull_thin_along_the_line_is_exact(n):
-    """n Gaussian points in x6 = 0 but for two at x6 = t and two at -t, shot along e6: λ* is
-    linear in t (the hull is the t = 1 hull under diag(1, ..., 1, t), exactly), so t = 1 is
-    the oracle. λ* of a hull this thin along the line was below the LP's absolute tolerances:
-    ray_shoot returned 0 at t = 1e-8 and was 2–16 % short at 1e-7, where linprog is exact."""
-    w = np.random.default_rng(n).normal(size=(n, 6))
-    w[:, 5] = 0.0
+    """The slab of n points, shot along e6: λ* is linear in t, so t = 1 is the oracle. λ* of
+    a hull this thin along the line was below the LP's absolute tolerances: ray_shoot
+    returned 0 at t = 1e-8 and was 2–16 % short at 1e-7, where linprog is exact."""
     b = np.eye(6)[5]
 
     def lam(t):
-        w[:2, 5], w[2:4, 5] = t, -t
-        return gc.ray_shoot(w, b)[0]
+        return gc.ray_shoot(slab(n, t), b)[0]
 
     unit = lam(1.0)
-    assert unit == pytest.approx(linprog_ray(w, b), rel=1e-9)
+    assert unit == pytest.approx(linprog_ray(slab(n, 1.0), b), rel=1e-9)
     for t in (1e-4, 1e-7, 1e-8, 1e-10, 1e-13):
         assert lam(t) == pytest.approx(unit * t, rel=1e-12), t
