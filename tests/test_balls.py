@@ -207,3 +207,39 @@ def test_p_norm_balls_equal_qhull(rng):
     assert seen > 5
     with pytest.raises(ValueError, match="ball"):
         gc.quality(ws, "l1", ball=0.5)
+
+
+def zonotope_distance(w: np.ndarray, t: np.ndarray) -> float:
+    """Independent: the Euclidean distance from t to the zonotope sum of [0, w_i], by bounded
+    least squares (scipy's BVLS, an exact active-set method)."""
+    from scipy.optimize import lsq_linear
+
+    fit = lsq_linear(w.T, t, bounds=(0.0, 1.0), method="bvls", tol=1e-15)
+    return float(np.linalg.norm(w.T @ fit.x - t))
+
+
+def test_signed_is_the_euclidean_distance_whatever_the_ball(rng):
+    """API: an open grasp's `signed` is minus the distance from the origin to G, a task outside
+    G's minus its largest distance. An invertible ellipsoid reported the distance in its own
+    coordinates (-0.49 for -1.39 here), and the reference enumeration with a force or torque
+    section a ratio of its facets' offsets."""
+    w = rng.normal(size=(20, 6)) + np.array([3.0, 0, 0, 0, 0, 0])
+    ws = gc.WrenchSystem(w)
+    assert not gc.closure(ws).closed
+    m = rng.normal(size=(6, 6))
+    balls = [np.diag([4.0, 1, 1, 1, 1, 1]), m @ m.T + 0.1 * np.eye(6), "force", "torque"]
+    balls += ["box", "cross", 3.0]
+    task = np.array([[8.0, 0, 0, 0, 0, 0], [0, 0, 0, 5.0, 0, 0]])
+    linf_ref = -max(zonotope_distance(w, t) for t in task)
+    assert linf_ref < -0.1
+    cases = [("l1", None), ("l1", task), ("linf", task), ("hybrid", task), ("l2", task)]
+    for metric, t in cases:
+        plain = gc.quality(ws, metric, task=t).signed
+        assert plain < -0.1, (metric, plain)
+        if metric in ("linf", "hybrid"):  # one group per wrench: hybrid's set is linf's
+            assert plain == pytest.approx(linf_ref, rel=1e-9)
+        methods = ("auto", "brute") if metric in ("l1", "linf") else ("auto",)
+        for ball, method in itertools.product(balls, methods):
+            q = gc.quality(ws, metric, task=t, ball=ball, method=method)
+            assert q.value == 0.0 and not q.closed
+            assert q.signed == pytest.approx(plain, rel=1e-9), (metric, ball, method)

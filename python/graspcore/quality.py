@@ -52,15 +52,15 @@ class Quality(ValueEquality):
     """The quality of a grasp under one metric.
 
     ``value``: the residual radius, 0.0 when the grasp is not force closure. ``signed``: the
-    radius when closed, otherwise minus the distance from the origin to the feasible wrench set
-    (for ``"l1"`` the hull of the wrench points; the sets of ``"linf"``, ``"hybrid"`` and
-    ``"l2"`` always hold the origin, so there it is 0.0). ``closed``: force closure, as
-    :func:`~graspcore.closure` decides it; the engines agree with that test except within
-    1e-8 of the scale of the boundary of closure, where the test decides (a closed grasp's
-    ``value`` can then be 0.0, a radius below the 1e-10 tolerance). ``direction``: unit
-    wrench direction in which the grasp is weakest (the limiting facet's outer normal; for an
-    open grasp, one along which the set's support is at most 0, such as minus the escape
-    direction). ``support``: indices (bisense first) of the wrenches on that facet.
+    radius when closed, otherwise minus the (Euclidean, whatever the ``ball``) distance from the
+    origin to the feasible wrench set (for ``"l1"`` the hull of the wrench points; the sets of
+    ``"linf"``, ``"hybrid"`` and ``"l2"`` always hold the origin, so there it is 0.0).
+    ``closed``: force closure, as :func:`~graspcore.closure` decides it; the engines agree
+    with that test except within 1e-8 of the scale of the boundary of closure, where the test
+    decides (a closed grasp's ``value`` can then be 0.0, a radius below the 1e-10 tolerance).
+    ``direction``: unit wrench direction in which the grasp is weakest (the limiting facet's
+    outer normal; for an open grasp, one along which the set's support is at most 0, such as
+    minus the escape direction). ``support``: indices (bisense first) of the wrenches on that facet.
     ``bounds``: ``(lower, upper)`` of ``value``, equal for exact results.
     """
 
@@ -105,11 +105,11 @@ def quality(
     ``task``: ``(t, d)`` task wrenches: the largest ``r`` with ``conv(task) ⊕ r·Ball ⊆ G``, for
     every support-function metric: r is the smallest of the offset radii of the task wrenches
     (one expansion each). With ``task``, ``signed`` is minus the largest distance from a task
-    wrench to G when the task leaves G (with a Euclidean ball; every method) and ``closed``
-    still reports force closure. ``"l2"`` is a smooth set: ``bounds`` bracket its radius to
-    1e-9 relative, or to 1e-12 of its set's scale (the wrenches' Frobenius norm) where that is
-    wider (a radius below ~1e-4 of the scale, as near the boundary of closure: rounding stops
-    it there).
+    wrench to G when the task leaves G (the Euclidean distance, whatever ``ball``; every
+    method) and ``closed`` still reports force closure. ``"l2"`` is a smooth set: ``bounds``
+    bracket its radius to 1e-9 relative, or to 1e-12 of its set's scale (the wrenches'
+    Frobenius norm) where that is wider (a radius below ~1e-4 of the scale, as near the
+    boundary of closure: rounding stops it there).
     ``ball`` (2.4 (3)): measure the largest ``r·A·Ball`` instead of ``r·Ball``, with ``A`` a
     symmetric positive semi-definite ``(d, d)`` matrix (an ellipsoid or a weighted norm),
     ``"force"`` / ``"torque"``: the radius of the force-only or torque-only section (d = 6 or

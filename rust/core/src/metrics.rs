@@ -244,8 +244,8 @@ impl Quality {
 /// Computes the quality of `ws` as `req` asks. With a `task` (rows of length d), the value is
 /// the largest r with `task ⊕ r·Ball ⊆ G` (paper 2.4 (4); an offset wrench w is the task
 /// `{-w}`), and `signed` is `min_{|u|=1} (h_G(u) - h_T(u))`: that r when the task set fits in
-/// G, otherwise minus the largest distance from a task wrench to G; `closed` still reports
-/// force closure of the grasp.
+/// G, otherwise minus the largest Euclidean distance from a task wrench to G, whatever the
+/// ball (an open grasp's `signed` too); `closed` still reports force closure of the grasp.
 pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
     let d = ws.dim();
     if let Some(t) = req.task {
@@ -364,6 +364,19 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
                 q.direction = back.iter().map(|x| x / n).collect();
             }
         }
+        // A negative `signed` is a distance in the mapped coordinates; the contract's is the
+        // Euclidean distance in wrench space, whatever the ball, as the other balls report it.
+        if q.signed < 0.0 {
+            q.signed = quality(
+                ws,
+                &Request {
+                    shape: None,
+                    ..*req
+                },
+            )?
+            .signed
+            .min(0.0);
+        }
         // Closure is invariant under A⁻¹, but near its boundary the test on the mapped
         // wrenches can decide otherwise than on the given ones, which decide.
         return Ok(with_closure_of(q, ws, req.task.is_some()));
@@ -404,8 +417,9 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
                             .map(|(_, &o)| o)
                             .collect(),
                     );
-                    let v = f.margin.max(0.0);
-                    Quality::exact(v, f.margin, f.normal, support)
+                    let hull = PointHull::new(&pts, d);
+                    let signed = euclidean_signed(f.margin, &hull, req.task)?;
+                    Quality::exact(f.margin.max(0.0), signed, f.normal, support)
                 }
                 beyond_or_flat => {
                     let signed = task_outside(&PointHull::new(&pts, d), req.task)?;
@@ -420,8 +434,9 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
             let scale = tol::scale(&all, d);
             match min_zonotope_support_for(ws.unisense(), ws.bisense(), d, &target)? {
                 Some(f) if f.margin.is_finite() => {
-                    let v = f.margin.max(0.0);
-                    Quality::exact(v, f.margin, f.normal, Vec::new())
+                    let zonotope = Zonotope::new(ws.unisense(), ws.bisense(), d);
+                    let signed = euclidean_signed(f.margin, &zonotope, req.task)?;
+                    Quality::exact(f.margin.max(0.0), signed, f.normal, Vec::new())
                 }
                 beyond_or_flat => {
                     let zonotope = Zonotope::new(ws.unisense(), ws.bisense(), d);
@@ -933,6 +948,17 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
         Ok(Quality::exact(r, r, facet.normal, support))
     } else {
         Ok(Quality::exact(0.0, signed()?, facet.normal, support))
+    }
+}
+
+/// A section's `margin` (`min_f (c_f - h_T(n_f)) / |A n_f|`) as `signed`: itself when the task
+/// set is inside G, else [`task_outside`]'s Euclidean distance, which every ball reports (the
+/// margin's scale would depend on A).
+fn euclidean_signed(margin: f64, set: &dyn SupportSet, task: Option<&[f64]>) -> Result<f64> {
+    if margin < 0.0 {
+        task_outside(set, task)
+    } else {
+        Ok(margin)
     }
 }
 
