@@ -407,6 +407,7 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
         Metric::L1 => {
             let (pts, origin) = ws.hull_points();
             let scale = tol::scale(&pts, d);
+            let hull = PointHull::with_scale(&pts, d, scale);
             match min_offset_facet_for(&pts, d, &target)? {
                 Some(f) if f.margin.is_finite() => {
                     let side = tol::SIDE * scale.max(f64::MIN_POSITIVE);
@@ -417,12 +418,11 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
                             .map(|(_, &o)| o)
                             .collect(),
                     );
-                    let hull = PointHull::new(&pts, d);
                     let signed = euclidean_signed(f.margin, &hull, req.task)?;
                     Quality::exact(f.margin.max(0.0), signed, f.normal, support)
                 }
                 beyond_or_flat => {
-                    let signed = task_outside(&PointHull::new(&pts, d), req.task)?;
+                    let signed = task_outside(&hull, req.task)?;
                     let direction = beyond_or_flat
                         .map_or_else(|| orthogonal_direction(&pts, d, scale), |f| f.normal);
                     Quality::exact(0.0, signed, direction, Vec::new())
@@ -432,14 +432,13 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
         Metric::Linf => {
             let all = ws.all_rows();
             let scale = tol::scale(&all, d);
+            let zonotope = Zonotope::new(ws.unisense(), ws.bisense(), d);
             match min_zonotope_support_for(ws.unisense(), ws.bisense(), d, &target)? {
                 Some(f) if f.margin.is_finite() => {
-                    let zonotope = Zonotope::new(ws.unisense(), ws.bisense(), d);
                     let signed = euclidean_signed(f.margin, &zonotope, req.task)?;
                     Quality::exact(f.margin.max(0.0), signed, f.normal, Vec::new())
                 }
                 beyond_or_flat => {
-                    let zonotope = Zonotope::new(ws.unisense(), ws.bisense(), d);
                     let signed = task_outside(&zonotope, req.task)?;
                     let direction = beyond_or_flat
                         .map_or_else(|| orthogonal_direction(&all, d, scale), |f| f.normal);
