@@ -109,6 +109,23 @@ def test_regular_simplex(d):
     assert gc.residual_radius(regular_simplex(d)) == pytest.approx(1 / d, rel=1e-12)
 
 
+@pytest.mark.parametrize("d", [13, 14])
+def test_auto_enumerates_above_the_expansions_dimensions(d):
+    """`"auto"` is the fastest exact engine: above dimension 12, where the expansion stops,
+    the enumeration (it raised ValueError). Interior points do not move the simplex's radius;
+    the bisense axes' zonotope is the cube [-1, 1]^d."""
+    inside = 0.5 * np.random.default_rng(d).uniform(-1, 1, size=(5, d)) / d
+    simplex = np.vstack([regular_simplex(d), inside])
+    assert gc.residual_radius(simplex) == pytest.approx(1 / d, rel=1e-12)
+    q = gc.quality(gc.WrenchSystem(simplex), "l1")
+    assert q.closed and q.value == pytest.approx(1 / d, rel=1e-12)
+    assert q.bounds == (q.value, q.value) and len(q.support) == d
+    cube = gc.quality(gc.WrenchSystem(np.zeros((0, d)), np.eye(d)), "linf")
+    assert cube.closed and cube.value == pytest.approx(1.0, rel=1e-12)
+    values = gc.quality_batch(simplex[None].repeat(3, axis=0), workers=2)
+    assert values == pytest.approx([1 / d] * 3, rel=1e-12)
+
+
 def test_degenerate_sets_give_zero():
     flat = np.array([[1.0, 0, 0], [0, 1.0, 0], [-1.0, -1.0, 0], [0.5, 0.5, 0]])
     q = gc.quality(gc.WrenchSystem(flat), "l1")

@@ -100,15 +100,23 @@ def test_batch_rejects():
     with pytest.raises(ValueError, match="^wrenches: wrench dimension must be at least 1"):
         gc.quality_batch(np.zeros((2, 4, 0)))
     with pytest.raises(ValueError, match="^wrenches: wrench dimension 13 is above"):
-        gc.quality_batch(np.ones((2, 20, 13)))
+        gc.quality_batch(np.ones((2, 20, 13)), "hybrid")
     systems = [gc.WrenchSystem(np.ones((20, 13)))]
     with pytest.raises(ValueError, match="^wrenches: wrench dimension 13 is above"):
-        gc.quality_batch(systems, "linf")
+        gc.quality_batch(systems, "l2")
 
 
 def test_expansion_dimension_limit_names_the_argument():
     ws = gc.WrenchSystem(np.random.default_rng(0).normal(size=(30, 13)))
-    for metric in ("l1", "linf", "hybrid", "l2"):
-        with pytest.raises(ValueError, match='^ws: wrench dimension 13 .*method="brute"'):
+    for metric in ("hybrid", "l2"):  # no other engine
+        with pytest.raises(ValueError, match=f"^ws: wrench dimension 13 .*computes '{metric}'"):
             gc.quality(ws, metric)
+    for metric in ("l1", "linf"):  # "auto" enumerates there
+        with pytest.raises(ValueError, match='^ws: wrench dimension 13 .*"auto" or "brute"'):
+            gc.quality(ws, metric, method="expand")
+    with pytest.raises(ValueError, match="^points: dimension 13 .*'auto' or 'brute'"):
+        gc.residual_radius(ws.unisense, method="expand")
+    big = gc.WrenchSystem(np.random.default_rng(0).normal(size=(40, 13)))
+    with pytest.raises(ValueError, match="enumeration needs about .* only exact engine"):
+        gc.quality(big, "l1")
     assert gc.quality(ws, "sigma_min").value > 0  # not an expansion metric

@@ -96,9 +96,10 @@ def quality(
 ) -> Quality:
     """The quality of the grasp ``ws`` under ``metric`` (see the module table).
 
-    ``method``: ``"auto"`` (the fastest exact engine), ``"expand"`` (the support-function
-    expansion, for wrench dimensions up to 12: a ``ValueError`` above) or ``"brute"`` (the
-    paper's enumeration, the reference; ``l1``/``linf``, small inputs only). ``groups``: for
+    ``method``: ``"auto"`` (the fastest exact engine: the expansion up to dimension 12, the
+    enumeration above for ``l1``/``linf``), ``"expand"`` (the support-function expansion, for
+    wrench dimensions up to 12: a ``ValueError`` above) or ``"brute"`` (the paper's
+    enumeration, the reference; ``l1``/``linf``, small inputs only). ``groups``: for
     ``"hybrid"``, the group of every wrench (bisense first); default ``ws.contact``, the
     per-finger limit. ``offset``: a wrench ``w`` the grasp must
     also hold (for example gravity): the radius of the largest ball centred at ``-w`` inside G.
@@ -225,9 +226,15 @@ def _groups(groups: Any, metric: str, ws: WrenchSystem | None, count: int | None
 def residual_radius(points: Any, *, method: str = "auto") -> float:
     """The radius of the largest origin-centred ball inside conv(points); 0.0 when the origin is
     not interior (flat, repeated or one-sided points included); warned about as in
-    :func:`quality` should the engine reach its limits."""
+    :func:`quality` should the engine reach its limits. ``method="auto"`` expands up to
+    dimension 12 and enumerates above (``"brute"``, as for :func:`quality`'s ``"l1"``)."""
     pts = as_matrix(points, "points", allow_empty=False)
     method = as_choice(method, "method", METHODS)
+    if method == "expand" and pts.shape[1] > _native.EXPANSION_MAX_DIM:
+        raise GraspError(
+            f"points: dimension {pts.shape[1]} is above the expansion's limit of "
+            f"{_native.EXPANSION_MAX_DIM}; method='auto' or 'brute' enumerates"
+        )
     empty = np.zeros((0, pts.shape[1]))
     return _as_quality(_native.quality(pts, empty, "l1", method, None), "l1").value
 

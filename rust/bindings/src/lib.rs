@@ -461,6 +461,7 @@ fn nasty(
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("EXPANSION_MAX_DIM", core::expand::MAX_DIM)?;
     m.add_function(wrap_pyfunction!(contact_wrenches, m)?)?;
     m.add_function(wrap_pyfunction!(closure, m)?)?;
     m.add_function(wrap_pyfunction!(quality, m)?)?;

@@ -90,11 +90,19 @@ pub fn binomial(n: usize, k: usize) -> f64 {
     (0..k).fold(1.0, |acc, i| acc * (n - i) as f64 / (i + 1) as f64)
 }
 
-fn check_work(subsets: f64, per_subset: usize, what: &str) -> Result<()> {
+fn check_work(subsets: f64, per_subset: usize, what: &str, dim: usize) -> Result<()> {
     let work = subsets * per_subset as f64;
     if work > MAX_WORK {
+        let advice = if dim <= crate::expand::MAX_DIM {
+            "use method='auto'".to_string()
+        } else {
+            format!(
+                "above dimension {} it is the only exact engine",
+                crate::expand::MAX_DIM
+            )
+        };
         return Err(Error::TooLarge(format!(
-            "method='brute': the {what} enumeration needs about {work:.1e} steps (limit {MAX_WORK:.0e}); use method='auto'"
+            "method='brute': the {what} enumeration needs about {work:.1e} steps (limit {MAX_WORK:.0e}); {advice}"
         )));
     }
     Ok(())
@@ -203,7 +211,7 @@ pub fn min_offset_facet_for(
     if span_split(&differences(points, dim), dim, scale, tol::RANK).rank < dim {
         return Ok(None); // flat: every hyperplane through d of the points holds them all
     }
-    check_work(binomial(n, dim), n + dim * dim, "hull")?;
+    check_work(binomial(n, dim), n + dim * dim, "hull", dim)?;
     let side = tol::SIDE * scale;
     let all: Vec<&[f64]> = rows(points, dim).collect();
     let best = min_over_subsets(n, dim, |s| {
@@ -298,7 +306,7 @@ pub fn min_zonotope_support_for(
         let best = better(facet(vec![1.0]), facet(vec![-1.0]));
         return Ok(Some(best.1));
     }
-    check_work(binomial(n, dim - 1), 2 * n + dim * dim, "zonotope")?;
+    check_work(binomial(n, dim - 1), 2 * n + dim * dim, "zonotope", dim)?;
     let all: Vec<&[f64]> = rows(&gens, dim).collect();
     let best = min_over_subsets(n, dim - 1, |s| {
         let vs: Vec<&[f64]> = s.iter().map(|&i| all[i]).collect();

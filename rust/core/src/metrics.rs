@@ -77,7 +77,8 @@ impl Metric {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Method {
     /// The fastest exact engine available for the metric: the expansion for l1, linf, hybrid
-    /// and l2; the reference enumeration when a task set has several wrenches.
+    /// and l2 up to [`expand::MAX_DIM`]; above it the reference enumeration for l1 and linf
+    /// (the only exact engine there; an error for hybrid and l2).
     Auto,
     /// The paper's enumeration (the reference; l1 and linf, small inputs only).
     Brute,
@@ -86,6 +87,16 @@ pub enum Method {
 }
 
 impl Method {
+    /// The engine this method stands for with `metric` in dimension `d`.
+    fn resolved(self, metric: Metric, d: usize) -> Self {
+        match self {
+            Method::Auto if d > expand::MAX_DIM && matches!(metric, Metric::L1 | Metric::Linf) => {
+                Method::Brute
+            }
+            method => method,
+        }
+    }
+
     pub fn parse(name: &str) -> Result<Self> {
         match name {
             "auto" => Ok(Method::Auto),
@@ -248,6 +259,10 @@ impl Quality {
 /// ball (an open grasp's `signed` too); `closed` still reports force closure of the grasp.
 pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
     let d = ws.dim();
+    let req = &Request {
+        method: req.method.resolved(req.metric, d),
+        ..*req
+    };
     if let Some(t) = req.task {
         if t.is_empty() || t.len() % d != 0 {
             return Err(invalid("task", "must be a non-empty (t, d) array"));
@@ -521,11 +536,14 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     let (metric, groups) = (engine.metric, engine.groups);
     let d = ws.dim();
     if d > expand::MAX_DIM {
+        let elsewhere = match metric {
+            Metric::L1 | Metric::Linf => "method=\"auto\" or \"brute\" enumerates".to_string(),
+            _ => format!("no other engine computes '{}'", metric.name()),
+        };
         return Err(invalid(
             "ws",
             format!(
-                "wrench dimension {d} is above the expansion's limit of {}; \
-                 method=\"brute\" has none",
+                "wrench dimension {d} is above the expansion's limit of {}; {elsewhere}",
                 expand::MAX_DIM
             ),
         ));
@@ -1132,6 +1150,29 @@ mod tests {
 
     fn cones(points: &[f64], mu: f64) -> CoulombCones {
         cones_of(points, mu, ConeSlice::Disc)
+    }
+
+    #[test]
+    fn auto_enumerates_above_the_expansions_dimensions() {
+        // e_1..e_13 and -Σe_i: the facets through -Σe_i and all but one e_j have normal
+        // (1, .., -13, .., 1), at distance 1/√181, nearer than Σx = 1's 1/√13.
+        let d = 13;
+        let mut pts = vec![0.0; (d + 1) * d];
+        for i in 0..d {
+            pts[i * d + i] = 1.0;
+            pts[d * d + i] = -1.0;
+        }
+        let ws = WrenchSystem::new(d, Vec::new(), pts).unwrap();
+        let q = quality(&ws, &Request::new(Metric::L1)).unwrap();
+        assert!((q.value - 1.0 / 181f64.sqrt()).abs() < 1e-15, "{q:?}");
+        assert!(q.closed);
+        let expand = Request::new(Metric::L1).method(Method::Expand);
+        assert!(matches!(
+            quality(&ws, &expand),
+            Err(crate::error::Error::InvalidInput { name: "ws", .. })
+        ));
+        // No enumeration for hybrid: still an error under "auto".
+        assert!(quality(&ws, &Request::new(Metric::Hybrid)).is_err());
     }
 
     #[test]
