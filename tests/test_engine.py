@@ -393,6 +393,61 @@ def test_every_measure_scales_at_extreme_magnitudes(rng, s):
         assert bound_s == pytest.approx(bound * s, rel=1e-9, abs=1e-300)
 
 
+@pytest.mark.parametrize("s", [1e-300, 1e-200, 1e200, 1e300])
+def test_rays_screws_and_normals_scale_at_extreme_magnitudes(rng, s):
+    """Ray shooting, the nasty-finger metric (both invariant when everything scales), a
+    screw's pitch and magnitude, and contact normals, where squares of the entries underflow
+    or overflow: a direction's norm came out 0 ("must not be zero") or inf (lam 0, nasty 0),
+    a pitch inf or NaN, a normal zero or its wrenches NaN."""
+    for _ in range(12):
+        w = rng.normal(size=(14, 3))
+        gamma = rng.normal(size=(4, 3))
+        lam = gc.ray_shoot(w, gamma[0])[0]
+        assert gc.ray_shoot(w * s, gamma[0] * s)[0] == pytest.approx(lam, rel=1e-9)
+        assert gc.ray_shoot(w, gamma[0] * s)[0] == pytest.approx(lam / s, rel=1e-9)
+        ws = gc.WrenchSystem(w)
+        if gc.closure(ws).closed:
+            nasty = gc.nasty(ws, gamma)
+            assert nasty > 0
+            assert gc.nasty(gc.WrenchSystem(w * s), gamma * s) == pytest.approx(nasty, rel=1e-9)
+        screw = rng.normal(size=6)
+        assert gc.screw.pitch(screw * s) == pytest.approx(gc.screw.pitch(screw), rel=1e-12)
+        assert gc.screw.magnitude(screw * s) == pytest.approx(
+            gc.screw.magnitude(screw) * s, rel=1e-12
+        )
+    p = np.array([[1.0, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]])
+    cones = gc.contact_wrenches(p, -p, model="friction")
+    scaled = gc.contact_wrenches(p, -p * s, model="friction")
+    np.testing.assert_allclose(scaled.unisense, cones.unisense, rtol=1e-12, atol=1e-15)
+
+
+def test_rows_whose_norms_overflow_are_rejected():
+    """Finite entries whose norm exceeds the largest float: every measure would overflow.
+    d(W*) recursed without end on such a system (a segmentation fault), ray shooting
+    returned NaN."""
+    huge = np.random.default_rng(0).normal(size=(12, 3))
+    huge *= 1.7e308 / np.abs(huge).max()
+    with pytest.raises(ValueError, match="^unisense: a row's norm overflows"):
+        gc.WrenchSystem(huge)
+    with pytest.raises(ValueError, match="^bisense: a row's norm overflows"):
+        gc.WrenchSystem(np.eye(3), bisense=huge)
+    with pytest.raises(ValueError, match="^points: a row's norm overflows"):
+        gc.residual_radius(huge)
+    with pytest.raises(ValueError, match="^points: a row's norm overflows"):
+        gc.ray_shoot(huge, np.ones(3))
+    with pytest.raises(ValueError, match="^direction: a row's norm overflows"):
+        gc.ray_shoot(np.eye(3), np.full(3, 1.7e308))
+    with pytest.raises(ValueError, match="^boundary_wrenches: a row's norm overflows"):
+        gc.nasty(gc.WrenchSystem(np.vstack([np.eye(3), -np.eye(3)])), huge)
+    with pytest.raises(ValueError, match="^wrenches: a row's norm overflows"):
+        gc.quality_batch(huge[None])
+    # Just below the overflow everything still works.
+    big = huge / 4
+    assert gc.residual_radius(big) == pytest.approx(
+        gc.residual_radius(huge / 1.7e308) * 1.7e308 / 4
+    )
+
+
 def test_a_result_short_of_exact_warns_with_its_bounds(rng):
     # 3000 Gaussian generators: the zonotope has ~10^16 facets, and the expansion stops at its
     # limit of 2 000 000 (about 2 s) with a bracket a few per cent wide.

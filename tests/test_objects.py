@@ -40,6 +40,23 @@ def test_box_mass_properties_are_analytic():
     assert obj.area == pytest.approx(8 * (h[0] * h[1] + h[1] * h[2] + h[0] * h[2]))
 
 
+@pytest.mark.parametrize("s", [1e-25, 1e25])
+def test_mass_properties_scale_within_the_coordinate_range(s):
+    """Volume, centre, inertia (fifth power of the size) and length scale with the mesh up
+    to 1e±25; beyond 1e±30 the mesh is rejected, naming `vertices`. At 1e-100 the centre of
+    mass had come out 0 and at 1e100 NaN (the inertia over- or underflowed)."""
+    h, c = np.array([0.5, 0.3, 0.2]), np.array([1.0, -2.0, 3.0])
+    unit, scaled = gc.Object(*box(h, c)), gc.Object(*(x * s for x in box(h, c)[:1]), box(h)[1])
+    np.testing.assert_allclose(scaled.center_of_mass, unit.center_of_mass * s, rtol=1e-12)
+    assert scaled.volume == pytest.approx(unit.volume * s**3, rel=1e-12)
+    big = np.abs(unit.inertia).max() * s**5
+    np.testing.assert_allclose(scaled.inertia, unit.inertia * s**5, rtol=1e-12, atol=1e-12 * big)
+    assert scaled.characteristic_length == pytest.approx(unit.characteristic_length * s)
+    for far in (1e-100, 1e-31, 1e31, 1e100):
+        with pytest.raises(ValueError, match="^vertices: the mesh's size .* rescale the mesh"):
+            gc.Object(box(h, c)[0] * far, box(h)[1])
+
+
 def test_inward_mesh_is_flipped():
     v, f = box([1, 2, 3])
     obj = gc.Object(v, f[:, ::-1])

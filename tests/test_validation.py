@@ -114,7 +114,7 @@ def test_expansion_dimension_limit_names_the_argument():
     for metric in ("l1", "linf"):  # "auto" enumerates there
         with pytest.raises(ValueError, match='^ws: wrench dimension 13 .*"auto" or "brute"'):
             gc.quality(ws, metric, method="expand")
-    with pytest.raises(ValueError, match="^points: dimension 13 .*'auto' or 'brute'"):
+    with pytest.raises(ValueError, match='^points: dimension 13 .*"auto" or "brute"'):
         gc.residual_radius(ws.unisense, method="expand")
     big = gc.WrenchSystem(np.random.default_rng(0).normal(size=(40, 13)))
     with pytest.raises(ValueError, match="enumeration needs about .* only exact engine"):

@@ -31,6 +31,9 @@ def quality(
     ball: Array | None = None,
     p: float = 2.0,
 ) -> tuple[float, float, bool, Array, IntArray, tuple[float, float], bool]: ...
+def residual_radius(
+    points: Array, method: str
+) -> tuple[float, float, bool, Array, IntArray, tuple[float, float], bool]: ...
 def exact_cone_quality(
     points: Array,
     normals: Array,

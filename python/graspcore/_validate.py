@@ -46,6 +46,17 @@ def _check_finite(a: np.ndarray, name: str) -> None:
         raise GraspError(f"{name}: contains NaN or inf")
 
 
+def check_row_norms(a: np.ndarray, name: str) -> None:
+    """Rejects rows whose Euclidean norm exceeds the largest float (finite entries near
+    1.8e308), as the core does: every measure of them would overflow."""
+    big = float(np.abs(a).max(initial=0.0))
+    if big > 1e150 and not np.isfinite(big * np.linalg.norm(a / big, axis=1).max()):
+        raise GraspError(
+            f"{name}: a row's norm overflows (entries up to {big:.3e}): "
+            "divide the rows by a common factor"
+        )
+
+
 def as_matrix(
     x: Any,
     name: str,

@@ -73,7 +73,9 @@ class Object:
     ``vertices``: ``(n, 3)`` floats; ``faces``: ``(m, 3)`` vertex indices (0-based).
     ``pieces``: ``"single"`` (one closed solid, exact mass properties), ``"union"`` (the union of
     closed convex pieces that may overlap) or ``"hull"`` (the convex hull of the vertices).
-    Mass properties assume unit density (mass = volume).
+    Mass properties assume unit density (mass = volume). The coordinates and the mesh's size
+    must lie within 1e-30 to 1e30 (the inertia grows as the fifth power of the size): outside,
+    ``ValueError`` naming ``vertices`` asks to rescale.
     """
 
     __slots__ = ("_native", "_args", "_props")

@@ -230,13 +230,7 @@ def residual_radius(points: Any, *, method: str = "auto") -> float:
     dimension 12 and enumerates above (``"brute"``, as for :func:`quality`'s ``"l1"``)."""
     pts = as_matrix(points, "points", allow_empty=False)
     method = as_choice(method, "method", METHODS)
-    if method == "expand" and pts.shape[1] > _native.EXPANSION_MAX_DIM:
-        raise GraspError(
-            f"points: dimension {pts.shape[1]} is above the expansion's limit of "
-            f"{_native.EXPANSION_MAX_DIM}; method='auto' or 'brute' enumerates"
-        )
-    empty = np.zeros((0, pts.shape[1]))
-    return _as_quality(_native.quality(pts, empty, "l1", method, None), "l1").value
+    return _as_quality(_native.residual_radius(pts, method), "l1").value
 
 
 def quality_batch(

@@ -20,6 +20,7 @@ from ._validate import (
     as_positive_int,
     as_scalar,
     as_vector,
+    check_row_norms,
 )
 
 __all__ = ["WrenchSystem", "contact_wrenches", "contact_wrenches_batch"]
@@ -60,6 +61,8 @@ class WrenchSystem:
                 )
         if d < 1:
             raise GraspError("unisense: wrench dimension d must be at least 1")
+        check_row_norms(uni, "unisense")
+        check_row_norms(bi, "bisense")
         total = bi.shape[0] + uni.shape[0]
         if contact is None:
             con = np.arange(total, dtype=np.int64)
@@ -136,9 +139,9 @@ def _contacts(points: Any, normals: Any, center: Any) -> tuple[np.ndarray, ...]:
     nrm = as_matrix(normals, "normals", cols=(2, 3))
     if nrm.shape != pts.shape:
         raise GraspError(f"normals: must have the shape of points {pts.shape}, got {nrm.shape}")
-    norms = np.linalg.norm(nrm, axis=1)
-    if np.any(norms == 0.0):
-        raise GraspError(f"normals: normal {int(np.argmin(norms))} is zero")
+    zero = ~np.any(nrm, axis=1)  # exact zeros: the core normalises at any magnitude
+    if np.any(zero):
+        raise GraspError(f"normals: normal {int(np.argmax(zero))} is zero")
     s = pts.shape[1]
     c = np.zeros(s) if center is None else as_vector(center, "center", length=s)
     return pts, nrm, c

@@ -271,6 +271,20 @@ fn quality<'py>(
     Ok(quality_out(py, q, short))
 }
 
+/// The residual radius of conv(points), as `quality`'s output.
+#[pyfunction]
+fn residual_radius<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArray2<'py, f64>,
+    method: &str,
+) -> PyResult<QualityOut<'py>> {
+    let (_, d, pts) = rows_of(&points);
+    let method = core::Method::parse(method).map_err(to_py)?;
+    let q = detached(py, || core::metrics::residual_radius(&pts, d, method))?;
+    let short = q.stopped_short();
+    Ok(quality_out(py, q, short))
+}
+
 /// χ_con radius of exact Coulomb cones: as `quality`.
 #[pyfunction]
 #[pyo3(signature = (points, normals, mu, center, torque_scale, cap, tolerance))]
@@ -461,10 +475,10 @@ fn nasty(
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
-    m.add("EXPANSION_MAX_DIM", core::expand::MAX_DIM)?;
     m.add_function(wrap_pyfunction!(contact_wrenches, m)?)?;
     m.add_function(wrap_pyfunction!(closure, m)?)?;
     m.add_function(wrap_pyfunction!(quality, m)?)?;
+    m.add_function(wrap_pyfunction!(residual_radius, m)?)?;
     m.add_function(wrap_pyfunction!(quality_batch_dense, m)?)?;
     m.add_function(wrap_pyfunction!(closure_batch_dense, m)?)?;
     m.add_function(wrap_pyfunction!(quality_batch_ragged, m)?)?;

@@ -22,10 +22,17 @@ pub fn dot_fixed<const D: usize>(a: &[f64], b: &[f64; D]) -> f64 {
     s
 }
 
-/// Euclidean norm.
+/// Euclidean norm, at any magnitude: where the sum of squares overflows or may have lost
+/// digits to underflow (entries beyond about 1e±154), the entries are measured relative to the
+/// largest (an infinite norm only when the norm itself exceeds the largest float).
 #[inline]
 pub fn norm(a: &[f64]) -> f64 {
-    dot(a, a).sqrt()
+    let square = dot(a, a);
+    if (square.is_finite() && square >= 1e-290) || square.is_nan() {
+        square.sqrt()
+    } else {
+        crate::tol::scale(a, a.len())
+    }
 }
 
 /// Rows of a row-major `(len / dim, dim)` array.

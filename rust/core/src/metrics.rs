@@ -301,6 +301,23 @@ pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
     quality_at_unit_scale(ws, req)
 }
 
+/// The residual radius of conv(points) (row-major `(n, dim)`): [`quality`]'s `l1` of the
+/// points as unisense wrenches, its errors naming `points`.
+pub fn residual_radius(points: &[f64], dim: usize, method: Method) -> Result<Quality> {
+    let in_terms_of_points = |e: crate::Error| match e {
+        crate::Error::InvalidInput {
+            name: "ws" | "unisense",
+            reason,
+        } => invalid(
+            "points",
+            reason.replacen("wrench dimension", "dimension", 1),
+        ),
+        e => e,
+    };
+    let ws = WrenchSystem::unisense_only(dim, points.to_vec()).map_err(in_terms_of_points)?;
+    quality(&ws, &Request::new(Metric::L1).method(method)).map_err(in_terms_of_points)
+}
+
 /// [`quality`] of a validated request, at unit scale for the homogeneous metrics.
 fn quality_at_unit_scale(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
     match req.shape {
@@ -1173,6 +1190,20 @@ mod tests {
         ));
         // No enumeration for hybrid: still an error under "auto".
         assert!(quality(&ws, &Request::new(Metric::Hybrid)).is_err());
+        // residual_radius: the same engines, its errors naming the points.
+        let r = residual_radius(ws.unisense(), d, Method::Auto).unwrap();
+        assert_eq!(r.value, q.value);
+        match residual_radius(ws.unisense(), d, Method::Expand) {
+            Err(crate::error::Error::InvalidInput { name, reason }) => {
+                assert_eq!(name, "points");
+                assert!(reason.starts_with("dimension 13 is above"), "{reason}");
+            }
+            other => panic!("{other:?}"),
+        }
+        assert!(matches!(
+            residual_radius(&[1.0, 2.0, 3.0], 2, Method::Auto),
+            Err(crate::error::Error::InvalidInput { name: "points", .. })
+        ));
     }
 
     #[test]

@@ -19,6 +19,7 @@ pub fn nasty(points: &[f64], dim: usize, boundary: &[f64]) -> Result<f64> {
             "must have the wrenches' dimension",
         ));
     }
+    crate::tol::finite_scale(boundary, dim, "boundary_wrenches")?;
     let mut shortest = f64::INFINITY;
     for gamma in rows(boundary, dim).filter(|g| g.iter().any(|&x| x != 0.0)) {
         crate::interrupt::poll()?;

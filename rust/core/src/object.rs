@@ -106,6 +106,7 @@ impl Mesh {
         if raw.len() > u32::MAX as usize {
             return Err(invalid("vertices", "too many vertices"));
         }
+        check_magnitude(&raw)?;
         if faces.len() < 12 {
             return Err(invalid(
                 "faces",
@@ -892,6 +893,33 @@ fn components(tris: &[[u32; 3]], nv: usize) -> usize {
     roots.sort_unstable();
     roots.dedup();
     roots.len()
+}
+
+/// The coordinates' magnitudes a mesh may have: its inertia grows as the fifth power of its
+/// size, so a size beyond about 1e±60 overflows or underflows it (at 1e-100 the centre of mass
+/// came out 0, at 1e100 NaN); these bounds keep every mass property far from both.
+const COORDINATE_RANGE: (f64, f64) = (1e-30, 1e30);
+
+/// Errors naming `vertices` when the mesh's size (its bounding box's longest side) or its
+/// coordinates are outside [`COORDINATE_RANGE`].
+fn check_magnitude(vertices: &[[f64; 3]]) -> Result<()> {
+    let (lo, hi) = aabb(vertices);
+    let size = (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max);
+    let reach = (0..3)
+        .map(|k| lo[k].abs().max(hi[k].abs()))
+        .fold(0.0, f64::max);
+    let (small, large) = COORDINATE_RANGE;
+    if reach > large || (size > 0.0 && size < small) {
+        return Err(invalid(
+            "vertices",
+            format!(
+                "the mesh's size {size:.3e} and coordinates up to {reach:.3e} must lie within \
+                 [{small:e}, {large:e}] (its volume and inertia grow as the third and fifth \
+                 powers of its size): rescale the mesh"
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Signed enclosed volume (divergence theorem, positive for outward faces).

@@ -237,11 +237,11 @@ pub fn ray_shoot(points: &[f64], dim: usize, direction: &[f64]) -> Result<Option
     if points.iter().chain(direction).any(|x| !x.is_finite()) {
         return Err(invalid("points", "points and direction must be finite"));
     }
-    let bn = norm(direction);
+    let bn = tol::finite_scale(direction, dim, "direction")?;
     if bn == 0.0 {
         return Err(invalid("direction", "must not be zero"));
     }
-    let scale = tol::scale(points, dim);
+    let scale = tol::finite_scale(points, dim, "points")?;
     if points.is_empty() {
         return Ok(None);
     }

@@ -11,7 +11,7 @@
 //! `w ⊙ t = fx vx + fy vy + τz ωz`. In any other dimension wrenches and twists share
 //! coordinates and the virtual coefficient is the dot product.
 
-use crate::linalg::dot;
+use crate::linalg::{dot, norm};
 
 /// How a twist relates to a wrench (or two screws to each other), by the sign of their
 /// virtual coefficient.
@@ -31,8 +31,17 @@ pub fn virtual_coefficient(a: &[f64; 6], b: &[f64; 6]) -> f64 {
 }
 
 /// Pitch of a screw: `(S1 S4 + S2 S5 + S3 S6) / (S1² + S2² + S3²)`; infinite when the first
-/// three coordinates vanish (a pure moment or translation), NaN for the zero screw.
+/// three coordinates vanish (a pure moment or translation), NaN for the zero screw. Of degree
+/// 0, so it is evaluated on the screw divided by the power of two below its largest coordinate
+/// (exactly), where no square overflows or underflows.
 pub fn pitch(s: &[f64; 6]) -> f64 {
+    let largest = s.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let s: [f64; 6] = if largest > 0.0 && largest.is_finite() {
+        let factor = crate::tol::power_of_two_below(largest);
+        s.map(|x| x / factor)
+    } else {
+        *s
+    };
     let lin = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
     let cross = s[0] * s[3] + s[1] * s[4] + s[2] * s[5];
     if lin == 0.0 {
@@ -49,11 +58,11 @@ pub fn pitch(s: &[f64; 6]) -> f64 {
 /// Magnitude of a screw: the norm of its first three coordinates for finite pitch, of the
 /// last three for infinite pitch.
 pub fn magnitude(s: &[f64; 6]) -> f64 {
-    let lin = (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt();
+    let lin = norm(&s[..3]);
     if lin > 0.0 {
         lin
     } else {
-        (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]).sqrt()
+        norm(&s[3..])
     }
 }
 

@@ -3,6 +3,8 @@
 //! Every tolerance is relative: it is multiplied by the scale of the input, the largest
 //! Euclidean norm of a wrench (or point), before it is compared with a distance or offset.
 
+use crate::error::{invalid, Result};
+
 /// Relative tolerance for "this point lies on that hyperplane" and "on the same side".
 pub const SIDE: f64 = 1e-10;
 
@@ -69,6 +71,21 @@ pub fn scale(rows: &[f64], dim: usize) -> f64 {
     largest_square(largest).sqrt() * largest
 }
 
+/// [`scale`], or an error naming `name` when the largest norm exceeds the largest float
+/// (about 1.8e308; finite entries, a norm that is not): every measure of such a set would
+/// overflow.
+pub fn finite_scale(rows: &[f64], dim: usize, name: &'static str) -> Result<f64> {
+    let s = scale(rows, dim);
+    if s.is_finite() {
+        return Ok(s);
+    }
+    let largest = rows.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    Err(invalid(
+        name,
+        format!("a row's norm overflows (entries up to {largest:.3e}): divide the rows by a common factor"),
+    ))
+}
+
 /// The power of two at or below a positive finite `x`: a factor that scales without rounding.
 pub fn power_of_two_below(x: f64) -> f64 {
     let bits = x.to_bits();
@@ -113,6 +130,30 @@ mod tests {
         }
         assert_eq!(scale(&[0.0; 6], 3), 0.0);
         assert_eq!(scale(&[], 3), 0.0);
+    }
+
+    /// The Euclidean norm is measured at any magnitude, NaN stays NaN, and a norm beyond the
+    /// largest float is an error of the named argument.
+    #[test]
+    fn norms_at_extreme_magnitudes() {
+        use crate::linalg::norm;
+        for s in [5e-324, 1e-310, 1e-200, 1e-160, 1e160, 1e200, 1e300] {
+            let v = [3.0 * s, 4.0 * s];
+            assert!(
+                (norm(&v) / s - 5.0).abs() <= 1e-12 * 5.0 || s < 1e-300,
+                "{s}"
+            );
+            assert!(norm(&v) > 0.0 && norm(&v).is_finite());
+        }
+        assert!(norm(&[f64::NAN, 1.0]).is_nan());
+        assert_eq!(norm(&[0.0, 0.0]), 0.0);
+        let huge = [1.7e308, 1.7e308];
+        assert_eq!(norm(&huge), f64::INFINITY);
+        assert!(matches!(
+            finite_scale(&huge, 2, "points"),
+            Err(crate::Error::InvalidInput { name: "points", .. })
+        ));
+        assert_eq!(finite_scale(&[1e308, 0.0], 2, "points").unwrap(), 1e308);
     }
 
     #[test]

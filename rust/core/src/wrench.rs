@@ -39,7 +39,8 @@ impl WrenchSystem {
         if !tol::all_finite(&unisense) {
             return Err(invalid("unisense", "contains NaN or inf"));
         }
-        let scale = tol::scale(&bisense, dim).max(tol::scale(&unisense, dim));
+        let scale = tol::finite_scale(&bisense, dim, "bisense")?
+            .max(tol::finite_scale(&unisense, dim, "unisense")?);
         Ok(Self {
             dim,
             bisense,
