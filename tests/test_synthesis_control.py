@@ -146,6 +146,24 @@ def test_least_max_force_distribution_equals_linprog():
     assert checked > 5
 
 
+@pytest.mark.parametrize("s", [1e-200, 1e-50, 1e50, 1e200])
+def test_minimal_force_distributions_do_not_depend_on_the_scale(s):
+    """Scaling the wrenches and w alike leaves the optimal forces' size unchanged. Below unit
+    scale the least-max distribution used to fail its own check ("did not verify"): its sign
+    tolerance was a wrench, 1e-8 of |w|, against forces of order 1."""
+    rng = np.random.default_rng(5)
+    rng.normal(size=(40, 3))
+    wrenches, w = rng.normal(size=(12, 6)), 0.1 * rng.normal(size=6)
+    ws, scaled = gc.WrenchSystem(wrenches), gc.WrenchSystem(wrenches * s)
+    assert gc.closure(scaled).closed
+    for metric, size in (("l1", np.sum), ("linf", np.max)):
+        f = gc.ForceTargets(scaled).minimal(w * s, metric=metric)
+        assert np.all(f >= 0)
+        np.testing.assert_allclose(scaled.grip_matrix() @ f / s, w, atol=1e-9)
+        assert size(f) == pytest.approx(size(gc.ForceTargets(ws).minimal(w, metric=metric)))
+    assert np.max(f) == pytest.approx(_least_max_by_linprog(ws, w), rel=1e-7)
+
+
 def test_least_max_forces_far_above_the_wrench():
     # Barely closure: (1, 0), (-1, e), (-1, -e). Generating (0, 1) needs f = (1/e, 1/e, 0), far
     # beyond the LP's first box of 1e3; that box used to read as "cannot be generated".

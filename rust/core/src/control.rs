@@ -277,8 +277,8 @@ fn check_wrench(w: &[f64], d: usize) -> Result<()> {
     Ok(())
 }
 
-/// `grip · f = w` within 1e-8 relative, unisense entries `>= 0`; `what` names the
-/// distribution in the error.
+/// `grip · f = w` within 1e-8 relative, unisense entries `>= 0` within 1e-8 of the largest
+/// force; `what` names the distribution in the error.
 fn check(ws: &WrenchSystem, w: &[f64], f: &[f64], k: usize, what: &str) -> Result<()> {
     let d = ws.dim();
     let mut r: Vec<f64> = w.iter().map(|x| -x).collect();
@@ -289,7 +289,10 @@ fn check(ws: &WrenchSystem, w: &[f64], f: &[f64], k: usize, what: &str) -> Resul
     }
     let fmax = f.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let tol = 1e-8 * (norm(w) + fmax * ws.scale() * (d as f64).sqrt());
-    if norm(&r) > tol || f[k..].iter().any(|&x| x < -tol) {
+    // Forces are measured against forces: `tol` is a wrench, which made every rounding below
+    // zero fail for wrenches far below unit scale, and let any sign pass far above it.
+    let force_tol = 1e-8 * fmax;
+    if norm(&r) > tol || f[k..].iter().any(|&x| x < -force_tol) {
         return Err(Error::Numerical(format!(
             "the {what} force distribution did not verify"
         )));
