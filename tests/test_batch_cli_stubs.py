@@ -126,6 +126,21 @@ def test_demo_runs(capsys):
 def test_cli_reports_bad_arguments(capsys):
     assert main(["demo", "--grasps", "10", "--mu", "-1"]) == 2
     assert "mu" in capsys.readouterr().err
+    # Counts are checked under their options' names: a negative count of grasps used to be
+    # reported as "n: must be at least 1, got -20" (grasps times fingers), a negative --top
+    # printed every grasp, and --candidates 0 silently fell back to the default.
+    for argv, option in (
+        (["demo", "--grasps", "-5"], "--grasps"),
+        (["demo", "--fingers", "0"], "--fingers"),
+        (["demo", "--top", "-1"], "--top"),
+        (["demo", "--edges", "x"], "--edges"),
+        (["synth", "--example", "box", "--candidates", "0"], "--candidates"),
+        (["synth", "--example", "box", "--fingers", "0"], "--fingers"),
+    ):
+        with pytest.raises(SystemExit) as exc:
+            main(argv)
+        assert exc.value.code == 2
+        assert f"argument {option}: must be" in capsys.readouterr().err, argv
 
 
 def test_stubs_match_native_module():

@@ -9,7 +9,7 @@ import time
 import numpy as np
 
 from . import examples, synthesis
-from ._validate import GraspError
+from ._validate import GraspError, cli_count
 from .objects import Object
 from .quality import METRICS
 
@@ -26,12 +26,12 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("mesh", nargs="?", help="a Wavefront OBJ file")
     p.add_argument("--example", help="an embedded object instead of a file")
     p.add_argument("--pieces", default="single", choices=("single", "union", "hull"))
-    p.add_argument("--fingers", type=int, default=None)
+    p.add_argument("--fingers", type=cli_count(1), default=None)
     p.add_argument("--metric", default="l1", choices=METRICS)
     p.add_argument("--method", default="greedy", choices=("greedy", "exhaustive", "kmy"))
     p.add_argument("--model", default="frictionless", choices=("frictionless", "friction"))
     p.add_argument("--mu", type=float, default=0.5)
-    p.add_argument("--candidates", type=int, default=None)
+    p.add_argument("--candidates", type=cli_count(1), default=None)
     p.add_argument("--seed", type=int, default=0)
     return p
 

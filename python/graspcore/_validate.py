@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import argparse
 from typing import Any
 
 import numpy as np
@@ -124,3 +125,19 @@ def as_choice(x: Any, name: str, choices: tuple[str, ...]) -> str:
         listed = ", ".join(repr(c) for c in choices)
         raise GraspError(f"{name}: must be one of {listed}, got {x!r}")
     return x
+
+
+def cli_count(minimum: int):
+    """An argparse ``type``: an integer of at least ``minimum``, so that a bad count is
+    reported under its option's name (``argument --grasps: ...``)."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"must be an integer, got {text!r}") from None
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"must be at least {minimum}, got {value}")
+        return value
+
+    return parse

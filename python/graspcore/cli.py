@@ -14,7 +14,7 @@ import numpy as np
 import graspcore as gc
 
 from . import __version__, _cli_planar, _cli_synth, examples
-from ._validate import GraspError, text_lines
+from ._validate import GraspError, cli_count, text_lines
 from .closure import closure_batch
 from .quality import quality_batch
 from .wrench import contact_wrenches_batch
@@ -158,11 +158,15 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
     demo = sub.add_parser("demo", help="score sampled grasps on an embedded object")
     demo.add_argument("--object", default="box", choices=examples.primitive_names())
-    demo.add_argument("--grasps", type=int, default=2000, help="candidate grasps (default 2000)")
-    demo.add_argument("--fingers", type=int, default=4, help="contacts per grasp (default 4)")
+    demo.add_argument(
+        "--grasps", type=cli_count(1), default=2000, help="candidate grasps (default 2000)"
+    )
+    demo.add_argument(
+        "--fingers", type=cli_count(1), default=4, help="contacts per grasp (default 4)"
+    )
     demo.add_argument("--mu", type=float, default=0.5, help="friction coefficient")
-    demo.add_argument("--edges", type=int, default=8, help="friction-cone edges")
-    demo.add_argument("--top", type=int, default=5, help="how many best grasps to print")
+    demo.add_argument("--edges", type=cli_count(1), default=8, help="friction-cone edges")
+    demo.add_argument("--top", type=cli_count(0), default=5, help="how many best grasps to print")
     demo.add_argument("--seed", type=int, default=0)
     demo.add_argument("--workers", type=int, default=None)
     demo.set_defaults(run=_demo)
