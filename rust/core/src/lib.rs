@@ -2,11 +2,18 @@
 //! Complexity" (1995). Pure Rust; the Python bindings live in a separate crate.
 //!
 //! One module per idea of the paper:
-//! [`screw`] (A.2), [`wrench`] and [`contact`] (2), [`lp`] (fixed-dimension LP, 7.2),
-//! [`closure`](mod@closure) (2.1, 2.5), [`support`] (support functions of feasible wrench sets, 2.3),
-//! [`distance`] (nearest point of a convex set), [`brute`] (the enumerations of 7.1),
-//! [`metrics`] (2.3–2.5), [`object`] (meshes of the body B, 2.7), [`qst`] (Steinitz
-//! selection, 2.7 and 3), [`selection`] (quantitative Steinitz: B.K.P., K.M.Y., 3 and 7.2).
+//! - wrenches: [`screw`] (A.2), [`wrench`] and [`contact`] (2);
+//! - closure: [`closure`](mod@closure) (2.1, 2.5) with certificates either way;
+//! - metrics (2.3–2.5): [`metrics`] (the dispatch), [`support`] and [`support_sets`] (support
+//!   functions of the feasible wrench sets), [`expand`] (the expansion engine), [`distance`]
+//!   (nearest point of a convex set), [`null`] (r_null, d(W*), 2.4 (2)), [`nasty`] (2.4 (5)),
+//!   [`brute`] (the reference enumerations of 7.1), [`batch`] (many grasps at once);
+//! - linear programming and selection: [`lp`] and [`ray`] (7.2), [`qst`] (Steinitz, 2.7),
+//!   [`selection`] (quantitative Steinitz, 3);
+//! - [`planar`] (optimal three-finger grasps, 6), [`object`] (the body B, 2.7), [`control`]
+//!   (force distributions, 2.1);
+//! - support: [`linalg`], [`svd`], [`tol`] (the tolerances), [`parallel`] (thread pools),
+//!   [`interrupt`] (Ctrl-C), [`error`].
 
 pub mod batch;
 pub mod brute;
