@@ -165,6 +165,28 @@ def test_steinitz_on_the_cross_polytope_needs_all_2d():
         qst.steinitz(np.array([[np.nan, 0.0]]))
 
 
+def test_bounds_at_any_dimension():
+    """The lemmas' ranges are decided exactly at their edges and without huge powers far from
+    them: from d = 300 a float power overflowed (OverflowError from bounds, lemma_3_4,
+    guaranteed_ratio and kmy_threshold), and at d = 10^8, 3^d alone took minutes."""
+    for d in range(2, 30):
+        edge = math.isqrt(13 ** (2 * d) * d ** (d + 3) - 1) + 1  # ceil(13^d d^((d+3)/2))
+        assert qst.lemma_3_4(d, edge) is not None and qst.lemma_3_4(d, edge - 1) is None
+        edge = 3**d * d * d
+        assert qst.lemma_3_5(d, edge) is not None and qst.lemma_3_5(d, edge - 1) is None
+        edge = qst.kmy_minimum(d)
+        assert edge == 2 * d * d * 2 ** (d - 1)
+        assert qst.guaranteed_ratio("kmy", d, edge) > 0 == qst.guaranteed_ratio("kmy", d, edge - 1)
+    for d in (300, 10**8):
+        for m in (2 * d, 10**6, 10**400):
+            lo, hi = qst.bounds(d, m)
+            assert 0 <= lo <= hi <= 1
+            assert qst.lemma_3_4(d, m) is None
+            assert 0 <= qst.guaranteed_ratio("exhaustive", d, m) <= 1
+        assert qst.kmy_threshold(d) == math.inf
+    assert qst.kmy_threshold(139) < math.inf
+
+
 def test_bounds_match_the_paper():
     # Lemma 3.4, Lemma 3.5 and the Θ = π/5 variant, as written
     for d in (2, 3, 6):

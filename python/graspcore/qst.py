@@ -32,6 +32,8 @@ number of fingers"); the measured ratios are in BENCHMARKS.md.
 from __future__ import annotations
 
 import math
+import sys
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -73,16 +75,33 @@ def lemma_3_4(d: int, m: int) -> float | None:
     """Lemma 3.4 (K.M.Y. lower bound): r_d(m) >= 1 - 3d (2d²/m)^(2/(d-1)) for
     m >= 13^d d^((d+3)/2); ``None`` outside that range (or for d = 1)."""
     d, m = _check(d, m)
-    if d < 2 or m < 13**d * d ** ((d + 3) / 2):
+    if d < 2 or not _above_kmy_threshold(d, m):
         return None
     return 1.0 - 3 * d * (2 * d * d / m) ** (2 / (d - 1))
+
+
+def _at_least(m: int, log_threshold: float, exactly: Callable[[], bool]) -> bool:
+    """m >= a threshold of natural log ``log_threshold``: by the logs, so that a large d costs
+    no huge power (3^d alone took minutes at d = 10^8), unless they agree to 1e-9, where
+    ``exactly()`` decides in integers (then no larger than m itself)."""
+    log_m = math.log(m)
+    if abs(log_m - log_threshold) > 1e-9 * max(1.0, log_threshold):
+        return log_m > log_threshold
+    return exactly()
+
+
+def _above_kmy_threshold(d: int, m: int) -> bool:
+    """m >= 13^d d^((d+3)/2) (squared in the exact test: the exponent is a half integer for
+    even d)."""
+    log_threshold = d * math.log(13) + (d + 3) / 2 * math.log(d)
+    return _at_least(m, log_threshold, lambda: m * m >= 13 ** (2 * d) * d ** (d + 3))
 
 
 def lemma_3_5(d: int, m: int) -> float | None:
     """Lemma 3.5 (K.M.Y. upper bound, Θ = 4π/53): r_d(m) <= 1 - (1/17)(2d²/m)^(2/(d-1)) for
     m >= 3^d d²; ``None`` outside that range (or for d = 1)."""
     d, m = _check(d, m)
-    if d < 2 or m < 3**d * d * d:
+    if d < 2 or not _at_least(m, d * math.log(3) + 2 * math.log(d), lambda: m >= 3**d * d * d):
         return None
     return 1.0 - (2 * d * d / m) ** (2 / (d - 1)) / 17
 
@@ -142,8 +161,11 @@ def bounds(d: int, m: int) -> tuple[float, float]:
 
 
 def kmy_threshold(d: int) -> float:
-    """13^d d^((d+3)/2), the m above which Lemma 3.4 (and Theorem 3.6) applies."""
+    """13^d d^((d+3)/2), the m above which Lemma 3.4 (and Theorem 3.6) applies (``inf`` where
+    it exceeds the largest float, from d = 140 on)."""
     d = as_positive_int(d, "d")
+    if d * math.log(13) + (d + 3) / 2 * math.log(d) > math.log(sys.float_info.max):
+        return math.inf
     return float(13**d * math.pow(d, (d + 3) / 2))
 
 
@@ -174,7 +196,7 @@ METHODS = ("kmy", "bkp", "greedy", "exhaustive")
 def kmy_minimum(d: int) -> int:
     """The smallest m the K.M.Y. grid accepts: 2 d² 2^(d-1) (2 for d = 1)."""
     d = as_positive_int(d, "d")
-    return 2 if d == 1 else 2 * d * d * 2 ** (d - 1)
+    return 2 if d == 1 else 2 * d * d << (d - 1)
 
 
 def guaranteed_ratio(method: str, d: int, m: int) -> float:
@@ -182,7 +204,10 @@ def guaranteed_ratio(method: str, d: int, m: int) -> float:
     dimensions (module docs); 0.0 where nothing is guaranteed."""
     method = as_choice(method, "method", METHODS)
     d, m = _check(d, m)
-    kmy = max(axis_bound(d), lemma_3_4(d, m) or 0.0) if m >= kmy_minimum(d) else 0.0
+    fits_the_grid = _at_least(
+        m, math.log(2 * d * d) + (d - 1) * math.log(2), lambda: m >= kmy_minimum(d)
+    )
+    kmy = max(axis_bound(d), lemma_3_4(d, m) or 0.0) if fits_the_grid else 0.0
     if method == "kmy":
         return kmy
     if method == "bkp":
