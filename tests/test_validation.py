@@ -81,6 +81,33 @@ def test_brute_refuses_huge_inputs_instead_of_hanging():
         gc.quality(big, "l1", method="brute")
 
 
+def test_counts_beyond_the_limits_are_value_errors():
+    """Absurd counts are refused at once: 10^9 cone edges aborted the process (a failed 12 GB
+    allocation in the core), a million workers took over a minute to fail with a
+    RuntimeError, and m = 2^70 in select was an OverflowError."""
+    for edges in (10**9, 2**70):
+        with pytest.raises(ValueError, match="^edges: .* above the limit"):
+            gc.contact_wrenches(P, N, model="friction", edges=edges)
+        with pytest.raises(ValueError, match="^edges: .* above the limit"):
+            gc.contact_wrenches_batch(P[None], N[None], model="soft", edges=edges)
+    # Each contact's edges are within the limit, all of them together are not.
+    many = np.tile(P, (10, 1))
+    with pytest.raises(ValueError, match="^edges: 30 contacts would make .* wrenches"):
+        gc.contact_wrenches(many, -many, model="friction", edges=gc._native.MAX_WRENCHES // 10)
+    grasps = np.zeros((2, 6, 3))
+    for workers in (gc._native.MAX_WORKERS + 1, 10**6, 2**40):
+        with pytest.raises(ValueError, match="^workers: .* above the limit"):
+            gc.quality_batch(grasps, workers=workers)
+        with pytest.raises(ValueError, match="^workers: .* above the limit"):
+            gc.closure_batch(grasps, workers=workers)
+    points = np.random.default_rng(0).normal(size=(50, 3))
+    with pytest.raises(ValueError, match="^m: the K.M.Y. grid would shoot more than"):
+        gc.qst.select(points, 2**70)
+    assert len(gc.qst.select(points, 2**70, method="greedy").indices) <= 50
+    with pytest.raises(ValueError, match="samples"):
+        gc.synthesis.is_exceptional(gc.examples.object("box"), samples=0)
+
+
 def test_batch_rejects():
     with pytest.raises(ValueError, match="wrenches"):
         gc.quality_batch(np.zeros((3, 4)))

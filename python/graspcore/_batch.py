@@ -9,6 +9,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from . import _native
 from ._validate import GraspError
 
 #: Each native call of a batch scores a chunk of about this many seconds: the progress bar's
@@ -22,6 +23,8 @@ def workers_argument(workers: Any) -> int | None:
         return None
     if isinstance(workers, bool) or not isinstance(workers, (int, np.integer)) or workers < 1:
         raise GraspError(f"workers: must be None or an integer >= 1, got {workers!r}")
+    if workers > _native.MAX_WORKERS:
+        raise GraspError(f"workers: {workers} is above the limit of {_native.MAX_WORKERS} threads")
     return int(workers)
 
 

@@ -6,6 +6,8 @@ import numpy as np
 import numpy.typing as npt
 
 __version__: str
+MAX_WRENCHES: int
+MAX_WORKERS: int
 
 Array = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]

@@ -235,7 +235,9 @@ def select(points: Any, m: int, *, method: str = "kmy", seed: int = 0) -> Select
     r_x = _radius(p)
     if r_x <= 0.0:
         raise GraspError("points: the origin is not in the interior of their convex hull")
-    idx, _alpha = _native.qst_select(p, m, method, seed % (1 << 64))
+    # Every method treats an m beyond 2^63 as the largest native count (the K.M.Y. grid is
+    # then too large, the others choose among all n points).
+    idx, _alpha = _native.qst_select(p, min(m, sys.maxsize), method, seed % (1 << 64))
     idx_arr = np.asarray(idx, dtype=np.int64)
     r_y = _radius(p[idx_arr])
     return Selection(idx_arr, r_y, r_y / r_x, guaranteed_ratio(method, d, m), method)

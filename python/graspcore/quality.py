@@ -249,10 +249,11 @@ def quality_batch(
     ``(B, k, d)``; ``groups``, one label per wrench, bisense first, shared by every grasp, for
     ``"hybrid"``: default one group per wrench), or a sequence of :class:`WrenchSystem`
     (ragged sizes allowed; ``"hybrid"`` groups by each system's ``contact``). Returns
-    ``(B,)`` float64 values, 0.0 for non-closure. ``workers=None`` uses all cores; results do
-    not depend on it; the thread pool of a count is built once per process and kept (the
-    four latest counts), so small batches in a loop do not pay for starting threads, and a
-    process forked from one that scored (``multiprocessing``) builds its own.
+    ``(B,)`` float64 values, 0.0 for non-closure. ``workers=None`` uses all cores,
+    ``workers=k`` k threads (1 to 1024); results do not depend on it; the thread pool of a
+    count is built once per process and kept (the four latest counts), so small batches in a
+    loop do not pay for starting threads, and a process forked from one that scored
+    (``multiprocessing``) builds its own.
     The batch is scored in chunks of about 0.1 s (or one grasp, when a grasp takes longer),
     the steps of ``progress=True``'s tqdm bar; Ctrl-C stops it (``KeyboardInterrupt``), as it
     stops every long call of the package. ``offset``:

@@ -151,6 +151,7 @@ def is_exceptional(obj: Any, *, samples: int = 2000, seed: int = 0) -> Exception
     samples of Γ(∂B) (``exact=False``)."""
     from .quality import residual_radius
 
+    samples = as_positive_int(samples, "samples")
     native = getattr(obj, "_native", None)
     corners = native.face_corner_wrenches() if native is not None else None
     if corners is not None:

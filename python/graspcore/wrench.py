@@ -171,7 +171,8 @@ def contact_wrenches(
         contact, the cone of half-angle ``atan(mu)`` linearised by ``edges`` unit edge forces
         (planar: the cone's two edges). ``"soft"``: friction plus torsional friction
         ``|tau_n| <= torsion * f_n`` about the normal, linearised as ``2 * edges`` unisense
-        wrenches (3-D only).
+        wrenches (3-D only). At most 50 000 000 wrenches in all (``ValueError`` naming
+        ``edges`` beyond).
     center:
         Torque origin (default: the coordinate origin; pass the centre of mass).
     torque_scale:
@@ -245,6 +246,8 @@ def _contact_model(
     model = as_choice(model, "model", ("frictionless", "friction", "soft"))
     mu = as_scalar(mu, "mu", minimum=0.0)
     edges = as_positive_int(edges, "edges", minimum=1)
+    if edges > _native.MAX_WRENCHES:
+        raise GraspError(f"edges: {edges} is above the limit of {_native.MAX_WRENCHES} wrenches")
     if model != "frictionless" and center.shape[0] == 3 and edges < 3:
         raise GraspError(f"edges: must be at least 3 for a 3-D friction cone, got {edges}")
     torsion = as_scalar(torsion, "torsion", minimum=0.0)

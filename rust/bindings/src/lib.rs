@@ -475,6 +475,8 @@ fn nasty(
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("MAX_WRENCHES", core::contact::MAX_WRENCHES)?;
+    m.add("MAX_WORKERS", core::parallel::MAX_WORKERS)?;
     m.add_function(wrap_pyfunction!(contact_wrenches, m)?)?;
     m.add_function(wrap_pyfunction!(closure, m)?)?;
     m.add_function(wrap_pyfunction!(quality, m)?)?;

@@ -25,7 +25,22 @@ pub enum ContactModel {
     Soft { mu: f64, edges: usize, torsion: f64 },
 }
 
+/// The most wrenches one call builds (2.4 GB of 6-D wrenches): more edges than that are a
+/// mistake, and their allocation would abort the process instead of failing.
+pub const MAX_WRENCHES: usize = 50_000_000;
+
 impl ContactModel {
+    /// Wrenches per contact: 1 frictionless, `edges` (planar: 2) with friction, `2 · edges`
+    /// soft (saturating: the caller compares it with [`MAX_WRENCHES`]).
+    fn wrenches_per_contact(&self, planar: bool) -> usize {
+        match *self {
+            ContactModel::Frictionless => 1,
+            ContactModel::Friction { .. } if planar => 2,
+            ContactModel::Friction { edges, .. } => edges,
+            ContactModel::Soft { edges, .. } => edges.saturating_mul(2),
+        }
+    }
+
     fn validate(&self, planar: bool) -> Result<()> {
         match *self {
             ContactModel::Frictionless => Ok(()),
@@ -116,6 +131,13 @@ pub fn contact_wrenches(
     let planar = space_dim == 2;
     model.validate(planar)?;
     let m = points.len() / space_dim;
+    let total = m.saturating_mul(model.wrenches_per_contact(planar));
+    if total > MAX_WRENCHES {
+        return Err(invalid(
+            "edges",
+            format!("{m} contacts would make {total} wrenches, above the limit of {MAX_WRENCHES}"),
+        ));
+    }
     let mut unisense = Vec::new();
     let mut contact = Vec::new();
     for i in 0..m {
@@ -224,6 +246,7 @@ fn spatial_contact(r: &[f64], n: &[f64], model: ContactModel, scale: f64, out: &
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::error::Error;
     use crate::linalg::dot;
 
     #[test]
@@ -261,6 +284,31 @@ mod tests {
         )
         .unwrap_err();
         assert!(e.to_string().starts_with("normals"));
+    }
+
+    #[test]
+    fn more_wrenches_than_the_limit_are_an_error_not_an_abort() {
+        let (p, n) = (
+            [1.0, 0.0, 0.0, -1.0, 0.0, 0.0],
+            [-1.0, 0.0, 0.0, 1.0, 0.0, 0.0],
+        );
+        for model in [
+            ContactModel::Friction {
+                mu: 0.5,
+                edges: MAX_WRENCHES / 2 + 1,
+            },
+            ContactModel::Soft {
+                mu: 0.5,
+                edges: usize::MAX,
+                torsion: 0.1,
+            },
+        ] {
+            let e = contact_wrenches(&p, &n, 3, model, &[0.0; 3], 1.0).unwrap_err();
+            assert!(
+                matches!(e, Error::InvalidInput { name: "edges", .. }),
+                "{e}"
+            );
+        }
     }
 
     #[test]

@@ -84,10 +84,19 @@ pub fn run<R: Send>(workers: Option<usize>, f: impl FnOnce() -> R + Send) -> Res
     Ok(pool(pool_size(workers)?)?.install(f))
 }
 
+/// The most worker threads a pool may have. The work is bound by the cores, so more threads
+/// than this only cost their start: a million took over a minute to fail ("Resource
+/// temporarily unavailable").
+pub const MAX_WORKERS: usize = 1024;
+
 /// The size of the kept pool for `workers` threads (0: one per core).
 fn pool_size(workers: Option<usize>) -> Result<usize> {
     match workers {
         Some(0) => Err(invalid("workers", "must be at least 1")),
+        Some(w) if w > MAX_WORKERS => Err(invalid(
+            "workers",
+            format!("{w} is above the limit of {MAX_WORKERS} threads"),
+        )),
         Some(w) => Ok(w),
         None => Ok(0),
     }
@@ -222,6 +231,25 @@ fn with_kept<T>(process: Process, f: impl FnOnce(&mut Kept) -> T) -> Option<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn worker_counts_are_bounded() {
+        assert!(matches!(
+            pool_size(Some(0)),
+            Err(Error::InvalidInput {
+                name: "workers",
+                ..
+            })
+        ));
+        assert_eq!(pool_size(Some(MAX_WORKERS)).unwrap(), MAX_WORKERS);
+        assert!(matches!(
+            run(Some(MAX_WORKERS + 1), || ()),
+            Err(Error::InvalidInput {
+                name: "workers",
+                ..
+            })
+        ));
+    }
 
     #[test]
     fn pools_are_kept_per_size_and_the_oldest_goes() {
