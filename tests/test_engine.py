@@ -312,6 +312,9 @@ def test_null_bound_of_the_paper(rng):
         # Hadamard: d(W) <= min over the basis of |w|, so d(W*) <= the largest norm.
         assert 0 <= dstar <= np.linalg.norm(ws.unisense, axis=1).max() * (1 + 1e-12)
         assert gc.quality(ws, "l1").value >= bound * (1 - 1e-9)
+    big = gc.WrenchSystem(rng.normal(size=(100, 6)))
+    with pytest.raises(ValueError, match=r"^ws: d\(W\*\) enumerates every basis, C\(100, 6\)"):
+        gc.null_bound(big)
 
 
 def test_offset_by_expansion_equals_brute(rng):

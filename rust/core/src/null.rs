@@ -124,9 +124,11 @@ pub fn best_basis_measure(ws: &WrenchSystem) -> Result<f64> {
     if n < d {
         return Ok(0.0);
     }
-    if binomial(n, d) * (d * d * d) as f64 > MAX_WORK {
+    let work = binomial(n, d) * (d * d * d) as f64;
+    if work > MAX_WORK {
         return Err(Error::TooLarge(format!(
-            "d(W*) enumerates C({n}, {d}) bases; too many"
+            "ws: d(W*) enumerates every basis, C({n}, {d}) of them: about {work:.1e} steps \
+             (limit {MAX_WORK:.0e}); it is for small systems"
         )));
     }
     let norms: Vec<f64> = rows(&all, d).map(norm).collect();
