@@ -16,6 +16,17 @@ def wrench_sets(min_n=4, max_n=10, d=3):
     return st.integers(min_n, max_n).flatmap(lambda n: arrays(np.float64, (n, d), elements=finite))
 
 
+def engine_tolerance(w, metric):
+    """How far from the truth an exact result may be (README, "Use"): 1e-10 of the largest
+    wrench norm for l1, 1e-11 of the summed norms for linf and hybrid, 1e-12 of the Frobenius
+    norm for l2's bracket. A randomised run met linf 1.8e-9 relative off (5e-12 of the summed
+    norms) on a radius 1/300 of them."""
+    norms = np.linalg.norm(w, axis=1)
+    return {"l1": 1e-10 * norms.max(), "l2": 1e-12 * np.linalg.norm(norms)}.get(
+        metric, 1e-11 * norms.sum()
+    )
+
+
 @settings(max_examples=150, deadline=None)
 @given(wrench_sets(), st.floats(1e-3, 1e3))
 def test_scaling(w, lam):
@@ -23,7 +34,8 @@ def test_scaling(w, lam):
     for metric in ("l1", "linf", "hybrid", "l2"):
         r = gc.quality(gc.WrenchSystem(w), metric).value
         rs = gc.quality(gc.WrenchSystem(lam * w), metric).value
-        assert abs(rs - lam * r) <= 1e-9 * max(1.0, lam * r) + 1e-12 * lam * np.abs(w).max()
+        slack = 2 * engine_tolerance(lam * w, metric)  # one for each run
+        assert abs(rs - lam * r) <= 1e-9 * max(1.0, lam * r) + slack
 
 
 @settings(max_examples=150, deadline=None)
@@ -68,9 +80,13 @@ def test_order_invariance(w, rnd):
 def test_bisense_is_both_senses(w, b):
     """A bisense wrench is the pair ±b of unisense wrenches (2.3: G_con = conv(±b ∪ u))."""
     with_bi = gc.quality(gc.WrenchSystem(w, b)).value
-    as_pairs = gc.quality(gc.WrenchSystem(np.vstack([w, b, -b]))).value
-    assert abs(with_bi - as_pairs) <= 1e-9 * max(1.0, np.abs(w).max(), np.abs(b).max())
-    assert (
-        gc.closure(gc.WrenchSystem(w, b)).closed
-        == gc.closure(gc.WrenchSystem(np.vstack([w, b, -b]))).closed
-    )
+    pairs = gc.WrenchSystem(np.vstack([w, b, -b]))
+    as_pairs = gc.quality(pairs)
+    size = max(1.0, np.abs(w).max(), np.abs(b).max())
+    assert abs(with_bi - as_pairs.value) <= 1e-9 * size
+    # Within the closure band of the boundary either verdict may come (closure's docs): a
+    # randomised run met an origin on a face of the hull (three wrenches 6e-8 off one plane)
+    # that the bisense form called closed and the pairs open, both with valid certificates.
+    scale = np.linalg.norm(pairs.unisense, axis=1).max()
+    if abs(as_pairs.signed) > 1e-8 * scale:
+        assert gc.closure(gc.WrenchSystem(w, b)).closed == gc.closure(pairs).closed

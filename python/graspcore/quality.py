@@ -99,7 +99,9 @@ def quality(
     ``method``: ``"auto"`` (the fastest exact engine: the expansion up to dimension 12, the
     enumeration above for ``l1``/``linf``), ``"expand"`` (the support-function expansion, for
     wrench dimensions up to 12: a ``ValueError`` above) or ``"brute"`` (the paper's
-    enumeration, the reference; ``l1``/``linf``, small inputs only). ``groups``: for
+    enumeration, the reference; ``l1``/``linf``, small inputs only). The polytope metrics are
+    exact to within 1e-10 of the largest wrench norm (``l1``) or 1e-11 of the summed norms
+    (``linf``, ``hybrid``), and ``bounds`` are then equal. ``groups``: for
     ``"hybrid"``, the group of every wrench (bisense first); default ``ws.contact``, the
     per-finger limit. ``offset``: a wrench ``w`` the grasp must
     also hold (for example gravity): the radius of the largest ball centred at ``-w`` inside G.
