@@ -124,6 +124,15 @@ def test_screw_basics():
     assert screw.classify(force, [0, 0, 0, 0, 0, 1.0]) == "repelling"
     assert screw.classify(force, [0, 0, 0, 0, 0, -1.0]) == "contrary"
     assert screw.classify(force, [0, 0, 1.0, 0, 0, 0]) == "reciprocal"
+    # The tolerance is relative: a tiny wrench still does work, a rounding error does not.
+    assert screw.classify(1e-20 * force, [0, 0, 0, 0, 0, 1.0]) == "repelling"
+    assert screw.classify(1e20 * force, [0, 0, 0, 0, 1e-30, 1.0]) == "repelling"
+    assert screw.classify(1e20 * force, [1.0, 0, 0, 0, 0, 1e-13]) == "reciprocal"
+    # One screw each: many used to be classified by their first rows alone.
+    with pytest.raises(ValueError, match="^wrench: classify takes one screw"):
+        screw.classify(np.stack([force, -force]), [0, 0, 0, 0, 0, 1.0])
+    with pytest.raises(ValueError, match="^twist: classify takes one screw"):
+        screw.classify(force, np.zeros((2, 6)))
     many = screw.pitch(np.tile(w, (4, 1)))
     assert many.shape == (4,)
 

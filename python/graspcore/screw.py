@@ -68,12 +68,21 @@ def wrench_on_twist(wrenches: Any, twists: Any) -> Any:
 
 def classify(wrench: Any, twist: Any, *, tol: float = 1e-12) -> str:
     """``"reciprocal"`` (no work), ``"repelling"`` (positive work: the contact breaks) or
-    ``"contrary"`` (negative work: impossible for rigid bodies)."""
-    vc = float(np.asarray(wrench_on_twist(wrench, twist)).reshape(-1)[0])
+    ``"contrary"`` (negative work: impossible for rigid bodies) for one wrench and one twist.
+    ``tol`` is relative: ``|w ⊙ t| <= tol · |w| · |t|`` is reciprocal, at any scale."""
     if not np.isfinite(tol) or tol < 0:
         raise GraspError(f"tol: must be finite and >= 0, got {tol}")
-    if vc > tol:
+    w, t = np.asarray(wrench, dtype=np.float64), np.asarray(twist, dtype=np.float64)
+    for a, name in ((w, "wrench"), (t, "twist")):
+        if a.ndim != 1:
+            raise GraspError(
+                f"{name}: classify takes one screw, got shape {a.shape} "
+                "(wrench_on_twist takes many)"
+            )
+    vc = float(wrench_on_twist(w, t))
+    scale = float(np.linalg.norm(w)) * float(np.linalg.norm(t))
+    if vc > tol * scale:
         return "repelling"
-    if vc < -tol:
+    if vc < -tol * scale:
         return "contrary"
     return "reciprocal"
