@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import math
 from fractions import Fraction
 
 import numpy as np
@@ -97,6 +98,36 @@ def exact_ray(points: np.ndarray, b: np.ndarray) -> Fraction | None:
         if solution is not None and all(w >= 0 for w in solution[:d]):
             best = solution[d] if best is None else max(best, solution[d])
     return best
+
+
+def exact_residual_radius(points: np.ndarray) -> float:
+    """The residual radius of conv(points) for a hull that holds the origin in its interior
+    (the caller checks closure), to the rounding of its last square root: the hyperplanes
+    through d of the points, nearest first by float arithmetic, are checked in exact
+    arithmetic until one is a facet (every point on or below it), and the facets within 1e-6
+    of it decide. Unlike Qhull or the tolerant enumeration, a plane that misses a point by a
+    hair is no facet, which thin sets need."""
+    n, d = points.shape
+    subsets = np.array(list(itertools.combinations(range(n), d)))
+    rows = points[subsets]
+    regular = np.abs(np.linalg.det(rows)) > 0
+    subsets, rows = subsets[regular], rows[regular]
+    normals = np.linalg.solve(rows, np.ones((len(rows), d, 1)))[..., 0]  # n·x = 1 on the plane
+    distance = 1.0 / np.linalg.norm(normals, axis=1)
+    beyond = (normals @ points.T).max(axis=1) - 1.0
+    exact = [[Fraction(float(x)) for x in row] for row in points]
+    found = None
+    for k in np.argsort(distance):
+        if beyond[k] > 1e-6 or (found is not None and distance[k] > found * (1 + 1e-6)):
+            if found is not None and distance[k] > found * (1 + 1e-6):
+                break
+            continue
+        normal = _solve_exactly([exact[i][:] + [Fraction(1)] for i in subsets[k]])
+        if max(sum(a * x for a, x in zip(normal, row)) for row in exact) <= 1:
+            r = 1.0 / math.sqrt(float(sum(a * a for a in normal)))
+            found = r if found is None else min(found, r)
+    assert found is not None, "no facet: the origin is not interior"
+    return found
 
 
 def _solve_exactly(rows: list[list[Fraction]]) -> list[Fraction] | None:

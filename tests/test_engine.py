@@ -4,13 +4,14 @@ Qhull, and Qhull of explicit Minkowski-sum vertices; smooth sets against their b
 from __future__ import annotations
 
 import itertools
+import pathlib
 
 import numpy as np
 import pytest
 
 import graspcore as gc
 from graspcore.screw import wrench_on_twist
-from oracles import hull_radius, lp_closure, slab, sphere_grasp
+from oracles import exact_residual_radius, hull_radius, lp_closure, slab, sphere_grasp
 
 
 def hull_points(ws: gc.WrenchSystem) -> np.ndarray:
@@ -483,6 +484,40 @@ def test_a_thin_slab_of_many_wrenches_has_its_exact_linf_radius(n, t):
     assert 0 < gc.quality(ws, "l1").value <= gc.quality(ws, "linf").value
 
 
+def test_thin_hulls_have_their_exact_radius():
+    """Sets 2e-8 to 5e-8 of their scale thin (fuzzed): the expansion closed its bracket within
+    its tolerance, 1e-10 of the scale, on a facet through points that are not all on one facet
+    of the hull, and reported a radius 1.3e-3 and 1.7e-3 high as exact (Qhull and the
+    tolerant enumeration erred the other way). Exact arithmetic is the oracle."""
+    data = np.load(pathlib.Path(__file__).with_name("data") / "thin_hulls.npz")
+    for key in ("a", "b"):
+        points = data[key]
+        exact = exact_residual_radius(points)
+        assert gc.quality(gc.WrenchSystem(points), "l1").value == pytest.approx(exact, rel=1e-12)
+        assert gc.quality_batch(points[None], "l1")[0] == pytest.approx(exact, rel=1e-12)
+    rng = np.random.default_rng(6)
+    checked = 0
+    while checked < 12:
+        points = rng.normal(size=(int(rng.integers(9, 13)), 6))
+        points[:, -1] *= 10.0 ** rng.uniform(-9, -5)
+        if not lp_closure(points / np.abs(points).max(), np.zeros((0, 6))):
+            continue
+        exact = exact_residual_radius(points)
+        if exact < 1e-9 * np.linalg.norm(points, axis=1).max():
+            continue  # below the engine's tolerance: a radius of 0 is documented there
+        checked += 1
+        assert gc.residual_radius(points) == pytest.approx(exact, rel=1e-12)
+    # Seven generators, one 1e-9 off the plane z = 0: r_linf = h(e_z) = 1/8 + 1e-9 (exact
+    # enumeration of the zonotope's facets); it came out 2.3e-10 high (1.8e-9 relative).
+    w = np.array(
+        [[4, 0, 0.125], [0, -4, 0], [-4, -4, -4], [-4, -4, -4], [-4, -4, 0], [-4, 1, 1e-9]]
+        + [[-4, -4, -4.0]]
+    )
+    exact = pytest.approx(0.125 + 1e-9, rel=1e-14)
+    assert gc.quality(gc.WrenchSystem(w), "linf").value == exact
+    assert gc.quality(gc.WrenchSystem(w), "hybrid").value == exact
+
+
 def test_a_radius_below_the_tolerance_is_bracketed_by_the_chain():
     # 1000 wrenches in a slab 2e-8 thick: r_linf = 2e-8 lies below the zonotope's tolerance
     # (1e-11 of ~2100), but the hull's l1 radius, at the input's scale, does not: the paper's
@@ -543,8 +578,6 @@ def test_task_sets_for_every_metric(seed):
 def test_grasps_whose_wolfe_point_stops_short_of_the_origin():
     """Five random 4 x 8 grasps (origin well inside, r = 0.004..0.07) where Wolfe's algorithm
     stops at |x| ~ 1e-7 instead of 0: the outside probe must not take them for open grasps."""
-    import pathlib
-
     grasps = np.load(pathlib.Path(__file__).with_name("data") / "interior_origin_grasps.npy")
     for w in grasps:
         q = gc.quality(gc.WrenchSystem(w))

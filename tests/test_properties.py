@@ -17,10 +17,11 @@ def wrench_sets(min_n=4, max_n=10, d=3):
 
 
 def engine_tolerance(w, metric):
-    """How far from the truth an exact result may be (README, "Use"): 1e-10 of the largest
-    wrench norm for l1, 1e-11 of the summed norms for linf and hybrid, 1e-12 of the Frobenius
-    norm for l2's bracket. A randomised run met linf 1.8e-9 relative off (5e-12 of the summed
-    norms) on a radius 1/300 of them."""
+    """How far from the truth an exact result may be by its engine's guarantee (README, "Use"):
+    1e-10 of the largest wrench norm for l1, 1e-11 of the summed norms for linf and hybrid,
+    1e-12 of the Frobenius norm for l2's bracket. The refining run usually does far better: a
+    randomised run had met linf 1.8e-9 relative off (5e-12 of the summed norms) on a radius
+    1/300 of them, which it now scores exactly (test_engine's thin hulls)."""
     norms = np.linalg.norm(w, axis=1)
     return {"l1": 1e-10 * norms.max(), "l2": 1e-12 * np.linalg.norm(norms)}.get(
         metric, 1e-11 * norms.sum()

@@ -100,8 +100,10 @@ def quality(
     enumeration above for ``l1``/``linf``), ``"expand"`` (the support-function expansion, for
     wrench dimensions up to 12: a ``ValueError`` above) or ``"brute"`` (the paper's
     enumeration, the reference; ``l1``/``linf``, small inputs only). The polytope metrics are
-    exact to within 1e-10 of the largest wrench norm (``l1``) or 1e-11 of the summed norms
-    (``linf``, ``hybrid``), and ``bounds`` are then equal. ``groups``: for
+    exact, with equal ``bounds``: their expansion closes within 1e-10 of the largest wrench
+    norm (``l1``) or 1e-11 of the summed norms (``linf``, ``hybrid``), and runs again at a
+    thousandth of that when the bracket is still wider than 1e-10 of the radius (thin sets).
+    ``groups``: for
     ``"hybrid"``, the group of every wrench (bisense first); default ``ws.contact``, the
     per-finger limit. ``offset``: a wrench ``w`` the grasp must
     also hold (for example gravity): the radius of the largest ball centred at ``-w`` inside G.

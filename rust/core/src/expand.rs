@@ -17,6 +17,8 @@
 //!    `h(n) <= o + eps`, F lies on a facet of G and the bracket is closed: exact, stop.
 //!    Otherwise x is inserted by beneath–beyond: the facets x is strictly beyond (by more than
 //!    eps) are found by a search from F, removed, and the horizon's ridges are coned to x.
+//!    On a thin polytope (a radius far below the scale) a bracket closed within eps can still
+//!    be wide against the radius; [`ExpandOptions::refine`] runs it again 1000 times finer.
 //! 3. **Outside.** If a queried `h(n)` is negative, the origin is outside G (the grasp is not
 //!    closure): `r = 0` and the signed value is `-dist(0, G)` by Wolfe's algorithm
 //!    ([`crate::distance`]), as the paper's metrics are only defined for closure grasps.
@@ -164,6 +166,12 @@ pub struct ExpandOptions<'a> {
     /// sets that need not hold the origin (a hull of wrenches, any shifted set) an outside
     /// origin then costs no expansion at all. Sets that always hold it skip the probe.
     pub probe_outside: bool,
+    /// Run a bracket that closed within the tolerance but stays wider than 1e-10 of the radius
+    /// again, at a thousandth of the tolerance, and intersect the brackets: on a thin polytope
+    /// (a radius far below the scale) the first run's final facet can be an eps-facet through
+    /// points that are not on one facet of G. For polytopes: a smooth set's bracket does not
+    /// narrow that way.
+    pub refine: bool,
 }
 
 impl Default for ExpandOptions<'_> {
@@ -176,6 +184,7 @@ impl Default for ExpandOptions<'_> {
             side: tol::SIDE,
             flatness: 0.0,
             probe_outside: false,
+            refine: false,
         }
     }
 }
@@ -290,7 +299,7 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
     };
     let mut best = run(start.as_deref(), eps)?;
     if !unresolved(&best) {
-        return Ok(best);
+        return refined(best, eps, opts, |fine| run(start.as_deref(), fine));
     }
     let other = match start {
         Some(_) => None,
@@ -311,7 +320,29 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
         }
         best = narrowed(best, run(begin, tolerance)?, eps);
     }
-    Ok(best)
+    refined(best, eps, opts, |fine| run(start.as_deref(), fine))
+}
+
+/// The relative gap above which [`ExpandOptions::refine`] runs a bracket closed within eps
+/// again.
+const REFINE_GAP: f64 = 1e-10;
+
+/// [`ExpandOptions::refine`]: a bracket closed within eps can still be wide against a radius
+/// far below the set's scale. On such a thin set the final facet is an eps-facet, through
+/// points that are not all on one facet of G (a 26-point set 5e-8 of its scale thin scored
+/// 1.3e-3 high). One run at a thousandth of the tolerance found the exact facet there; the
+/// brackets are intersected, so a fine run that rounding stops costs time only.
+fn refined(
+    best: Expansion,
+    eps: f64,
+    opts: &ExpandOptions<'_>,
+    run: impl FnOnce(f64) -> Result<Expansion>,
+) -> Result<Expansion> {
+    let wide = best.upper - best.lower > REFINE_GAP * best.upper;
+    if !opts.refine || !best.exact || best.lower <= 0.0 || !wide {
+        return Ok(best);
+    }
+    Ok(narrowed(best, run(1e-3 * eps)?, eps))
 }
 
 /// The intersection of two runs' brackets of one radius, with the direction and iterations
@@ -1454,6 +1485,43 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Seven generators in R³, one 1e-9 off the plane z = 0: the zonotope's nearest facet is
+    /// z = h(e_z) = 1/8 + 1e-9 (exact enumeration). The run at the zonotope's tolerance (1e-11
+    /// of its summed norms, 4.2e-10) closes its bracket on a facet 3.1e-10 wide and 2.3e-10
+    /// high; the refining run finds the facet.
+    #[test]
+    fn a_thin_bracket_is_refined() {
+        let w = [
+            [4.0, 0.0, 0.125],
+            [0.0, -4.0, 0.0],
+            [-4.0, -4.0, -4.0],
+            [-4.0, -4.0, -4.0],
+            [-4.0, -4.0, 0.0],
+            [-4.0, 1.0, 1e-9],
+            [-4.0, -4.0, -4.0],
+        ]
+        .concat();
+        let zonotope = crate::support::Zonotope::new(&w, &[], 3);
+        let exact = 0.125 + 1e-9;
+        let run = |refine: bool| {
+            let opts = ExpandOptions {
+                side: tol::SUMMED_SIDE,
+                flatness: 1e-3 * tol::SIDE,
+                refine,
+                ..ExpandOptions::default()
+            };
+            residual_radius(&zonotope, &opts).unwrap()
+        };
+        let coarse = run(false);
+        assert!(coarse.exact && coarse.upper - exact > 1e-10, "{coarse:?}");
+        let fine = run(true);
+        assert!(
+            fine.exact && (fine.upper - exact).abs() <= 1e-15,
+            "{fine:?}"
+        );
+        assert!(fine.lower <= exact && exact <= fine.upper + 1e-16);
     }
 
     #[test]

@@ -635,6 +635,7 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         },
         // The other sets hold the origin (f = 0) unless shifted.
         probe_outside: metric == Metric::L1 || shift.is_some(),
+        refine: metric != Metric::L2,
         ..ExpandOptions::default()
     };
     // The closure test decides first whether the origin is on the boundary of a set that holds
@@ -696,6 +697,7 @@ fn bracketed_by_the_chain(q: Quality, ws: &WrenchSystem, chain: f64, eps: f64) -
     let hull = PointHull::with_scale(&points, ws.dim(), ws.scale());
     let opts = ExpandOptions {
         probe_outside: true,
+        refine: true,
         ..ExpandOptions::default()
     };
     let con = expand::residual_radius(&hull, &opts)?;
