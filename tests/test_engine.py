@@ -488,13 +488,17 @@ def test_thin_hulls_have_their_exact_radius():
     """Sets 2e-8 to 5e-8 of their scale thin (fuzzed): the expansion closed its bracket within
     its tolerance, 1e-10 of the scale, on a facet through points that are not all on one facet
     of the hull, and reported a radius 1.3e-3 and 1.7e-3 high as exact (Qhull and the
-    tolerant enumeration erred the other way). Exact arithmetic is the oracle."""
+    reference enumeration erred the other way). Exact arithmetic is the oracle."""
     data = np.load(pathlib.Path(__file__).with_name("data") / "thin_hulls.npz")
     for key in ("a", "b"):
         points = data[key]
         exact = exact_residual_radius(points)
         assert gc.quality(gc.WrenchSystem(points), "l1").value == pytest.approx(exact, rel=1e-12)
         assert gc.quality_batch(points[None], "l1")[0] == pytest.approx(exact, rel=1e-12)
+        # The reference enumeration took planes that miss a point by < 1e-10 of the scale for
+        # facets: 7.7e-5 and 9.4e-5 low; exact facets now come first.
+        brute = gc.quality(gc.WrenchSystem(points), "l1", method="brute").value
+        assert brute == pytest.approx(exact, rel=1e-12)
     rng = np.random.default_rng(6)
     checked = 0
     while checked < 12:

@@ -2,7 +2,9 @@
 //!
 //! * χ_con: every d-subset of the points `±bisense ∪ unisense` spans a hyperplane; it bounds a
 //!   facet when all other points lie on one side. The residual radius is the smallest facet
-//!   offset, O(N^(d+1)) for N points.
+//!   offset, O(N^(d+1)) for N points. "On one side" allows 1e-10 of the scale; the planes that
+//!   hold every point to a thousandth of that (exact facets, to rounding) are preferred, which
+//!   thin sets need.
 //! * χ_max: a facet of the zonotope `Σ [0, w_i] + Σ [-b_j, b_j]` is orthogonal to d − 1
 //!   independent generators, so the minimum of the support function over the normals of all
 //!   (d − 1)-subsets of generators is the residual radius, O(N^d).
@@ -111,15 +113,16 @@ fn check_work(subsets: f64, per_subset: usize, what: &str, dim: usize) -> Result
 /// Calls `visit` with every k-subset of `0..n` (increasing indices), in parallel over the first
 /// two indices. Returns the minimum of `visit`'s keyed results; an error only when no worker
 /// thread can be started.
-fn min_over_subsets<T, F>(n: usize, k: usize, visit: F) -> Result<Option<(f64, T)>>
+fn min_over_subsets<K, T, F>(n: usize, k: usize, visit: F) -> Result<Option<(K, T)>>
 where
+    K: PartialOrd + Send,
     T: Send,
-    F: Fn(&[usize]) -> Option<(f64, T)> + Sync,
+    F: Fn(&[usize]) -> Option<(K, T)> + Sync,
 {
     if k == 0 || k > n {
         return Ok(None);
     }
-    let better = |a: Option<(f64, T)>, b: Option<(f64, T)>| match (a, b) {
+    let better = |a: Option<(K, T)>, b: Option<(K, T)>| match (a, b) {
         (None, x) | (x, None) => x,
         (Some(x), Some(y)) => Some(if y.0 < x.0 { y } else { x }),
     };
@@ -213,6 +216,11 @@ pub fn min_offset_facet_for(
     }
     check_work(binomial(n, dim), n + dim * dim, "hull", dim)?;
     let side = tol::SIDE * scale;
+    // A plane that misses a point by less than `side` passes for a facet, which on a set thin
+    // against its scale (a radius of 5e-8 of it) made the minimum up to 1e-4 low: the planes
+    // that hold every point to a thousandth of `side` (exact facets, to rounding) come first
+    // in the key, the others count only when there are none.
+    let fine = 1e-3 * side;
     let all: Vec<&[f64]> = rows(points, dim).collect();
     let best = min_over_subsets(n, dim, |s| {
         let pts: Vec<&[f64]> = s.iter().map(|&i| all[i]).collect();
@@ -227,15 +235,15 @@ pub fn min_offset_facet_for(
                 return None;
             }
         }
-        let (offset, normal) = if hi <= side {
-            (offset, normal)
+        let (offset, normal, miss) = if hi <= side {
+            (offset, normal, hi)
         } else {
-            (-offset, normal.iter().map(|x| -x).collect())
+            (-offset, normal.iter().map(|x| -x).collect(), -lo)
         };
         let margin = target.margin(offset, &normal);
-        Some((margin, (offset, normal)))
+        Some(((miss > fine, margin), (offset, normal)))
     })?;
-    Ok(best.map(|(margin, (offset, normal))| Facet {
+    Ok(best.map(|((_, margin), (offset, normal))| Facet {
         normal,
         offset,
         margin,
