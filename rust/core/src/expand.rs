@@ -342,7 +342,12 @@ fn refined(
     if !opts.refine || !best.exact || best.lower <= 0.0 || !wide {
         return Ok(best);
     }
-    Ok(narrowed(best, run(1e-3 * eps)?, eps))
+    match run(1e-3 * eps) {
+        Ok(fine) => Ok(narrowed(best, fine, eps)),
+        // The first run's bracket stands; only a stop from outside ends the call.
+        Err(Error::Interrupted) => Err(Error::Interrupted),
+        Err(_) => Ok(best),
+    }
 }
 
 /// The intersection of two runs' brackets of one radius, with the direction and iterations
