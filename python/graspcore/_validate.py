@@ -51,7 +51,11 @@ def check_row_norms(a: np.ndarray, name: str) -> None:
     """Rejects rows whose Euclidean norm exceeds the largest float (finite entries near
     1.8e308), as the core does: every measure of them would overflow."""
     big = float(np.abs(a).max(initial=0.0))
-    if big > 1e150 and not np.isfinite(big * np.linalg.norm(a / big, axis=1).max()):
+    if big <= 1e150:
+        return
+    with np.errstate(over="ignore"):
+        overflows = not np.isfinite(big * np.linalg.norm(a / big, axis=1).max())
+    if overflows:
         raise GraspError(
             f"{name}: a row's norm overflows (entries up to {big:.3e}): "
             "divide the rows by a common factor"
