@@ -248,6 +248,81 @@ def test_exact_cones_bracket_their_linearisations(rng):
         assert cap.value >= exact.value * (1 - 1e-9)  # the cap holds the disc
 
 
+def soft_finger_polytope(p, n, mu, torsion, center, torque_scale, edges, outer):
+    """Soft-finger contacts' wrench points built here, independently of the library: unit
+    edge forces on each friction cone (``outer``: the polygon circumscribing the cone's disc at
+    the same height), each with the torsional moments ``±torsion·(f·n)`` about its normal."""
+    c, s = np.cos(np.arctan(mu)), np.sin(np.arctan(mu))
+    stretch = 1 / np.cos(np.pi / edges) if outer else 1.0
+    phi = 2 * np.pi * np.arange(edges) / edges
+    rows = []
+    for pk, nk in zip(p, n):
+        nk = nk / np.linalg.norm(nk)
+        t1 = np.cross(nk, [1.0, 0, 0] if abs(nk[0]) < 0.9 else [0, 1.0, 0])
+        t1 /= np.linalg.norm(t1)
+        t2 = np.cross(nk, t1)
+        forces = c * nk + s * stretch * (np.cos(phi)[:, None] * t1 + np.sin(phi)[:, None] * t2)
+        torques = np.cross(pk - center, forces)
+        for sign in (1.0, -1.0):
+            moment = sign * torsion * c * nk
+            rows.append(np.hstack([forces, (torques + moment) / torque_scale]))
+    return np.vstack(rows)
+
+
+def test_exact_soft_fingers_lie_between_their_polytopes(rng):
+    checked = 0
+    for _ in range(30):
+        m = int(rng.integers(2, 5))
+        p = rng.normal(size=(m, 3))
+        p /= np.linalg.norm(p, axis=1, keepdims=True)
+        mu, torsion = float(rng.uniform(0.2, 0.9)), float(rng.uniform(0.02, 0.5))
+        center, scale = 0.1 * rng.normal(size=3), float(rng.uniform(0.5, 2.0))
+        kw = dict(mu=mu, center=center, torque_scale=scale)
+        exact = gc.exact_cone_quality(p, -p, torsion=torsion, **kw)
+        lo, hi = exact.bounds
+        inner_points, outer_points = (
+            soft_finger_polytope(p, -p, mu, torsion, center, scale, 12, outer)
+            for outer in (False, True)
+        )
+        inner, outer = hull_radius(inner_points), hull_radius(outer_points)
+        assert inner <= hi * (1 + 1e-9) + 1e-12
+        assert lo <= outer * (1 + 1e-9) + 1e-12
+        assert exact.closed == (hi > 0)
+        linearised = gc.contact_wrenches(p, -p, model="soft", torsion=torsion, edges=24, **kw)
+        assert gc.quality(linearised, "l1").value <= hi * (1 + 1e-9) + 1e-12
+        # Torsion only adds wrenches: the soft set holds the point contacts' set, and the cap
+        # of forces below unit length holds the disc's.
+        coulomb = gc.exact_cone_quality(p, -p, **kw)
+        assert coulomb.value <= hi * (1 + 1e-9) + 1e-12
+        cap = gc.exact_cone_quality(p, -p, torsion=torsion, forces="cap", **kw)
+        assert exact.value <= cap.value * (1 + 1e-9) + 1e-12
+        if exact.closed:  # the polygons are 1/cos(pi/12) - 1 = 3.5 % apart
+            assert outer - inner <= 0.035 * np.linalg.norm(outer_points, axis=1).max()
+            checked += 1
+    assert checked >= 5
+
+
+def test_exact_cones_without_torsion_are_point_contacts(rng):
+    p = rng.normal(size=(4, 3))
+    p /= np.linalg.norm(p, axis=1, keepdims=True)
+    for forces in ("disc", "cap"):
+        a = gc.exact_cone_quality(p, -p, mu=0.6, forces=forces)
+        b = gc.exact_cone_quality(p, -p, mu=0.6, forces=forces, torsion=0.0)
+        assert (a.value, a.bounds) == (b.value, b.bounds)
+        assert a.direction.tolist() == b.direction.tolist()
+
+
+def test_exact_soft_fingers_reject_bad_torsion():
+    p = np.array([[1.0, 0, 0], [-1.0, 0, 0], [0, 1.0, 0]])
+    with pytest.raises(ValueError, match="torsion"):
+        gc.exact_cone_quality(p, -p, torsion=-0.1)
+    with pytest.raises(ValueError, match="torsion"):
+        gc.exact_cone_quality(p, -p, torsion=float("nan"))
+    with pytest.raises(ValueError, match="torsion"):
+        gc.exact_cone_quality(p[:, :2], -p[:, :2], torsion=0.1)
+    assert gc.exact_cone_quality(p[:, :2], -p[:, :2], torsion=0.0).closed
+
+
 def trinkle_lp(ws: gc.WrenchSystem) -> float:
     """r_null by scipy: max lam with W f = 0, f_u >= lam, sum |f| <= 1 (f_b = p - q)."""
     from scipy.optimize import linprog

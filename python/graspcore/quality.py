@@ -334,6 +334,7 @@ def exact_cone_quality(
     normals: Any,
     *,
     mu: float = 0.5,
+    torsion: float = 0.0,
     center: Any = None,
     torque_scale: float = 1.0,
     forces: str = "disc",
@@ -344,27 +345,31 @@ def exact_cone_quality(
     ``forces="disc"``: each contact applies the unit-length forces on its cone's surface and
     their convex combinations — the limit of ``contact_wrenches(model="friction", edges=k)`` as
     ``k`` grows, so every linearised value is a lower bound of it. ``forces="cap"``: every cone
-    force of magnitude at most 1. ``bounds`` bracket the radius to ``tolerance`` (relative;
-    no closer than a few 1e-10 of the scale); ``value`` is the upper end, a support value the
-    set attains. ``support`` is empty. When the expansion stops on a rounding failure (dense,
-    nearly coplanar support points; about 1 in 1000 random grasps), inscribed linearisations
-    of 64, 256 and 1024 edges complete the bracket, to about 5e-6 of the scale (``"cap"``: 16,
-    32 and 64 edges and as many rings, about 1e-3). Circumscribed ones prove an open grasp
-    open; closure still undecided at the finest (a radius below its gap) raises
-    ``RuntimeError``. A bracket wider than that (the expansion reached its limits, as on
-    contacts in one plane with wide cones) comes with an :class:`~graspcore.InexactWarning`.
+    force of magnitude at most 1. ``torsion > 0`` makes the contacts soft fingers (3-D only):
+    each also resists a moment about its normal up to ``torsion`` times its normal force, the
+    limit of ``contact_wrenches(model="soft", torsion=torsion, edges=k)``. ``bounds`` bracket
+    the radius to ``tolerance`` (relative; no closer than a few 1e-10 of the scale); ``value``
+    is the upper end, a support value the set attains. ``support`` is empty. When the expansion
+    stops on a rounding failure (dense, nearly coplanar support points; about 1 in 1000 random
+    grasps), inscribed linearisations of 64, 256 and 1024 edges complete the bracket, to about
+    5e-6 of the scale (``"cap"``: 16, 32 and 64 edges and as many rings, about 1e-3).
+    Circumscribed ones prove an open grasp open; closure still undecided at the finest (a radius
+    below its gap) raises ``RuntimeError``. A bracket wider than that (the expansion reached its
+    limits, as on contacts in one plane with wide cones) comes with an
+    :class:`~graspcore.InexactWarning`.
     """
     from ._validate import as_scalar
     from .wrench import _contacts
 
     pts, nrm, c = _contacts(points, normals, center)
     mu = as_scalar(mu, "mu", minimum=0.0)
+    torsion = as_scalar(torsion, "torsion", minimum=0.0)
     torque_scale = as_scalar(torque_scale, "torque_scale", minimum=0.0, strict=True)
     forces = as_choice(forces, "forces", ("disc", "cap"))
     tolerance = as_scalar(tolerance, "tolerance", minimum=0.0, strict=True)
     return _as_quality(
         _native.exact_cone_quality(
-            pts, nrm, mu, [float(x) for x in c], torque_scale, forces == "cap", tolerance
+            pts, nrm, mu, torsion, [float(x) for x in c], torque_scale, forces == "cap", tolerance
         ),
         "l1",
     )

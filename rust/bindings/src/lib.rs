@@ -285,15 +285,16 @@ fn residual_radius<'py>(
     Ok(quality_out(py, q, short))
 }
 
-/// χ_con radius of exact Coulomb cones: as `quality`.
+/// χ_con radius of exact Coulomb cones (soft fingers when `torsion > 0`): as `quality`.
 #[pyfunction]
-#[pyo3(signature = (points, normals, mu, center, torque_scale, cap, tolerance))]
+#[pyo3(signature = (points, normals, mu, torsion, center, torque_scale, cap, tolerance))]
 #[allow(clippy::too_many_arguments)]
 fn exact_cone_quality<'py>(
     py: Python<'py>,
     points: PyReadonlyArray2<'py, f64>,
     normals: PyReadonlyArray2<'py, f64>,
     mu: f64,
+    torsion: f64,
     center: Vec<f64>,
     torque_scale: f64,
     cap: bool,
@@ -308,7 +309,8 @@ fn exact_cone_quality<'py>(
     };
     let (q, short) = detached(py, || {
         let cones =
-            core::support_sets::CoulombCones::new(&p, &n, s, mu, &center, torque_scale, slice)?;
+            core::support_sets::CoulombCones::new(&p, &n, s, mu, &center, torque_scale, slice)?
+                .with_torsion(torsion)?;
         core::metrics::exact_cone_quality(&cones, tolerance)
     })?;
     Ok(quality_out(py, q, short))

@@ -1038,7 +1038,8 @@ pub fn sigma_min(ws: &WrenchSystem) -> Quality {
     q
 }
 
-/// The χ_con radius of exact (non-linearised) Coulomb cones, with a bracket `(lower, upper)`
+/// The χ_con radius of exact (non-linearised) Coulomb cones, or soft fingers'
+/// ([`crate::support_sets::CoulombCones::with_torsion`]), with a bracket `(lower, upper)`
 /// closed to the relative `tolerance`; `value` is `upper`, a support value the set attains.
 /// `support` is empty: the set has no finite list of wrenches. When the expansion stops short
 /// (a rounding failure on the cones' dense, nearly coplanar support points), the bracket comes

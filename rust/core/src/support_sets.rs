@@ -10,7 +10,10 @@
 //!   `h(u) = ‖((u·w_i)_+ over unisense, u·b_j over bisense)‖_2`.
 //! * [`CoulombCones`] — Coulomb friction cones without linearisation: the χ_con feasible set of
 //!   unit contact forces, `conv ∪_k {(f, (p_k − c) × f / s) : f in F_k}` over the contacts k, with a
-//!   closed-form support per contact (see [`ConeSlice`]).
+//!   closed-form support per contact (see [`ConeSlice`]). Soft fingers
+//!   ([`CoulombCones::with_torsion`]) add a torsional moment `τ n_k / s` about each normal with
+//!   `|τ| <= γ f·n_k`: since `f·n_k >= 0` on the cone, the best moment adds `γ |u_τ·n_k| / s` times
+//!   `f·n_k` to the objective, so the support is the Coulomb one at `a + (γ |u_τ·n_k| / s) n_k`.
 
 use crate::error::{invalid, Result};
 use crate::linalg::{dot, norm, rows};
@@ -232,6 +235,9 @@ pub struct CoulombCones {
     sin: f64,
     mu: f64,
     pub slice: ConeSlice,
+    /// Soft fingers' torsional friction γ divided by the torque scale (0: point contacts).
+    torsion: f64,
+    torque_scale: f64,
     scale: f64,
 }
 
@@ -280,12 +286,40 @@ impl CoulombCones {
             sin: theta.sin(),
             mu,
             slice,
+            torsion: 0.0,
+            torque_scale,
             scale,
         })
     }
 
+    /// Soft fingers: each contact also resists torsion about its normal up to `torsion` times
+    /// its normal force (the soft model of [`crate::contact`], there linearised), in the same
+    /// units as the contact points (divided by the torque scale like every torque). 3-D only.
+    pub fn with_torsion(mut self, torsion: f64) -> Result<Self> {
+        if !torsion.is_finite() || torsion < 0.0 {
+            return Err(invalid(
+                "torsion",
+                format!("must be finite and >= 0, got {torsion}"),
+            ));
+        }
+        if torsion > 0.0 && self.space_dim != 3 {
+            return Err(invalid(
+                "torsion",
+                "soft fingers (torsion about the normal) need 3-D contacts",
+            ));
+        }
+        self.torsion = torsion / self.torque_scale;
+        // |(f, arm × f + τ n)| <= sqrt(1 + |arm|²) + γ for a unit force.
+        self.scale += self.torsion;
+        Ok(self)
+    }
+
     pub fn n_contacts(&self) -> usize {
         self.arms.len() / self.space_dim
+    }
+
+    fn normal(&self, k: usize) -> &[f64] {
+        &self.normals[k * self.space_dim..(k + 1) * self.space_dim]
     }
 
     /// The best unit-cone force of contact k against the force-space vector `a`, and its value.
@@ -294,7 +328,7 @@ impl CoulombCones {
     /// computed in an orthonormal frame and replaced by a fixed tangent when negligible.
     fn best_force(&self, k: usize, a: &[f64], f: &mut [f64; 3]) -> f64 {
         let s = self.space_dim;
-        let n = &self.normals[k * s..(k + 1) * s];
+        let n = self.normal(k);
         let an = dot(a, n);
         let (t1, t2) = self.tangents(k);
         let c1 = dot(a, &t1[..s]);
@@ -322,7 +356,7 @@ impl CoulombCones {
     /// An orthonormal tangent frame of contact k's normal (the second is 0 in the plane).
     fn tangents(&self, k: usize) -> ([f64; 3], [f64; 3]) {
         let s = self.space_dim;
-        let n = &self.normals[k * s..(k + 1) * s];
+        let n = self.normal(k);
         if s == 2 {
             return ([-n[1], n[0], 0.0], [0.0; 3]);
         }
@@ -348,8 +382,7 @@ impl CoulombCones {
         let theta = self.mu.atan();
         let mut out = Vec::new();
         for k in 0..self.n_contacts() {
-            let n = &self.normals[k * s..(k + 1) * s];
-            let arm = &self.arms[k * s..(k + 1) * s];
+            let n = self.normal(k);
             let mut forces: Vec<Vec<f64>> = Vec::new();
             let (t1, t2) = self.tangents(k);
             // Forces as (polar angle, azimuth, length) on the cone's rotational profile.
@@ -414,18 +447,37 @@ impl CoulombCones {
                 }
             }
             for f in forces {
-                out.extend(self.wrench(arm, &f));
+                if self.torsion > 0.0 {
+                    // The torsion interval's two ends: the exact set's extreme moments.
+                    let moment = self.torsion * dot(&f, n);
+                    out.extend(self.wrench(k, &f, moment));
+                    out.extend(self.wrench(k, &f, -moment));
+                } else {
+                    out.extend(self.wrench(k, &f, 0.0));
+                }
             }
         }
         out
     }
 
-    fn wrench(&self, arm: &[f64], f: &[f64]) -> Vec<f64> {
-        if self.space_dim == 2 {
+    /// Contact k's wrench of force `f` and torsional moment `moment` about its normal (already
+    /// divided by the torque scale; 0 for point contacts).
+    fn wrench(&self, k: usize, f: &[f64], moment: f64) -> Vec<f64> {
+        let s = self.space_dim;
+        let arm = &self.arms[k * s..(k + 1) * s];
+        if s == 2 {
             vec![f[0], f[1], arm[0] * f[1] - arm[1] * f[0]]
         } else {
             let t = cross(&[arm[0], arm[1], arm[2]], &[f[0], f[1], f[2]]);
-            vec![f[0], f[1], f[2], t[0], t[1], t[2]]
+            let n = self.normal(k);
+            vec![
+                f[0],
+                f[1],
+                f[2],
+                t[0] + moment * n[0],
+                t[1] + moment * n[1],
+                t[2] + moment * n[2],
+            ]
         }
     }
 }
@@ -439,7 +491,8 @@ impl SupportSet for CoulombCones {
         }
     }
     /// `max_k max_{f in F_k} u·(f, arm_k × f)`, and `u·(f, arm × f) = f·(u_f + u_τ × arm)`, so
-    /// each contact maximises `f·a` over its cone slice in closed form ([`ConeSlice`]).
+    /// each contact maximises `f·a` over its cone slice in closed form ([`ConeSlice`]); soft
+    /// fingers shift `a` along the normal (module docs).
     fn support(&self, u: &[f64], point: &mut [f64]) -> f64 {
         let s = self.space_dim;
         let mut best = f64::NEG_INFINITY;
@@ -447,6 +500,7 @@ impl SupportSet for CoulombCones {
         let mut a = [0.0; 3];
         for k in 0..self.n_contacts() {
             let arm = &self.arms[k * s..(k + 1) * s];
+            let mut twist = 0.0;
             if s == 2 {
                 a[0] = u[0] - u[2] * arm[1];
                 a[1] = u[1] + u[2] * arm[0];
@@ -455,11 +509,20 @@ impl SupportSet for CoulombCones {
                 for i in 0..3 {
                     a[i] = u[i] + t[i];
                 }
+                if self.torsion > 0.0 {
+                    let n = self.normal(k);
+                    twist = self.torsion * dot(&u[3..6], n).signum();
+                    let shift = twist * dot(&u[3..6], n);
+                    for i in 0..3 {
+                        a[i] += shift * n[i];
+                    }
+                }
             }
             let v = self.best_force(k, &a[..s], &mut f);
             if v > best {
                 best = v;
-                point.copy_from_slice(&self.wrench(arm, &f[..s]));
+                let moment = twist * dot(&f[..s], self.normal(k));
+                point.copy_from_slice(&self.wrench(k, &f[..s], moment));
             }
         }
         best

@@ -264,7 +264,8 @@ fn larger_spatial_grasps_against_brute() {
 
 mod support_sets {
     use super::*;
-    use graspcore_core::linalg::singular_values;
+    use graspcore_core::linalg::{dot, norm, rows, singular_values};
+    use graspcore_core::screw::cross;
     use graspcore_core::support_sets::{ConeSlice, CoulombCones, Hybrid, Smooth2};
 
     /// A friction-cone grasp as a wrench system with its contact groups.
@@ -370,8 +371,8 @@ mod support_sets {
             prop_assert!((con.upper > 0.0) == (chi2.upper > 0.0));
         }
 
-        /// Exact cones are bracketed by inscribed and circumscribed linearisations, and the
-        /// engine's own bracket is consistent with them.
+        /// Exact cones (soft fingers among them) are bracketed by inscribed and circumscribed
+        /// linearisations, and the engine's own bracket is consistent with them.
         #[test]
         fn coulomb_cones_bracketed(seed in any::<u64>()) {
             let mut rng = Rng::new(seed);
@@ -381,7 +382,11 @@ mod support_sets {
             let mu = rng.range(0.2, 1.0);
             let center: Vec<f64> = (0..s).map(|_| 0.1 * rng.gauss()).collect();
             let slice = if rng.uniform() < 0.5 { ConeSlice::Disc } else { ConeSlice::Cap };
-            let cones = CoulombCones::new(&pts, &nrm, s, mu, &center, rng.range(0.5, 2.0), slice).unwrap();
+            let torsion = if planar || rng.uniform() < 0.5 { 0.0 } else { rng.range(0.02, 0.5) };
+            let cones = CoulombCones::new(&pts, &nrm, s, mu, &center, rng.range(0.5, 2.0), slice)
+                .unwrap()
+                .with_torsion(torsion)
+                .unwrap();
             let o = ExpandOptions { tolerance: 1e-6, ..opts() };
             let exact = residual_radius(&cones, &o).unwrap();
             let d = cones.dim();
@@ -399,6 +404,69 @@ mod support_sets {
                     "bracket {:?} exact={} iters={}", (exact.lower, exact.upper), exact.exact, exact.iterations);
             }
         }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+        /// A soft finger's support point is a wrench of the set — a cone force of unit length
+        /// (at most unit for the cap) and a moment about the normal within γ times its normal
+        /// force — that attains the support value, and no inscribed linearisation's point
+        /// exceeds that value.
+        #[test]
+        fn soft_cone_support_is_attained_and_maximal(seed in any::<u64>()) {
+            let mut rng = Rng::new(seed);
+            let m = rng.int(1, 4);
+            let (pts, nrm, _) = contacts(&mut rng, m, false);
+            let (mu, torsion, scale) = (rng.range(0.1, 1.5), rng.range(0.0, 0.5), rng.range(0.5, 2.0));
+            let cap = rng.uniform() < 0.5;
+            let slice = if cap { ConeSlice::Cap } else { ConeSlice::Disc };
+            let cones = CoulombCones::new(&pts, &nrm, 3, mu, &[0.0; 3], scale, slice)
+                .unwrap()
+                .with_torsion(torsion)
+                .unwrap();
+            let u: Vec<f64> = (0..6).map(|_| rng.gauss()).collect();
+            let mut w = [0.0; 6];
+            let h = cones.support(&u, &mut w);
+            let tol = 1e-12 * (1.0 + h.abs());
+            prop_assert!((dot(&u, &w) - h).abs() <= tol, "{} {h}", dot(&u, &w));
+            let f = [w[0], w[1], w[2]];
+            let len = norm(&f);
+            let unit = if cap { len <= 1.0 + 1e-12 } else { (len - 1.0).abs() <= 1e-12 };
+            prop_assert!(unit, "force of length {len}");
+            let feasible = (0..m).any(|k| {
+                let n = &nrm[3 * k..3 * k + 3];
+                let n: Vec<f64> = n.iter().map(|x| x / norm(n)).collect();
+                let fn_ = dot(&f, &n);
+                let inside = fn_ >= len / (1.0 + mu * mu).sqrt() - 1e-12;
+                let arm = [pts[3 * k] / scale, pts[3 * k + 1] / scale, pts[3 * k + 2] / scale];
+                let t = cross(&arm, &f);
+                let moment: Vec<f64> = (0..3).map(|i| w[3 + i] - t[i]).collect();
+                let along = dot(&moment, &n);
+                let off: f64 = (0..3).map(|i| (moment[i] - along * n[i]).powi(2)).sum::<f64>().sqrt();
+                inside && off <= 1e-12 && along.abs() <= torsion / scale * fn_ + 1e-12
+            });
+            prop_assert!(feasible, "{w:?} is not a wrench of the set");
+            let lin = cones.linearisation(16, false);
+            let best = rows(&lin, 6).map(|x| dot(x, &u)).fold(f64::NEG_INFINITY, f64::max);
+            prop_assert!(best <= h + tol, "{best} > {h}");
+        }
+    }
+
+    /// Soft fingers' torsion must be finite, non-negative, and on 3-D contacts.
+    #[test]
+    fn soft_cone_torsion_is_checked() {
+        let cones = |s: usize, torsion: f64| {
+            let p = vec![1.0; 2 * s];
+            CoulombCones::new(&p, &p, s, 0.5, &vec![0.0; s], 1.0, ConeSlice::Disc)
+                .unwrap()
+                .with_torsion(torsion)
+        };
+        for (s, torsion) in [(3, -0.1), (3, f64::NAN), (3, f64::INFINITY), (2, 0.1)] {
+            let err = cones(s, torsion).unwrap_err().to_string();
+            assert!(err.contains("torsion"), "{err}");
+        }
+        assert!(cones(2, 0.0).is_ok() && cones(3, 0.3).is_ok());
     }
 
     /// Bisense-only χ_2 is the ellipsoid W·Bⁿ: r = sigma_min exactly.
