@@ -11,7 +11,7 @@ from scipy.optimize import linprog
 from scipy.spatial import ConvexHull
 
 import graspcore as gc
-from bench_grasps import fibonacci_grasp
+from bench_grasps import fibonacci_contacts, fibonacci_grasp
 
 
 def scipy_l1(ws: gc.WrenchSystem) -> float:
@@ -111,3 +111,28 @@ def test_sigma_min_numpy(benchmark):
 def test_sigma_min_graspcore(benchmark):
     ws = fibonacci_grasp(4, 8)
     benchmark(gc.quality, ws, "sigma_min")
+
+
+# Exact cones: point contacts and soft fingers (torsion 0.2) on the 4-contact grasp, against
+# their linearisations scored by graspcore and by Qhull.
+SOFT = dict(model="soft", torsion=0.2)
+
+
+@pytest.mark.parametrize("torsion", [0.0, 0.2])
+@pytest.mark.benchmark(group="exact-cones")
+def test_exact_cones_graspcore(benchmark, torsion):
+    p = fibonacci_contacts(4)
+    assert benchmark(gc.exact_cone_quality, p, -p, mu=0.5, torsion=torsion).closed
+
+
+@pytest.mark.parametrize("edges", [8, 32])
+@pytest.mark.benchmark(group="exact-cones")
+def test_soft_linearised_graspcore(benchmark, edges):
+    ws = fibonacci_grasp(4, edges, **SOFT)
+    assert benchmark(gc.quality, ws).closed
+
+
+@pytest.mark.benchmark(group="exact-cones")
+def test_soft_linearised_scipy_convexhull(benchmark):
+    ws = fibonacci_grasp(4, 8, **SOFT)
+    assert benchmark(scipy_l1, ws) > 0

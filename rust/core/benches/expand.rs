@@ -3,11 +3,11 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use graspcore_core::expand::{residual_radius, ExpandOptions};
 use graspcore_core::support::{PointHull, Zonotope};
-use graspcore_core::support_sets::Hybrid;
+use graspcore_core::support_sets::{ConeSlice, CoulombCones, Hybrid};
 use std::hint::black_box;
 
 mod common;
-use common::{random_grasps_4x8, sphere_grasp};
+use common::{fibonacci_contacts, random_grasps_4x8, sphere_grasp};
 
 fn benches(c: &mut Criterion) {
     let opts = ExpandOptions::default();
@@ -51,5 +51,22 @@ fn hybrid(c: &mut Criterion) {
     });
 }
 
-criterion_group!(expand_benches, benches, hybrid);
+/// Exact cones of 4 contacts, point contacts and soft fingers (torsion 0.2), bracketed to 1e-9.
+fn exact_cones(c: &mut Criterion) {
+    let opts = ExpandOptions {
+        tolerance: 1e-9,
+        ..ExpandOptions::default()
+    };
+    let (pts, nrm) = fibonacci_contacts(4);
+    for torsion in [0.0, 0.2] {
+        let cones = CoulombCones::new(&pts, &nrm, 3, 0.5, &[0.0; 3], 1.0, ConeSlice::Disc)
+            .and_then(|c| c.with_torsion(torsion))
+            .expect("valid contacts");
+        c.bench_function(&format!("exact cones 4, torsion {torsion}"), |b| {
+            b.iter(|| residual_radius(black_box(&cones), &opts).expect("ok"))
+        });
+    }
+}
+
+criterion_group!(expand_benches, benches, hybrid, exact_cones);
 criterion_main!(expand_benches);

@@ -1,20 +1,25 @@
 //! Shared by the Criterion benches: friction-cone grasps spread over the unit sphere.
 use graspcore_core::{contact_wrenches, ContactModel, ContactWrenches};
 
-/// `m` contacts spread over the unit sphere with inward normals (a Fibonacci lattice),
-/// `mu = 0.5`, `edges`-edge cones.
-pub fn sphere_grasp(m: usize, edges: usize) -> ContactWrenches {
+/// `m` points spread over the unit sphere (a Fibonacci lattice), row-major `(m, 3)`, and their
+/// inward normals.
+pub fn fibonacci_contacts(m: usize) -> (Vec<f64>, Vec<f64>) {
     let mut pts = Vec::new();
-    let mut nrm = Vec::new();
     let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
     for i in 0..m {
         let z = 1.0 - 2.0 * (i as f64 + 0.5) / m as f64;
         let r = (1.0 - z * z).sqrt();
         let phi = golden * i as f64;
-        let p = [r * phi.cos(), r * phi.sin(), z];
-        pts.extend(p);
-        nrm.extend(p.iter().map(|x| -x));
+        pts.extend([r * phi.cos(), r * phi.sin(), z]);
     }
+    let nrm = pts.iter().map(|x| -x).collect();
+    (pts, nrm)
+}
+
+/// `m` contacts spread over the unit sphere with inward normals (a Fibonacci lattice),
+/// `mu = 0.5`, `edges`-edge cones.
+pub fn sphere_grasp(m: usize, edges: usize) -> ContactWrenches {
+    let (pts, nrm) = fibonacci_contacts(m);
     contact_wrenches(
         &pts,
         &nrm,
