@@ -302,6 +302,22 @@ def test_exact_soft_fingers_lie_between_their_polytopes(rng):
     assert checked >= 5
 
 
+def test_an_axisymmetric_soft_pinch_is_bracketed_and_says_so():
+    """Two soft fingers on one line pinching along it: the set is invariant under rotations
+    about the line and, at mu = 0.5 and torsion 0.5, its weakest directions form a circle. The
+    bracket stops short (README) but holds the radius; a tilted normal breaks the symmetry."""
+    p = np.array([[0.0, 0, 1], [0, 0, -1]])
+    with pytest.warns(gc.InexactWarning):
+        pinch = gc.exact_cone_quality(p, -p, mu=0.5, torsion=0.5)
+    lo, hi = pinch.bounds
+    linearised = gc.contact_wrenches(p, -p, model="soft", mu=0.5, torsion=0.5, edges=256)
+    inscribed = gc.quality(linearised).value
+    assert pinch.closed and inscribed <= hi and hi - lo <= 1e-3 * hi
+    assert inscribed >= 0.999 * hi  # 256 edges are within 1e-4 of the set
+    tilted = gc.exact_cone_quality(p, -p + [1e-3, 0, 0], mu=0.5, torsion=0.5)
+    assert tilted.bounds[1] - tilted.bounds[0] <= 1e-8 * tilted.value
+
+
 def test_exact_cones_without_torsion_are_point_contacts(rng):
     p = rng.normal(size=(4, 3))
     p /= np.linalg.norm(p, axis=1, keepdims=True)

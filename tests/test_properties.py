@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -91,3 +93,33 @@ def test_bisense_is_both_senses(w, b):
     scale = np.linalg.norm(pairs.unisense, axis=1).max()
     if abs(as_pairs.signed) > 1e-8 * scale:
         assert gc.closure(gc.WrenchSystem(w, b)).closed == gc.closure(pairs).closed
+
+
+unit_points = arrays(np.float64, (3,), elements=st.floats(-1, 1, width=64)).filter(
+    lambda p: np.linalg.norm(p) > 0.1
+)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.lists(unit_points, min_size=2, max_size=4),
+    st.floats(0.0, 1.5),
+    st.floats(0.0, 0.5),
+    st.floats(0.0, 0.5),
+)
+def test_exact_cones_grow_with_friction_and_torsion(points, mu, torsion, more):
+    """Monotonicity for the exact cones: more torsional friction only adds wrenches (the
+    soft-finger set holds the point contacts' set), and so does a wider cone of forces below
+    unit length (``"cap"``; the ``"disc"`` of unit surface forces sinks as mu grows, so it is
+    not monotone in mu). Inexact brackets (an axisymmetric pinch, README) still hold the radius,
+    so the brackets are compared."""
+    p = np.array(points) / np.linalg.norm(points, axis=1, keepdims=True)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", gc.InexactWarning)
+        for forces, grown in (("disc", dict(torsion=torsion + more)), ("cap", dict(mu=mu + more))):
+            kw = dict(mu=mu, torsion=torsion, forces=forces)
+            base = gc.exact_cone_quality(p, -p, **kw)
+            bigger = gc.exact_cone_quality(p, -p, **{**kw, **grown})
+            slack = 1e-9 * (1 + torsion + more) * (1 + base.value)
+            assert bigger.bounds[1] >= base.bounds[0] - slack
+            assert bigger.closed or not base.closed or base.value <= slack

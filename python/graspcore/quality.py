@@ -355,7 +355,8 @@ def exact_cone_quality(
     5e-6 of the scale (``"cap"``: 16, 32 and 64 edges and as many rings, about 1e-3).
     Circumscribed ones prove an open grasp open; closure still undecided at the finest (a radius
     below its gap) raises ``RuntimeError``. A bracket wider than that (the expansion reached its
-    limits, as on contacts in one plane with wide cones) comes with an
+    limits, as on contacts in one plane with wide cones, or on an exactly axisymmetric pinch of
+    two soft fingers, whose weakest directions form a circle: about 1e-4 relative) comes with an
     :class:`~graspcore.InexactWarning`.
     """
     from ._validate import as_scalar
