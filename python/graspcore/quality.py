@@ -344,20 +344,21 @@ def exact_cone_quality(
 
     ``forces="disc"``: each contact applies the unit-length forces on its cone's surface and
     their convex combinations — the limit of ``contact_wrenches(model="friction", edges=k)`` as
-    ``k`` grows, so every linearised value is a lower bound of it. ``forces="cap"``: every cone
-    force of magnitude at most 1. ``torsion > 0`` makes the contacts soft fingers (3-D only):
-    each also resists a moment about its normal up to ``torsion`` times its normal force, the
-    limit of ``contact_wrenches(model="soft", torsion=torsion, edges=k)``. ``bounds`` bracket
-    the radius to ``tolerance`` (relative; no closer than a few 1e-10 of the scale); ``value``
-    is the upper end, a support value the set attains. ``support`` is empty. When the expansion
-    stops on a rounding failure (dense, nearly coplanar support points; about 1 in 1000 random
-    grasps), inscribed linearisations of 64, 256 and 1024 edges complete the bracket, to about
-    5e-6 of the scale (``"cap"``: 16, 32 and 64 edges and as many rings, about 1e-3).
-    Circumscribed ones prove an open grasp open; closure still undecided at the finest (a radius
-    below its gap) raises ``RuntimeError``. A bracket wider than that (the expansion reached its
-    limits, as on contacts in one plane with wide cones, or on an exactly axisymmetric pinch of
-    two soft fingers, whose weakest directions form a circle: about 1e-4 relative) comes with an
-    :class:`~graspcore.InexactWarning`.
+    ``k`` grows, so every linearised value is a lower bound of it; its normal component cos(atan
+    mu) shrinks as ``mu`` grows, so it is not monotone in ``mu``. ``forces="cap"``: every cone
+    force of magnitude at most 1 (monotone in ``mu``). ``torsion > 0`` makes the contacts soft
+    fingers (3-D only): each also resists a moment about its normal up to ``torsion`` times its
+    normal force, the limit of ``contact_wrenches(model="soft", torsion=torsion, edges=k)``.
+    ``bounds`` bracket the radius to ``tolerance`` (relative; no closer than a few 1e-10 of the
+    scale); ``value`` is the upper end, a support value the set attains. ``support`` is empty.
+    When the expansion stops on a rounding failure (dense, nearly coplanar support points; about
+    1 in 1000 random grasps), inscribed linearisations of 64, 256 and 1024 edges complete the
+    bracket, to about 5e-6 of the scale (``"cap"``: 16, 32 and 64 edges and as many rings, about
+    1e-3). Circumscribed ones prove an open grasp open; closure still undecided at the finest (a
+    radius below its gap) raises ``RuntimeError``. A bracket wider than that (the expansion
+    reached its limits, as on contacts in one plane with wide cones, or on an exactly
+    axisymmetric pinch of two soft fingers, whose weakest directions form a circle: about 1e-4
+    relative) comes with an :class:`~graspcore.InexactWarning`.
     """
     from ._validate import as_scalar
     from .wrench import _contacts
