@@ -318,6 +318,55 @@ def test_an_axisymmetric_soft_pinch_is_bracketed_and_says_so():
     assert tilted.bounds[1] - tilted.bounds[0] <= 1e-8 * tilted.value
 
 
+@pytest.mark.parametrize(
+    ("space", "kw"),
+    [
+        (3, dict(mu=0.5)),
+        (3, dict(mu=0.8, torsion=0.3, center=[0.1, 0, 0], torque_scale=1.5)),
+        (3, dict(mu=0.4, torsion=0.2, forces="cap")),
+        (2, dict(mu=0.6)),
+    ],
+)
+def test_exact_cone_batches_score_each_grasp_as_alone(rng, space, kw):
+    p = rng.normal(size=(40, 4, space))
+    p /= np.linalg.norm(p, axis=2, keepdims=True)
+    alone = [gc.exact_cone_quality(g, -g, **kw).value for g in p]
+    assert 0 < sum(v > 0 for v in alone) < len(alone)  # closure grasps and open ones
+    for workers in (1, 2, None):
+        batch = gc.exact_cone_quality_batch(p, -p, workers=workers, **kw)
+        assert batch.dtype == np.float64 and batch.tolist() == alone
+    assert gc.exact_cone_quality_batch(np.zeros((0, 4, space)), np.zeros((0, 4, space))).shape == (
+        0,
+    )
+
+
+def test_exact_cone_batches_warn_about_the_grasps_they_cannot_close():
+    pinch = np.array([[0.0, 0, 1], [0, 0, -1]])  # the axisymmetric pinch, README
+    grasps = np.stack([pinch + [1e-3, 0, 0] * np.array([[1], [0]]), pinch])
+    with pytest.warns(gc.InexactWarning, match=r"1 of 2 grasps \(at 1\).*exact_cone_quality"):
+        values = gc.exact_cone_quality_batch(grasps, -grasps, mu=0.5, torsion=0.5)
+    with pytest.warns(gc.InexactWarning):
+        alone = gc.exact_cone_quality(pinch, -pinch, mu=0.5, torsion=0.5)
+    assert values[1] == alone.value
+
+
+def test_exact_cone_batches_reject_bad_input():
+    p = np.tile(np.eye(3), (2, 1, 1))
+    for args, kw, name in [
+        ((p[0], -p[0]), {}, "points"),
+        ((p, -p[:, :2]), {}, "normals"),
+        ((p, np.zeros_like(p)), {}, "normals"),
+        ((p, -p), dict(torsion=-1.0), "torsion"),
+        ((p[:, :2, :2], -p[:, :2, :2]), dict(torsion=0.1), "torsion"),
+        ((p, -p), dict(forces="ring"), "forces"),
+        ((p, -p), dict(workers=0), "workers"),
+        ((p, -p), dict(center=[0, 0]), "center"),
+        ((p, -p), dict(tolerance=0.0), "tolerance"),
+    ]:
+        with pytest.raises(ValueError, match=name):
+            gc.exact_cone_quality_batch(*args, **kw)
+
+
 def test_exact_cones_without_torsion_are_point_contacts(rng):
     p = rng.normal(size=(4, 3))
     p /= np.linalg.norm(p, axis=1, keepdims=True)

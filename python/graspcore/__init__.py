@@ -15,6 +15,7 @@ from .objects import Object
 from .quality import (
     Quality,
     exact_cone_quality,
+    exact_cone_quality_batch,
     null_bound,
     quality,
     quality_batch,
@@ -39,6 +40,7 @@ __all__ = [
     "quality_batch",
     "residual_radius",
     "exact_cone_quality",
+    "exact_cone_quality_batch",
     "null_bound",
     "ray_shoot",
     "screw",

@@ -40,11 +40,23 @@ def exact_cone_quality(
     points: Array,
     normals: Array,
     mu: float,
+    torsion: float,
     center: Sequence[float],
     torque_scale: float,
     cap: bool,
     tolerance: float,
 ) -> tuple[float, float, bool, Array, IntArray, tuple[float, float], bool]: ...
+def exact_cone_quality_batch(
+    points: Array,
+    normals: Array,
+    mu: float,
+    torsion: float,
+    center: Sequence[float],
+    torque_scale: float,
+    cap: bool,
+    tolerance: float,
+    workers: int | None = None,
+) -> tuple[Array, list[int]]: ...
 def null_bound(unisense: Array, bisense: Array) -> tuple[float, float]: ...
 def ray_shoot(points: Array, direction: Sequence[float]) -> tuple[float, IntArray, Array]: ...
 def nasty(points: Array, boundary: Array) -> float: ...

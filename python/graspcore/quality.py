@@ -27,7 +27,7 @@ import numpy as np
 from . import _native
 from ._batch import chunked, dense_arrays, workers_argument
 from ._results import ValueEquality
-from ._validate import GraspError, InexactWarning, as_choice, as_matrix, as_vector
+from ._validate import GraspError, InexactWarning, as_choice, as_matrix, as_scalar, as_vector
 from .closure import _require_system
 from .wrench import WrenchSystem
 
@@ -37,6 +37,7 @@ __all__ = [
     "quality_batch",
     "residual_radius",
     "exact_cone_quality",
+    "exact_cone_quality_batch",
     "null_bound",
     "ray_shoot",
     "METRICS",
@@ -303,14 +304,15 @@ def quality_batch(
     )
 
 
-def _warned(scored: tuple[np.ndarray, list[int]]) -> np.ndarray:
-    """The values of a batch, after one warning listing the grasps whose engine stopped short."""
+def _warned(scored: tuple[np.ndarray, list[int]], single: str = "quality()") -> np.ndarray:
+    """The values of a batch, after one warning listing the grasps whose engine stopped short
+    (``single``: the call that gives one grasp's bounds)."""
     values, short = scored
     if short:
         shown = ", ".join(map(str, short[:10])) + (", ..." if len(short) > 10 else "")
         _warn_inexact(
             f"{len(short)} of {len(values)} grasps (at {shown}) have values that are not exact; "
-            "quality() gives each one's bounds"
+            f"{single} gives each one's bounds"
         )
     return values
 
@@ -360,20 +362,64 @@ def exact_cone_quality(
     axisymmetric pinch of two soft fingers, whose weakest directions form a circle: about 1e-4
     relative) comes with an :class:`~graspcore.InexactWarning`.
     """
-    from ._validate import as_scalar
     from .wrench import _contacts
 
     pts, nrm, c = _contacts(points, normals, center)
-    mu = as_scalar(mu, "mu", minimum=0.0)
-    torsion = as_scalar(torsion, "torsion", minimum=0.0)
-    torque_scale = as_scalar(torque_scale, "torque_scale", minimum=0.0, strict=True)
-    forces = as_choice(forces, "forces", ("disc", "cap"))
-    tolerance = as_scalar(tolerance, "tolerance", minimum=0.0, strict=True)
-    return _as_quality(
-        _native.exact_cone_quality(
-            pts, nrm, mu, torsion, [float(x) for x in c], torque_scale, forces == "cap", tolerance
+    model = _cone_model(mu, torsion, c, torque_scale, forces, tolerance)
+    return _as_quality(_native.exact_cone_quality(pts, nrm, *model), "l1")
+
+
+def exact_cone_quality_batch(
+    points: Any,
+    normals: Any,
+    *,
+    mu: float = 0.5,
+    torsion: float = 0.0,
+    center: Any = None,
+    torque_scale: float = 1.0,
+    forces: str = "disc",
+    tolerance: float = 1e-9,
+    workers: Any = None,
+    progress: bool = False,
+) -> np.ndarray:
+    """:func:`exact_cone_quality` of many grasps, in parallel with the GIL released.
+
+    ``points`` and ``normals``: ``(B, m, 3)`` (or ``(B, m, 2)``) contacts of ``B`` grasps;
+    the other arguments are :func:`exact_cone_quality`'s, shared by every grasp, and
+    ``workers`` and ``progress`` are :func:`quality_batch`'s. Returns the ``(B,)`` values, 0.0
+    for non-closure: grasp ``b``'s is ``exact_cone_quality(points[b], normals[b], ...).value``,
+    the upper end of its bracket, whatever the workers. One
+    :class:`~graspcore.InexactWarning` lists the grasps whose bracket is wider than promised.
+    """
+    from .wrench import _grasp_contacts
+
+    pts, nrm = _grasp_contacts(points, normals)
+    s = pts.shape[2]
+    c = np.zeros(s) if center is None else as_vector(center, "center", length=s)
+    model = _cone_model(mu, torsion, c, torque_scale, forces, tolerance)
+    w = workers_argument(workers)
+    return _warned(
+        chunked(
+            pts.shape[0],
+            lambda a, b: _native.exact_cone_quality_batch(pts[a:b], nrm[a:b], *model, w),
+            progress,
         ),
-        "l1",
+        "exact_cone_quality()",
+    )
+
+
+def _cone_model(
+    mu: Any, torsion: Any, center: np.ndarray, torque_scale: Any, forces: Any, tolerance: Any
+) -> tuple[float, float, list[float], float, bool, float]:
+    """The validated cone arguments of the native exact-cone calls, after the contacts:
+    ``(mu, torsion, center, torque_scale, cap, tolerance)``."""
+    return (
+        as_scalar(mu, "mu", minimum=0.0),
+        as_scalar(torsion, "torsion", minimum=0.0),
+        [float(x) for x in center],
+        as_scalar(torque_scale, "torque_scale", minimum=0.0, strict=True),
+        as_choice(forces, "forces", ("disc", "cap")) == "cap",
+        as_scalar(tolerance, "tolerance", minimum=0.0, strict=True),
     )
 
 

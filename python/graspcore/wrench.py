@@ -206,15 +206,8 @@ def contact_wrenches_batch(
     ``"hybrid"`` metric). The whole batch is validated once and built by one native call,
     where :func:`contact_wrenches` costs tens of µs of Python a grasp.
     """
-    pts = _as_grasps(points, "points")
-    nrm = _as_grasps(normals, "normals")
-    if nrm.shape != pts.shape:
-        raise GraspError(f"normals: must have the shape of points {pts.shape}, got {nrm.shape}")
+    pts, nrm = _grasp_contacts(points, normals)
     batch, m, s = pts.shape
-    zero = np.linalg.norm(nrm, axis=2) == 0.0
-    if zero.any():
-        b, i = np.argwhere(zero)[0]
-        raise GraspError(f"normals: normal {int(i)} of grasp {int(b)} is zero")
     c = np.zeros(s) if center is None else as_vector(center, "center", length=s)
     arguments = _contact_model(model, mu, edges, torsion, torque_scale, c)
     # Every contact's wrenches depend on that contact alone: one call for all B·m of them
@@ -227,6 +220,20 @@ def contact_wrenches_batch(
     )
     per_grasp = uni.shape[0] // max(batch, 1)
     return uni.reshape(-1, per_grasp, uni.shape[1])[:batch], np.asarray(contact[:per_grasp])
+
+
+def _grasp_contacts(points: Any, normals: Any) -> tuple[np.ndarray, np.ndarray]:
+    """The ``(B, m, s)`` points and normals of a batch of grasps, checked: the same shape,
+    finite, no zero normal."""
+    pts = _as_grasps(points, "points")
+    nrm = _as_grasps(normals, "normals")
+    if nrm.shape != pts.shape:
+        raise GraspError(f"normals: must have the shape of points {pts.shape}, got {nrm.shape}")
+    zero = np.linalg.norm(nrm, axis=2) == 0.0
+    if zero.any():
+        b, i = np.argwhere(zero)[0]
+        raise GraspError(f"normals: normal {int(i)} of grasp {int(b)} is zero")
+    return pts, nrm
 
 
 def _as_grasps(x: Any, name: str) -> np.ndarray:

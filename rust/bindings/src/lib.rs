@@ -302,11 +302,7 @@ fn exact_cone_quality<'py>(
 ) -> PyResult<QualityOut<'py>> {
     let (_, s, p) = rows_of(&points);
     let (_, _, n) = rows_of(&normals);
-    let slice = if cap {
-        core::support_sets::ConeSlice::Cap
-    } else {
-        core::support_sets::ConeSlice::Disc
-    };
+    let slice = cone_slice(cap);
     let (q, short) = detached(py, || {
         let cones =
             core::support_sets::CoulombCones::new(&p, &n, s, mu, &center, torque_scale, slice)?
@@ -314,6 +310,62 @@ fn exact_cone_quality<'py>(
         core::metrics::exact_cone_quality(&cones, tolerance)
     })?;
     Ok(quality_out(py, q, short))
+}
+
+/// (values, positions stopped short) of the exact cones of `(B, m, s)` contacts, one model for
+/// every grasp: as `exact_cone_quality`, grasp by grasp.
+#[pyfunction]
+#[pyo3(signature = (points, normals, mu, torsion, center, torque_scale, cap, tolerance, workers=None))]
+#[allow(clippy::too_many_arguments)]
+fn exact_cone_quality_batch<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArray3<'py, f64>,
+    normals: PyReadonlyArray3<'py, f64>,
+    mu: f64,
+    torsion: f64,
+    center: Vec<f64>,
+    torque_scale: f64,
+    cap: bool,
+    tolerance: f64,
+    workers: Option<usize>,
+) -> PyResult<ScoresOut<'py>> {
+    let (count, m, space_dim) = points.as_array().dim();
+    let batch = core::batch::ContactBatch {
+        points: points
+            .as_slice()
+            .map_err(|_| PyValueError::new_err("points: must be C-contiguous"))?,
+        normals: normals
+            .as_slice()
+            .map_err(|_| PyValueError::new_err("normals: must be C-contiguous"))?,
+        count,
+        m,
+        space_dim,
+    };
+    let slice = cone_slice(cap);
+    let scores = detached(py, || {
+        let cones = |p: &[f64], n: &[f64]| {
+            core::support_sets::CoulombCones::new(
+                p,
+                n,
+                space_dim,
+                mu,
+                &center,
+                torque_scale,
+                slice,
+            )?
+            .with_torsion(torsion)
+        };
+        core::batch::exact_cones_dense(&batch, cones, tolerance, workers)
+    })?;
+    Ok(scores_out(py, scores))
+}
+
+fn cone_slice(cap: bool) -> core::support_sets::ConeSlice {
+    if cap {
+        core::support_sets::ConeSlice::Cap
+    } else {
+        core::support_sets::ConeSlice::Disc
+    }
 }
 
 /// (d(W*), the paper's lower bound d(W*) r_null / (1 + d r_null) on r_con).
@@ -487,6 +539,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(closure_batch_dense, m)?)?;
     m.add_function(wrap_pyfunction!(quality_batch_ragged, m)?)?;
     m.add_function(wrap_pyfunction!(exact_cone_quality, m)?)?;
+    m.add_function(wrap_pyfunction!(exact_cone_quality_batch, m)?)?;
     m.add_function(wrap_pyfunction!(null_bound, m)?)?;
     m.add_function(wrap_pyfunction!(ray_shoot, m)?)?;
     m.add_function(wrap_pyfunction!(nasty, m)?)?;

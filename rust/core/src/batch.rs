@@ -5,8 +5,9 @@
 
 use crate::closure::closure;
 use crate::error::{invalid, Error, Result};
-use crate::metrics::{quality, Request};
+use crate::metrics::{exact_cone_quality, quality, Request};
 use crate::parallel::map_indexed;
+use crate::support_sets::CoulombCones;
 use crate::wrench::WrenchSystem;
 
 /// A batch of `count` grasps, each with `n` unisense and `k` bisense wrenches in R^d, stored
@@ -66,6 +67,43 @@ impl Scores {
 fn score(ws: &WrenchSystem, req: &Request<'_>) -> Result<(f64, bool)> {
     let q = quality(ws, req).map_err(in_batch_terms)?;
     Ok((q.value, q.stopped_short()))
+}
+
+/// The contacts of `count` grasps of `m` contacts each: row-major `(count, m, s)` points and
+/// inward normals, s = 2 or 3.
+pub struct ContactBatch<'a> {
+    pub points: &'a [f64],
+    pub normals: &'a [f64],
+    pub count: usize,
+    pub m: usize,
+    pub space_dim: usize,
+}
+
+/// The exact-cone χ_con values of a batch of grasps, in order: the cones of grasp i are
+/// `cones(points_i, normals_i)` (the same model for every grasp), scored by
+/// [`crate::metrics::exact_cone_quality`] to the relative `tolerance`; a value is its bracket's
+/// upper end, and the grasps whose bracket is wider than promised are listed.
+pub fn exact_cones_dense<F>(
+    batch: &ContactBatch<'_>,
+    cones: F,
+    tolerance: f64,
+    workers: Option<usize>,
+) -> Result<Scores>
+where
+    F: Fn(&[f64], &[f64]) -> Result<CoulombCones> + Sync + Send,
+{
+    let per_grasp = batch.m * batch.space_dim;
+    let expected = batch.count.checked_mul(per_grasp);
+    if expected != Some(batch.points.len()) || batch.normals.len() != batch.points.len() {
+        return Err(invalid("points", "length does not match (B, m, s)"));
+    }
+    let scored = map_indexed(batch.count, workers, |i| {
+        let rows = i * per_grasp..(i + 1) * per_grasp;
+        let set = cones(&batch.points[rows.clone()], &batch.normals[rows])?;
+        let (q, short) = exact_cone_quality(&set, tolerance)?;
+        Ok((q.value, short))
+    })?;
+    Ok(Scores::of(scored))
 }
 
 /// Force closure of every grasp of a dense batch ([`crate::closure()`] of each, without its
@@ -169,6 +207,57 @@ mod tests {
                 name: "wrenches",
                 ..
             })
+        ));
+    }
+
+    /// Each grasp of an exact-cone batch scores as it does alone, whatever the workers, and a
+    /// batch whose arrays do not match its shape is an error naming `points`.
+    #[test]
+    fn exact_cones_of_a_batch_grasp_by_grasp() {
+        use crate::support_sets::ConeSlice;
+        // Three grasps of four contacts on the unit sphere: a tetrahedron, the same one
+        // rotated, and four contacts on one side (open).
+        let r = 1.0 / 3f64.sqrt();
+        let grasps = [
+            [r, r, r, r, -r, -r, -r, r, -r, -r, -r, r],
+            [-r, r, r, -r, -r, -r, r, r, -r, r, -r, r],
+            [0.0, 0.0, 1.0, 0.6, 0.0, 0.8, 0.0, 0.6, 0.8, -0.6, 0.0, 0.8],
+        ];
+        let points = grasps.concat();
+        let normals: Vec<f64> = points.iter().map(|x| -x).collect();
+        let batch = ContactBatch {
+            points: &points,
+            normals: &normals,
+            count: 3,
+            m: 4,
+            space_dim: 3,
+        };
+        let model = |p: &[f64], n: &[f64]| {
+            CoulombCones::new(p, n, 3, 0.5, &[0.0; 3], 1.0, ConeSlice::Disc)?.with_torsion(0.1)
+        };
+        let alone: Vec<f64> = grasps
+            .iter()
+            .map(|p| {
+                let n: Vec<f64> = p.iter().map(|x| -x).collect();
+                exact_cone_quality(&model(p, &n).unwrap(), 1e-9)
+                    .unwrap()
+                    .0
+                    .value
+            })
+            .collect();
+        assert!(
+            alone[0] > 0.0 && alone[1] > 0.0 && alone[2] == 0.0,
+            "{alone:?}"
+        );
+        for workers in [Some(1), Some(2), None] {
+            let scores = exact_cones_dense(&batch, model, 1e-9, workers).unwrap();
+            assert_eq!(scores.values, alone);
+            assert!(scores.stopped_short.is_empty());
+        }
+        let short = ContactBatch { count: 4, ..batch };
+        assert!(matches!(
+            exact_cones_dense(&short, model, 1e-9, None),
+            Err(Error::InvalidInput { name: "points", .. })
         ));
     }
 }
