@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import pathlib
+import warnings
 
 import numpy as np
 import pytest
@@ -302,20 +303,44 @@ def test_exact_soft_fingers_lie_between_their_polytopes(rng):
     assert checked >= 5
 
 
-def test_an_axisymmetric_soft_pinch_is_bracketed_and_says_so():
-    """Two soft fingers on one line pinching along it: the set is invariant under rotations
-    about the line and, at mu = 0.5 and torsion 0.5, its weakest directions form a circle. The
-    bracket stops short (README) but holds the radius; a tilted normal breaks the symmetry."""
-    p = np.array([[0.0, 0, 1], [0, 0, -1]])
-    with pytest.warns(gc.InexactWarning):
-        pinch = gc.exact_cone_quality(p, -p, mu=0.5, torsion=0.5)
+@pytest.mark.parametrize("forces", ["disc", "cap"])
+def test_an_axisymmetric_pinch_is_exact(rng, forces):
+    """Soft fingers on one line through the torque origin, pinching along it: G is invariant
+    under the rotations about the line, its weakest directions form circles, and the expansion
+    in R^6 stopped at ~1e-4 after ~1 s. Measured in a hyperplane every orbit crosses, it is
+    exact: the value lies in the bracket of the same grasp with a normal tilted by 1e-10 (no
+    longer symmetric, so measured in R^6) and above the 64-edge inscribed polytope."""
+    axis = rng.normal(size=3)
+    axis /= np.linalg.norm(axis)
+    p = np.array([[1.0], [-0.6], [0.3]]) * axis
+    n = np.array([[-1.0], [1.0], [-1.0]]) * axis
+    kw = dict(mu=0.5, torsion=0.5, forces=forces)
+    pinch = gc.exact_cone_quality(p, n, **kw)
     lo, hi = pinch.bounds
-    linearised = gc.contact_wrenches(p, -p, model="soft", mu=0.5, torsion=0.5, edges=256)
-    inscribed = gc.quality(linearised).value
-    assert pinch.closed and inscribed <= hi and hi - lo <= 1e-3 * hi
-    assert inscribed >= 0.999 * hi  # 256 edges are within 1e-4 of the set
-    tilted = gc.exact_cone_quality(p, -p + [1e-3, 0, 0], mu=0.5, torsion=0.5)
-    assert tilted.bounds[1] - tilted.bounds[0] <= 1e-8 * tilted.value
+    assert pinch.closed and hi - lo <= 1e-9 * hi + 1e-9 * 2.5  # a few 1e-10 of the scale
+    tilted = n.copy()
+    tilted[0] += 1e-10 * np.cross(axis, [1.0, 0, 0])
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", gc.InexactWarning)
+        near = gc.exact_cone_quality(p, tilted, **kw)
+    assert near.bounds[0] - 1e-8 <= hi and lo <= near.bounds[1] + 1e-8
+    assert hi - lo < (near.bounds[1] - near.bounds[0]) / 100
+    if forces == "disc":
+        linearised = gc.contact_wrenches(p, n, model="soft", mu=0.5, torsion=0.5, edges=64)
+        assert gc.quality(linearised).value <= hi
+
+
+def test_a_nearly_axisymmetric_pinch_that_stopped_is_completed():
+    # A normal 1e-6 off the axis: the expansion stopped on a rounding failure with a bracket of
+    # 1e-2 relative, which the linearisations now complete to their finest gap (~8e-5 here).
+    p = np.array([[0.0, 0, 1], [0, 0, -1]])
+    n = -p + [[1e-6, 0, 0], [0, 0, 0]]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", gc.InexactWarning)
+        q = gc.exact_cone_quality(p, n, mu=0.5, torsion=0.5)
+    lo, hi = q.bounds
+    linearised = gc.contact_wrenches(p, n, model="soft", mu=0.5, torsion=0.5, edges=256)
+    assert gc.quality(linearised).value <= hi and hi - lo <= 5e-4 * hi
 
 
 @pytest.mark.parametrize(
@@ -341,12 +366,13 @@ def test_exact_cone_batches_score_each_grasp_as_alone(rng, space, kw):
 
 
 def test_exact_cone_batches_warn_about_the_grasps_they_cannot_close():
-    pinch = np.array([[0.0, 0, 1], [0, 0, -1]])  # the axisymmetric pinch, README
-    grasps = np.stack([pinch + [1e-3, 0, 0] * np.array([[1], [0]]), pinch])
+    spread = [[-0.363, -0.097, 0.927], [0.373, -0.928, -0.003], [-0.36, 0.086, -0.929]]
+    spread += [[0.15, 0.146, 0.978], [0.197, 0.317, -0.928]]  # exact at mu = 2
+    grasps = np.stack([spread, EQUATOR])  # EQUATOR reaches the limits, below
     with pytest.warns(gc.InexactWarning, match=r"1 of 2 grasps \(at 1\).*exact_cone_quality"):
-        values = gc.exact_cone_quality_batch(grasps, -grasps, mu=0.5, torsion=0.5)
+        values = gc.exact_cone_quality_batch(grasps, -grasps, mu=2.0)
     with pytest.warns(gc.InexactWarning):
-        alone = gc.exact_cone_quality(pinch, -pinch, mu=0.5, torsion=0.5)
+        alone = gc.exact_cone_quality(EQUATOR, -EQUATOR, mu=2.0)
     assert values[1] == alone.value
 
 

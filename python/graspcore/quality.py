@@ -358,9 +358,11 @@ def exact_cone_quality(
     bracket, to about 5e-6 of the scale (``"cap"``: 16, 32 and 64 edges and as many rings, about
     1e-3). Circumscribed ones prove an open grasp open; closure still undecided at the finest (a
     radius below its gap) raises ``RuntimeError``. A bracket wider than that (the expansion
-    reached its limits, as on contacts in one plane with wide cones, or on an exactly
-    axisymmetric pinch of two soft fingers, whose weakest directions form a circle: about 1e-4
-    relative) comes with an :class:`~graspcore.InexactWarning`.
+    reached its limits, as on contacts in one plane with wide cones, or on contacts within 1e-5
+    of a pinch, about 5e-5 relative) comes with an :class:`~graspcore.InexactWarning`. A pinch
+    (contacts on one line through ``center``, normals along it) is invariant under the rotations
+    about its axis; it is measured in a hyperplane that every orbit of those rotations crosses,
+    and is exact.
     """
     from .wrench import _contacts
 

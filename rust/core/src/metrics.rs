@@ -1058,28 +1058,84 @@ pub fn exact_cone_quality(
         tolerance,
         ..ExpandOptions::default()
     };
+    if let Some(q) = axisymmetric_cone_quality(cones, &opts)? {
+        let short = exact_cone_stopped_short(cones, tolerance, &q);
+        return Ok((q, short));
+    }
     let mut e = expand::residual_radius(cones, &opts)?;
-    let wide = e.upper - e.lower > LINEARISATION_GAP * cones.scale();
+    // Wider than the first linearisation's gap, or stopped by a rounding failure short of what
+    // the finest can reach (a nearly axisymmetric pinch of soft fingers stopped at 1e-2).
+    let gap = e.upper - e.lower;
+    let wide = gap > LINEARISATION_GAP * cones.scale() || (e.stuck && gap > finest_gap(cones));
     if (e.undecided() || wide) && e.iterations < opts.max_iterations {
         e = bracket_by_linearisations(cones, e, tolerance)?;
     }
-    let q = if e.closed() {
+    let direction = std::mem::take(&mut e.direction);
+    let q = exact_cone_result(&e, direction, 0.0);
+    let short = exact_cone_stopped_short(cones, tolerance, &q);
+    Ok((q, short))
+}
+
+/// The quality of an exact-cone expansion `e` whose weakest direction in G's space is
+/// `direction`, its lower bound widened by `slack`.
+fn exact_cone_result(e: &expand::Expansion, direction: Vec<f64>, slack: f64) -> Quality {
+    if e.closed() {
         let value = e.value();
         Quality {
             value,
             signed: value,
             closed: true,
-            direction: e.direction,
+            direction,
             support: Vec::new(),
-            bounds: (e.lower.min(value), value),
+            bounds: ((e.lower - slack).min(value), value),
             resolved: false,
         }
     } else {
-        let signed = e.signed.min(0.0);
-        Quality::exact(0.0, signed, e.direction, Vec::new())
+        Quality::exact(0.0, e.signed.min(0.0), direction, Vec::new())
+    }
+}
+
+/// Exact cones of a pinch ([`crate::support_sets::CoulombCones::axial_symmetry`]): G is
+/// invariant under the rotations about the axis, so its weakest directions come in circles,
+/// which a polytope cannot close in on (two soft fingers pinching along their normals stopped
+/// at ~1e-4 after ~1 s). Each direction's orbit crosses the hyperplane `(u_f + c·u_τ)·e2 = 0`
+/// (e2 ⊥ the axis), so r is the residual radius of G's projection onto it, where the circles
+/// become points. An orbit lies wholly in the hyperplane when `u_f + c·u_τ` is along the
+/// axis, so no two values of c fail that way (an orbit in two is one point: no circle); a
+/// few more are tried because the cap's flat faces can stop a run on rounding (each takes
+/// about a millisecond). The lower bound is widened by twice the contacts' deviation from
+/// exact symmetry (below 1e-12 of the scale). `None` when the contacts are not a pinch or no
+/// hyperplane closes the bracket.
+fn axisymmetric_cone_quality(
+    cones: &crate::support_sets::CoulombCones,
+    opts: &ExpandOptions,
+) -> Result<Option<Quality>> {
+    let Some((axis, deviation)) = cones.axial_symmetry() else {
+        return Ok(None);
     };
-    let short = exact_cone_stopped_short(cones, tolerance, &q);
-    Ok((q, short))
+    let complement = crate::linalg::complement_of_unit(&axis);
+    let e1 = [complement[0], complement[1], complement[2]];
+    let e2 = [complement[3], complement[4], complement[5]];
+    for c in [0.0, std::f64::consts::FRAC_1_SQRT_2, -0.37, 1.9, -2.6, 0.13] {
+        let l = (1.0 + c * c).sqrt();
+        let lifted = |f: [f64; 3], t: [f64; 3]| [f[0], f[1], f[2], t[0], t[1], t[2]];
+        let z = [0.0; 3];
+        let basis = [
+            lifted(e1, z),
+            lifted(axis, z),
+            lifted(z, e1),
+            lifted(z, axis),
+            lifted(e2.map(|x| -c * x / l), e2.map(|x| x / l)),
+        ]
+        .concat();
+        let slice = crate::support::Subspace::new(cones, basis);
+        let e = expand::residual_radius(&slice, opts)?;
+        if e.exact || e.upper - e.lower <= opts.tolerance * e.upper.abs() {
+            let direction = slice.lift(&e.direction);
+            return Ok(Some(exact_cone_result(&e, direction, 2.0 * deviation)));
+        }
+    }
+    Ok(None)
 }
 
 /// Whether the bracket of an [`exact_cone_quality`] is wider than it promises: the relative
@@ -1094,9 +1150,14 @@ fn exact_cone_stopped_short(
     q: &Quality,
 ) -> bool {
     let (lower, upper) = q.bounds;
+    upper - lower > (tolerance * upper).max(finest_gap(cones))
+}
+
+/// About the gap of the finest linearisation ([`linearisation_steps`]), `1 − cos(π / edges)` of
+/// the scale, with a factor 2 of slack: what completing a stopped expansion can reach.
+fn finest_gap(cones: &crate::support_sets::CoulombCones) -> f64 {
     let (_, finest, _) = linearisation_steps(cones.slice);
-    let finest_gap = 2.0 * (1.0 - (std::f64::consts::PI / finest as f64).cos()) * cones.scale();
-    upper - lower > (tolerance * upper).max(finest_gap)
+    2.0 * (1.0 - (std::f64::consts::PI / finest as f64).cos()) * cones.scale()
 }
 
 /// Edges per cone of the linearisations that complete a stopped expansion: the first, the last,
@@ -1264,6 +1325,72 @@ mod tests {
         0.5030741606879596,
     ];
     const STOPS_MU: f64 = 0.4888250154711652;
+
+    /// Soft fingers pinching along one axis through the torque origin: exact through the
+    /// hyperplane every orbit of the rotations about the axis crosses, and within the bracket
+    /// of the same pinch with a normal 1e-10 off the axis, which is measured in R^6.
+    #[test]
+    fn an_axisymmetric_pinch_is_measured_in_a_hyperplane() {
+        let s = 3f64.sqrt().recip();
+        let points = [
+            s,
+            s,
+            s,
+            -0.5 * s,
+            -0.5 * s,
+            -0.5 * s,
+            0.2 * s,
+            0.2 * s,
+            0.2 * s,
+        ];
+        let normals = [-s, -s, -s, s, s, s, -s, -s, -s];
+        let pinch = |normals: &[f64], slice| {
+            CoulombCones::new(&points, normals, 3, 0.5, &[0.0; 3], 1.0, slice)
+                .and_then(|c| c.with_torsion(0.5))
+                .unwrap()
+        };
+        let mut tilted = normals;
+        tilted[0] += 1e-10;
+        for slice in [ConeSlice::Disc, ConeSlice::Cap] {
+            let cones = pinch(&normals, slice);
+            let (axis, deviation) = cones.axial_symmetry().expect("a pinch");
+            assert!(
+                deviation <= 1e-15 && (axis[0] + s).abs() < 1e-15,
+                "{axis:?} {deviation}"
+            );
+            let (q, short) = exact_cone_quality(&cones, 1e-9).unwrap();
+            let (lo, hi) = q.bounds;
+            assert!(
+                q.closed && !short && hi - lo <= 1e-9 * cones.scale(),
+                "{q:?}"
+            );
+            let near = pinch(&tilted, slice);
+            assert!(near.axial_symmetry().is_none());
+            let full = expand::residual_radius(&near, &ExpandOptions::default()).unwrap();
+            assert!(
+                full.lower - 1e-8 <= hi && lo <= full.upper + 1e-8,
+                "{full:?} {q:?}"
+            );
+            assert!(full.upper - full.lower > 100.0 * (hi - lo));
+            // The weakest direction is G's own: its support is the value.
+            assert!((cones.support_value(&q.direction) - hi).abs() <= 1e-12);
+        }
+        // An arm off the axis, or planar contacts, are not a pinch.
+        let mut off = points;
+        off[3] += 1e-6;
+        let cones = CoulombCones::new(&off, &normals, 3, 0.5, &[0.0; 3], 1.0, ConeSlice::Disc);
+        assert!(cones.unwrap().axial_symmetry().is_none());
+        let planar = CoulombCones::new(
+            &[0.0, 1.0, 0.0, -1.0],
+            &[0.0, -1.0, 0.0, 1.0],
+            2,
+            0.5,
+            &[0.0; 2],
+            1.0,
+            ConeSlice::Disc,
+        );
+        assert!(planar.unwrap().axial_symmetry().is_none());
+    }
 
     #[test]
     fn a_stopped_expansion_is_completed_by_linearisations() {

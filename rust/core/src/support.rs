@@ -142,3 +142,74 @@ impl SupportSet for Zonotope<'_> {
         uni + bi
     }
 }
+
+/// A set seen within a subspace: the orthogonal projection of G onto the span of orthonormal
+/// `basis` rows, in the coordinates of that basis. Its support along `v` is G's along the
+/// lifted direction `Σ v_k b_k`, so its residual radius is the least support of G over the
+/// subspace's unit vectors: G's own when every orbit of a symmetry of G crosses the subspace
+/// (the axisymmetric exact cones of [`crate::metrics::exact_cone_quality`]).
+pub struct Subspace<'a> {
+    set: &'a dyn SupportSet,
+    basis: Vec<f64>,
+}
+
+impl<'a> Subspace<'a> {
+    /// `basis`: row-major orthonormal rows of `set`'s dimension.
+    pub fn new(set: &'a dyn SupportSet, basis: Vec<f64>) -> Self {
+        debug_assert!(basis.len().is_multiple_of(set.dim()));
+        Subspace { set, basis }
+    }
+
+    /// The direction of G's space that `v`, in the subspace's coordinates, stands for.
+    pub fn lift(&self, v: &[f64]) -> Vec<f64> {
+        let mut u = vec![0.0; self.set.dim()];
+        for (b, x) in rows(&self.basis, self.set.dim()).zip(v) {
+            u.iter_mut().zip(b).for_each(|(ui, bi)| *ui += x * bi);
+        }
+        u
+    }
+}
+
+impl SupportSet for Subspace<'_> {
+    fn dim(&self) -> usize {
+        self.basis.len() / self.set.dim()
+    }
+    fn support(&self, v: &[f64], point: &mut [f64]) -> f64 {
+        let mut p = vec![0.0; self.set.dim()];
+        let h = self.set.support(&self.lift(v), &mut p);
+        for (x, b) in point.iter_mut().zip(rows(&self.basis, self.set.dim())) {
+            *x = dot(b, &p);
+        }
+        h
+    }
+    fn scale(&self) -> f64 {
+        self.set.scale()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A subspace's support is the set's along the lifted direction, its point the projection
+    /// of the set's: the square's hull seen along the diagonal line and in a rotated plane.
+    #[test]
+    fn a_subspace_sees_the_projection() {
+        let square = [1.0, 1.0, -1.0, 1.0, -1.0, -1.0, 1.0, -1.0];
+        let hull = PointHull::new(&square, 2);
+        let r = std::f64::consts::FRAC_1_SQRT_2;
+        let diagonal = Subspace::new(&hull, vec![r, r]);
+        assert_eq!(diagonal.dim(), 1);
+        let mut p = [0.0];
+        assert!((diagonal.support(&[1.0], &mut p) - 2.0 * r).abs() < 1e-15);
+        assert!((p[0] - 2.0 * r).abs() < 1e-15);
+        assert!((diagonal.support(&[-1.0], &mut p) - 2.0 * r).abs() < 1e-15);
+        let rotated = Subspace::new(&hull, vec![r, r, -r, r]);
+        let mut q = [0.0; 2];
+        let h = rotated.support(&[0.6, 0.8], &mut q);
+        let u = rotated.lift(&[0.6, 0.8]);
+        assert!((h - hull.support_value(&u)).abs() < 1e-15);
+        assert!((q[0] * 0.6 + q[1] * 0.8 - h).abs() < 1e-15);
+        assert_eq!(rotated.scale(), hull.scale());
+    }
+}

@@ -318,6 +318,30 @@ impl CoulombCones {
         self.arms.len() / self.space_dim
     }
 
+    /// The axis of a pinch: when every contact lies on one line through the torque origin with
+    /// its normal along that line, every rotation about it, turning forces and torques alike,
+    /// maps the set to itself. Also how far the contacts are from exactly so, as a bound on
+    /// how much any support value can differ from the exactly symmetric contacts': a normal
+    /// `t` off the axis (its sine) moves a unit force, its torque and its torsional moment by
+    /// at most `2t·(1 + |arm| + γ)`, an arm `o` off the line its torque by `o`. `None` for
+    /// planar contacts, or when that bound is above 1e-12 of the scale.
+    pub fn axial_symmetry(&self) -> Option<([f64; 3], f64)> {
+        if self.space_dim != 3 {
+            return None;
+        }
+        let as3 = |x: &[f64]| [x[0], x[1], x[2]];
+        let axis = as3(self.normal(0));
+        let deviation = (0..self.n_contacts())
+            .map(|k| {
+                let arm = as3(&self.arms[3 * k..3 * k + 3]);
+                let tilt = norm(&cross(&axis, &as3(self.normal(k))));
+                let off = norm(&cross(&axis, &arm));
+                2.0 * tilt * (1.0 + norm(&arm) + self.torsion) + off
+            })
+            .fold(0.0, f64::max);
+        (deviation <= 1e-12 * self.scale).then_some((axis, deviation))
+    }
+
     fn normal(&self, k: usize) -> &[f64] {
         &self.normals[k * self.space_dim..(k + 1) * self.space_dim]
     }
