@@ -308,8 +308,9 @@ def test_an_axisymmetric_pinch_is_exact(rng, forces):
     """Soft fingers on one line through the torque origin, pinching along it: G is invariant
     under the rotations about the line, its weakest directions form circles, and the expansion
     in R^6 stopped at ~1e-4 after ~1 s. Measured in a hyperplane every orbit crosses, it is
-    exact: the value lies in the bracket of the same grasp with a normal tilted by 1e-10 (no
-    longer symmetric, so measured in R^6) and above the 64-edge inscribed polytope."""
+    exact: within the bracket of the same pinch with a normal tilted by 1e-6 (measured in R^6
+    alone; the tilt moves the set by ~5e-6) and above the 64-edge inscribed polytope. Tilted by
+    1e-10, the slice's bracket widened by the deviation still holds it, to 1e-8."""
     axis = rng.normal(size=3)
     axis /= np.linalg.norm(axis)
     p = np.array([[1.0], [-0.6], [0.3]]) * axis
@@ -318,13 +319,15 @@ def test_an_axisymmetric_pinch_is_exact(rng, forces):
     pinch = gc.exact_cone_quality(p, n, **kw)
     lo, hi = pinch.bounds
     assert pinch.closed and hi - lo <= 1e-9 * hi + 1e-9 * 2.5  # a few 1e-10 of the scale
-    tilted = n.copy()
-    tilted[0] += 1e-10 * np.cross(axis, [1.0, 0, 0])
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", gc.InexactWarning)
-        near = gc.exact_cone_quality(p, tilted, **kw)
-    assert near.bounds[0] - 1e-8 <= hi and lo <= near.bounds[1] + 1e-8
-    assert hi - lo < (near.bounds[1] - near.bounds[0]) / 100
+    side = np.cross(axis, [1.0, 0, 0])
+    for tilt, slack in ((1e-6, 1e-5), (1e-10, 1e-8)):
+        tilted = n.copy()
+        tilted[0] += tilt * side / np.linalg.norm(side)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", gc.InexactWarning)
+            near = gc.exact_cone_quality(p, tilted, **kw)
+        assert near.bounds[0] - slack <= hi and lo <= near.bounds[1] + slack
+    assert near.bounds[1] - near.bounds[0] <= 1e-8
     if forces == "disc":
         linearised = gc.contact_wrenches(p, n, model="soft", mu=0.5, torsion=0.5, edges=64)
         assert gc.quality(linearised).value <= hi

@@ -362,7 +362,7 @@ def exact_cone_quality(
     of a pinch, about 5e-5 relative) comes with an :class:`~graspcore.InexactWarning`. A pinch
     (contacts on one line through ``center``, normals along it) is invariant under the rotations
     about its axis; it is measured in a hyperplane that every orbit of those rotations crosses,
-    and is exact.
+    and is exact (near one, that bracket widened by the contacts' deviation tightens the other).
     """
     from .wrench import _contacts
 

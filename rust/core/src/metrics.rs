@@ -1058,9 +1058,13 @@ pub fn exact_cone_quality(
         tolerance,
         ..ExpandOptions::default()
     };
-    if let Some(q) = axisymmetric_cone_quality(cones, &opts)? {
-        let short = exact_cone_stopped_short(cones, tolerance, &q);
-        return Ok((q, short));
+    // A pinch's bracket is its slice's widened by twice the contacts' deviation from one: it
+    // is the answer when that is within the tolerance, else it tightens the bracket in R⁶.
+    let pinch = axisymmetric_cone_quality(cones, &opts)?;
+    if let Some((q, deviation)) = &pinch {
+        if 2.0 * deviation <= tolerance * q.value.max(-q.signed) {
+            return Ok((q.clone(), exact_cone_stopped_short(cones, tolerance, q)));
+        }
     }
     let mut e = expand::residual_radius(cones, &opts)?;
     // Wider than the first linearisation's gap, or stopped by a rounding failure short of what
@@ -1071,7 +1075,14 @@ pub fn exact_cone_quality(
         e = bracket_by_linearisations(cones, e, tolerance)?;
     }
     let direction = std::mem::take(&mut e.direction);
-    let q = exact_cone_result(&e, direction, 0.0);
+    let mut q = exact_cone_result(&e, direction, 0.0);
+    if let Some((p, _)) = pinch.filter(|(p, _)| p.closed && q.closed) {
+        q.bounds.0 = q.bounds.0.max(p.bounds.0);
+        if p.value < q.value {
+            (q.value, q.signed, q.direction) = (p.value, p.value, p.direction);
+            q.bounds.1 = p.value;
+        }
+    }
     let short = exact_cone_stopped_short(cones, tolerance, &q);
     Ok((q, short))
 }
@@ -1104,12 +1115,12 @@ fn exact_cone_result(e: &expand::Expansion, direction: Vec<f64>, slack: f64) -> 
 /// axis, so no two values of c fail that way (an orbit in two is one point: no circle); a
 /// few more are tried because the cap's flat faces can stop a run on rounding (each takes
 /// about a millisecond). The lower bound is widened by twice the contacts' deviation from
-/// exact symmetry (below 1e-12 of the scale). `None` when the contacts are not a pinch or no
-/// hyperplane closes the bracket.
+/// exact symmetry (at most 1e-6 of the scale), which is returned too. `None` when the contacts
+/// are not a pinch or no hyperplane closes the bracket.
 fn axisymmetric_cone_quality(
     cones: &crate::support_sets::CoulombCones,
     opts: &ExpandOptions,
-) -> Result<Option<Quality>> {
+) -> Result<Option<(Quality, f64)>> {
     let Some((axis, deviation)) = cones.axial_symmetry() else {
         return Ok(None);
     };
@@ -1132,7 +1143,8 @@ fn axisymmetric_cone_quality(
         let e = expand::residual_radius(&slice, opts)?;
         if e.exact || e.upper - e.lower <= opts.tolerance * e.upper.abs() {
             let direction = slice.lift(&e.direction);
-            return Ok(Some(exact_cone_result(&e, direction, 2.0 * deviation)));
+            let q = exact_cone_result(&e, direction, 2.0 * deviation);
+            return Ok(Some((q, deviation)));
         }
     }
     Ok(None)
@@ -1365,7 +1377,9 @@ mod tests {
                 "{q:?}"
             );
             let near = pinch(&tilted, slice);
-            assert!(near.axial_symmetry().is_none());
+            let (_, deviation) = near.axial_symmetry().expect("near a pinch");
+            assert!(deviation > 1e-10 && deviation < 1e-9, "{deviation}");
+            // The pinch tilted, measured in R^6 alone.
             let full = expand::residual_radius(&near, &ExpandOptions::default()).unwrap();
             assert!(
                 full.lower - 1e-8 <= hi && lo <= full.upper + 1e-8,
@@ -1377,9 +1391,19 @@ mod tests {
         }
         // An arm off the axis, or planar contacts, are not a pinch.
         let mut off = points;
-        off[3] += 1e-6;
+        off[3] += 1e-5;
         let cones = CoulombCones::new(&off, &normals, 3, 0.5, &[0.0; 3], 1.0, ConeSlice::Disc);
         assert!(cones.unwrap().axial_symmetry().is_none());
+        // Near a pinch, the slice's bracket widened by the deviation tightens R^6's.
+        let (q, _) = exact_cone_quality(&pinch(&tilted, ConeSlice::Disc), 1e-9).unwrap();
+        let exact = exact_cone_quality(&pinch(&normals, ConeSlice::Disc), 1e-9)
+            .unwrap()
+            .0;
+        let (lo, hi) = q.bounds;
+        assert!(
+            hi - lo < 1e-8 && lo <= exact.value + 1e-9 && exact.value <= hi + 1e-9,
+            "{q:?}"
+        );
         let planar = CoulombCones::new(
             &[0.0, 1.0, 0.0, -1.0],
             &[0.0, -1.0, 0.0, 1.0],

@@ -324,7 +324,7 @@ impl CoulombCones {
     /// how much any support value can differ from the exactly symmetric contacts': a normal
     /// `t` off the axis (its sine) moves a unit force, its torque and its torsional moment by
     /// at most `2t·(1 + |arm| + γ)`, an arm `o` off the line its torque by `o`. `None` for
-    /// planar contacts, or when that bound is above 1e-12 of the scale.
+    /// planar contacts, or when that bound is above 1e-6 of the scale.
     pub fn axial_symmetry(&self) -> Option<([f64; 3], f64)> {
         if self.space_dim != 3 {
             return None;
@@ -339,7 +339,7 @@ impl CoulombCones {
                 2.0 * tilt * (1.0 + norm(&arm) + self.torsion) + off
             })
             .fold(0.0, f64::max);
-        (deviation <= 1e-12 * self.scale).then_some((axis, deviation))
+        (deviation <= 1e-6 * self.scale).then_some((axis, deviation))
     }
 
     fn normal(&self, k: usize) -> &[f64] {
