@@ -174,6 +174,15 @@ def test_score_contacts_and_wrenches(tmp_path, capsys):
     bad = tmp_path / "bad.txt"
     bad.write_text("1 2 x\n")
     assert main(["score", str(bad)]) == 2
+    # Exact cones of the same contacts: above every linearisation, soft fingers above those.
+    assert main(["score", str(f), "--metric", "l1,exact", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert 0 < data["l1"]["value"] <= data["exact"]["value"]
+    soft = ["--model", "soft", "--torsion", "0.3"]
+    assert main(["score", str(f), "--metric", "exact", "--json", *soft]) == 0
+    assert json.loads(capsys.readouterr().out)["exact"]["value"] > data["exact"]["value"]
+    assert main(["score", str(w), "--wrenches", "--metric", "exact"]) == 2
+    assert "metric: 'exact' needs" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("command", ["score", "planar"])

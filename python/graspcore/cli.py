@@ -98,8 +98,26 @@ def _load_rows(path: str) -> np.ndarray:
         raise ValueError(f"file: {path} has a row that is not all numbers") from None
 
 
+def _exact_cones(args: argparse.Namespace, data: np.ndarray, center: list[float] | None):
+    """``--metric exact``: the ``l1`` quality of the contacts' exact (non-linearised) friction
+    cones, soft fingers for ``--model soft``."""
+    if args.wrenches or args.model == "frictionless":
+        raise ValueError("metric: 'exact' needs friction or soft contacts, not wrenches")
+    s = data.shape[1] // 2
+    torsion = args.torsion if args.model == "soft" else 0.0
+    return gc.exact_cone_quality(
+        data[:, :s],
+        data[:, s:],
+        mu=args.mu,
+        torsion=torsion,
+        center=center,
+        torque_scale=args.torque_scale,
+    )
+
+
 def _score(args: argparse.Namespace) -> int:
     data = _load_rows(args.file)
+    center = None if args.center is None else [float(x) for x in args.center.split(",")]
     if args.wrenches:
         ws = gc.WrenchSystem(data)
         what = f"{data.shape[0]} unisense wrenches in R^{data.shape[1]}"
@@ -109,7 +127,6 @@ def _score(args: argparse.Namespace) -> int:
                 "file: contact rows must be 'x y z nx ny nz' (or 'x y nx ny' for planar parts)"
             )
         s = data.shape[1] // 2
-        center = None if args.center is None else [float(x) for x in args.center.split(",")]
         ws = gc.contact_wrenches(
             data[:, :s],
             data[:, s:],
@@ -123,7 +140,9 @@ def _score(args: argparse.Namespace) -> int:
         what = f"{data.shape[0]} {args.model} contacts ({len(ws)} wrenches in R^{ws.dim})"
     c = gc.closure(ws)
     metrics = args.metric.split(",")
-    results = {m: gc.quality(ws, m) for m in metrics}
+    results = {m: gc.quality(ws, m) for m in metrics if m != "exact"}
+    if "exact" in metrics:
+        results["exact"] = _exact_cones(args, data, center)
     if args.json:
         import json
 
@@ -184,7 +203,10 @@ def build_parser() -> argparse.ArgumentParser:
     score.add_argument(
         "--metric",
         default="l1",
-        help="comma-separated metrics (l1, linf, hybrid, l2, sigma_min, null)",
+        help=(
+            "comma-separated metrics (l1, linf, hybrid, l2, sigma_min, null; exact: l1 of the "
+            "contacts' exact friction cones, soft fingers with --model soft)"
+        ),
     )
     score.add_argument("--model", default="friction", choices=["frictionless", "friction", "soft"])
     score.add_argument("--mu", type=float, default=0.5)
