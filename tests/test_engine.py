@@ -415,6 +415,15 @@ def test_exact_soft_fingers_reject_bad_torsion():
     with pytest.raises(ValueError, match="torsion"):
         gc.exact_cone_quality(p[:, :2], -p[:, :2], torsion=0.1)
     assert gc.exact_cone_quality(p[:, :2], -p[:, :2], torsion=0.0).closed
+    # Beyond the engine's range (it squares wrench entries): errors naming the argument.
+    with pytest.raises(ValueError, match="points: torque arms"):
+        gc.exact_cone_quality(1e160 * p, -p)
+    with pytest.raises(ValueError, match="torsion: .* torque_scale"):
+        gc.exact_cone_quality(p, -p, torsion=1e200)
+    with pytest.raises(ValueError, match="points: torque arms"):
+        gc.exact_cone_quality_batch(1e160 * p[None], -p[None])
+    scaled = gc.exact_cone_quality(1e140 * p, -p, torsion=1e139, torque_scale=1e140)
+    assert scaled.value == pytest.approx(gc.exact_cone_quality(p, -p, torsion=0.1).value)
 
 
 def trinkle_lp(ws: gc.WrenchSystem) -> float:

@@ -223,6 +223,9 @@ pub enum ConeSlice {
     Cap,
 }
 
+/// The largest wrench norm [`CoulombCones`] measures: its engine squares wrench entries.
+const MAX_SCALE: f64 = 1e150;
+
 /// Exact Coulomb friction cones at contacts `points` with inward `normals` (module docs).
 #[derive(Debug, Clone, PartialEq)]
 pub struct CoulombCones {
@@ -277,6 +280,17 @@ impl CoulombCones {
             scale = scale.max((1.0 + dot(&arm, &arm)).sqrt());
             arms.extend(arm);
         }
+        if scale > MAX_SCALE {
+            let reach = rows(&arms, space_dim).map(norm).fold(0.0, f64::max);
+            return Err(invalid(
+                "points",
+                format!(
+                    "torque arms |p - center| / torque_scale reach {reach:.1e}, above \
+                     {MAX_SCALE:.0e} (the engine squares wrench entries): pass a larger \
+                     torque_scale"
+                ),
+            ));
+        }
         let theta = mu.atan();
         Ok(Self {
             arms,
@@ -311,6 +325,16 @@ impl CoulombCones {
         self.torsion = torsion / self.torque_scale;
         // |(f, arm × f + τ n)| <= sqrt(1 + |arm|²) + γ for a unit force.
         self.scale += self.torsion;
+        if self.scale > MAX_SCALE {
+            return Err(invalid(
+                "torsion",
+                format!(
+                    "torsion / torque_scale = {:.1e} is above {MAX_SCALE:.0e} (the engine \
+                     squares wrench entries): pass a larger torque_scale",
+                    self.torsion
+                ),
+            ));
+        }
         Ok(self)
     }
 

@@ -467,6 +467,22 @@ mod support_sets {
             assert!(err.contains("torsion"), "{err}");
         }
         assert!(cones(2, 0.0).is_ok() && cones(3, 0.3).is_ok());
+        // Torque arms or torsion beyond the engine's range are errors naming the argument.
+        let far = CoulombCones::new(
+            &[1e160, 0.0, 0.0],
+            &[-1.0, 0.0, 0.0],
+            3,
+            0.5,
+            &[0.0; 3],
+            1.0,
+            ConeSlice::Disc,
+        );
+        assert!(far.unwrap_err().to_string().contains("points"));
+        let twist = cones(3, 1e160).unwrap_err().to_string();
+        assert!(
+            twist.contains("torsion") && twist.contains("torque_scale"),
+            "{twist}"
+        );
     }
 
     /// Bisense-only χ_2 is the ellipsoid W·Bⁿ: r = sigma_min exactly.
