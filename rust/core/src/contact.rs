@@ -12,7 +12,7 @@
 //! Torques are taken about `center` and divided by `torque_scale` (paper 2.6: the choice of
 //! torque origin and of the force/torque scale changes the metric, so both are explicit).
 
-use crate::error::{invalid, Result};
+use crate::error::{invalid, non_negative, Result};
 use crate::linalg::norm;
 use crate::screw::cross;
 use crate::wrench::WrenchSystem;
@@ -45,9 +45,7 @@ impl ContactModel {
         match *self {
             ContactModel::Frictionless => Ok(()),
             ContactModel::Friction { mu, edges } | ContactModel::Soft { mu, edges, .. } => {
-                if !mu.is_finite() || mu < 0.0 {
-                    return Err(invalid("mu", format!("must be finite and >= 0, got {mu}")));
-                }
+                non_negative("mu", mu)?;
                 if !planar && edges < 3 {
                     return Err(invalid("edges", format!("must be at least 3, got {edges}")));
                 }
@@ -58,12 +56,7 @@ impl ContactModel {
                             "'soft' (torsion about the normal) needs 3-D contacts",
                         ));
                     }
-                    if !torsion.is_finite() || torsion < 0.0 {
-                        return Err(invalid(
-                            "torsion",
-                            format!("must be finite and >= 0, got {torsion}"),
-                        ));
-                    }
+                    non_negative("torsion", torsion)?;
                 }
                 Ok(())
             }

@@ -28,3 +28,16 @@ pub fn invalid(name: &'static str, reason: impl Into<String>) -> Error {
         reason: reason.into(),
     }
 }
+
+/// A coefficient that must be finite and non-negative (friction, torsion), or the error naming
+/// it.
+pub fn non_negative(name: &'static str, value: f64) -> Result<()> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(
+            name,
+            format!("must be finite and >= 0, got {value}"),
+        ))
+    }
+}

@@ -15,7 +15,7 @@
 //!   `|τ| <= γ f·n_k`: since `f·n_k >= 0` on the cone, the best moment adds `γ |u_τ·n_k| / s` times
 //!   `f·n_k` to the objective, so the support is the Coulomb one at `a + (γ |u_τ·n_k| / s) n_k`.
 
-use crate::error::{invalid, Result};
+use crate::error::{invalid, non_negative, Result};
 use crate::linalg::{dot, norm, rows};
 use crate::screw::cross;
 use crate::support::SupportSet;
@@ -257,9 +257,7 @@ impl CoulombCones {
         slice: ConeSlice,
     ) -> Result<Self> {
         crate::contact::validate_contacts(points, normals, space_dim, center, torque_scale)?;
-        if !mu.is_finite() || mu < 0.0 {
-            return Err(invalid("mu", format!("must be finite and >= 0, got {mu}")));
-        }
+        non_negative("mu", mu)?;
         let mut arms = Vec::with_capacity(points.len());
         let mut units = Vec::with_capacity(normals.len());
         let mut scale = 0.0f64;
@@ -310,12 +308,7 @@ impl CoulombCones {
     /// its normal force (the soft model of [`crate::contact`], there linearised), in the same
     /// units as the contact points (divided by the torque scale like every torque). 3-D only.
     pub fn with_torsion(mut self, torsion: f64) -> Result<Self> {
-        if !torsion.is_finite() || torsion < 0.0 {
-            return Err(invalid(
-                "torsion",
-                format!("must be finite and >= 0, got {torsion}"),
-            ));
-        }
+        non_negative("torsion", torsion)?;
         if torsion > 0.0 && self.space_dim != 3 {
             return Err(invalid(
                 "torsion",
@@ -559,8 +552,9 @@ impl SupportSet for CoulombCones {
                 }
                 if self.torsion > 0.0 {
                     let n = self.normal(k);
-                    twist = self.torsion * dot(&u[3..6], n).signum();
-                    let shift = twist * dot(&u[3..6], n);
+                    let along = dot(&u[3..6], n);
+                    twist = self.torsion * along.signum();
+                    let shift = twist * along;
                     for i in 0..3 {
                         a[i] += shift * n[i];
                     }
