@@ -36,26 +36,15 @@ def quality(
 def residual_radius(
     points: Array, method: str
 ) -> tuple[float, float, bool, Array, IntArray, tuple[float, float], bool]: ...
+
+# (mu, torsion, center, torque_scale, cap): the exact cones' model.
+ConeModel = tuple[float, float, Sequence[float], float, bool]
+
 def exact_cone_quality(
-    points: Array,
-    normals: Array,
-    mu: float,
-    torsion: float,
-    center: Sequence[float],
-    torque_scale: float,
-    cap: bool,
-    tolerance: float,
+    points: Array, normals: Array, model: ConeModel, tolerance: float
 ) -> tuple[float, float, bool, Array, IntArray, tuple[float, float], bool]: ...
 def exact_cone_quality_batch(
-    points: Array,
-    normals: Array,
-    mu: float,
-    torsion: float,
-    center: Sequence[float],
-    torque_scale: float,
-    cap: bool,
-    tolerance: float,
-    workers: int | None = None,
+    points: Array, normals: Array, model: ConeModel, tolerance: float, workers: int | None = None
 ) -> tuple[Array, list[int]]: ...
 def null_bound(unisense: Array, bisense: Array) -> tuple[float, float]: ...
 def ray_shoot(points: Array, direction: Sequence[float]) -> tuple[float, IntArray, Array]: ...

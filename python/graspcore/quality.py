@@ -367,8 +367,9 @@ def exact_cone_quality(
     from .wrench import _contacts
 
     pts, nrm, c = _contacts(points, normals, center)
-    model = _cone_model(mu, torsion, c, torque_scale, forces, tolerance)
-    return _as_quality(_native.exact_cone_quality(pts, nrm, *model), "l1")
+    model = _cone_model(mu, torsion, c, torque_scale, forces)
+    tolerance = as_scalar(tolerance, "tolerance", minimum=0.0, strict=True)
+    return _as_quality(_native.exact_cone_quality(pts, nrm, model, tolerance), "l1")
 
 
 def exact_cone_quality_batch(
@@ -398,12 +399,13 @@ def exact_cone_quality_batch(
     pts, nrm = _grasp_contacts(points, normals)
     s = pts.shape[2]
     c = np.zeros(s) if center is None else as_vector(center, "center", length=s)
-    model = _cone_model(mu, torsion, c, torque_scale, forces, tolerance)
+    model = _cone_model(mu, torsion, c, torque_scale, forces)
+    tolerance = as_scalar(tolerance, "tolerance", minimum=0.0, strict=True)
     w = workers_argument(workers)
     return _warned(
         chunked(
             pts.shape[0],
-            lambda a, b: _native.exact_cone_quality_batch(pts[a:b], nrm[a:b], *model, w),
+            lambda a, b: _native.exact_cone_quality_batch(pts[a:b], nrm[a:b], model, tolerance, w),
             progress,
         ),
         "exact_cone_quality()",
@@ -411,17 +413,16 @@ def exact_cone_quality_batch(
 
 
 def _cone_model(
-    mu: Any, torsion: Any, center: np.ndarray, torque_scale: Any, forces: Any, tolerance: Any
-) -> tuple[float, float, list[float], float, bool, float]:
-    """The validated cone arguments of the native exact-cone calls, after the contacts:
-    ``(mu, torsion, center, torque_scale, cap, tolerance)``."""
+    mu: Any, torsion: Any, center: np.ndarray, torque_scale: Any, forces: Any
+) -> tuple[float, float, list[float], float, bool]:
+    """The validated exact-cone model the native calls take: ``(mu, torsion, center,
+    torque_scale, cap)``."""
     return (
         as_scalar(mu, "mu", minimum=0.0),
         as_scalar(torsion, "torsion", minimum=0.0),
         [float(x) for x in center],
         as_scalar(torque_scale, "torque_scale", minimum=0.0, strict=True),
         as_choice(forces, "forces", ("disc", "cap")) == "cap",
-        as_scalar(tolerance, "tolerance", minimum=0.0, strict=True),
     )
 
 

@@ -285,29 +285,39 @@ fn residual_radius<'py>(
     Ok(quality_out(py, q, short))
 }
 
+/// The exact-cone model as the Python layer passes it: `(mu, torsion, center, torque_scale,
+/// cap)`.
+type ConeModelArgs = (f64, f64, Vec<f64>, f64, bool);
+
+fn cone_model((mu, torsion, center, torque_scale, cap): ConeModelArgs) -> core::ConeModel {
+    let slice = if cap {
+        core::support_sets::ConeSlice::Cap
+    } else {
+        core::support_sets::ConeSlice::Disc
+    };
+    core::ConeModel {
+        mu,
+        torsion,
+        center,
+        torque_scale,
+        slice,
+    }
+}
+
 /// χ_con radius of exact Coulomb cones (soft fingers when `torsion > 0`): as `quality`.
 #[pyfunction]
-#[pyo3(signature = (points, normals, mu, torsion, center, torque_scale, cap, tolerance))]
-#[allow(clippy::too_many_arguments)]
 fn exact_cone_quality<'py>(
     py: Python<'py>,
     points: PyReadonlyArray2<'py, f64>,
     normals: PyReadonlyArray2<'py, f64>,
-    mu: f64,
-    torsion: f64,
-    center: Vec<f64>,
-    torque_scale: f64,
-    cap: bool,
+    model: ConeModelArgs,
     tolerance: f64,
 ) -> PyResult<QualityOut<'py>> {
     let (_, s, p) = rows_of(&points);
     let (_, _, n) = rows_of(&normals);
-    let slice = cone_slice(cap);
+    let model = cone_model(model);
     let (q, short) = detached(py, || {
-        let cones =
-            core::support_sets::CoulombCones::new(&p, &n, s, mu, &center, torque_scale, slice)?
-                .with_torsion(torsion)?;
-        core::metrics::exact_cone_quality(&cones, tolerance)
+        core::metrics::exact_cone_quality(&model.cones(&p, &n, s)?, tolerance)
     })?;
     Ok(quality_out(py, q, short))
 }
@@ -315,17 +325,12 @@ fn exact_cone_quality<'py>(
 /// (values, positions stopped short) of the exact cones of `(B, m, s)` contacts, one model for
 /// every grasp: as `exact_cone_quality`, grasp by grasp.
 #[pyfunction]
-#[pyo3(signature = (points, normals, mu, torsion, center, torque_scale, cap, tolerance, workers=None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (points, normals, model, tolerance, workers=None))]
 fn exact_cone_quality_batch<'py>(
     py: Python<'py>,
     points: PyReadonlyArray3<'py, f64>,
     normals: PyReadonlyArray3<'py, f64>,
-    mu: f64,
-    torsion: f64,
-    center: Vec<f64>,
-    torque_scale: f64,
-    cap: bool,
+    model: ConeModelArgs,
     tolerance: f64,
     workers: Option<usize>,
 ) -> PyResult<ScoresOut<'py>> {
@@ -341,31 +346,11 @@ fn exact_cone_quality_batch<'py>(
         m,
         space_dim,
     };
-    let slice = cone_slice(cap);
+    let model = cone_model(model);
     let scores = detached(py, || {
-        let cones = |p: &[f64], n: &[f64]| {
-            core::support_sets::CoulombCones::new(
-                p,
-                n,
-                space_dim,
-                mu,
-                &center,
-                torque_scale,
-                slice,
-            )?
-            .with_torsion(torsion)
-        };
-        core::batch::exact_cones_dense(&batch, cones, tolerance, workers)
+        core::batch::exact_cones_dense(&batch, &model, tolerance, workers)
     })?;
     Ok(scores_out(py, scores))
-}
-
-fn cone_slice(cap: bool) -> core::support_sets::ConeSlice {
-    if cap {
-        core::support_sets::ConeSlice::Cap
-    } else {
-        core::support_sets::ConeSlice::Disc
-    }
 }
 
 /// (d(W*), the paper's lower bound d(W*) r_null / (1 + d r_null) on r_con).

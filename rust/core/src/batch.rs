@@ -7,7 +7,7 @@ use crate::closure::closure;
 use crate::error::{invalid, Error, Result};
 use crate::metrics::{exact_cone_quality, quality, Request};
 use crate::parallel::map_indexed;
-use crate::support_sets::CoulombCones;
+use crate::support_sets::ConeModel;
 use crate::wrench::WrenchSystem;
 
 /// A batch of `count` grasps, each with `n` unisense and `k` bisense wrenches in R^d, stored
@@ -79,19 +79,16 @@ pub struct ContactBatch<'a> {
     pub space_dim: usize,
 }
 
-/// The exact-cone χ_con values of a batch of grasps, in order: the cones of grasp i are
-/// `cones(points_i, normals_i)` (the same model for every grasp), scored by
-/// [`crate::metrics::exact_cone_quality`] to the relative `tolerance`; a value is its bracket's
-/// upper end, and the grasps whose bracket is wider than promised are listed.
-pub fn exact_cones_dense<F>(
+/// The exact-cone χ_con values of a batch of grasps, in order: every grasp's contacts under
+/// `model`, scored by [`crate::metrics::exact_cone_quality`] to the relative `tolerance`; a
+/// value is its bracket's upper end, and the grasps whose bracket is wider than promised are
+/// listed.
+pub fn exact_cones_dense(
     batch: &ContactBatch<'_>,
-    cones: F,
+    model: &ConeModel,
     tolerance: f64,
     workers: Option<usize>,
-) -> Result<Scores>
-where
-    F: Fn(&[f64], &[f64]) -> Result<CoulombCones> + Sync + Send,
-{
+) -> Result<Scores> {
     let per_grasp = batch.m * batch.space_dim;
     let expected = batch.count.checked_mul(per_grasp);
     if expected != Some(batch.points.len()) || batch.normals.len() != batch.points.len() {
@@ -99,7 +96,11 @@ where
     }
     let scored = map_indexed(batch.count, workers, |i| {
         let rows = i * per_grasp..(i + 1) * per_grasp;
-        let set = cones(&batch.points[rows.clone()], &batch.normals[rows])?;
+        let set = model.cones(
+            &batch.points[rows.clone()],
+            &batch.normals[rows],
+            batch.space_dim,
+        )?;
         let (q, short) = exact_cone_quality(&set, tolerance)?;
         Ok((q.value, short))
     })?;
@@ -232,14 +233,18 @@ mod tests {
             m: 4,
             space_dim: 3,
         };
-        let model = |p: &[f64], n: &[f64]| {
-            CoulombCones::new(p, n, 3, 0.5, &[0.0; 3], 1.0, ConeSlice::Disc)?.with_torsion(0.1)
+        let model = ConeModel {
+            mu: 0.5,
+            torsion: 0.1,
+            center: vec![0.0; 3],
+            torque_scale: 1.0,
+            slice: ConeSlice::Disc,
         };
         let alone: Vec<f64> = grasps
             .iter()
             .map(|p| {
                 let n: Vec<f64> = p.iter().map(|x| -x).collect();
-                exact_cone_quality(&model(p, &n).unwrap(), 1e-9)
+                exact_cone_quality(&model.cones(p, &n, 3).unwrap(), 1e-9)
                     .unwrap()
                     .0
                     .value
@@ -250,13 +255,13 @@ mod tests {
             "{alone:?}"
         );
         for workers in [Some(1), Some(2), None] {
-            let scores = exact_cones_dense(&batch, model, 1e-9, workers).unwrap();
+            let scores = exact_cones_dense(&batch, &model, 1e-9, workers).unwrap();
             assert_eq!(scores.values, alone);
             assert!(scores.stopped_short.is_empty());
         }
         let short = ContactBatch { count: 4, ..batch };
         assert!(matches!(
-            exact_cones_dense(&short, model, 1e-9, None),
+            exact_cones_dense(&short, &model, 1e-9, None),
             Err(Error::InvalidInput { name: "points", .. })
         ));
     }

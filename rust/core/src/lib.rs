@@ -48,4 +48,5 @@ pub use closure::{closure, Closure};
 pub use contact::{contact_wrenches, ContactModel, ContactWrenches};
 pub use error::{Error, Result};
 pub use metrics::{quality, Method, Metric, Quality, Request};
+pub use support_sets::ConeModel;
 pub use wrench::WrenchSystem;

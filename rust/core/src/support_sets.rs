@@ -223,6 +223,26 @@ pub enum ConeSlice {
     Cap,
 }
 
+/// How every contact of a grasp is modelled by [`CoulombCones`]: friction, soft fingers'
+/// torsion (0 for point contacts), the torque origin and scale, and which forces.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConeModel {
+    pub mu: f64,
+    pub torsion: f64,
+    pub center: Vec<f64>,
+    pub torque_scale: f64,
+    pub slice: ConeSlice,
+}
+
+impl ConeModel {
+    /// The exact cones of contacts `points` with inward `normals` (row-major `(m, s)`).
+    pub fn cones(&self, points: &[f64], normals: &[f64], space_dim: usize) -> Result<CoulombCones> {
+        let (mu, center, scale) = (self.mu, &self.center, self.torque_scale);
+        CoulombCones::new(points, normals, space_dim, mu, center, scale, self.slice)?
+            .with_torsion(self.torsion)
+    }
+}
+
 /// The largest wrench norm [`CoulombCones`] measures: its engine squares wrench entries.
 const MAX_SCALE: f64 = 1e150;
 
