@@ -354,7 +354,7 @@ fn refined(
 /// of the one with the smaller upper bound; stuck only if both were (a stuck run whose bracket
 /// had closed within eps is exact, and not run again). A run that found the origin outside (a
 /// rounding accident when the other proved it inside) is ignored.
-fn narrowed(best: Expansion, next: Expansion, eps: f64) -> Expansion {
+pub fn narrowed(best: Expansion, next: Expansion, eps: f64) -> Expansion {
     if next.upper <= 0.0 {
         return best;
     }

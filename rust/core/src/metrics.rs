@@ -1060,49 +1060,52 @@ pub fn exact_cone_quality(
     };
     // A pinch's bracket is its slice's widened by twice the contacts' deviation from one: it
     // is the answer when that is within the tolerance, else it tightens the bracket in R⁶.
-    let pinch = axisymmetric_cone_quality(cones, &opts)?;
-    if let Some((q, deviation)) = &pinch {
-        if 2.0 * deviation <= tolerance * q.value.max(-q.signed) {
-            return Ok((q.clone(), exact_cone_stopped_short(cones, tolerance, q)));
+    let e = match axisymmetric_expansion(cones, &opts)? {
+        Some((p, deviation)) if 2.0 * deviation <= tolerance * p.upper.max(-p.signed) => p,
+        pinch => {
+            let e = expansion_in_full(cones, &opts)?;
+            match pinch.filter(|(p, _)| p.closed() && e.closed()) {
+                Some((p, _)) => expand::narrowed(e, p, opts.side * cones.scale()),
+                None => e,
+            }
         }
-    }
-    let mut e = expand::residual_radius(cones, &opts)?;
+    };
+    let q = exact_cone_result(e);
+    let short = exact_cone_stopped_short(cones, tolerance, &q);
+    Ok((q, short))
+}
+
+/// The exact cones' expansion in R⁶, completed by linearisations where it stopped short.
+fn expansion_in_full(
+    cones: &crate::support_sets::CoulombCones,
+    opts: &ExpandOptions,
+) -> Result<expand::Expansion> {
+    let mut e = expand::residual_radius(cones, opts)?;
     // Wider than the first linearisation's gap, or stopped by a rounding failure short of what
     // the finest can reach (a nearly axisymmetric pinch of soft fingers stopped at 1e-2).
     let gap = e.upper - e.lower;
     let wide = gap > LINEARISATION_GAP * cones.scale() || (e.stuck && gap > finest_gap(cones));
     if (e.undecided() || wide) && e.iterations < opts.max_iterations {
-        e = bracket_by_linearisations(cones, e, tolerance)?;
+        e = bracket_by_linearisations(cones, e, opts.tolerance)?;
     }
-    let direction = std::mem::take(&mut e.direction);
-    let mut q = exact_cone_result(&e, direction, 0.0);
-    if let Some((p, _)) = pinch.filter(|(p, _)| p.closed && q.closed) {
-        q.bounds.0 = q.bounds.0.max(p.bounds.0);
-        if p.value < q.value {
-            (q.value, q.signed, q.direction) = (p.value, p.value, p.direction);
-            q.bounds.1 = p.value;
-        }
-    }
-    let short = exact_cone_stopped_short(cones, tolerance, &q);
-    Ok((q, short))
+    Ok(e)
 }
 
-/// The quality of an exact-cone expansion `e` whose weakest direction in G's space is
-/// `direction`, its lower bound widened by `slack`.
-fn exact_cone_result(e: &expand::Expansion, direction: Vec<f64>, slack: f64) -> Quality {
+/// The quality of an exact-cone expansion `e` (its direction in G's space).
+fn exact_cone_result(e: expand::Expansion) -> Quality {
     if e.closed() {
         let value = e.value();
         Quality {
             value,
             signed: value,
             closed: true,
-            direction,
             support: Vec::new(),
-            bounds: ((e.lower - slack).min(value), value),
+            bounds: (e.lower.min(value), value),
             resolved: false,
+            direction: e.direction,
         }
     } else {
-        Quality::exact(0.0, e.signed.min(0.0), direction, Vec::new())
+        Quality::exact(0.0, e.signed.min(0.0), e.direction, Vec::new())
     }
 }
 
@@ -1115,12 +1118,12 @@ fn exact_cone_result(e: &expand::Expansion, direction: Vec<f64>, slack: f64) -> 
 /// axis, so no two values of c fail that way (an orbit in two is one point: no circle); a
 /// few more are tried because the cap's flat faces can stop a run on rounding (each takes
 /// about a millisecond). The lower bound is widened by twice the contacts' deviation from
-/// exact symmetry (at most 1e-6 of the scale), which is returned too. `None` when the contacts
-/// are not a pinch or no hyperplane closes the bracket.
-fn axisymmetric_cone_quality(
+/// exact symmetry (at most 1e-6 of the scale), which is returned too, and the direction is
+/// G's. `None` when the contacts are not a pinch or no hyperplane closes the bracket.
+fn axisymmetric_expansion(
     cones: &crate::support_sets::CoulombCones,
     opts: &ExpandOptions,
-) -> Result<Option<(Quality, f64)>> {
+) -> Result<Option<(expand::Expansion, f64)>> {
     let Some((axis, deviation)) = cones.axial_symmetry() else {
         return Ok(None);
     };
@@ -1140,11 +1143,11 @@ fn axisymmetric_cone_quality(
         ]
         .concat();
         let slice = crate::support::Subspace::new(cones, basis);
-        let e = expand::residual_radius(&slice, opts)?;
+        let mut e = expand::residual_radius(&slice, opts)?;
         if e.exact || e.upper - e.lower <= opts.tolerance * e.upper.abs() {
-            let direction = slice.lift(&e.direction);
-            let q = exact_cone_result(&e, direction, 2.0 * deviation);
-            return Ok(Some((q, deviation)));
+            e.direction = slice.lift(&e.direction);
+            e.lower -= 2.0 * deviation;
+            return Ok(Some((e, deviation)));
         }
     }
     Ok(None)
