@@ -136,3 +136,15 @@ def test_soft_linearised_graspcore(benchmark, edges):
 def test_soft_linearised_scipy_convexhull(benchmark):
     ws = fibonacci_grasp(4, 8, **SOFT)
     assert benchmark(scipy_l1, ws) > 0
+
+
+@pytest.mark.benchmark(group="exact-cones")
+def test_parallel_jaw_pinch_graspcore(benchmark):
+    """Two soft fingers (torsion 2 cm, mu = 0.3) pinching along z on a jaw line 5 mm off the
+    centre of a 5 cm object: a pinch about a line that misses the torque origin, whose weakest
+    directions form circles (README, `exact_cone_quality`)."""
+    p = np.array([[0.005, 0.0, 0.05], [0.005, 0.0, -0.05]])
+    n = np.array([[0.0, 0.0, -1.0], [0.0, 0.0, 1.0]])
+    kw = dict(mu=0.3, torsion=0.02, torque_scale=0.05)
+    q = benchmark(gc.exact_cone_quality, p, n, **kw)
+    assert q.closed and q.bounds[1] - q.bounds[0] <= 1e-9 * q.value

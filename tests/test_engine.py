@@ -333,6 +333,42 @@ def test_an_axisymmetric_pinch_is_exact(rng, forces):
         assert gc.quality(linearised).value <= hi
 
 
+def library_radius(points):
+    return gc.quality(gc.WrenchSystem(points), "l1").value
+
+
+def test_a_pinch_off_the_torque_origin_is_exact(rng):
+    """A parallel-jaw grasp whose jaw line misses the torque origin: the rotations about that
+    line are a symmetry of G only up to the shear that moves the origin onto it, so the slice
+    measures the largest multiple of the orbits' widest-point body (0.37-0.74 s and up to
+    7.6e-5 relative in R^6 before). Exact, and between Qhull's radii of the 12-edge inscribed
+    and circumscribed polytopes built here, and the library's of the 256-edge ones."""
+    checked = 0
+    for _ in range(8):
+        axis = rng.normal(size=3)
+        axis /= np.linalg.norm(axis)
+        side = np.cross(axis, rng.normal(size=3))
+        side *= rng.uniform(0.05, 0.6) / np.linalg.norm(side)
+        t = np.array([0.8, -0.5, 0.3])[: int(rng.integers(2, 4))]
+        p = t[:, None] * axis + side
+        n = -np.sign(t)[:, None] * axis
+        mu, torsion = float(rng.uniform(0.3, 0.9)), float(rng.uniform(0.1, 0.5))
+        center, scale = 0.1 * rng.normal(size=3), float(rng.uniform(0.5, 2.0))
+        exact = gc.exact_cone_quality(
+            p, n, mu=mu, torsion=torsion, center=center, torque_scale=scale
+        )
+        lo, hi = exact.bounds
+        assert exact.closed and hi - lo <= 1e-9 * hi
+        for edges, radius in ((12, hull_radius), (256, library_radius)):
+            inner, outer = (
+                radius(soft_finger_polytope(p, n, mu, torsion, center, scale, edges, o))
+                for o in (False, True)
+            )
+            assert inner <= hi * (1 + 1e-9) and lo <= outer * (1 + 1e-9)
+        checked += outer - inner > 1e-6 * hi  # the bracket above tells
+    assert checked >= 2  # the others' weakest direction is the axis's own: no cone edge
+
+
 def test_a_nearly_axisymmetric_pinch_that_stopped_is_completed():
     # A normal 1e-6 off the axis: the expansion stopped on a rounding failure with a bracket of
     # 1e-2 relative, which the linearisations now complete to their finest gap (~8e-5 here).

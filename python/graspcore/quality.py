@@ -360,9 +360,10 @@ def exact_cone_quality(
     radius below its gap) raises ``RuntimeError``. A bracket wider than that (the expansion
     reached its limits, as on contacts in one plane with wide cones, or on contacts within 1e-5
     of a pinch, about 5e-5 relative) comes with an :class:`~graspcore.InexactWarning`. A pinch
-    (contacts on one line through ``center``, normals along it) is invariant under the rotations
-    about its axis; it is measured in a hyperplane that every orbit of those rotations crosses,
-    and is exact (near one, that bracket widened by the contacts' deviation tightens the other).
+    (contacts on one line, normals along it) is invariant under the rotations about that line
+    (when it misses ``center``, up to the shear that moves the torque origin onto it); it is
+    measured in a hyperplane that every orbit of those rotations crosses, and is exact (near
+    one, that bracket widened by the contacts' deviation tightens the other).
     """
     from .wrench import _contacts
 

@@ -78,6 +78,8 @@ pub enum BallNorm<'a> {
     /// row-major A: `h_B(u) = |A u|`. A singular A is a flat ellipsoid: with a projector, the
     /// force-only or torque-only section radius (2.4 (3)); facets with `A n = 0` never limit.
     Shape(&'a [f64]),
+    /// The body whose support is a pinch's widest orbit point ([`crate::pinch::OrbitNorm`]).
+    Orbit(&'a crate::pinch::OrbitNorm),
 }
 
 impl BallNorm<'static> {
@@ -124,6 +126,7 @@ impl BallNorm<'_> {
                 .map(|row| dot(row, u).powi(2))
                 .sum::<f64>()
                 .sqrt(),
+            BallNorm::Orbit(orbit) => orbit.support(u),
         }
     }
 

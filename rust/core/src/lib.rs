@@ -7,7 +7,8 @@
 //! - metrics (2.3–2.5): [`metrics`] (the dispatch), [`support`] and [`support_sets`] (support
 //!   functions of the feasible wrench sets), [`expand`] (the expansion engine), [`distance`]
 //!   (nearest point of a convex set), [`null`] (r_null, d(W*), 2.4 (2)), [`nasty`] (2.4 (5)),
-//!   [`brute`] (the reference enumerations of 7.1), [`batch`] (many grasps at once);
+//!   [`pinch`] (exact cones of parallel-jaw grasps), [`brute`] (the reference enumerations of
+//!   7.1), [`batch`] (many grasps at once);
 //! - linear programming and selection: [`lp`] and [`ray`] (7.2), [`qst`] (Steinitz, 2.7),
 //!   [`selection`] (quantitative Steinitz, 3);
 //! - [`planar`] (optimal three-finger grasps, 6), [`object`] (the body B, 2.7), [`control`]
@@ -33,6 +34,7 @@ pub mod nasty;
 pub mod null;
 pub mod object;
 pub mod parallel;
+pub mod pinch;
 pub mod planar;
 pub mod qst;
 pub mod ray;

@@ -1060,7 +1060,7 @@ pub fn exact_cone_quality(
     };
     // A pinch's bracket is its slice's widened by twice the contacts' deviation from one: it
     // is the answer when that is within the tolerance, else it tightens the bracket in R⁶.
-    let e = match axisymmetric_expansion(cones, &opts)? {
+    let e = match crate::pinch::expansion(cones, &opts)? {
         Some((p, deviation)) if 2.0 * deviation <= tolerance * p.upper.max(-p.signed) => p,
         pinch => {
             let e = expansion_in_full(cones, &opts)?;
@@ -1107,50 +1107,6 @@ fn exact_cone_result(e: expand::Expansion) -> Quality {
     } else {
         Quality::exact(0.0, e.signed.min(0.0), e.direction, Vec::new())
     }
-}
-
-/// Exact cones of a pinch ([`crate::support_sets::CoulombCones::axial_symmetry`]): G is
-/// invariant under the rotations about the axis, so its weakest directions come in circles,
-/// which a polytope cannot close in on (two soft fingers pinching along their normals stopped
-/// at ~1e-4 after ~1 s). Each direction's orbit crosses the hyperplane `(u_f + c·u_τ)·e2 = 0`
-/// (e2 ⊥ the axis), so r is the residual radius of G's projection onto it, where the circles
-/// become points. An orbit lies wholly in the hyperplane when `u_f + c·u_τ` is along the
-/// axis, so no two values of c fail that way (an orbit in two is one point: no circle); a
-/// few more are tried because the cap's flat faces can stop a run on rounding (each takes
-/// about a millisecond). The lower bound is widened by twice the contacts' deviation from
-/// exact symmetry (at most 1e-6 of the scale), which is returned too, and the direction is
-/// G's. `None` when the contacts are not a pinch or no hyperplane closes the bracket.
-fn axisymmetric_expansion(
-    cones: &crate::support_sets::CoulombCones,
-    opts: &ExpandOptions,
-) -> Result<Option<(expand::Expansion, f64)>> {
-    let Some((axis, deviation)) = cones.axial_symmetry() else {
-        return Ok(None);
-    };
-    let complement = crate::linalg::complement_of_unit(&axis);
-    let e1 = [complement[0], complement[1], complement[2]];
-    let e2 = [complement[3], complement[4], complement[5]];
-    for c in [0.0, std::f64::consts::FRAC_1_SQRT_2, -0.37, 1.9, -2.6, 0.13] {
-        let l = (1.0 + c * c).sqrt();
-        let lifted = |f: [f64; 3], t: [f64; 3]| [f[0], f[1], f[2], t[0], t[1], t[2]];
-        let z = [0.0; 3];
-        let basis = [
-            lifted(e1, z),
-            lifted(axis, z),
-            lifted(z, e1),
-            lifted(z, axis),
-            lifted(e2.map(|x| -c * x / l), e2.map(|x| x / l)),
-        ]
-        .concat();
-        let slice = crate::support::Subspace::new(cones, basis);
-        let mut e = expand::residual_radius(&slice, opts)?;
-        if e.exact || e.upper - e.lower <= opts.tolerance * e.upper.abs() {
-            e.direction = slice.lift(&e.direction);
-            e.lower -= 2.0 * deviation;
-            return Ok(Some((e, deviation)));
-        }
-    }
-    Ok(None)
 }
 
 /// Whether the bracket of an [`exact_cone_quality`] is wider than it promises: the relative
@@ -1368,7 +1324,8 @@ mod tests {
         tilted[0] += 1e-10;
         for slice in [ConeSlice::Disc, ConeSlice::Cap] {
             let cones = pinch(&normals, slice);
-            let (axis, deviation) = cones.axial_symmetry().expect("a pinch");
+            let symmetry = cones.axial_symmetry().expect("a pinch");
+            let (axis, deviation) = (symmetry.axis, symmetry.deviation);
             assert!(
                 deviation <= 1e-15 && (axis[0] + s).abs() < 1e-15,
                 "{axis:?} {deviation}"
@@ -1380,7 +1337,7 @@ mod tests {
                 "{q:?}"
             );
             let near = pinch(&tilted, slice);
-            let (_, deviation) = near.axial_symmetry().expect("near a pinch");
+            let deviation = near.axial_symmetry().expect("near a pinch").deviation;
             assert!(deviation > 1e-10 && deviation < 1e-9, "{deviation}");
             // The pinch tilted, measured in R^6 alone.
             let full = expand::residual_radius(&near, &ExpandOptions::default()).unwrap();

@@ -246,6 +246,19 @@ impl ConeModel {
 /// The largest wrench norm [`CoulombCones`] measures: its engine squares wrench entries.
 const MAX_SCALE: f64 = 1e150;
 
+/// A pinch of [`CoulombCones::axial_symmetry`]: contacts on (or within `deviation` of) the line
+/// `{shift + t·axis}` of arm space, their normals along `axis`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pinch {
+    /// The line's unit direction (the first contact's normal).
+    pub axis: [f64; 3],
+    /// The line's point nearest the torque origin, in the arms' units (`(p − c) / s`); zero
+    /// when the line passes through the origin.
+    pub shift: [f64; 3],
+    /// A bound on `|h_G(u) − h_S(u)|` over unit u, S the exactly symmetric contacts' set.
+    pub deviation: f64,
+}
+
 /// Exact Coulomb friction cones at contacts `points` with inward `normals` (module docs).
 #[derive(Debug, Clone, PartialEq)]
 pub struct CoulombCones {
@@ -355,28 +368,75 @@ impl CoulombCones {
         self.arms.len() / self.space_dim
     }
 
-    /// The axis of a pinch: when every contact lies on one line through the torque origin with
-    /// its normal along that line, every rotation about it, turning forces and torques alike,
-    /// maps the set to itself. Also how far the contacts are from exactly so, as a bound on
-    /// how much any support value can differ from the exactly symmetric contacts': a normal
-    /// `t` off the axis (its sine) moves a unit force, its torque and its torsional moment by
-    /// at most `2t·(1 + |arm| + γ)`, an arm `o` off the line its torque by `o`. `None` for
-    /// planar contacts, or when that bound is above 1e-6 of the scale.
-    pub fn axial_symmetry(&self) -> Option<([f64; 3], f64)> {
+    /// The line of a pinch: when every contact lies on one line with its normal along it, every
+    /// rotation about that line maps the contacts' wrenches to themselves. About a line through
+    /// the torque origin the rotation turns forces and torques alike, an orthogonal map of
+    /// wrench space; about a line through `shift` (in the arms' units) it is that rotation
+    /// conjugated by the shear that moves the torque origin there ([`crate::pinch`]). Also how
+    /// far the contacts are from exactly so, as a bound on how much any support value can
+    /// differ from the exactly symmetric contacts': a normal `t` off the axis (its sine) moves
+    /// a unit force, its torque and its torsional moment by at most `2t·(1 + |arm| + γ)`, an
+    /// arm `o` off the line its torque by `o`, each arm measured from `shift`, and the shear
+    /// multiplies what moves by at most `1 + |shift|`. The line through the torque origin is
+    /// preferred to the parallel line through the arms' mean unless that one's bound is the
+    /// smaller, by more than 1e-12 of the scale. `None` for planar contacts, or when the bound
+    /// is above 1e-6 of the scale.
+    pub fn axial_symmetry(&self) -> Option<Pinch> {
         if self.space_dim != 3 {
             return None;
         }
         let as3 = |x: &[f64]| [x[0], x[1], x[2]];
         let axis = as3(self.normal(0));
-        let deviation = (0..self.n_contacts())
-            .map(|k| {
-                let arm = as3(&self.arms[3 * k..3 * k + 3]);
-                let tilt = norm(&cross(&axis, &as3(self.normal(k))));
-                let off = norm(&cross(&axis, &arm));
-                2.0 * tilt * (1.0 + norm(&arm) + self.torsion) + off
-            })
-            .fold(0.0, f64::max);
-        (deviation <= 1e-6 * self.scale).then_some((axis, deviation))
+        let deviation = |shift: [f64; 3]| {
+            let spread = (0..self.n_contacts())
+                .map(|k| {
+                    let arm = as3(&self.arms[3 * k..3 * k + 3]);
+                    let arm = std::array::from_fn::<f64, 3, _>(|i| arm[i] - shift[i]);
+                    let tilt = norm(&cross(&axis, &as3(self.normal(k))));
+                    let off = norm(&cross(&axis, &arm));
+                    2.0 * tilt * (1.0 + norm(&arm) + self.torsion) + off
+                })
+                .fold(0.0, f64::max);
+            spread * (1.0 + norm(&shift))
+        };
+        let m = self.n_contacts() as f64;
+        let mut shift = [0.0; 3];
+        for arm in self.arms.chunks_exact(3) {
+            let along = dot(arm, &axis);
+            for i in 0..3 {
+                shift[i] += (arm[i] - along * axis[i]) / m;
+            }
+        }
+        let (through_origin, through_mean) = (deviation([0.0; 3]), deviation(shift));
+        // The line through the origin, an orthogonal symmetry, unless the other is closer
+        // than rounding and than it.
+        let pinch = if through_origin <= through_mean.max(1e-12 * self.scale) {
+            Pinch {
+                axis,
+                shift: [0.0; 3],
+                deviation: through_origin,
+            }
+        } else {
+            Pinch {
+                axis,
+                shift,
+                deviation: through_mean,
+            }
+        };
+        (pinch.deviation <= 1e-6 * self.scale).then_some(pinch)
+    }
+
+    /// The same contacts with their torques taken about the torque origin moved by `shift`
+    /// (in the arms' units, so by `shift · torque_scale` in the points'): each arm less
+    /// `shift`. 3-D only.
+    pub fn recentred(&self, shift: [f64; 3]) -> Self {
+        let mut moved = self.clone();
+        for arm in moved.arms.chunks_exact_mut(3) {
+            arm.iter_mut().zip(shift).for_each(|(a, b)| *a -= b);
+        }
+        let reach = rows(&moved.arms, 3).map(|a| (1.0 + dot(a, a)).sqrt());
+        moved.scale = reach.fold(0.0, f64::max) + moved.torsion;
+        moved
     }
 
     fn normal(&self, k: usize) -> &[f64] {
