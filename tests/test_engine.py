@@ -369,6 +369,18 @@ def test_a_pinch_off_the_torque_origin_is_exact(rng):
     assert checked >= 2  # the others' weakest direction is the axis's own: no cone edge
 
 
+def test_parallel_jaw_candidates_of_the_box_are_exact():
+    # Every antipodal pair of the box is a pinch along a jaw line off its centre of mass:
+    # brackets of up to 4e-6 relative in 8 ms a grasp before, in R^6.
+    box = gc.examples.object("box")
+    p, n = box.antipodal_pairs(40, seed=3)
+    length = box.characteristic_length
+    kw = dict(mu=0.5, torsion=0.2 * length, center=box.center_of_mass, torque_scale=length)
+    for q in (gc.exact_cone_quality(*g, **kw) for g in zip(p, n)):
+        lo, hi = q.bounds
+        assert q.closed and hi - lo <= 1e-9 * hi
+
+
 def test_a_nearly_axisymmetric_pinch_that_stopped_is_completed():
     # A normal 1e-6 off the axis: the expansion stopped on a rounding failure with a bracket of
     # 1e-2 relative, which the linearisations now complete to their finest gap (~8e-5 here).
