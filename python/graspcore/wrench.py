@@ -139,8 +139,8 @@ def _contacts(points: Any, normals: Any, center: Any) -> tuple[np.ndarray, ...]:
     nrm = as_matrix(normals, "normals", cols=(2, 3))
     if nrm.shape != pts.shape:
         raise GraspError(f"normals: must have the shape of points {pts.shape}, got {nrm.shape}")
-    zero = ~np.any(nrm, axis=1)  # exact zeros: the core normalises at any magnitude
-    if np.any(zero):
+    zero = ~nrm.any(axis=1)  # exact zeros: the core normalises at any magnitude
+    if zero.any():
         raise GraspError(f"normals: normal {int(np.argmax(zero))} is zero")
     s = pts.shape[1]
     c = np.zeros(s) if center is None else as_vector(center, "center", length=s)

@@ -2,8 +2,9 @@
 //! scipy's Qhull takes about 4–5 ms for l1 on 4 × 8 and about 460 ms on 20 × 16).
 use criterion::{criterion_group, criterion_main, Criterion};
 use graspcore_core::expand::{residual_radius, ExpandOptions};
+use graspcore_core::metrics::exact_cone_quality;
 use graspcore_core::support::{PointHull, Zonotope};
-use graspcore_core::support_sets::{ConeSlice, CoulombCones, Hybrid};
+use graspcore_core::support_sets::{ConeModel, ConeSlice, CoulombCones, Hybrid};
 use std::hint::black_box;
 
 mod common;
@@ -66,6 +67,21 @@ fn exact_cones(c: &mut Criterion) {
             b.iter(|| residual_radius(black_box(&cones), &opts).expect("ok"))
         });
     }
+    // A parallel-jaw grasp off the centre (the pytest-benchmark case of the same name): two soft
+    // fingers at ±5 cm along z, the jaw line 5 mm off, μ = 0.3, torsion 2 cm, torque scale 5 cm.
+    let points = [0.005, 0.0, 0.05, 0.005, 0.0, -0.05];
+    let normals = [0.0, 0.0, -1.0, 0.0, 0.0, 1.0];
+    let model = ConeModel {
+        mu: 0.3,
+        torsion: 0.02,
+        center: vec![0.0; 3],
+        torque_scale: 0.05,
+        slice: ConeSlice::Disc,
+    };
+    let jaws = model.cones(&points, &normals, 3).expect("valid contacts");
+    c.bench_function("exact cones, parallel-jaw pinch off the centre", |b| {
+        b.iter(|| exact_cone_quality(black_box(&jaws), 1e-9).expect("ok"))
+    });
 }
 
 criterion_group!(expand_benches, benches, hybrid, exact_cones);
