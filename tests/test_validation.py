@@ -147,3 +147,30 @@ def test_expansion_dimension_limit_names_the_argument():
     with pytest.raises(ValueError, match="enumeration needs about .* only exact engine"):
         gc.quality(big, "l1")
     assert gc.quality(ws, "sigma_min").value > 0  # not an expansion metric
+
+
+HUGE = 10**400  # a Python int no float holds: float() raises OverflowError on it
+SQUARE = np.array([[0, 0], [1, 0], [1, 1], [0, 1.0]])
+
+
+@pytest.mark.parametrize(
+    ("call", "name"),
+    [
+        (lambda ws: gc.exact_cone_quality(P, N, mu=HUGE), "mu"),
+        (lambda ws: gc.contact_wrenches(P, N, torque_scale=HUGE), "torque_scale"),
+        (lambda ws: gc.quality(ws, ball=HUGE), "ball"),
+        (lambda ws: gc.quality(ws, offset=[HUGE] * 6), "offset"),
+        (lambda ws: gc.quality_batch([[[HUGE] * 6]]), "wrenches"),
+        (lambda ws: gc.closure_batch([[[HUGE] * 6]]), "wrenches"),
+        (lambda ws: gc.closure_batch(object()), "wrenches"),
+        (lambda ws: gc.closure_batch(np.zeros((1, 3, 6)), bisense=[[[HUGE] * 6]]), "bisense"),
+        (lambda ws: gc.nasty(ws, [[HUGE] * 6]), "boundary_wrenches"),
+        (lambda ws: gc.planar.optimal_three_finger(SQUARE, center=[HUGE, 0]), "center"),
+        (lambda ws: gc.planar.optimal_three_finger(SQUARE, feasible=[(0, "x", 1)]), "feasible"),
+        (lambda ws: gc.planar.optimal_three_finger(SQUARE, feasible=[(0, HUGE, 1)]), "feasible"),
+    ],
+)
+def test_numbers_no_float_holds_are_value_errors(call, name):
+    # They raised OverflowError or TypeError, or a ValueError naming nothing.
+    with pytest.raises(ValueError, match=name):
+        call(gc.contact_wrenches(P, N, model="friction"))

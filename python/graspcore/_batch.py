@@ -10,7 +10,7 @@ from typing import Any, Callable
 import numpy as np
 
 from . import _native
-from ._validate import GraspError
+from ._validate import GraspError, as_float_array
 
 #: Each native call of a batch scores a chunk of about this many seconds: the progress bar's
 #: step. (The native calls see Ctrl-C themselves, within ~50 ms.)
@@ -31,13 +31,13 @@ def workers_argument(workers: Any) -> int | None:
 def dense_arrays(wrenches: Any, bisense: Any) -> tuple[np.ndarray, np.ndarray]:
     """C-contiguous float64 ``(B, n, d)`` unisense and ``(B, k, d)`` bisense arrays (``k = 0``
     when ``bisense`` is None). Their entries are checked by the native call, grasp by grasp."""
-    arr = np.asarray(wrenches, dtype=np.float64)
+    arr = as_float_array(wrenches, "wrenches")
     if arr.ndim != 3:
         raise GraspError(f"wrenches: must be a (B, n, d) array, got shape {arr.shape}")
     arr = np.ascontiguousarray(arr)
     if bisense is None:
         return arr, np.zeros((arr.shape[0], 0, arr.shape[2]))
-    bi = np.ascontiguousarray(np.asarray(bisense, dtype=np.float64))
+    bi = np.ascontiguousarray(as_float_array(bisense, "bisense"))
     if bi.ndim != 3 or bi.shape[0] != arr.shape[0] or bi.shape[2] != arr.shape[2]:
         raise GraspError(
             f"bisense: must be a (B, k, d) array matching wrenches {arr.shape}, got {bi.shape}"

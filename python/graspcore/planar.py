@@ -68,7 +68,7 @@ def _none(metric: str) -> PlanarGrasp:
 def _as_polygon(polygon: Any) -> np.ndarray:
     try:
         p = np.asarray(polygon, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
+    except (TypeError, ValueError, OverflowError) as exc:
         raise ValueError(f"polygon: cannot be converted to a float array ({exc})") from None
     if p.ndim != 2 or p.shape[1] != 2:
         raise ValueError(f"polygon: must have shape (n, 2), got {p.shape}")
@@ -94,7 +94,10 @@ def _as_feasible(feasible: Any, n: int) -> list[tuple[int, float, float]] | None
             raise ValueError(f"feasible: entry {k} is not an (edge, t0, t1) triple") from None
         if isinstance(e, bool) or not isinstance(e, (int, np.integer)) or not 0 <= e < n:
             raise ValueError(f"feasible: entry {k}: edge must be an integer in 0..{n - 1}")
-        t0, t1 = float(t0), float(t1)
+        try:
+            t0, t1 = float(t0), float(t1)
+        except (TypeError, ValueError, OverflowError):
+            raise ValueError(f"feasible: entry {k}: t0 and t1 must be numbers") from None
         if not (np.isfinite(t0) and np.isfinite(t1) and 0.0 <= t0 <= t1 <= 1.0):
             raise ValueError(f"feasible: entry {k}: need 0 <= t0 <= t1 <= 1, got ({t0}, {t1})")
         out.append((int(e), t0, t1))
@@ -104,7 +107,10 @@ def _as_feasible(feasible: Any, n: int) -> list[tuple[int, float, float]] | None
 def _as_center(center: Any) -> tuple[float, float] | None:
     if center is None:
         return None
-    c = np.asarray(center, dtype=np.float64)
+    try:
+        c = np.asarray(center, dtype=np.float64)
+    except (TypeError, ValueError, OverflowError):
+        raise ValueError("center: must be two finite numbers") from None
     if c.shape != (2,) or not np.all(np.isfinite(c)):
         raise ValueError("center: must be two finite numbers")
     return float(c[0]), float(c[1])

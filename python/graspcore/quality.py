@@ -185,7 +185,10 @@ def _p_norm(ball: Any) -> float | None:
     if isinstance(ball, str) and ball in ("box", "cross"):
         return math.inf if ball == "box" else 1.0
     if isinstance(ball, (int, float, np.integer, np.floating)) and not isinstance(ball, bool):
-        return float(ball)
+        try:
+            return float(ball)
+        except OverflowError:
+            raise GraspError("ball: p must be a float, got an integer beyond the floats") from None
     return None
 
 

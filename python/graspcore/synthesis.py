@@ -33,7 +33,7 @@ import numpy as np
 
 from . import _native
 from ._results import ValueEquality
-from ._validate import GraspError, as_choice, as_positive_int, as_scalar
+from ._validate import GraspError, as_choice, as_float_array, as_positive_int, as_scalar
 from .closure import closure
 from .qst import steinitz
 from .wrench import WrenchSystem, contact_wrenches
@@ -237,7 +237,8 @@ def nasty(ws: WrenchSystem, boundary_wrenches: Any) -> float:
     Each sample costs one ray-shooting LP; 0.0 when ``ws`` is not closure."""
     if not isinstance(ws, WrenchSystem):
         raise GraspError(f"ws: must be a WrenchSystem, got {type(ws).__name__}")
-    b = np.asarray(boundary_wrenches, dtype=float) if boundary_wrenches is not None else None
+    given = boundary_wrenches is not None
+    b = as_float_array(boundary_wrenches, "boundary_wrenches") if given else None
     if b is None or b.ndim != 2 or b.shape[1] != ws.dim or b.shape[0] == 0:
         shape = None if b is None else b.shape
         raise GraspError(f"boundary_wrenches: must have shape (t, {ws.dim}), got {shape}")
