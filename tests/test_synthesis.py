@@ -168,7 +168,8 @@ def test_steinitz_on_the_cross_polytope_needs_all_2d():
 def test_bounds_at_any_dimension():
     """The lemmas' ranges are decided exactly at their edges and without huge powers far from
     them: from d = 300 a float power overflowed (OverflowError from bounds, lemma_3_4,
-    guaranteed_ratio and kmy_threshold), and at d = 10^8, 3^d alone took minutes."""
+    guaranteed_ratio and kmy_threshold), and at d = 10^8, 3^d alone took minutes. Beyond the
+    floats (d = 10^400) d itself overflowed them."""
     for d in range(2, 30):
         edge = math.isqrt(13 ** (2 * d) * d ** (d + 3) - 1) + 1  # ceil(13^d d^((d+3)/2))
         assert qst.lemma_3_4(d, edge) is not None and qst.lemma_3_4(d, edge - 1) is None
@@ -177,14 +178,21 @@ def test_bounds_at_any_dimension():
         edge = qst.kmy_minimum(d)
         assert edge == 2 * d * d * 2 ** (d - 1)
         assert qst.guaranteed_ratio("kmy", d, edge) > 0 == qst.guaranteed_ratio("kmy", d, edge - 1)
-    for d in (300, 10**8):
-        for m in (2 * d, 10**6, 10**400):
+    for d in (300, 10**8, 10**400):
+        for m in (2 * d, 10**6, 10**400, 10**401):
             lo, hi = qst.bounds(d, m)
             assert 0 <= lo <= hi <= 1
             assert qst.lemma_3_4(d, m) is None
+            assert qst.lemma_3_5(d, m) is None or 0 < qst.lemma_3_5(d, m) <= 1
             assert 0 <= qst.guaranteed_ratio("exhaustive", d, m) <= 1
+            assert 0 < qst.lemma_3_5_all_m(d, m) < 1
         assert qst.kmy_threshold(d) == math.inf
+        assert qst.bkp_bound(d) == 0.0 and 0 < qst.axis_bound(d) < 1e-1
     assert qst.kmy_threshold(139) < math.inf
+    # A ratio 2d²/m below the floats has a power that is not: 1.0 came back before.
+    power = math.exp(2 / 299 * (math.log(2 * 300**2) - math.log(10**400)))
+    assert qst.lemma_3_5(300, 10**400) == pytest.approx(1 - power / 17, rel=1e-12)
+    assert qst.lemma_3_5(300, 10**400) < 1 - 1e-4
 
 
 def test_bounds_match_the_paper():

@@ -174,3 +174,30 @@ def test_numbers_no_float_holds_are_value_errors(call, name):
     # They raised OverflowError or TypeError, or a ValueError naming nothing.
     with pytest.raises(ValueError, match=name):
         call(gc.contact_wrenches(P, N, model="friction"))
+
+
+@pytest.mark.parametrize(
+    ("call", "name"),
+    [
+        (lambda: gc.screw.pitch([HUGE] * 6), "s"),
+        (lambda: gc.screw.plucker(object()), "s"),
+        (lambda: gc.screw.virtual_coefficient([HUGE] * 6, np.ones(6)), "a"),
+        (lambda: gc.screw.wrench_on_twist(np.ones(6), [[HUGE] * 6]), "twists"),
+        (lambda: gc.screw.classify([HUGE] * 6, np.ones(6)), "wrench"),
+        (lambda: gc.screw.classify(np.ones(6), np.ones(6), tol="abc"), "tol"),
+        (lambda: gc.screw.classify(np.ones(6), np.ones(6), tol=HUGE), "tol"),
+        (lambda: gc.planar.read_polygon(0), "polygon"),  # open(0) would read standard input
+        (lambda: gc.planar.read_polygon(None), "polygon"),
+        (lambda: gc.Object.from_obj(3), "path"),
+    ],
+)
+def test_screws_and_paths_reject_what_they_cannot_read(call, name):
+    with pytest.raises(ValueError, match=name):
+        call()
+
+
+def test_no_screws_against_one_are_no_values():
+    # A panic across the FFI boundary before (an index below zero rows).
+    for f in (gc.screw.virtual_coefficient, gc.screw.wrench_on_twist):
+        assert f(np.zeros((0, 6)), np.ones(6)).shape == (0,)
+        assert f(np.ones((1, 6)), np.zeros((0, 6))).shape == (0,)

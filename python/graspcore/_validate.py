@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 from typing import Any
 
 import numpy as np
@@ -24,7 +25,10 @@ class InexactWarning(RuntimeWarning):
 
 def text_lines(path: str, name: str) -> list[str]:
     """The lines of a UTF-8 text file; a file that cannot be read or decoded is a
-    :class:`GraspError` naming ``name``."""
+    :class:`GraspError` naming ``name``. Only paths are taken: ``open`` reads an integer as a
+    file descriptor (0 is standard input, which would wait for it)."""
+    if isinstance(path, bool) or not isinstance(path, (str, bytes, os.PathLike)):
+        raise GraspError(f"{name}: must be a file path, got {type(path).__name__}")
     try:
         with open(path, encoding="utf-8") as handle:
             return handle.readlines()

@@ -77,23 +77,43 @@ def lemma_3_4(d: int, m: int) -> float | None:
     d, m = _check(d, m)
     if d < 2 or not _above_kmy_threshold(d, m):
         return None
-    return 1.0 - 3 * d * (2 * d * d / m) ** (2 / (d - 1))
+    return 1.0 - 3 * d * _ratio_power(2 * d * d, m, d)
 
 
 def _at_least(m: int, log_threshold: float, exactly: Callable[[], bool]) -> bool:
     """m >= a threshold of natural log ``log_threshold``: by the logs, so that a large d costs
     no huge power (3^d alone took minutes at d = 10^8), unless they agree to 1e-9, where
     ``exactly()`` decides in integers (then no larger than m itself)."""
+    if log_threshold == math.inf:
+        return False  # no int m has a log beyond the floats
     log_m = math.log(m)
     if abs(log_m - log_threshold) > 1e-9 * max(1.0, log_threshold):
         return log_m > log_threshold
     return exactly()
 
 
+def _real(n: int) -> float:
+    """The int n as a float, inf beyond the floats (Python's ints have no bound; the thresholds'
+    logs need d in floats)."""
+    return float(n) if n <= sys.float_info.max else math.inf
+
+
+def _ratio_power(num: int, m: int, d: int) -> float:
+    """``(num / m)^(2 / (d - 1))``, by the logs where ``num / m`` is beyond the floats (its
+    power need not be: at d = 300, m = 10^400, (2d² / m) underflows, its power is 0.002)."""
+    try:
+        base = num / m
+    except OverflowError:
+        base = math.inf
+    if 0.0 < base < math.inf:
+        return base ** (2 / (d - 1))
+    return math.exp(2 * (math.log(num) - math.log(m)) / _real(d - 1))
+
+
 def _above_kmy_threshold(d: int, m: int) -> bool:
     """m >= 13^d d^((d+3)/2) (squared in the exact test: the exponent is a half integer for
     even d)."""
-    log_threshold = d * math.log(13) + (d + 3) / 2 * math.log(d)
+    log_threshold = _real(d) * math.log(13) + (_real(d) + 3) / 2 * math.log(d)
     return _at_least(m, log_threshold, lambda: m * m >= 13 ** (2 * d) * d ** (d + 3))
 
 
@@ -101,9 +121,10 @@ def lemma_3_5(d: int, m: int) -> float | None:
     """Lemma 3.5 (K.M.Y. upper bound, Θ = 4π/53): r_d(m) <= 1 - (1/17)(2d²/m)^(2/(d-1)) for
     m >= 3^d d²; ``None`` outside that range (or for d = 1)."""
     d, m = _check(d, m)
-    if d < 2 or not _at_least(m, d * math.log(3) + 2 * math.log(d), lambda: m >= 3**d * d * d):
+    log_threshold = _real(d) * math.log(3) + 2 * math.log(d)
+    if d < 2 or not _at_least(m, log_threshold, lambda: m >= 3**d * d * d):
         return None
-    return 1.0 - (2 * d * d / m) ** (2 / (d - 1)) / 17
+    return 1.0 - _ratio_power(2 * d * d, m, d) / 17
 
 
 def lemma_3_5_all_m(d: int, m: int) -> float | None:
@@ -112,13 +133,14 @@ def lemma_3_5_all_m(d: int, m: int) -> float | None:
     d, m = _check(d, m)
     if d < 2:
         return None
-    return 1.0 - 15 / 512 * (d / m) ** (2 / (d - 1))
+    return 1.0 - 15 / 512 * _ratio_power(d, m, d)
 
 
 def bkp_bound(d: int) -> float:
     """Theorem 3.3 (Bárány, Katchalski and Pach): r_d(2d) > d^(-2d)."""
     d = as_positive_int(d, "d")
-    return float(d ** (-2.0 * d))
+    # d^(-2d) is below the smallest float from d = 200 on (and -2d beyond the floats later).
+    return 0.0 if d > 1000 else float(d ** (-2.0 * d))
 
 
 def axis_bound(d: int) -> float:
@@ -128,7 +150,7 @@ def axis_bound(d: int) -> float:
     ends' segments) and hence every ±r(X) e_i, i.e. the cross-polytope of circumradius r(X),
     whose inradius is r(X)/√d. The K.M.Y. grid's 2^d cube-vertex rays give the same 1/√d."""
     d = as_positive_int(d, "d")
-    return 1.0 / math.sqrt(d)
+    return 1.0 / math.sqrt(d) if d <= sys.float_info.max else math.exp(-0.5 * math.log(d))
 
 
 def bounds(d: int, m: int) -> tuple[float, float]:
@@ -164,7 +186,7 @@ def kmy_threshold(d: int) -> float:
     """13^d d^((d+3)/2), the m above which Lemma 3.4 (and Theorem 3.6) applies (``inf`` where
     it exceeds the largest float, from d = 140 on)."""
     d = as_positive_int(d, "d")
-    if d * math.log(13) + (d + 3) / 2 * math.log(d) > math.log(sys.float_info.max):
+    if _real(d) * math.log(13) + (_real(d) + 3) / 2 * math.log(d) > math.log(sys.float_info.max):
         return math.inf
     return float(13**d * math.pow(d, (d + 3) / 2))
 
@@ -205,7 +227,7 @@ def guaranteed_ratio(method: str, d: int, m: int) -> float:
     method = as_choice(method, "method", METHODS)
     d, m = _check(d, m)
     fits_the_grid = _at_least(
-        m, math.log(2 * d * d) + (d - 1) * math.log(2), lambda: m >= kmy_minimum(d)
+        m, math.log(2 * d * d) + (_real(d) - 1) * math.log(2), lambda: m >= kmy_minimum(d)
     )
     kmy = max(axis_bound(d), lemma_3_4(d, m) or 0.0) if fits_the_grid else 0.0
     if method == "kmy":

@@ -12,7 +12,7 @@ from typing import Any
 import numpy as np
 
 from . import _native
-from ._validate import GraspError, as_matrix
+from ._validate import GraspError, as_float_array, as_matrix, as_scalar
 
 __all__ = [
     "pitch",
@@ -25,7 +25,7 @@ __all__ = [
 
 
 def _rows(x: Any, name: str, cols: int | tuple[int, ...] = 6) -> tuple[np.ndarray, bool]:
-    a = np.asarray(x, dtype=np.float64)
+    a = as_float_array(x, name)
     single = a.ndim == 1
     return as_matrix(a.reshape(1, -1) if single else a, name, cols=cols), single
 
@@ -70,9 +70,8 @@ def classify(wrench: Any, twist: Any, *, tol: float = 1e-12) -> str:
     """``"reciprocal"`` (no work), ``"repelling"`` (positive work: the contact breaks) or
     ``"contrary"`` (negative work: impossible for rigid bodies) for one wrench and one twist.
     ``tol`` is relative: ``|w ⊙ t| <= tol · |w| · |t|`` is reciprocal, at any scale."""
-    if not np.isfinite(tol) or tol < 0:
-        raise GraspError(f"tol: must be finite and >= 0, got {tol}")
-    w, t = np.asarray(wrench, dtype=np.float64), np.asarray(twist, dtype=np.float64)
+    tol = as_scalar(tol, "tol", minimum=0.0)
+    w, t = as_float_array(wrench, "wrench"), as_float_array(twist, "twist")
     for a, name in ((w, "wrench"), (t, "twist")):
         if a.ndim != 1:
             raise GraspError(

@@ -61,7 +61,12 @@ fn screw_virtual_coefficient<'py>(
             "b: must have as many rows as a, or one",
         ));
     }
-    let n = a.len().max(b.len());
+    // Broadcast as numpy does: no rows against one are no rows.
+    let n = if a.is_empty() || b.is_empty() {
+        0
+    } else {
+        a.len().max(b.len())
+    };
     let v: Vec<f64> = (0..n)
         .map(|i| screw::virtual_coefficient(&a[i.min(a.len() - 1)], &b[i.min(b.len() - 1)]))
         .collect();
@@ -86,7 +91,7 @@ fn wrench_on_twist<'py>(
             "twists: must have as many rows as wrenches, or one",
         ));
     }
-    let n = nw.max(nt);
+    let n = if nw == 0 || nt == 0 { 0 } else { nw.max(nt) };
     let v: Vec<f64> = (0..n)
         .map(|i| {
             let wi = i.min(nw - 1);
