@@ -201,3 +201,28 @@ def test_no_screws_against_one_are_no_values():
     for f in (gc.screw.virtual_coefficient, gc.screw.wrench_on_twist):
         assert f(np.zeros((0, 6)), np.ones(6)).shape == (0,)
         assert f(np.ones((1, 6)), np.zeros((0, 6))).shape == (0,)
+
+
+@pytest.mark.parametrize(
+    ("call", "name"),
+    [
+        (lambda: gc.examples.primitive("box").sample_surface(10**12), "n"),
+        (lambda: gc.synthesis.wrench_map(gc.examples.primitive("box"), 10**12), "n"),
+        (
+            lambda: gc.synthesis.closure_grasp(gc.examples.object("box"), candidates=10**12),
+            "candidates",
+        ),
+        (
+            lambda: gc.synthesis.optimal_grasp(gc.examples.primitive("box"), 3, candidates=10**12),
+            "candidates",
+        ),
+        (
+            lambda: gc.synthesis.is_exceptional(gc.examples.primitive("box"), samples=10**12),
+            "samples",
+        ),
+    ],
+)
+def test_sample_counts_beyond_the_limit_are_value_errors(call, name):
+    # The analytic primitives took any count, and would have tried to allocate it.
+    with pytest.raises(ValueError, match=f"{name}: .* exceed the limit"):
+        call()

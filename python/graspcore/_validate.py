@@ -130,6 +130,19 @@ def as_positive_int(x: Any, name: str, *, minimum: int = 1) -> int:
     return int(x)
 
 
+# The most surface samples one call draws (2.4 GB of points and normals): more are a mistake,
+# and their allocation could exhaust memory instead of failing.
+MAX_SAMPLES = 50_000_000
+
+
+def as_sample_count(n: Any, name: str = "n") -> int:
+    """A number of surface samples, 1..:data:`MAX_SAMPLES`."""
+    n = as_positive_int(n, name)
+    if n > MAX_SAMPLES:
+        raise GraspError(f"{name}: {n} samples exceed the limit of {MAX_SAMPLES}")
+    return n
+
+
 def as_choice(x: Any, name: str, choices: tuple[str, ...]) -> str:
     """One of the given strings."""
     if not isinstance(x, str) or x not in choices:

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validate import GraspError, as_positive_int
+from ._validate import GraspError, as_sample_count
 
 __all__ = [
     "Primitive",
@@ -51,7 +51,7 @@ class Primitive:
 
     def sample_surface(self, n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
         """``n`` points uniform by area on the surface and their inward unit normals."""
-        n = as_positive_int(n, "n")
+        n = as_sample_count(n)
         rng = np.random.default_rng(seed)
         if self.kind == "box":
             return _box(np.asarray(self.size), n, rng)

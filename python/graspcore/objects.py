@@ -24,19 +24,11 @@ import numpy as np
 
 from . import _native
 from ._obj import read_obj
-from ._validate import GraspError, as_choice, as_matrix, as_positive_int
+from ._validate import GraspError, as_choice, as_matrix, as_positive_int, as_sample_count
 
 __all__ = ["Object"]
 
 _PIECES = ("single", "union", "hull")
-MAX_SAMPLES = 50_000_000
-
-
-def _count(n: Any) -> int:
-    n = as_positive_int(n, "n")
-    if n > MAX_SAMPLES:
-        raise GraspError(f"n: {n} samples exceed the limit of {MAX_SAMPLES}")
-    return n
 
 
 def _as_faces(faces: Any, n_vertices: int) -> np.ndarray:
@@ -177,7 +169,7 @@ class Object:
 
     def sample_surface(self, n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
         """``n`` seeded points uniform by area on the boundary and their inward unit normals."""
-        n = _count(n)
+        n = as_sample_count(n)
         seed = as_positive_int(seed, "seed", minimum=0)
         pts, nrm, _ = self._native.sample_surface(n, seed % (1 << 64))
         return pts, nrm
@@ -187,6 +179,6 @@ class Object:
         intervals for a union): from each of ``n`` seeded surface samples, the ray along its
         inward normal to the point where it leaves the solid. Returns ``points`` and inward
         ``normals`` ``(k, 2, 3)``, ``k <= n`` (rays grazing an edge are dropped)."""
-        n = _count(n)
+        n = as_sample_count(n)
         seed = as_positive_int(seed, "seed", minimum=0)
         return self._native.antipodal_pairs(n, seed % (1 << 64))

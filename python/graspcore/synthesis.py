@@ -33,7 +33,14 @@ import numpy as np
 
 from . import _native
 from ._results import ValueEquality
-from ._validate import GraspError, as_choice, as_float_array, as_positive_int, as_scalar
+from ._validate import (
+    GraspError,
+    as_choice,
+    as_float_array,
+    as_positive_int,
+    as_sample_count,
+    as_scalar,
+)
 from .closure import closure
 from .qst import steinitz
 from .wrench import WrenchSystem, contact_wrenches
@@ -133,7 +140,7 @@ class ClosureGrasp(ValueEquality):
 def wrench_map(obj: Any, n: int = 2000, seed: int = 0) -> WrenchMap:
     """``n`` seeded samples of the frictionless wrench map Γ(∂B) of ``obj``."""
     _require_object(obj)
-    n = as_positive_int(n, "n")
+    n = as_sample_count(n)
     pts, nrm = obj.sample_surface(n, seed=seed)
     center = np.asarray(obj.center_of_mass, dtype=float)
     scale = float(obj.characteristic_length)
@@ -151,7 +158,7 @@ def is_exceptional(obj: Any, *, samples: int = 2000, seed: int = 0) -> Exception
     samples of Γ(∂B) (``exact=False``)."""
     from .quality import residual_radius
 
-    samples = as_positive_int(samples, "samples")
+    samples = as_sample_count(samples, "samples")
     native = getattr(obj, "_native", None)
     corners = native.face_corner_wrenches() if native is not None else None
     if corners is not None:
@@ -197,7 +204,7 @@ def closure_grasp(
     _require_object(obj)
     model = as_choice(model, "model", ("frictionless", "friction"))
     max_fingers = as_positive_int(max_fingers, "max_fingers")
-    candidates = as_positive_int(candidates, "candidates")
+    candidates = as_sample_count(candidates, "candidates")
     seed = as_positive_int(seed, "seed", minimum=0)
     mu = as_scalar(mu, "mu", minimum=0.0)
     if prune is not None and not isinstance(prune, bool):
@@ -293,7 +300,7 @@ def optimal_grasp(
 
     _require_object(obj)
     fingers = as_positive_int(fingers, "fingers")
-    candidates = as_positive_int(candidates, "candidates")
+    candidates = as_sample_count(candidates, "candidates")
     metric = as_choice(metric, "metric", METRICS)
     method = as_choice(method, "method", ("exhaustive", "greedy", "kmy"))
     model = as_choice(model, "model", ("frictionless", "friction"))
