@@ -136,6 +136,7 @@ def test_cli_reports_bad_arguments(capsys):
         (["demo", "--edges", "x"], "--edges"),
         (["synth", "--example", "box", "--candidates", "0"], "--candidates"),
         (["synth", "--example", "box", "--fingers", "0"], "--fingers"),
+        (["score", "--center", "a,b", "grasp.txt"], "--center"),  # was "could not convert"
     ):
         with pytest.raises(SystemExit) as exc:
             main(argv)

@@ -165,3 +165,12 @@ def cli_count(minimum: int):
         return value
 
     return parse
+
+
+def cli_vector(text: str) -> list[float]:
+    """An argparse ``type``: comma-separated numbers (``x,y,z``), reported under the option's
+    name when they are not."""
+    try:
+        return [float(x) for x in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be comma-separated numbers, got {text!r}") from None

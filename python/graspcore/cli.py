@@ -14,7 +14,7 @@ import numpy as np
 import graspcore as gc
 
 from . import __version__, _cli_planar, _cli_synth, examples
-from ._validate import GraspError, cli_count, text_lines
+from ._validate import GraspError, cli_count, cli_vector, text_lines
 from .closure import closure_batch
 from .quality import quality_batch
 from .wrench import contact_wrenches_batch
@@ -117,7 +117,7 @@ def _exact_cones(args: argparse.Namespace, data: np.ndarray, center: list[float]
 
 def _score(args: argparse.Namespace) -> int:
     data = _load_rows(args.file)
-    center = None if args.center is None else [float(x) for x in args.center.split(",")]
+    center = args.center
     if args.wrenches:
         ws = gc.WrenchSystem(data)
         what = f"{data.shape[0]} unisense wrenches in R^{data.shape[1]}"
@@ -212,7 +212,7 @@ def build_parser() -> argparse.ArgumentParser:
     score.add_argument("--mu", type=float, default=0.5)
     score.add_argument("--edges", type=int, default=8)
     score.add_argument("--torsion", type=float, default=0.0)
-    score.add_argument("--center", default=None, help="torque origin 'x,y,z'")
+    score.add_argument("--center", type=cli_vector, default=None, help="torque origin 'x,y,z'")
     score.add_argument("--torque-scale", type=float, default=1.0)
     score.add_argument("--json", action="store_true")
     score.set_defaults(run=_score)
