@@ -123,3 +123,46 @@ def test_exact_cones_grow_with_friction_and_torsion(points, mu, torsion, more):
             slack = 1e-9 * (1 + torsion + more) * (1 + base.value)
             assert bigger.bounds[1] >= base.bounds[0] - slack
             assert bigger.closed or not base.closed or base.value <= slack
+
+
+def rotation(axis_angle):
+    """The rotation about ``axis_angle`` by its length (Rodrigues)."""
+    angle = np.linalg.norm(axis_angle)
+    if angle == 0:
+        return np.eye(3)
+    k = axis_angle / angle
+    cross = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + np.sin(angle) * cross + (1 - np.cos(angle)) * cross @ cross
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    unit_points,
+    st.lists(st.floats(-1.0, 1.0), min_size=2, max_size=4),
+    arrays(np.float64, (3,), elements=st.floats(-1.0, 1.0)),
+    arrays(np.float64, (3,), elements=st.floats(-3.0, 3.0)),
+    arrays(np.float64, (3,), elements=st.floats(-5.0, 5.0)),
+    st.floats(0.1, 1.2),
+    st.floats(0.05, 0.5),
+    st.sampled_from(["disc", "cap"]),
+)
+def test_a_pinch_is_invariant_under_rigid_motions(
+    axis, spots, offset, turn, shift, mu, torsion, forces
+):
+    """Rotating a whole grasp about its torque origin turns forces and torques alike, an
+    orthogonal map of wrench space, and translating it with its origin changes no wrench:
+    r stays. On pinches about lines anywhere (the slice with each orbit's widest point: the
+    rotations about the jaw line are not those about the origin), against the same pinch
+    moved, whose line meets the origin elsewhere."""
+    a = np.asarray(axis) / np.linalg.norm(axis)
+    t = np.array(spots + [0.5, -0.5])  # two spots facing each other at least
+    p = t[:, None] * a + np.cross(a, offset)
+    n = np.where(t[:, None] > 0, -a, a)
+    kw = dict(mu=mu, torsion=torsion, forces=forces)
+    base = gc.exact_cone_quality(p, n, **kw)
+    r = rotation(turn)
+    moved = gc.exact_cone_quality(p @ r.T + shift, n @ r.T, center=shift, **kw)
+    scale = 1 + np.abs(p).max() + torsion
+    for q in (base, moved):
+        assert q.bounds[1] - q.bounds[0] <= 1e-9 * q.value + 1e-9 * scale
+    assert abs(base.value - moved.value) <= 1e-9 * base.value + 2e-9 * scale
