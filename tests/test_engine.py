@@ -416,6 +416,32 @@ def test_exact_cone_batches_score_each_grasp_as_alone(rng, space, kw):
     )
 
 
+@pytest.mark.parametrize("workers", [1, 2])
+def test_exact_cone_batches_of_different_sizes_score_each_grasp_as_alone(rng, workers):
+    grasps = []
+    for m in (2, 3, 4, 5, 3, 2, 6, 4):
+        p = rng.normal(size=(m, 3))
+        grasps.append(p / np.linalg.norm(p, axis=1, keepdims=True))
+    kw = dict(mu=0.6, torsion=0.2, center=[0.1, 0, 0], torque_scale=1.5)
+    alone = [gc.exact_cone_quality(p, -p, **kw).value for p in grasps]
+    assert 0 < sum(v > 0 for v in alone) < len(alone)
+    ragged = gc.exact_cone_quality_batch(grasps, [-p for p in grasps], workers=workers, **kw)
+    assert ragged.tolist() == alone
+    # The grasp the engine cannot close is named by its place in the list.
+    with pytest.warns(gc.InexactWarning, match=r"1 of 3 grasps \(at 2\)"):
+        gc.exact_cone_quality_batch(
+            [grasps[0], grasps[1], EQUATOR], [-grasps[0], -grasps[1], -EQUATOR], mu=2.0
+        )
+    for points, normals, name in (
+        ([grasps[0], np.zeros((0, 3))], [-grasps[0], np.zeros((0, 3))], r"points.*\(grasp 1\)"),
+        ([grasps[0], grasps[1][:, :2]], [-grasps[0], -grasps[1][:, :2]], "same 2 or 3 columns"),
+        ([grasps[0], grasps[1]], [-grasps[0]], "normals: must be a sequence of 2"),
+        ([grasps[0], grasps[1]], [-grasps[0], 0 * grasps[1]], r"normals.*zero \(grasp 1\)"),
+    ):
+        with pytest.raises(ValueError, match=name):
+            gc.exact_cone_quality_batch(points, normals)
+
+
 def test_exact_cone_batches_warn_about_the_grasps_they_cannot_close():
     spread = [[-0.363, -0.097, 0.927], [0.373, -0.928, -0.003], [-0.36, 0.086, -0.929]]
     spread += [[0.15, 0.146, 0.978], [0.197, 0.317, -0.928]]  # exact at mu = 2

@@ -391,27 +391,38 @@ def exact_cone_quality_batch(
 ) -> np.ndarray:
     """:func:`exact_cone_quality` of many grasps, in parallel with the GIL released.
 
-    ``points`` and ``normals``: ``(B, m, 3)`` (or ``(B, m, 2)``) contacts of ``B`` grasps;
+    ``points`` and ``normals``: ``(B, m, 3)`` (or ``(B, m, 2)``) contacts of ``B`` grasps, or
+    sequences of ``B`` arrays ``(m_b, 3)`` (or ``(m_b, 2)``) for grasps of different sizes;
     the other arguments are :func:`exact_cone_quality`'s, shared by every grasp, and
     ``workers`` and ``progress`` are :func:`quality_batch`'s. Returns the ``(B,)`` values, 0.0
     for non-closure: grasp ``b``'s is ``exact_cone_quality(points[b], normals[b], ...).value``,
     the upper end of its bracket, whatever the workers. One
     :class:`~graspcore.InexactWarning` lists the grasps whose bracket is wider than promised.
     """
-    from .wrench import _grasp_contacts
+    from .wrench import _grasp_contacts, _ragged_grasp_contacts
 
-    pts, nrm = _grasp_contacts(points, normals)
-    s = pts.shape[2]
+    ragged = _ragged_grasp_contacts(points, normals)
+    if ragged is None:
+        pts, nrm = _grasp_contacts(points, normals)
+        count, s = pts.shape[0], pts.shape[2]
+    else:
+        pts, nrm, ends = ragged
+        count, s = len(ends), pts.shape[1]
     c = np.zeros(s) if center is None else as_vector(center, "center", length=s)
     model = _cone_model(mu, torsion, c, torque_scale, forces)
     tolerance = as_scalar(tolerance, "tolerance", minimum=0.0, strict=True)
     w = workers_argument(workers)
+
+    def score(a: int, b: int) -> tuple[np.ndarray, list[int]]:
+        if ragged is None:
+            return _native.exact_cone_quality_batch(pts[a:b], nrm[a:b], model, tolerance, w)
+        start, stop = (ends[a - 1] if a else 0), ends[b - 1]
+        chunk = (ends[a:b] - start).tolist()
+        rows = slice(start, stop)
+        return _native.exact_cone_quality_ragged(pts[rows], nrm[rows], chunk, model, tolerance, w)
+
     return _warned(
-        chunked(
-            pts.shape[0],
-            lambda a, b: _native.exact_cone_quality_batch(pts[a:b], nrm[a:b], model, tolerance, w),
-            progress,
-        ),
+        chunked(count, score, progress),
         "exact_cone_quality()",
     )
 

@@ -7,6 +7,7 @@ The grip matrix has the bisense wrenches as its first ``k`` columns.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -234,6 +235,36 @@ def _grasp_contacts(points: Any, normals: Any) -> tuple[np.ndarray, np.ndarray]:
         b, i = np.argwhere(zero)[0]
         raise GraspError(f"normals: normal {int(i)} of grasp {int(b)} is zero")
     return pts, nrm
+
+
+def _ragged_grasp_contacts(
+    points: Any, normals: Any
+) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """Grasps of different sizes, sequences of ``(m_i, s)`` points and normals: the rows of all,
+    each grasp's checked as :func:`contact_wrenches` checks them, and where each grasp ends.
+    ``None`` when the grasps are one ``(B, m, s)`` array (all of one size)."""
+    if isinstance(points, np.ndarray) or not isinstance(points, Sequence) or not points:
+        return None
+    try:
+        sizes = {np.shape(p) for p in points}
+    except ValueError:
+        raise GraspError("points: every grasp must be an (m, 3) or (m, 2) array") from None
+    if len(sizes) == 1:
+        return None
+    if not isinstance(normals, Sequence) or len(normals) != len(points):
+        raise GraspError(f"normals: must be a sequence of {len(points)} grasps, as points is")
+    grasps = []
+    for b, (p, n) in enumerate(zip(points, normals)):
+        try:
+            grasps.append(_contacts(p, n, None)[:2])
+        except GraspError as exc:
+            raise GraspError(f"{exc} (grasp {b})") from None
+    if len({p.shape[1] for p, _ in grasps}) > 1:
+        raise GraspError("points: every grasp's contacts must have the same 2 or 3 columns")
+    ends = np.cumsum([p.shape[0] for p, _ in grasps])
+    pts = np.concatenate([p for p, _ in grasps])
+    nrm = np.concatenate([n for _, n in grasps])
+    return pts, nrm, ends
 
 
 def _as_grasps(x: Any, name: str) -> np.ndarray:

@@ -335,13 +335,13 @@ fn exact_cone_quality_batch<'py>(
     workers: Option<usize>,
 ) -> PyResult<ScoresOut<'py>> {
     let (count, m, space_dim) = points.as_array().dim();
+    let (points, normals) = (
+        contiguous(&points, "points")?,
+        contiguous(&normals, "normals")?,
+    );
     let batch = core::batch::ContactBatch {
-        points: points
-            .as_slice()
-            .map_err(|_| PyValueError::new_err("points: must be C-contiguous"))?,
-        normals: normals
-            .as_slice()
-            .map_err(|_| PyValueError::new_err("normals: must be C-contiguous"))?,
+        points,
+        normals,
         count,
         m,
         space_dim,
@@ -349,6 +349,33 @@ fn exact_cone_quality_batch<'py>(
     let model = cone_model(model);
     let scores = detached(py, || {
         core::batch::exact_cones_dense(&batch, &model, tolerance, workers)
+    })?;
+    Ok(scores_out(py, scores))
+}
+
+/// The same of grasps of any sizes: `(n, s)` points and normals, grasp i holding the rows up
+/// to `ends[i]` from the previous grasp's end.
+#[pyfunction]
+#[pyo3(signature = (points, normals, ends, model, tolerance, workers=None))]
+fn exact_cone_quality_ragged<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArray2<'py, f64>,
+    normals: PyReadonlyArray2<'py, f64>,
+    ends: Vec<usize>,
+    model: ConeModelArgs,
+    tolerance: f64,
+    workers: Option<usize>,
+) -> PyResult<ScoresOut<'py>> {
+    let space_dim = points.as_array().ncols();
+    let batch = core::batch::RaggedContacts {
+        points: contiguous(&points, "points")?,
+        normals: contiguous(&normals, "normals")?,
+        ends: &ends,
+        space_dim,
+    };
+    let model = cone_model(model);
+    let scores = detached(py, || {
+        core::batch::exact_cones_ragged(&batch, &model, tolerance, workers)
     })?;
     Ok(scores_out(py, scores))
 }
@@ -416,6 +443,16 @@ fn closure_batch_dense<'py>(
     Ok(closed.into_pyarray(py))
 }
 
+/// The data of a C-contiguous array; an error naming it otherwise.
+fn contiguous<'a, D: numpy::ndarray::Dimension>(
+    array: &'a numpy::PyReadonlyArray<'_, f64, D>,
+    name: &str,
+) -> PyResult<&'a [f64]> {
+    array
+        .as_slice()
+        .map_err(|_| PyValueError::new_err(format!("{name}: must be C-contiguous")))
+}
+
 /// A view of C-contiguous `(B, n, d)` unisense and `(B, k, d)` bisense arrays.
 fn dense_batch<'a>(
     wrenches: &'a PyReadonlyArray3<'_, f64>,
@@ -423,15 +460,9 @@ fn dense_batch<'a>(
 ) -> PyResult<core::batch::DenseBatch<'a>> {
     let (count, n, dim) = wrenches.as_array().dim();
     let (_, k, _) = bisense.as_array().dim();
-    let unisense = wrenches
-        .as_slice()
-        .map_err(|_| PyValueError::new_err("wrenches: must be C-contiguous"))?;
-    let bisense = bisense
-        .as_slice()
-        .map_err(|_| PyValueError::new_err("bisense: must be C-contiguous"))?;
     Ok(core::batch::DenseBatch {
-        unisense,
-        bisense,
+        unisense: contiguous(wrenches, "wrenches")?,
+        bisense: contiguous(bisense, "bisense")?,
         count,
         n,
         k,
@@ -525,6 +556,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(quality_batch_ragged, m)?)?;
     m.add_function(wrap_pyfunction!(exact_cone_quality, m)?)?;
     m.add_function(wrap_pyfunction!(exact_cone_quality_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(exact_cone_quality_ragged, m)?)?;
     m.add_function(wrap_pyfunction!(null_bound, m)?)?;
     m.add_function(wrap_pyfunction!(ray_shoot, m)?)?;
     m.add_function(wrap_pyfunction!(nasty, m)?)?;

@@ -79,6 +79,50 @@ pub struct ContactBatch<'a> {
     pub space_dim: usize,
 }
 
+/// The contacts of grasps of any sizes: row-major `(n, s)` points and inward normals, grasp i
+/// holding the rows `ends[i - 1]..ends[i]` (from 0 for the first).
+pub struct RaggedContacts<'a> {
+    pub points: &'a [f64],
+    pub normals: &'a [f64],
+    pub ends: &'a [usize],
+    pub space_dim: usize,
+}
+
+/// Grasps given by their contacts, for [`exact_cones`]: how many, and grasp i's rows.
+trait Contacts: Sync {
+    fn count(&self) -> usize;
+    /// Grasp i's points and normals, row-major `(m_i, s)`.
+    fn grasp(&self, i: usize) -> (&[f64], &[f64]);
+    fn space_dim(&self) -> usize;
+}
+
+impl Contacts for ContactBatch<'_> {
+    fn count(&self) -> usize {
+        self.count
+    }
+    fn grasp(&self, i: usize) -> (&[f64], &[f64]) {
+        let rows = i * self.m * self.space_dim..(i + 1) * self.m * self.space_dim;
+        (&self.points[rows.clone()], &self.normals[rows])
+    }
+    fn space_dim(&self) -> usize {
+        self.space_dim
+    }
+}
+
+impl Contacts for RaggedContacts<'_> {
+    fn count(&self) -> usize {
+        self.ends.len()
+    }
+    fn grasp(&self, i: usize) -> (&[f64], &[f64]) {
+        let start = if i == 0 { 0 } else { self.ends[i - 1] };
+        let rows = start * self.space_dim..self.ends[i] * self.space_dim;
+        (&self.points[rows.clone()], &self.normals[rows])
+    }
+    fn space_dim(&self) -> usize {
+        self.space_dim
+    }
+}
+
 /// The exact-cone χ_con values of a batch of grasps, in order: every grasp's contacts under
 /// `model`, scored by [`crate::metrics::exact_cone_quality`] to the relative `tolerance`; a
 /// value is its bracket's upper end, and the grasps whose bracket is wider than promised are
@@ -94,13 +138,41 @@ pub fn exact_cones_dense(
     if expected != Some(batch.points.len()) || batch.normals.len() != batch.points.len() {
         return Err(invalid("points", "length does not match (B, m, s)"));
     }
-    let scored = map_indexed(batch.count, workers, |i| {
-        let rows = i * per_grasp..(i + 1) * per_grasp;
-        let set = model.cones(
-            &batch.points[rows.clone()],
-            &batch.normals[rows],
-            batch.space_dim,
-        )?;
+    exact_cones(batch, model, tolerance, workers)
+}
+
+/// [`exact_cones_dense`] of grasps of any sizes; a grasp without contacts is an error.
+pub fn exact_cones_ragged(
+    batch: &RaggedContacts<'_>,
+    model: &ConeModel,
+    tolerance: f64,
+    workers: Option<usize>,
+) -> Result<Scores> {
+    let rows = batch.points.len() / batch.space_dim.max(1);
+    let rising = batch.ends.windows(2).all(|w| w[0] < w[1]);
+    if batch.points.len() != rows * batch.space_dim
+        || batch.normals.len() != batch.points.len()
+        || batch.ends.last().copied().unwrap_or(0) != rows
+        || batch.ends.first() == Some(&0)
+        || !rising
+    {
+        return Err(invalid(
+            "points",
+            "grasps must hold at least one contact each, and the rows every grasp's",
+        ));
+    }
+    exact_cones(batch, model, tolerance, workers)
+}
+
+fn exact_cones(
+    batch: &impl Contacts,
+    model: &ConeModel,
+    tolerance: f64,
+    workers: Option<usize>,
+) -> Result<Scores> {
+    let scored = map_indexed(batch.count(), workers, |i| {
+        let (points, normals) = batch.grasp(i);
+        let set = model.cones(points, normals, batch.space_dim())?;
         let (q, short) = exact_cone_quality(&set, tolerance)?;
         Ok((q.value, short))
     })?;
@@ -264,5 +336,30 @@ mod tests {
             exact_cones_dense(&short, &model, 1e-9, None),
             Err(Error::InvalidInput { name: "points", .. })
         ));
+        // Grasps of 4, 2 and 4 contacts (the second the first's first two), ragged: each
+        // scores as alone.
+        let ragged_points = [&grasps[0][..], &grasps[0][..6], &grasps[2][..]].concat();
+        let ragged_normals: Vec<f64> = ragged_points.iter().map(|x| -x).collect();
+        let pair = exact_cone_quality(&model.cones(&points[..6], &normals[..6], 3).unwrap(), 1e-9)
+            .unwrap()
+            .0
+            .value;
+        let ragged = RaggedContacts {
+            points: &ragged_points,
+            normals: &ragged_normals,
+            ends: &[4, 6, 10],
+            space_dim: 3,
+        };
+        for workers in [Some(1), Some(2)] {
+            let scores = exact_cones_ragged(&ragged, &model, 1e-9, workers).unwrap();
+            assert_eq!(scores.values, [alone[0], pair, alone[2]]);
+        }
+        for ends in [&[4, 6, 9][..], &[4, 4, 10], &[0, 6, 10], &[6, 4, 10], &[]] {
+            let bad = RaggedContacts { ends, ..ragged };
+            assert!(matches!(
+                exact_cones_ragged(&bad, &model, 1e-9, None),
+                Err(Error::InvalidInput { name: "points", .. })
+            ));
+        }
     }
 }
