@@ -356,11 +356,12 @@ def exact_cone_quality(
     normal force, the limit of ``contact_wrenches(model="soft", torsion=torsion, edges=k)``.
     ``bounds`` bracket the radius to ``tolerance`` (relative; no closer than a few 1e-10 of the
     scale); ``value`` is the upper end, a support value the set attains. ``support`` is empty.
-    When the expansion stops on a rounding failure (dense, nearly coplanar support points; about
-    1 in 1000 random grasps), inscribed linearisations of 64, 256 and 1024 edges complete the
-    bracket, to about 5e-6 of the scale (``"cap"``: 16, 32 and 64 edges and as many rings, about
-    1e-3). Circumscribed ones prove an open grasp open; closure still undecided at the finest (a
-    radius below its gap) raises ``RuntimeError``. A bracket wider than that (the expansion
+    When the expansion stops on a rounding failure (dense, nearly coplanar support points; rare),
+    it runs again at a hundredth of the geometric tolerance; when that stops too, inscribed
+    linearisations of 64, 256 and 1024 edges complete the bracket, to about 5e-6 of the scale
+    (``"cap"``: 16, 32 and 64 edges and as many rings, about 1e-3). Circumscribed ones prove
+    an open grasp open; closure still undecided at the finest (a radius below its gap) raises
+    ``RuntimeError``. A bracket wider than that (the expansion
     reached its limits, as on contacts in one plane with wide cones, or on contacts within 1e-5
     of a pinch, about 5e-5 relative) comes with an :class:`~graspcore.InexactWarning`. A pinch
     (contacts on one line, normals along it) is invariant under the rotations about that line

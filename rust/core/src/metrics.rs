@@ -1081,6 +1081,16 @@ fn expansion_in_full(
     opts: &ExpandOptions,
 ) -> Result<expand::Expansion> {
     let mut e = expand::residual_radius(cones, opts)?;
+    // A run stopped by a rounding failure (dense, nearly coplanar support points) usually
+    // closes at a hundredth of the geometric tolerance, whose points round differently.
+    if e.stuck && !e.exact && e.iterations < opts.max_iterations {
+        let finer = ExpandOptions {
+            side: 1e-2 * opts.side,
+            ..*opts
+        };
+        let again = expand::residual_radius(cones, &finer)?;
+        e = expand::narrowed(e, again, opts.side * cones.scale());
+    }
     // Wider than the first linearisation's gap, or stopped by a rounding failure short of what
     // the finest can reach (a nearly axisymmetric pinch of soft fingers stopped at 1e-2).
     let gap = e.upper - e.lower;
@@ -1377,10 +1387,15 @@ mod tests {
     }
 
     #[test]
-    fn a_stopped_expansion_is_completed_by_linearisations() {
+    fn a_stopped_expansion_is_closed_by_a_finer_run() {
+        // It stops on a rounding failure at the default tolerance, and was completed by the
+        // linearisations to ~5e-6 of the scale; at a hundredth of the tolerance it closes.
         let set = cones(&STOPS, STOPS_MU);
+        let stopped = expand::residual_radius(&set, &ExpandOptions::default()).unwrap();
+        assert!(stopped.stuck && !stopped.exact, "{stopped:?}");
         let (q, short) = exact_cone_quality(&set, 1e-9).unwrap();
         assert!(!short, "{q:?}");
+        assert!(q.bounds.1 - q.bounds.0 <= 1e-9 * q.value, "{q:?}");
         let inner = expand::residual_radius(
             &PointHull::new(&set.linearisation(256, false), 6),
             &ExpandOptions::default(),

@@ -50,7 +50,9 @@ pub fn expansion(cones: &CoulombCones, opts: &ExpandOptions) -> Result<Option<(E
     // The cap's flat faces stop some runs on rounding at every hyperplane; a finer geometric
     // tolerance then closes them (2 of 3 000 fuzzed pinches needed it).
     let finer = (1e-2 * opts.side).max(f64::MIN_POSITIVE);
-    let tries = hyperplanes.into_iter().flat_map(|c| [(c, opts.side), (c, finer)]);
+    let tries = hyperplanes
+        .into_iter()
+        .flat_map(|c| [(c, opts.side), (c, finer)]);
     for (c, side) in tries {
         let basis = hyperplane(pinch.axis, c);
         let slice = Subspace::new(symmetric, basis.clone());
