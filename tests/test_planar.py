@@ -153,6 +153,18 @@ def test_invalid_polygons(bad, match):
         optimal_three_finger(bad)
 
 
+@pytest.mark.parametrize("name", ["chamfered-comb", "triangle"])
+def test_a_closed_ring_is_the_same_polygon(name):
+    # Files often repeat the first vertex last; that was "edge n has zero length".
+    polygon = example(name)
+    ring = np.vstack([polygon, polygon[:1]])
+    for metric in ("l1", "linf"):
+        open_, closed = (optimal_three_finger(p, metric=metric) for p in (polygon, ring))
+        assert (closed.rho, closed.edges) == (open_.rho, open_.edges)
+    with pytest.raises(ValueError, match="polygon: edge 2 has zero length"):
+        optimal_three_finger([[0, 0], [1, 0], [0, 0]])  # a ring of two vertices is no polygon
+
+
 def test_invalid_options():
     tri = example("triangle")
     with pytest.raises(ValueError, match="metric"):

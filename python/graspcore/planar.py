@@ -76,6 +76,8 @@ def _as_polygon(polygon: Any) -> np.ndarray:
         raise ValueError(f"polygon: needs at least 3 vertices, got {p.shape[0]}")
     if not np.all(np.isfinite(p)):
         raise ValueError("polygon: contains NaN or inf")
+    if p.shape[0] > 3 and np.array_equal(p[0], p[-1]):
+        p = p[:-1]  # a closed ring: the same polygon, and the same edge indices
     return np.ascontiguousarray(p)
 
 
@@ -130,7 +132,8 @@ def optimal_three_finger(
     Parameters
     ----------
     polygon : (n, 2) array
-        Vertices of a simple polygon, either orientation.
+        Vertices of a simple polygon, either orientation; a closed ring (the first vertex
+        repeated last, as many file formats write it) is the same polygon.
     metric : ``"l1"`` or ``"linf"``
         Finger-force constraint: rho = cos(alpha_max/2) (sum of forces <= 1) or
         sin(alpha_max) (each force <= 1).
