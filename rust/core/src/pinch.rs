@@ -19,9 +19,9 @@
 
 use crate::error::Result;
 use crate::expand::{self, BallNorm, ExpandOptions, Expansion};
-use crate::linalg::{dot, rows};
+use crate::linalg::dot;
 use crate::screw::cross;
-use crate::support::{Subspace, SupportSet};
+use crate::support::{lift_into, Subspace, SupportSet};
 use crate::support_sets::{CoulombCones, Pinch};
 
 /// The residual radius of a pinch's exact cones measured in a hyperplane every orbit crosses,
@@ -129,52 +129,60 @@ impl OrbitNorm {
         }
     }
 
-    /// `N` of `v` in the hyperplane's coordinates.
+    /// `N` of `v` in the hyperplane's coordinates: on the expansion's hot path (every facet's
+    /// key), so the widest point itself is not formed.
     pub fn support(&self, v: &[f64]) -> f64 {
         let mut lifted = [0.0; 6];
-        for (b, x) in rows(&self.basis, 6).zip(v) {
-            lifted.iter_mut().zip(b).for_each(|(l, bi)| *l += x * bi);
-        }
-        self.widest(&lifted).0
+        lift_into(&self.basis, v, &mut lifted);
+        self.widest_turn(&lifted).0
     }
 
     /// `N(v)` for v of R⁶ (the symmetric contacts' space), and the unit direction of G's
     /// space it stands for, `M R_θ v / N(v)` at the widest θ.
     pub fn widest(&self, v: &[f64]) -> (f64, [f64; 6]) {
-        let (a, b) = (self.axis, self.shift);
-        let split = |y: [f64; 3]| {
-            let along = dot(&y, &a);
-            let across: [f64; 3] = std::array::from_fn(|i| y[i] - along * a[i]);
-            (a.map(|x| along * x), across, cross(&a, &across))
-        };
-        let (f_along, f_across, f_turned) = split([v[0], v[1], v[2]]);
-        let (t_along, t_across, t_turned) = split([v[3], v[4], v[5]]);
-        // R_θ y = y_along + cos θ y_across + sin θ (axis × y_across), so the force part of
-        // M R_θ v is x0 + cos θ x1 + sin θ x2; the torque part keeps its length.
-        let sheared = |f: [f64; 3], t: [f64; 3]| {
-            let bt = cross(&b, &t);
-            std::array::from_fn::<f64, 3, _>(|i| f[i] + bt[i])
-        };
-        let x0 = sheared(f_along, t_along);
-        let x1 = sheared(f_across, t_across);
-        let x2 = sheared(f_turned, t_turned);
-        let [cos, sin] = circle_argmax(
-            [dot(&x1, &x1), dot(&x1, &x2), dot(&x2, &x2)],
-            [dot(&x0, &x1), dot(&x0, &x2)],
-        );
-        let turn = |along: [f64; 3], across: [f64; 3], turned: [f64; 3]| {
+        let (n, [cos, sin]) = self.widest_turn(v);
+        let turn = |y: [f64; 3]| {
+            let (along, across, turned) = self.split(y);
             std::array::from_fn::<f64, 3, _>(|i| along[i] + cos * across[i] + sin * turned[i])
         };
-        let force = sheared(
-            turn(f_along, f_across, f_turned),
-            turn(t_along, t_across, t_turned),
-        );
-        let torque = turn(t_along, t_across, t_turned);
+        let torque = turn([v[3], v[4], v[5]]);
+        let force = self.sheared(turn([v[0], v[1], v[2]]), torque);
         let u = [
             force[0], force[1], force[2], torque[0], torque[1], torque[2],
         ];
-        let n = dot(&u, &u).sqrt();
         (n, if n > 0.0 { u.map(|x| x / n) } else { u })
+    }
+
+    /// `N(v)` and the `(cos θ, sin θ)` of the widest θ. `R_θ y = y_along + cos θ y_across +
+    /// sin θ (axis × y_across)`, so the force part of `M R_θ v` is `x0 + cos θ x1 + sin θ x2`;
+    /// the torque part keeps the length of `v_τ`.
+    fn widest_turn(&self, v: &[f64]) -> (f64, [f64; 2]) {
+        let (f_along, f_across, f_turned) = self.split([v[0], v[1], v[2]]);
+        let (t_along, t_across, t_turned) = self.split([v[3], v[4], v[5]]);
+        let x0 = self.sheared(f_along, t_along);
+        let x1 = self.sheared(f_across, t_across);
+        let x2 = self.sheared(f_turned, t_turned);
+        let turn = circle_argmax(
+            [dot(&x1, &x1), dot(&x1, &x2), dot(&x2, &x2)],
+            [dot(&x0, &x1), dot(&x0, &x2)],
+        );
+        let force: [f64; 3] = std::array::from_fn(|i| x0[i] + turn[0] * x1[i] + turn[1] * x2[i]);
+        let torque = &v[3..6];
+        ((dot(&force, &force) + dot(torque, torque)).sqrt(), turn)
+    }
+
+    /// `y`'s part along the axis, its part across, and that part turned a right angle.
+    fn split(&self, y: [f64; 3]) -> ([f64; 3], [f64; 3], [f64; 3]) {
+        let a = self.axis;
+        let along = dot(&y, &a);
+        let across: [f64; 3] = std::array::from_fn(|i| y[i] - along * a[i]);
+        (a.map(|x| along * x), across, cross(&a, &across))
+    }
+
+    /// The force part of `M (f, t)`: `f + shift × t`.
+    fn sheared(&self, f: [f64; 3], t: [f64; 3]) -> [f64; 3] {
+        let bt = cross(&self.shift, &t);
+        std::array::from_fn(|i| f[i] + bt[i])
     }
 }
 
@@ -396,9 +404,7 @@ mod tests {
             // On the hyperplane's coordinates, the lifted vector's.
             let v = [0.3, -0.2, 0.5, 0.1, 0.7];
             let mut lifted = [0.0; 6];
-            for (b, x) in rows(&basis, 6).zip(v) {
-                lifted.iter_mut().zip(b).for_each(|(l, bi)| *l += x * bi);
-            }
+            lift_into(&basis, &v, &mut lifted);
             assert_eq!(orbit.support(&v), orbit.widest(&lifted).0);
         }
     }

@@ -163,10 +163,16 @@ impl<'a> Subspace<'a> {
     /// The direction of G's space that `v`, in the subspace's coordinates, stands for.
     pub fn lift(&self, v: &[f64]) -> Vec<f64> {
         let mut u = vec![0.0; self.set.dim()];
-        for (b, x) in rows(&self.basis, self.set.dim()).zip(v) {
-            u.iter_mut().zip(b).for_each(|(ui, bi)| *ui += x * bi);
-        }
+        lift_into(&self.basis, v, &mut u);
         u
+    }
+}
+
+/// `Σ v_k b_k` over the rows `b_k` of `basis` (each as long as `out`), into `out`.
+pub fn lift_into(basis: &[f64], v: &[f64], out: &mut [f64]) {
+    out.iter_mut().for_each(|x| *x = 0.0);
+    for (b, x) in rows(basis, out.len()).zip(v) {
+        out.iter_mut().zip(b).for_each(|(ui, bi)| *ui += x * bi);
     }
 }
 
