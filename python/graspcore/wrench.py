@@ -241,8 +241,9 @@ def _ragged_grasp_contacts(
     points: Any, normals: Any
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
     """Grasps of different sizes, sequences of ``(m_i, s)`` points and normals: the rows of all,
-    each grasp's checked as :func:`contact_wrenches` checks them, and where each grasp ends.
-    ``None`` when the grasps are one ``(B, m, s)`` array (all of one size)."""
+    checked as :func:`contact_wrenches` checks a grasp's (in one pass over all rows, errors
+    naming the grasp), and where each grasp ends. ``None`` when the grasps are one
+    ``(B, m, s)`` array (all of one size)."""
     if isinstance(points, np.ndarray) or not isinstance(points, Sequence) or not points:
         return None
     try:
@@ -253,17 +254,31 @@ def _ragged_grasp_contacts(
         return None
     if not isinstance(normals, Sequence) or len(normals) != len(points):
         raise GraspError(f"normals: must be a sequence of {len(points)} grasps, as points is")
-    grasps = []
-    for b, (p, n) in enumerate(zip(points, normals)):
-        try:
-            grasps.append(_contacts(p, n, None)[:2])
-        except GraspError as exc:
-            raise GraspError(f"{exc} (grasp {b})") from None
-    if len({p.shape[1] for p, _ in grasps}) > 1:
+    pts = [as_float_array(p, "points") for p in points]
+    nrm = [as_float_array(n, "normals") for n in normals]
+    for b, (p, n) in enumerate(zip(pts, nrm)):
+        if p.ndim != 2 or p.shape[0] == 0 or p.shape[1] not in (2, 3):
+            raise GraspError(f"points: must be a non-empty (m, 3) or (m, 2) array (grasp {b})")
+        if n.shape != p.shape:
+            raise GraspError(f"normals: must have the shape of points {p.shape} (grasp {b})")
+    if len({p.shape[1] for p in pts}) > 1:
         raise GraspError("points: every grasp's contacts must have the same 2 or 3 columns")
-    ends = np.cumsum([p.shape[0] for p, _ in grasps])
-    pts = np.concatenate([p for p, _ in grasps])
-    nrm = np.concatenate([n for _, n in grasps])
+    ends = np.cumsum([p.shape[0] for p in pts])
+    pts, nrm = np.concatenate(pts), np.concatenate(nrm)
+
+    def first(rows: np.ndarray) -> tuple[int, int] | None:
+        """The grasp and contact of the first flagged row, if any."""
+        if not rows.any():
+            return None
+        row = int(np.argmax(rows))
+        b = int(np.searchsorted(ends, row, side="right"))
+        return b, row - (int(ends[b - 1]) if b else 0)
+
+    for a, name in ((pts, "points"), (nrm, "normals")):
+        if bad := first(~np.isfinite(a).all(axis=1)):
+            raise GraspError(f"{name}: contains NaN or inf (grasp {bad[0]})")
+    if bad := first(~nrm.any(axis=1)):
+        raise GraspError(f"normals: normal {bad[1]} is zero (grasp {bad[0]})")
     return pts, nrm, ends
 
 
