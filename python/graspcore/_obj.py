@@ -7,7 +7,7 @@ import os
 
 import numpy as np
 
-from ._validate import GraspError
+from ._validate import GraspError, as_path
 
 __all__ = ["read_obj"]
 
@@ -25,9 +25,7 @@ def _index(token: str, count: int, path: str, line: int) -> int:
 
 def read_obj(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
     """``(vertices (n, 3), faces (m, 3))`` of an OBJ file; faces index ``vertices`` from 0."""
-    if isinstance(path, bytes) or not isinstance(path, (str, os.PathLike)):
-        raise GraspError(f"path: must be a file path, got {type(path).__name__}")
-    name = os.fspath(path)
+    name = as_path(path, "path")
     verts: list[list[float]] = []
     faces: list[tuple[int, int, int]] = []
     try:

@@ -23,12 +23,19 @@ class InexactWarning(RuntimeWarning):
     ``bounds`` say how far it is."""
 
 
-def text_lines(path: str, name: str) -> list[str]:
-    """The lines of a UTF-8 text file; a file that cannot be read or decoded is a
-    :class:`GraspError` naming ``name``. Only paths are taken: ``open`` reads an integer as a
-    file descriptor (0 is standard input, which would wait for it)."""
-    if isinstance(path, bool) or not isinstance(path, (str, bytes, os.PathLike)):
+def as_path(path: Any, name: str) -> str:
+    """A file path as a string. Only paths are taken: ``open`` reads an integer as a file
+    descriptor (0 is standard input, which would wait for it)."""
+    text = os.fspath(path) if isinstance(path, (str, os.PathLike)) else None
+    if not isinstance(text, str):
         raise GraspError(f"{name}: must be a file path, got {type(path).__name__}")
+    return text
+
+
+def text_lines(path: str, name: str) -> list[str]:
+    """The lines of a UTF-8 text file (:func:`as_path`); a file that cannot be read or decoded
+    is a :class:`GraspError` naming ``name``."""
+    path = as_path(path, name)
     try:
         with open(path, encoding="utf-8") as handle:
             return handle.readlines()
