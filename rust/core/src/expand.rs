@@ -295,8 +295,10 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
     // expansion. Stopped before its inner polytope enclosed the origin, it would report an open
     // grasp whose upper bound is positive; after, a bracket wider than the set allows. More
     // runs round differently: the other start (the ±v simplex instead of Wolfe's corral, or the
-    // corral instead of it), then coarser tolerances (4 and 16 eps: fewer slivers). Their
-    // brackets are intersected; exactness is judged at the requested eps.
+    // corral instead of it), then coarser tolerances (4 and 16 eps: fewer slivers), then a
+    // finer one (eps / 100: the exact cones' caps and dense cone points, which the coarser
+    // runs stop on too, mostly close there). Their brackets are intersected; exactness is
+    // judged at the requested eps.
     let unresolved = |e: &Expansion| {
         (e.undecided() || (e.stuck && !e.exact)) && e.iterations < opts.max_iterations
     };
@@ -316,6 +318,7 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
         other.as_deref().map(|o| (Some(o), eps)),
         Some((start.as_deref(), coarse(4.0))),
         Some((start.as_deref(), coarse(16.0))),
+        Some((start.as_deref(), 1e-2 * eps)),
     ];
     for (begin, tolerance) in retries.into_iter().flatten() {
         if !unresolved(&best) {

@@ -1081,16 +1081,6 @@ fn expansion_in_full(
     opts: &ExpandOptions,
 ) -> Result<expand::Expansion> {
     let mut e = expand::residual_radius(cones, opts)?;
-    // A run stopped by a rounding failure (dense, nearly coplanar support points) usually
-    // closes at a hundredth of the geometric tolerance, whose points round differently.
-    if e.stuck && !e.exact && e.iterations < opts.max_iterations {
-        let finer = ExpandOptions {
-            side: 1e-2 * opts.side,
-            ..*opts
-        };
-        let again = expand::residual_radius(cones, &finer)?;
-        e = expand::narrowed(e, again, opts.side * cones.scale());
-    }
     // Wider than the first linearisation's gap, or stopped by a rounding failure short of what
     // the finest can reach (a nearly axisymmetric pinch of soft fingers stopped at 1e-2).
     let gap = e.upper - e.lower;
@@ -1388,11 +1378,16 @@ mod tests {
 
     #[test]
     fn a_stopped_expansion_is_closed_by_a_finer_run() {
-        // It stops on a rounding failure at the default tolerance, and was completed by the
-        // linearisations to ~5e-6 of the scale; at a hundredth of the tolerance it closes.
+        // It stops on a rounding failure at the default tolerance and at 4 and 16 times it, and
+        // was completed by the linearisations to ~5e-6 of the scale; the expansion's last
+        // retry, at a hundredth of the tolerance, closes it.
         let set = cones(&STOPS, STOPS_MU);
-        let stopped = expand::residual_radius(&set, &ExpandOptions::default()).unwrap();
-        assert!(stopped.stuck && !stopped.exact, "{stopped:?}");
+        let retried = expand::residual_radius(&set, &ExpandOptions::default()).unwrap();
+        let gap = retried.upper - retried.lower;
+        assert!(
+            retried.exact && !retried.stuck && gap <= 1e-9 * retried.upper,
+            "{retried:?}"
+        );
         let (q, short) = exact_cone_quality(&set, 1e-9).unwrap();
         assert!(!short, "{q:?}");
         assert!(q.bounds.1 - q.bounds.0 <= 1e-9 * q.value, "{q:?}");

@@ -33,7 +33,7 @@ use crate::support_sets::{CoulombCones, Pinch};
 /// Each orbit crosses `(u_f + c·u_τ)·e2 = 0` (e2 ⊥ the axis); an orbit lies wholly in it when
 /// `u_f + c·u_τ` is along the axis, so no two values of c fail that way (an orbit in two is
 /// one point: no circle). A few more are tried because the cap's flat faces can stop a run on
-/// rounding, and two at a finer tolerance.
+/// rounding.
 pub fn expansion(cones: &CoulombCones, opts: &ExpandOptions) -> Result<Option<(Expansion, f64)>> {
     let Some(pinch) = cones.axial_symmetry() else {
         return Ok(None);
@@ -46,14 +46,7 @@ pub fn expansion(cones: &CoulombCones, opts: &ExpandOptions) -> Result<Option<(E
     } else {
         cones
     };
-    let hyperplanes = [0.0, std::f64::consts::FRAC_1_SQRT_2, -0.37, 1.9, -2.6, 0.13];
-    // The cap's flat faces stop some runs on rounding at every hyperplane; a finer geometric
-    // tolerance then closes them (2 of 3 000 fuzzed pinches needed it).
-    let finer = (1e-2 * opts.side).max(f64::MIN_POSITIVE);
-    let tries = hyperplanes
-        .into_iter()
-        .flat_map(|c| [(c, opts.side), (c, finer)]);
-    for (c, side) in tries {
+    for c in [0.0, std::f64::consts::FRAC_1_SQRT_2, -0.37, 1.9, -2.6, 0.13] {
         let basis = hyperplane(pinch.axis, c);
         let slice = Subspace::new(symmetric, basis.clone());
         let orbit = OrbitNorm::new(&pinch, basis);
@@ -62,12 +55,7 @@ pub fn expansion(cones: &CoulombCones, opts: &ExpandOptions) -> Result<Option<(E
         } else {
             BallNorm::Euclidean
         };
-        let at = ExpandOptions {
-            ball,
-            side,
-            ..*opts
-        };
-        let mut e = expand::residual_radius(&slice, &at)?;
+        let mut e = expand::residual_radius(&slice, &ExpandOptions { ball, ..*opts })?;
         if centred && !e.closed() && !e.undecided() {
             return Ok(None);
         }
