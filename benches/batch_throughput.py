@@ -6,6 +6,7 @@ Usage::
     python benches/batch_throughput.py --repeat 5 # the best of 5 runs each (default 3)
     python benches/batch_throughput.py --memory   # peak RSS of a 1 000 000-grasp batch
     python benches/batch_throughput.py --closure  # building the wrenches, and closure_batch
+    python benches/batch_throughput.py --systems  # the same grasps as a list of WrenchSystem
 
 Grasps: 4 Coulomb contacts (mu = 0.5, 8-edge cones) at random points of the unit sphere with
 inward normals, torques about the centre: about 75 % are force closure. ``--closure`` also
@@ -77,15 +78,39 @@ def closure_throughput(count: int, repeat: int) -> None:
             )
 
 
+def systems_throughput(count: int, repeat: int) -> None:
+    """The same grasps as a (B, n, d) array and as a list of WrenchSystem (with their contact
+    labels), one worker, under l1 and hybrid."""
+    arr = random_grasps(count)
+    labels = np.repeat(np.arange(4), 8)  # contact_wrenches_batch's contact of 4 x 8 grasps
+    systems = [gc.WrenchSystem(w, contact=labels) for w in arr]
+    for metric, n in (("l1", count), ("hybrid", max(1, count // 10))):
+        groups = labels if metric == "hybrid" else None
+        for name, batch, kw in (
+            ("array", arr[:n], dict(groups=groups)),
+            ("list of WrenchSystem", systems[:n], {}),
+        ):
+            dt, _ = best_of(
+                repeat, lambda b=batch, k=kw, m=metric: gc.quality_batch(b, m, workers=1, **k)
+            )
+            print(
+                f"{metric}, {n} grasps of 4x8 as {name}, workers=1: {1e6 * dt / n:.1f} us a grasp"
+            )
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--count", type=int, default=100_000)
     ap.add_argument("--memory", action="store_true")
     ap.add_argument("--closure", action="store_true")
+    ap.add_argument("--systems", action="store_true")
     ap.add_argument("--repeat", type=int, default=3, help="runs per worker count; best shown")
     args = ap.parse_args()
     if args.closure:
         closure_throughput(args.count, args.repeat)
+        return
+    if args.systems:
+        systems_throughput(args.count, args.repeat)
         return
     if args.memory:
         base = random_grasps(10_000)

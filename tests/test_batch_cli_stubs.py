@@ -116,6 +116,27 @@ def test_batch_equals_single_and_ignores_workers(rng):
         gc.quality_batch(arr, offset=[1.0, 2.0])
 
 
+def test_ragged_systems_of_mixed_sizes_score_each_as_alone(rng):
+    """Systems of 3 and 6 dimensions, with and without bisense wrenches, each with its own
+    contact labels: a batch of them (in chunks of 16 and 29) scores each as alone."""
+    systems = []
+    for i in range(45):
+        d = (3, 6)[i % 2]
+        n, k = int(rng.integers(d + 1, 3 * d)), int(rng.integers(0, 3))
+        bi = rng.normal(size=(k, d)) if k else None
+        systems.append(gc.WrenchSystem(rng.normal(size=(n, d)), bi, rng.integers(0, 3, n + k)))
+    for metric in ("l1", "linf", "hybrid", "sigma_min"):
+        alone = [gc.quality(s, metric).value for s in systems]
+        assert min(alone) < max(alone)
+        for workers in (1, 2):
+            np.testing.assert_array_equal(gc.quality_batch(systems, metric, workers=workers), alone)
+    np.testing.assert_array_equal(
+        gc.quality_batch(tuple(systems[:5]), "hybrid"),
+        [gc.quality(s, "hybrid").value for s in systems[:5]],
+    )
+    assert gc.quality_batch([], "hybrid").shape == (0,)
+
+
 def test_demo_runs(capsys):
     assert main(["demo", "--grasps", "60", "--top", "3"]) == 0
     out = capsys.readouterr().out

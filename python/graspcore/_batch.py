@@ -5,6 +5,7 @@ chunks, the steps of a progress bar."""
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from typing import Any, Callable
 
 import numpy as np
@@ -87,3 +88,37 @@ def chunked(
         if bar is not None:
             bar.close()
     return out, short
+
+
+def ragged_slice(
+    flat: np.ndarray, ends: np.ndarray, a: int, b: int
+) -> tuple[np.ndarray, list[int]]:
+    """Items ``a..b`` of a ragged batch stored flat (item i's entries or rows ending at
+    ``ends[i]``): their entries, and their ends counted from the first one's start."""
+    start = int(ends[a - 1]) if a else 0
+    stop = int(ends[b - 1]) if b > a else start
+    return flat[start:stop], (ends[a:b] - start).tolist()
+
+
+def ragged_systems(systems: Sequence[Any], groups: bool) -> Callable[[int, int], tuple]:
+    """``chunk(a, b)``: systems ``a..b`` of a sequence of :class:`~graspcore.WrenchSystem` as
+    the native ragged batch takes them, copied chunk by chunk: their unisense and bisense
+    entries in one flat array each with where each system's end, their dimensions, and, when
+    ``groups`` (the hybrid metric), their ``contact`` labels one after the other."""
+
+    def flat(arrays: list[np.ndarray]) -> tuple[np.ndarray, list[int]]:
+        ends = np.cumsum([x.size for x in arrays], dtype=np.int64)
+        entries = np.concatenate([x.ravel() for x in arrays]) if arrays else np.zeros(0)
+        return entries, ends.tolist()
+
+    def chunk(a: int, b: int) -> tuple:
+        part = systems[a:b]
+        labels = np.concatenate([s.contact for s in part]).tolist() if groups and part else None
+        return (
+            *flat([s.unisense for s in part]),
+            *flat([s.bisense for s in part]),
+            [s.dim for s in part],
+            labels,
+        )
+
+    return chunk

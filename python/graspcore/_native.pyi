@@ -72,7 +72,12 @@ def closure_batch_dense(
     wrenches: Array, bisense: Array, workers: int | None = None
 ) -> npt.NDArray[np.bool_]: ...
 def quality_batch_ragged(
-    systems: Sequence[tuple[Array, Array, Sequence[int]]],
+    unisense: Array,
+    unisense_ends: Sequence[int],
+    bisense: Array,
+    bisense_ends: Sequence[int],
+    dims: Sequence[int],
+    groups: Sequence[int] | None,
     metric: str,
     method: str,
     workers: int | None = None,

@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 
 from . import _native
-from ._batch import chunked, dense_arrays, workers_argument
+from ._batch import chunked, dense_arrays, ragged_slice, ragged_systems, workers_argument
 from ._results import ValueEquality
 from ._validate import GraspError, InexactWarning, as_choice, as_matrix, as_scalar, as_vector
 from .closure import _require_system
@@ -268,9 +268,9 @@ def quality_batch(
     one wrench every grasp must also hold (gravity, a constant load), as in :func:`quality`;
     the values are then the offset radii (0.0 when the offset is not held). One
     :class:`~graspcore.InexactWarning` lists the grasps whose values are not exact (see
-    :func:`quality`). Memory: the
-    input is read in place; beyond it, the batch needs the ``(B,)`` result and one wrench
-    system per worker.
+    :func:`quality`). Memory: an
+    array input is read in place, a sequence of systems copied a chunk at a time into flat
+    arrays; beyond that, the batch needs the ``(B,)`` result and one wrench system per worker.
     """
     metric = as_choice(metric, "metric", METRICS)
     if groups is not None and metric != "hybrid":
@@ -283,15 +283,15 @@ def quality_batch(
             raise GraspError("bisense: not used with a sequence of WrenchSystem")
         if groups is not None:
             raise GraspError("groups: a sequence of WrenchSystem uses each system's contact")
-        systems = [(x.unisense, x.bisense, [int(c) for c in x.contact]) for x in wrenches]
         dims = {x.dim for x in wrenches}
         if offset is not None and len(dims) > 1:
             raise GraspError("offset: the wrench systems have different dimensions")
         task = _batch_task(offset, dims.pop() if dims else 0, metric)
+        chunk = ragged_systems(list(wrenches), groups=metric == "hybrid")
         return _warned(
             chunked(
-                len(systems),
-                lambda a, b: _native.quality_batch_ragged(systems[a:b], metric, "auto", w, task),
+                len(wrenches),
+                lambda a, b: _native.quality_batch_ragged(*chunk(a, b), metric, "auto", w, task),
                 progress,
             )
         )
@@ -417,10 +417,9 @@ def exact_cone_quality_batch(
     def score(a: int, b: int) -> tuple[np.ndarray, list[int]]:
         if ragged is None:
             return _native.exact_cone_quality_batch(pts[a:b], nrm[a:b], model, tolerance, w)
-        start, stop = (ends[a - 1] if a else 0), ends[b - 1]
-        chunk = (ends[a:b] - start).tolist()
-        rows = slice(start, stop)
-        return _native.exact_cone_quality_ragged(pts[rows], nrm[rows], chunk, model, tolerance, w)
+        rows, chunk = ragged_slice(pts, ends, a, b)
+        normals_rows, _ = ragged_slice(nrm, ends, a, b)
+        return _native.exact_cone_quality_ragged(rows, normals_rows, chunk, model, tolerance, w)
 
     return _warned(
         chunked(count, score, progress),

@@ -8,7 +8,10 @@
 use std::cell::Cell;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2, PyReadonlyArray3};
+use numpy::{
+    IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2,
+    PyReadonlyArray3,
+};
 use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 
@@ -470,36 +473,44 @@ fn dense_batch<'a>(
     })
 }
 
-type RaggedSystem<'py> = (
-    PyReadonlyArray2<'py, f64>,
-    PyReadonlyArray2<'py, f64>,
-    Vec<usize>,
-);
-
-/// (values, positions stopped short) of a list of (unisense, bisense, groups) triples.
+/// (values, positions stopped short) of wrench systems of any sizes, flat: system i's
+/// unisense entries end at `unisense_ends[i]`, its bisense ones at `bisense_ends[i]`, its
+/// dimension is `dims[i]`, and `groups` (the hybrid metric) holds every system's labels.
 #[pyfunction]
-#[pyo3(signature = (systems, metric, method, workers=None, task=None))]
+#[pyo3(signature = (
+    unisense, unisense_ends, bisense, bisense_ends, dims, groups, metric, method,
+    workers=None, task=None
+))]
+#[allow(clippy::too_many_arguments)]
 fn quality_batch_ragged<'py>(
     py: Python<'py>,
-    systems: Vec<RaggedSystem<'py>>,
+    unisense: PyReadonlyArray1<'py, f64>,
+    unisense_ends: Vec<usize>,
+    bisense: PyReadonlyArray1<'py, f64>,
+    bisense_ends: Vec<usize>,
+    dims: Vec<usize>,
+    groups: Option<Vec<usize>>,
     metric: &str,
     method: &str,
     workers: Option<usize>,
     task: Option<Vec<f64>>,
 ) -> PyResult<ScoresOut<'py>> {
     let (metric, method) = metric_and_method(metric, method)?;
-    let groups: Vec<Vec<usize>> = systems.iter().map(|(_, _, g)| g.clone()).collect();
-    let systems = systems
-        .iter()
-        .map(|(u, b, _)| system(u, b))
-        .collect::<PyResult<Vec<_>>>()?;
+    let batch = core::batch::RaggedBatch {
+        unisense: contiguous(&unisense, "wrenches")?,
+        unisense_ends: &unisense_ends,
+        bisense: contiguous(&bisense, "wrenches")?,
+        bisense_ends: &bisense_ends,
+        dims: &dims,
+        groups: groups.as_deref(),
+    };
     let scores = detached(py, || {
         let req = core::Request::new(metric).method(method);
         let req = match task.as_deref() {
             Some(t) => req.task(t),
             None => req,
         };
-        core::batch::quality_many(&systems, Some(&groups), &req, workers)
+        core::batch::quality_ragged(&batch, &req, workers)
     })?;
     Ok(scores_out(py, scores))
 }

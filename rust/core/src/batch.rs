@@ -218,23 +218,86 @@ fn in_batch_terms(e: Error) -> Error {
     }
 }
 
-/// Quality values of a list of (possibly ragged) wrench systems, each with its own groups
-/// (used by the hybrid metric) when `groups` is given.
-pub fn quality_many(
-    systems: &[WrenchSystem],
-    groups: Option<&[Vec<usize>]>,
+/// Wrench systems of any sizes and dimensions, flat: system i's unisense entries are
+/// `unisense[unisense_ends[i - 1]..unisense_ends[i]]` (from 0 for the first), row-major
+/// `(n_i, dims[i])`, its bisense entries likewise, and `groups`, when given (the hybrid
+/// metric), holds one label per wrench, each system's bisense first, the systems in order.
+pub struct RaggedBatch<'a> {
+    pub unisense: &'a [f64],
+    pub unisense_ends: &'a [usize],
+    pub bisense: &'a [f64],
+    pub bisense_ends: &'a [usize],
+    pub dims: &'a [usize],
+    pub groups: Option<&'a [usize]>,
+}
+
+impl RaggedBatch<'_> {
+    /// Where each system's wrenches start among all systems' (one more entry than systems),
+    /// once the layout is checked.
+    fn wrench_starts(&self) -> Result<Vec<usize>> {
+        let count = self.dims.len();
+        if self.unisense_ends.len() != count || self.bisense_ends.len() != count {
+            return Err(invalid(
+                "wrenches",
+                "needs the ends of every system's wrenches",
+            ));
+        }
+        let mut starts = Vec::with_capacity(count + 1);
+        starts.push(0);
+        let (mut u0, mut b0) = (0, 0);
+        for i in 0..count {
+            let (u1, b1, d) = (self.unisense_ends[i], self.bisense_ends[i], self.dims[i]);
+            if d == 0 {
+                return Err(invalid(
+                    "wrenches",
+                    format!("wrench dimension must be at least 1 (system {i})"),
+                ));
+            }
+            if u1 < u0 || b1 < b0 || !(u1 - u0).is_multiple_of(d) || !(b1 - b0).is_multiple_of(d) {
+                return Err(invalid(
+                    "wrenches",
+                    format!("system {i}'s entries are not whole rows of {d}"),
+                ));
+            }
+            starts.push(starts[i] + (u1 - u0) / d + (b1 - b0) / d);
+            (u0, b0) = (u1, b1);
+        }
+        if u0 != self.unisense.len() || b0 != self.bisense.len() {
+            return Err(invalid("wrenches", "the ends do not match the entries"));
+        }
+        if self.groups.is_some_and(|g| g.len() != starts[count]) {
+            return Err(invalid(
+                "groups",
+                "needs one group per wrench of every system",
+            ));
+        }
+        Ok(starts)
+    }
+
+    fn system(&self, i: usize) -> Result<WrenchSystem> {
+        let from = |ends: &[usize]| if i == 0 { 0 } else { ends[i - 1] };
+        let uni = &self.unisense[from(self.unisense_ends)..self.unisense_ends[i]];
+        let bi = &self.bisense[from(self.bisense_ends)..self.bisense_ends[i]];
+        WrenchSystem::new(self.dims[i], bi.to_vec(), uni.to_vec())
+    }
+}
+
+/// Quality values of wrench systems of any sizes, each with its own groups (the hybrid
+/// metric) when the batch holds them. Each system is built from its view inside the workers,
+/// as in [`quality_dense`].
+pub fn quality_ragged(
+    batch: &RaggedBatch<'_>,
     req: &Request<'_>,
     workers: Option<usize>,
 ) -> Result<Scores> {
-    if let Some(g) = groups {
-        if g.len() != systems.len() {
-            return Err(invalid("groups", "needs one group array per wrench system"));
-        }
-    }
+    let starts = batch.wrench_starts()?;
     let req = req.value_only();
-    let scored = map_indexed(systems.len(), workers, |i| match groups {
-        Some(g) => score(&systems[i], &req.groups(&g[i])),
-        None => score(&systems[i], &req),
+    let scored = map_indexed(batch.dims.len(), workers, |i| {
+        let ws = batch.system(i).map_err(in_batch_terms)?;
+        match batch.groups {
+            Some(g) => score(&ws, &req.groups(&g[starts[i]..starts[i + 1]])),
+            None => score(&ws, &req),
+        }
     })?;
     Ok(Scores::of(scored))
 }
@@ -360,6 +423,100 @@ mod tests {
                 exact_cones_ragged(&bad, &model, 1e-9, None),
                 Err(Error::InvalidInput { name: "points", .. })
             ));
+        }
+    }
+
+    /// Wrench systems of different sizes and dimensions score as they do alone, with their
+    /// own groups, whatever the workers; a layout that does not add up names its argument.
+    #[test]
+    fn ragged_systems_grasp_by_grasp() {
+        use crate::metrics::Metric;
+        let octahedron = [
+            1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0,
+            -1.0,
+        ];
+        // A square of the plane with a bisense pair (±e_1 as one bisense wrench), and the
+        // octahedron scaled by 2.
+        let square = [0.0, 1.0, 0.0, -1.0];
+        let bisense = [1.0, 0.0];
+        let doubled: Vec<f64> = octahedron.iter().map(|x| 2.0 * x).collect();
+        let unisense = [&octahedron[..], &square, &doubled].concat();
+        let systems = [
+            WrenchSystem::new(3, vec![], octahedron.to_vec()).unwrap(),
+            WrenchSystem::new(2, bisense.to_vec(), square.to_vec()).unwrap(),
+            WrenchSystem::new(3, vec![], doubled.clone()).unwrap(),
+        ];
+        let groups: Vec<usize> = [vec![0; 6], vec![0, 1, 1], vec![0, 1, 2, 3, 4, 5]].concat();
+        let batch = RaggedBatch {
+            unisense: &unisense,
+            unisense_ends: &[18, 22, 40],
+            bisense: &bisense,
+            bisense_ends: &[0, 2, 2],
+            dims: &[3, 2, 3],
+            groups: None,
+        };
+        for metric in [Metric::L1, Metric::Linf] {
+            let req = Request::new(metric);
+            let alone: Vec<f64> = systems
+                .iter()
+                .map(|ws| quality(ws, &req).unwrap().value)
+                .collect();
+            assert!(alone.iter().all(|&v| v > 0.0), "{alone:?}");
+            for workers in [Some(1), Some(2)] {
+                assert_eq!(quality_ragged(&batch, &req, workers).unwrap().values, alone);
+            }
+        }
+        let req = Request::new(Metric::Hybrid);
+        let with_groups = RaggedBatch {
+            groups: Some(&groups),
+            ..batch
+        };
+        let starts = [0, 6, 9, 15];
+        let alone: Vec<f64> = (0..3)
+            .map(|i| {
+                let g = &groups[starts[i]..starts[i + 1]];
+                quality(&systems[i], &req.groups(g)).unwrap().value
+            })
+            .collect();
+        assert_eq!(
+            quality_ragged(&with_groups, &req, Some(2)).unwrap().values,
+            alone
+        );
+        // One group for all is the octahedron's l1 radius, 1/√3; one group per vertex is the
+        // zonotope's, the cube [-2, 2]³ for the doubled one (without groups both are cubes).
+        assert!((alone[0] - 1.0 / 3f64.sqrt()).abs() < 1e-12, "{alone:?}");
+        assert!((alone[2] - 2.0).abs() < 1e-12, "{alone:?}");
+        let bad_groups = RaggedBatch {
+            groups: Some(&groups[1..]),
+            ..batch
+        };
+        let bad_rows = RaggedBatch {
+            unisense_ends: &[18, 21, 40],
+            ..batch
+        };
+        let bad_end = RaggedBatch {
+            unisense_ends: &[18, 22, 39],
+            ..batch
+        };
+        let no_dim = RaggedBatch {
+            dims: &[3, 0, 3],
+            ..batch
+        };
+        let short = RaggedBatch {
+            dims: &[3, 2],
+            ..batch
+        };
+        for (bad, name) in [
+            (bad_groups, "groups"),
+            (bad_rows, "wrenches"),
+            (bad_end, "wrenches"),
+            (no_dim, "wrenches"),
+            (short, "wrenches"),
+        ] {
+            match quality_ragged(&bad, &req, None) {
+                Err(Error::InvalidInput { name: got, .. }) => assert_eq!(got, name),
+                other => panic!("{other:?}"),
+            }
         }
     }
 }
