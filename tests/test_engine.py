@@ -740,9 +740,10 @@ def test_thin_hulls_have_their_exact_radius():
     """Sets 2e-8 to 5e-8 of their scale thin (fuzzed): the expansion closed its bracket within
     its tolerance, 1e-10 of the scale, on a facet through points that are not all on one facet
     of the hull, and reported a radius 1.3e-3 and 1.7e-3 high as exact (Qhull and the
-    reference enumeration erred the other way). Exact arithmetic is the oracle."""
+    reference enumeration erred the other way); a set 3e-9 thin made it cycle until its query
+    cap, then warn. Exact arithmetic is the oracle."""
     data = np.load(pathlib.Path(__file__).with_name("data") / "thin_hulls.npz")
-    for key in ("a", "b"):
+    for key in ("a", "b", "c"):
         points = data[key]
         exact = exact_residual_radius(points)
         assert gc.quality(gc.WrenchSystem(points), "l1").value == pytest.approx(exact, rel=1e-12)

@@ -45,7 +45,11 @@
 //! non-degenerate new facets, local convexity at the horizon, and adjacency (the walks that link
 //! the new facets make every link both ways, and fail rather than link a ridge twice); a failed
 //! check, the iteration cap or the facet cap ends the expansion with the current bracket and
-//! `exact == false`, never a hang or a panic.
+//! `exact == false`, never a hang or a panic. On a set only a few eps thick rounding can still
+//! dent the complex: once P holds the origin its nearest facet only moves out, so a facet
+//! popped more than 4 eps below an earlier one whose support point was inserted before (the
+//! expansion would cycle, re-inserting the points it removed) ends the run as a failed check,
+//! and [`residual_radius`] runs it again until a run closes the bracket.
 
 use std::any::Any;
 use std::cell::RefCell;
@@ -320,11 +324,17 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
         Some((start.as_deref(), coarse(16.0))),
         Some((start.as_deref(), 1e-2 * eps)),
     ];
+    // A retry that closed within its own (coarser) tolerance can leave the intersection wider
+    // than eps: the next ones run until it is closed, or has converged for a smooth set.
+    let finished = |e: &Expansion| {
+        let converged = e.lower > 0.0 && e.upper - e.lower <= opts.tolerance * e.upper;
+        (!e.undecided() && (e.exact || converged)) || e.iterations >= opts.max_iterations
+    };
     for (begin, tolerance) in retries.into_iter().flatten() {
-        if !unresolved(&best) {
+        best = narrowed(best, run(begin, tolerance)?, eps);
+        if finished(&best) {
             break;
         }
-        best = narrowed(best, run(begin, tolerance)?, eps);
     }
     refined(best, eps, opts, |fine| run(start.as_deref(), fine))
 }
@@ -403,12 +413,23 @@ fn expand<const D: usize>(
     axis[0] = 1.0;
     let mut best = (f64::INFINITY, axis);
     let mut point = [0.0; D];
+    // The largest lower bound popped since P held the origin.
+    let mut floor = f64::NEG_INFINITY;
     loop {
         crate::interrupt::poll()?;
         let Some((lower, f)) = poly.pop() else {
             return Err(Error::Numerical("expansion lost its facets".into()));
         };
         let normal = *poly.normal(f);
+        // Once P holds the origin its nearest facet only moves out: a facet popped well below
+        // an earlier one shows that rounding has broken the complex's convexity (on a set a few
+        // eps thick). Where its support point is one the expansion inserted before, it would
+        // cycle, re-inserting the points it removed: the run ends there as stuck, for the
+        // retries. (Smooth sets' clustered points can dent the complex too; it recovers.)
+        let regressed = lower < floor - opts.ball.ratio(4.0 * eps, &normal);
+        if lower > 0.0 {
+            floor = floor.max(lower);
+        }
         let h = oracle.support(&normal, &mut point)?;
         if h < -eps {
             return outside(set, oracle.calls);
@@ -421,10 +442,12 @@ fn expand<const D: usize>(
         let final_facet = h <= poly.offset(f) + eps;
         let converged = lower > 0.0 && upper - lower <= opts.tolerance * upper;
         let capped = oracle.calls >= opts.max_iterations || poly.n_facets() >= opts.max_facets;
-        let stuck = !(final_facet || converged || capped) && {
-            let pi = poly.add_point(&point);
-            !poly.insert(pi, f, upper)
-        };
+        let cycling = regressed && poly.pts.contains(&point);
+        let stuck = cycling
+            || !(final_facet || converged || capped) && {
+                let pi = poly.add_point(&point);
+                !poly.insert(pi, f, upper)
+            };
         if final_facet || converged || capped || stuck {
             if upper <= eps {
                 // The origin is on the boundary (or outside by less than eps).
@@ -1696,6 +1719,51 @@ mod tests {
 
     /// The smooth set of seven wrenches, a thin simplex's (found by a fuzz): the first run
     /// stops on a failed insertion with a bracket ~5e6 eps wide, the retries close it.
+    /// A set a few eps thick (20 Gaussian points in R⁶ scaled by ~600, the last coordinate
+    /// ~1e-6: 3e-9 of the scale): from Wolfe's corral the complex lost convexity to rounding,
+    /// and the expansion re-inserted two points it had removed, one for the other, until its
+    /// query cap (100 000, bracket (5.5e-7, 8.7e-7)). The cycle ends the run, and the retries
+    /// (4 and 16 eps, then eps / 100) close it on the radius of exact rational arithmetic.
+    #[test]
+    fn a_run_that_would_cycle_is_retried() {
+        #[rustfmt::skip]
+        let w = [
+            715.3229856848194, 843.7844343904208, -148.19343586594923, 3.8543912154683615, 396.5190522984064, -1.7410554979455473e-06,
+            -109.50713805913566, 23.8637401625841, -105.00285476013462, -39.47548069353389, -971.4165152198601, 1.1457059236533234e-06,
+            126.16669499937657, -724.0189292203468, 872.7572280069948, -88.37675129390418, -1020.5076549703006, 1.9275520685914405e-06,
+            542.2924330443093, 17.001110179458934, -276.4987424581991, 346.02939005942295, 101.37748230913137, 8.177044370253189e-07,
+            -213.64265570821266, -179.8065424116731, -257.50647956118684, -359.4127633178085, 1020.2489257969121, -1.138488260423234e-06,
+            -254.49829871560132, -438.2409028905763, 1083.4875125983258, 693.8511649814643, 705.4547274481656, 1.7186566748037874e-06,
+            -462.725260897138, 811.5389475032143, 842.3540814307632, -548.0175118527324, 77.50799667489038, 2.7811544547933044e-07,
+            -415.48494265827355, 506.9719760924949, 884.1431204965859, 556.3271248969263, -1593.171675299555, -1.5516788301389375e-06,
+            141.9445948347472, -143.03119544529693, 259.5033057263205, 972.1073665746261, -313.95603310352055, -1.73863627969305e-06,
+            1128.657877082405, 1375.6712508998014, 1276.5009830630388, 55.51068458691109, -747.297376194521, -2.997563048422849e-07,
+            -270.8195668276609, 892.0374633971011, -21.36386108552534, -436.47102564772, -318.1518691183912, -2.4592427998548194e-07,
+            803.4954641793134, -29.979925004710402, -672.7207974263866, -111.54062142659284, -758.1624524278033, -2.919006773548184e-07,
+            418.4559022408486, 1074.4258868759705, -900.8003318100222, -399.0715241185555, 589.9070172144307, -7.064489118151213e-08,
+            -66.49769064107359, 955.0192510149694, 1201.7984163146389, -436.2568097428975, 362.25429394113746, 1.5162355719380428e-06,
+            334.44691274120703, 1091.3465907930288, 74.14058376035888, 390.2133906406256, -907.9692913128735, -2.3902726473979033e-06,
+            -293.5305113453065, -415.01051464258825, 97.96845178033787, -432.8290252615204, 20.84417095366999, -1.7767959989518412e-06,
+            -58.82976606959441, 414.5026966462825, 498.93319484442907, -577.1424952669589, 359.02676685071015, -2.1726297032592187e-07,
+            475.0107371332916, -320.64322570956693, 1020.4274252224135, -477.90222708615624, -909.6489989008473, 1.2565587549780012e-06,
+            -217.71888004208466, 441.52556724891264, -981.0942053617783, 438.2432756861718, 457.6293390636584, -6.663098685114713e-07,
+            -262.6097386069515, 523.6482877168803, -1267.2890376691278, -788.2324396728211, -1197.0850388288338, -6.435159770777343e-07
+        ];
+        let set = PointHull::new(&w, 6);
+        let exact = 6.499604144439192e-7;
+        for probe_outside in [true, false] {
+            let opts = ExpandOptions {
+                probe_outside,
+                refine: true,
+                ..ExpandOptions::default()
+            };
+            let e = residual_radius(&set, &opts).unwrap();
+            assert!(e.exact && e.iterations < 100, "{e:?}");
+            assert!((e.upper - exact).abs() <= 1e-12 * exact, "{e:?}");
+            assert!(e.lower <= exact * (1.0 + 1e-12), "{e:?}");
+        }
+    }
+
     #[test]
     fn a_stuck_run_is_run_again() {
         #[rustfmt::skip]
