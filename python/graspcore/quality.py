@@ -219,7 +219,7 @@ def _groups(groups: Any, metric: str, ws: WrenchSystem | None, count: int | None
             raise GraspError("groups: only the 'hybrid' metric takes groups")
         return None
     if groups is None:
-        return None if ws is None else [int(x) for x in ws.contact]
+        return None if ws is None else ws.contact.tolist()
     g = np.asarray(groups)
     n = len(ws) if ws is not None else count
     if g.ndim != 1 or (n is not None and g.shape[0] != n):
@@ -228,7 +228,7 @@ def _groups(groups: Any, metric: str, ws: WrenchSystem | None, count: int | None
         raise GraspError("groups: must hold integers")
     if g.size and g.min() < 0:
         raise GraspError("groups: must be >= 0")
-    return [int(x) for x in g]
+    return g.tolist()
 
 
 def residual_radius(points: Any, *, method: str = "auto") -> float:
