@@ -325,14 +325,15 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
         Some((start.as_deref(), 1e-2 * eps)),
     ];
     // A retry that closed within its own (coarser) tolerance can leave the intersection wider
-    // than eps: the next ones run until it is closed, or has converged for a smooth set.
-    let finished = |e: &Expansion| {
-        let converged = e.lower > 0.0 && e.upper - e.lower <= opts.tolerance * e.upper;
-        (!e.undecided() && (e.exact || converged)) || e.iterations >= opts.max_iterations
-    };
+    // than eps: the next ones run until it is closed, or has converged for a smooth set. One
+    // that reached a limit ends them.
+    let converged = |e: &Expansion| e.lower > 0.0 && e.upper - e.lower <= opts.tolerance * e.upper;
     for (begin, tolerance) in retries.into_iter().flatten() {
-        best = narrowed(best, run(begin, tolerance)?, eps);
-        if finished(&best) {
+        let next = run(begin, tolerance)?;
+        let limited = !(next.stuck || next.undecided() || next.exact || converged(&next))
+            || next.iterations >= opts.max_iterations;
+        best = narrowed(best, next, eps);
+        if limited || (!best.undecided() && (best.exact || converged(&best))) {
             break;
         }
     }
