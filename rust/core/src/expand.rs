@@ -1718,8 +1718,6 @@ mod tests {
         }
     }
 
-    /// The smooth set of seven wrenches, a thin simplex's (found by a fuzz): the first run
-    /// stops on a failed insertion with a bracket ~5e6 eps wide, the retries close it.
     /// A set a few eps thick (20 Gaussian points in R⁶ scaled by ~600, the last coordinate
     /// ~1e-6: 3e-9 of the scale): from Wolfe's corral the complex lost convexity to rounding,
     /// and the expansion re-inserted two points it had removed, one for the other, until its
@@ -1765,6 +1763,8 @@ mod tests {
         }
     }
 
+    /// The smooth set of seven wrenches, a thin simplex's (found by a fuzz): the first run
+    /// stops on a failed insertion with a bracket ~5e6 eps wide, the retries close it.
     #[test]
     fn a_stuck_run_is_run_again() {
         #[rustfmt::skip]
