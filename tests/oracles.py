@@ -115,14 +115,21 @@ def exact_residual_radius(points: np.ndarray) -> float:
     normals = np.linalg.solve(rows, np.ones((len(rows), d, 1)))[..., 0]  # n·x = 1 on the plane
     distance = 1.0 / np.linalg.norm(normals, axis=1)
     beyond = (normals @ points.T).max(axis=1) - 1.0
+    # The float test only passes planes on: its rounding grows with the normal's length (the
+    # inverse of the plane's distance), which a set thin against its size makes large.
+    rounding = 1e-12 * np.abs(normals).sum(axis=1) * np.abs(points).max()
     exact = [[Fraction(float(x)) for x in row] for row in points]
     found = None
     for k in np.argsort(distance):
-        if beyond[k] > 1e-6 or (found is not None and distance[k] > found * (1 + 1e-6)):
+        if beyond[k] > 1e-6 + rounding[k] or (
+            found is not None and distance[k] > found * (1 + 1e-6)
+        ):
             if found is not None and distance[k] > found * (1 + 1e-6):
                 break
             continue
         normal = _solve_exactly([exact[i][:] + [Fraction(1)] for i in subsets[k]])
+        if normal is None:
+            continue  # singular in exact arithmetic (a plane through the origin)
         if max(sum(a * x for a, x in zip(normal, row)) for row in exact) <= 1:
             r = 1.0 / math.sqrt(float(sum(a * a for a in normal)))
             found = r if found is None else min(found, r)

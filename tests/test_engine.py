@@ -775,6 +775,35 @@ def test_thin_hulls_have_their_exact_radius():
     assert gc.quality(gc.WrenchSystem(w), "hybrid").value == exact
 
 
+def test_thin_sets_score_as_the_reference_enumeration():
+    """Gaussian sets in R⁶ 1e-10.5 to 1e-8.5 of their size thin (the fuzz that found this). An
+    l1 radius within 1e-10 of the scale is 0 for every method: the expansion told one from 0
+    only when its run happened to end above its tolerance, and the reference enumeration
+    called sets up to ten times thicker than that flat. Above it both are exact, against
+    rational arithmetic (its closure decided by the closure test, which the methods follow)."""
+    rng = np.random.default_rng(21)
+    seen = {"zero": 0, "exact": 0}
+    while min(seen.values()) < 10:
+        points = rng.normal(size=(int(rng.integers(12, 17)), 6))
+        points[:, -1] *= 10.0 ** rng.uniform(-10.5, -8.5)
+        points *= 10.0 ** rng.uniform(-4, 4)
+        ws = gc.WrenchSystem(points)
+        auto, brute = gc.quality(ws, "l1"), gc.quality(ws, "l1", method="brute")
+        assert auto.closed == brute.closed == gc.closure(ws).closed
+        if not auto.closed:
+            assert auto.value == brute.value == 0.0
+            continue
+        exact = exact_residual_radius(points)
+        relative = exact / np.linalg.norm(points, axis=1).max()
+        if relative < 0.5e-10:
+            assert auto.value == brute.value == 0.0, (relative, auto, brute)
+            seen["zero"] += 1
+        elif relative > 2e-10:
+            assert auto.value == pytest.approx(exact, rel=1e-12), (relative, auto)
+            assert brute.value == pytest.approx(exact, rel=1e-12), (relative, brute)
+            seen["exact"] += 1
+
+
 def test_a_radius_below_the_tolerance_is_bracketed_by_the_chain():
     # 1000 wrenches in a slab 2e-8 thick: r_linf = 2e-8 lies below the zonotope's tolerance
     # (1e-11 of ~2100), but the hull's l1 radius, at the input's scale, does not: the paper's

@@ -104,7 +104,8 @@ def quality(
     exact, with equal ``bounds``: their expansion closes within 1e-10 of the largest wrench
     norm (``l1``) or 1e-11 of the summed norms (``linf``, ``hybrid``), and runs again at a
     thousandth of that when the bracket is still wider than 1e-10 of the radius (thin sets).
-    ``groups``: for
+    An ``l1`` radius within 1e-10 of the largest wrench norm is 0 for every method (``closed``
+    is then the closure test's). ``groups``: for
     ``"hybrid"``, the group of every wrench (bisense first); default ``ws.contact``, the
     per-finger limit. ``offset``: a wrench ``w`` the grasp must
     also hold (for example gravity): the radius of the largest ball centred at ``-w`` inside G.

@@ -211,11 +211,11 @@ pub fn min_offset_facet_for(
     if n < dim || scale == 0.0 {
         return Ok(None);
     }
-    if span_split(&differences(points, dim), dim, scale, tol::RANK).rank < dim {
+    let side = tol::SIDE * scale;
+    if thinner_than(points, dim, side) {
         return Ok(None); // flat: every hyperplane through d of the points holds them all
     }
     check_work(binomial(n, dim), n + dim * dim, "hull", dim)?;
-    let side = tol::SIDE * scale;
     // A plane that misses a point by less than `side` passes for a facet, which on a set thin
     // against its scale (a radius of 5e-8 of it) made the minimum up to 1e-4 low: the planes
     // that hold every point to a thousandth of `side` (exact facets, to rounding) come first
@@ -248,6 +248,21 @@ pub fn min_offset_facet_for(
         offset,
         margin,
     }))
+}
+
+/// Whether the points lie within `width` of a hyperplane across the direction in which they
+/// are thinnest (the last right singular vector of their differences): the expansion's test
+/// of a flat set ([`crate::expand`], step 1), so both call the same sets flat. (The rank of
+/// the differences called sets up to ~10 times thicker flat.)
+fn thinner_than(points: &[f64], dim: usize, width: f64) -> bool {
+    let d = differences(points, dim);
+    let svd = crate::svd::right_svd(&d, d.len() / dim, dim);
+    let thin = &svd.vectors[(dim - 1) * dim..];
+    let (lo, hi) = rows(points, dim).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+        let x = dot(thin, p);
+        (lo.min(x), hi.max(x))
+    });
+    hi - lo <= width
 }
 
 /// The points less the first, row-major: their span is the affine hull's direction.
@@ -337,6 +352,32 @@ mod tests {
                 .unwrap()
                 .unwrap();
             assert!((f.offset - 1.0 / (d as f64).sqrt()).abs() < 1e-12, "d={d}");
+        }
+    }
+
+    /// The cross-polytope with its last pair of vertices pulled in to ±t·e_d: its facets'
+    /// offset is `1 / sqrt(d - 1 + 1/t²)`. At t = 2e-10 (twice the geometric tolerance) the
+    /// rank test of the differences called it flat; the width test the expansion applies does
+    /// not, and the radius is found; at t = 5e-11 both tests call it flat.
+    #[test]
+    fn a_set_thinner_than_the_rank_cutoff_but_not_the_tolerance() {
+        let d = 6;
+        for (t, flat) in [(2e-10, false), (5e-11, true)] {
+            let mut points = cross_polytope(d);
+            points[(2 * d - 2) * d + d - 1] *= t;
+            points[(2 * d - 1) * d + d - 1] *= t;
+            let scale = tol::scale(&points, d);
+            assert!(span_split(&differences(&points, d), d, scale, tol::RANK).rank < d);
+            let f = min_offset_facet(&points, d, None).unwrap();
+            assert_eq!(f.is_none(), flat, "t = {t}");
+            if let Some(f) = f {
+                let exact = 1.0 / ((d - 1) as f64 + 1.0 / (t * t)).sqrt();
+                assert!(
+                    (f.offset - exact).abs() <= 1e-12 * exact,
+                    "{} {exact}",
+                    f.offset
+                );
+            }
         }
     }
 

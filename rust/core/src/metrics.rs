@@ -691,7 +691,7 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
 /// tolerance is the input's scale; and `r <= eps`, the support that ended the expansion (or
 /// the upper bound of an expansion stopped undecided). The bracket is not exact: `value` is its
 /// upper end, as for any result short of exact. Should the hull not prove a radius either, `q`
-/// stands (a radius of 0).
+/// stands: a radius of 0, or its own open bracket, whose upper end is then the value.
 fn bracketed_by_the_chain(q: Quality, ws: &WrenchSystem, chain: f64, eps: f64) -> Result<Quality> {
     let points = ws.hull_points().0;
     let hull = PointHull::with_scale(&points, ws.dim(), ws.scale());
@@ -702,7 +702,12 @@ fn bracketed_by_the_chain(q: Quality, ws: &WrenchSystem, chain: f64, eps: f64) -
     };
     let con = expand::residual_radius(&hull, &opts)?;
     if !con.closed() {
-        return Ok(q.with_closure(true));
+        let value = q.bounds.1;
+        return Ok(Quality {
+            value,
+            signed: value,
+            ..q.with_closure(true)
+        });
     }
     let known = if q.bounds.1 > 0.0 { q.bounds.1 } else { eps };
     let upper = known.min(chain * con.upper).max(con.lower);
@@ -725,7 +730,11 @@ fn expansion_quality(
     support: Vec<usize>,
 ) -> Quality {
     let polytope = !matches!(metric, Metric::L2);
-    if e.closed() {
+    // χ_con's radius within tol::RADIUS of the scale is 0, as the reference enumeration has it
+    // (the expansion tells such a radius from 0 only when its run ends above its tolerance,
+    // which depends on where it starts).
+    let negligible = metric == Metric::L1 && e.value() <= tol::RADIUS * scale;
+    if e.closed() && !negligible {
         let value = e.value();
         let bounds = if polytope && e.exact {
             (value, value)
