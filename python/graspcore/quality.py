@@ -234,7 +234,8 @@ def _groups(groups: Any, metric: str, ws: WrenchSystem | None, count: int | None
 
 def residual_radius(points: Any, *, method: str = "auto") -> float:
     """The radius of the largest origin-centred ball inside conv(points); 0.0 when the origin is
-    not interior (flat, repeated or one-sided points included); warned about as in
+    not interior (flat, repeated or one-sided points included) or the radius is within 1e-10
+    of the largest point's norm; warned about as in
     :func:`quality` should the engine reach its limits. ``method="auto"`` expands up to
     dimension 12 and enumerates above (``"brute"``, as for :func:`quality`'s ``"l1"``)."""
     pts = as_matrix(points, "points", allow_empty=False)
