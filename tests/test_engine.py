@@ -802,6 +802,13 @@ def test_thin_sets_score_as_the_reference_enumeration():
             assert auto.value == pytest.approx(exact, rel=1e-12), (relative, auto)
             assert brute.value == pytest.approx(exact, rel=1e-12), (relative, brute)
             seen["exact"] += 1
+    # A fuzzed set whose radius, 9.4e-11 of its scale, is below 4 eps: the expansion cycled
+    # to its query cap (0.3 s) and warned with the bracket (0, 1.5e-15).
+    points = np.load(pathlib.Path(__file__).with_name("data") / "thin_hulls.npz")["d"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert gc.quality(gc.WrenchSystem(points), "l1").value == 0.0
+        assert gc.quality(gc.WrenchSystem(points), "l1", method="brute").value == 0.0
 
 
 def test_a_radius_below_the_tolerance_is_bracketed_by_the_chain():

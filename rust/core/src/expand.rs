@@ -49,7 +49,9 @@
 //! dent the complex: once P holds the origin its nearest facet only moves out, so a facet
 //! popped more than 4 eps below an earlier one whose support point was inserted before (the
 //! expansion would cycle, re-inserting the points it removed) ends the run as a failed check,
-//! and [`residual_radius`] runs it again until a run closes the bracket.
+//! as does a hull of n points about to insert an (n + 1)-th ([`SupportSet::support_points`];
+//! a radius below 4 eps shows no regression), and [`residual_radius`] runs it again until a
+//! run closes the bracket.
 
 use std::any::Any;
 use std::cell::RefCell;
@@ -416,6 +418,7 @@ fn expand<const D: usize>(
     let mut point = [0.0; D];
     // The largest lower bound popped since P held the origin.
     let mut floor = f64::NEG_INFINITY;
+    let support_points = set.support_points();
     loop {
         crate::interrupt::poll()?;
         let Some((lower, f)) = poly.pop() else {
@@ -426,7 +429,9 @@ fn expand<const D: usize>(
         // an earlier one shows that rounding has broken the complex's convexity (on a set a few
         // eps thick). Where its support point is one the expansion inserted before, it would
         // cycle, re-inserting the points it removed: the run ends there as stuck, for the
-        // retries. (Smooth sets' clustered points can dent the complex too; it recovers.)
+        // retries. (Smooth sets' clustered points can dent the complex too; it recovers.) A
+        // hull of n points that would insert an (n + 1)-th is cycling whatever its radius
+        // (one below 4 eps shows no such regression).
         let regressed = lower < floor - opts.ball.ratio(4.0 * eps, &normal);
         if lower > 0.0 {
             floor = floor.max(lower);
@@ -443,7 +448,8 @@ fn expand<const D: usize>(
         let final_facet = h <= poly.offset(f) + eps;
         let converged = lower > 0.0 && upper - lower <= opts.tolerance * upper;
         let capped = oracle.calls >= opts.max_iterations || poly.n_facets() >= opts.max_facets;
-        let cycling = regressed && poly.pts.contains(&point);
+        let cycling = (regressed && poly.pts.contains(&point))
+            || support_points.is_some_and(|n| poly.pts.len() >= n);
         let stuck = cycling
             || !(final_facet || converged || capped) && {
                 let pi = poly.add_point(&point);
@@ -1761,6 +1767,48 @@ mod tests {
             assert!((e.upper - exact).abs() <= 1e-12 * exact, "{e:?}");
             assert!(e.lower <= exact * (1.0 + 1e-12), "{e:?}");
         }
+    }
+
+    /// A 20-point set 3.4e-10 of its size thin, scaled by 8.8e-6, whose radius (8.2e-16 in
+    /// rational arithmetic) is below 4 eps: from Wolfe's corral the expansion cycled without
+    /// a visible regression, 133 000 support queries when let run (100 000 capped, 0.3 s). A
+    /// hull of 20 points that would insert a 21st ends the run, and a retry closes it.
+    #[test]
+    fn a_hull_that_would_insert_more_points_than_it_has_is_retried() {
+        #[rustfmt::skip]
+        let w = [
+            -3.090186131382527e-07, -1.9369420329634916e-06, 9.402501418539413e-07, 7.085676134964162e-06, -2.0676155963380016e-07, 4.687186596298562e-16,
+            -1.12895951806803e-06, 7.223158961912066e-06, -2.8687904821179074e-06, -1.1312784284604786e-06, -3.8025583651755923e-06, 5.115409285741277e-16,
+            3.9387193578634944e-07, 9.57835512947878e-07, 4.967259377855716e-08, 3.294562735076519e-06, 2.911878437561731e-06, 8.506115735667449e-16,
+            -5.471635447027904e-06, -1.8012561284015786e-06, 3.000902258201729e-07, 1.905456064510334e-06, -5.588561542885391e-06, 1.1458211404824972e-15,
+            7.757144730271858e-07, 3.3776991574224637e-06, -2.335188668500546e-06, -1.507560665243691e-06, -2.0822881022247134e-06, -4.151952353142979e-16,
+            -1.5331736781881093e-06, -3.5344266082390987e-06, 2.7520480558734087e-06, 1.188287375397611e-06, -1.6333596568236534e-06, -1.4282700236814644e-15,
+            2.460788707269062e-06, -4.657409300804013e-06, -2.2313498237162194e-06, -2.570086772358566e-06, -1.472579852193232e-06, 3.407641974215761e-16,
+            1.824433110704441e-06, 6.93264347231684e-07, -2.3675235854348406e-06, 2.734240866451417e-06, 2.5065200492837203e-06, 5.668136239694466e-16,
+            4.94849583451469e-06, -2.1696397367558804e-06, -1.5473220101237373e-06, -1.5815726359649928e-06, -1.2489887392031646e-06, 4.677053949607661e-16,
+            4.619542515908953e-07, -8.04757440009295e-07, 2.4216259454710276e-06, -1.4178982007949265e-07, -1.1322874816361499e-06, -4.3606164103966403e-16,
+            -2.678351590610978e-06, -4.5782294794910444e-07, -1.7794634747020429e-06, -2.1809329282634334e-07, 7.87271103086885e-07, 3.285331364465246e-16,
+            -9.297006701287863e-07, 3.93299330068844e-06, -2.3791187623785525e-06, 1.4673760936202502e-06, 5.59891195677369e-08, 2.0106800115298e-16,
+            -1.4036898664385757e-06, -1.6134945165083465e-06, 1.3182871240826012e-06, -3.5709422653480855e-06, 2.736728368636338e-07, -1.03477687060784e-15,
+            -3.8010167891469246e-06, 1.4153704551604935e-07, -1.1836704452491548e-06, 3.998776409442152e-06, -3.6478239933431713e-06, 1.0092208713601829e-16,
+            2.060692751237241e-07, 3.3872290249945356e-07, -9.835632889629117e-07, -3.35573085193458e-06, 1.5052019815137493e-06, 5.228688227988688e-16,
+            7.911042569209638e-07, 5.567726635215795e-07, 2.4721148168623507e-06, 2.0180520783345935e-06, 1.427904493488704e-06, -4.457634052236821e-16,
+            2.0882773772629724e-06, -1.8055386649843516e-06, 7.983134421805307e-07, -2.0713263924432625e-06, -3.3888047060210653e-07, 5.558412567058637e-16,
+            -6.450662907319827e-07, 1.9593961898136114e-06, -9.859031151360044e-07, 3.4424704602155297e-06, -3.268414251824257e-07, 1.8351176921938756e-15,
+            1.4809504658132387e-06, -8.126829828773082e-08, -2.3194062330975924e-06, -8.68291544869667e-07, 4.071252494055048e-06, -8.805556705792025e-16,
+            -3.2365456286083854e-06, 6.160698332986714e-07, 2.5974115804978296e-06, -7.805521465716329e-07, -1.7791125879373905e-06, -1.5738317771545e-16
+        ];
+        let set = PointHull::new(&w, 6);
+        let exact = 8.239048707564926e-16;
+        let opts = ExpandOptions {
+            probe_outside: true,
+            refine: true,
+            ..ExpandOptions::default()
+        };
+        let e = residual_radius(&set, &opts).unwrap();
+        assert!(e.iterations < 100, "{e:?}");
+        assert!(e.lower <= exact && exact <= e.upper, "{e:?}");
+        assert!(e.upper - e.lower <= 1e-12 * exact, "{e:?}");
     }
 
     /// The smooth set of seven wrenches, a thin simplex's (found by a fuzz): the first run

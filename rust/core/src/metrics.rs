@@ -880,6 +880,9 @@ impl SupportSet for Shifted<'_> {
     fn support_value(&self, u: &[f64]) -> f64 {
         self.inner.support_value(u) + dot(u, self.shift)
     }
+    fn support_points(&self) -> Option<usize> {
+        self.inner.support_points()
+    }
 }
 
 /// A unit vector orthogonal to every row (rows spanning less than R^d), else `e_1`.

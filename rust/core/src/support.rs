@@ -20,6 +20,11 @@ pub trait SupportSet: Sync {
         let mut p = vec![0.0; self.dim()];
         self.support(u, &mut p)
     }
+    /// How many distinct support points the set has at most, when it is a hull of that many
+    /// given points (an expansion that inserts more is re-inserting one).
+    fn support_points(&self) -> Option<usize> {
+        None
+    }
 }
 
 /// conv(points): the feasible set of χ_con when the points are `±bisense ∪ unisense`.
@@ -85,6 +90,9 @@ impl SupportSet for PointHull<'_> {
     }
     fn support_value(&self, u: &[f64]) -> f64 {
         self.argmax(u).1
+    }
+    fn support_points(&self) -> Option<usize> {
+        Some(self.points.len() / self.dim.max(1))
     }
 }
 
