@@ -114,8 +114,8 @@ impl Contacts for RaggedContacts<'_> {
         self.ends.len()
     }
     fn grasp(&self, i: usize) -> (&[f64], &[f64]) {
-        let start = if i == 0 { 0 } else { self.ends[i - 1] };
-        let rows = start * self.space_dim..self.ends[i] * self.space_dim;
+        let span = item(self.ends, i);
+        let rows = span.start * self.space_dim..span.end * self.space_dim;
         (&self.points[rows.clone()], &self.normals[rows])
     }
     fn space_dim(&self) -> usize {
@@ -275,11 +275,15 @@ impl RaggedBatch<'_> {
     }
 
     fn system(&self, i: usize) -> Result<WrenchSystem> {
-        let from = |ends: &[usize]| if i == 0 { 0 } else { ends[i - 1] };
-        let uni = &self.unisense[from(self.unisense_ends)..self.unisense_ends[i]];
-        let bi = &self.bisense[from(self.bisense_ends)..self.bisense_ends[i]];
+        let uni = &self.unisense[item(self.unisense_ends, i)];
+        let bi = &self.bisense[item(self.bisense_ends, i)];
         WrenchSystem::new(self.dims[i], bi.to_vec(), uni.to_vec())
     }
+}
+
+/// Item i of a ragged layout whose items end at `ends` (the first from 0).
+fn item(ends: &[usize], i: usize) -> std::ops::Range<usize> {
+    (if i == 0 { 0 } else { ends[i - 1] })..ends[i]
 }
 
 /// Quality values of wrench systems of any sizes, each with its own groups (the hybrid

@@ -432,7 +432,9 @@ fn expand<const D: usize>(
         // retries. (Smooth sets' clustered points can dent the complex too; it recovers.) A
         // hull of n points that would insert an (n + 1)-th is cycling whatever its radius
         // (one below 4 eps shows no such regression).
-        let regressed = lower < floor - opts.ball.ratio(4.0 * eps, &normal);
+        // (The ball's support, an orbit norm's secular equation for a pinch, only when lower
+        // has gone down at all.)
+        let regressed = lower < floor && lower < floor - opts.ball.ratio(4.0 * eps, &normal);
         if lower > 0.0 {
             floor = floor.max(lower);
         }
