@@ -811,6 +811,34 @@ def test_thin_sets_score_as_the_reference_enumeration():
         assert gc.quality(gc.WrenchSystem(points), "l1", method="brute").value == 0.0
 
 
+def test_thin_sets_off_the_axes_score_as_rational_arithmetic():
+    """Thin Gaussian sets in R⁶ rotated off the axes, some with bisense wrenches, some with
+    repeated points: their facets' offsets cancel in every coordinate, so a radius 1e-9 of the
+    scale was measured to 1e-7 (a few eps of the scale), and the two methods disagreed there.
+    Measured again (`refine`), both equal rational arithmetic to 1e-14 (seen: 3e-16)."""
+    rng = np.random.default_rng(5)
+    d, checked = 6, 0
+    while checked < 30:
+        points = rng.normal(size=(int(rng.integers(8, 12)), d))
+        points[:, -1] *= 10.0 ** rng.uniform(-9.5, -7.5)
+        points = points @ np.linalg.qr(rng.normal(size=(d, d)))[0]
+        points *= 10.0 ** rng.uniform(-3, 3)
+        uni, bi = points, np.zeros((0, d))
+        if checked % 3 == 1:
+            uni, bi = points[2:], points[:2]
+        elif checked % 3 == 2:
+            uni = np.vstack([points, points[:3]])
+        ws = gc.WrenchSystem(uni, bi)
+        auto, brute = gc.quality(ws, "l1"), gc.quality(ws, "l1", method="brute")
+        assert auto.closed == brute.closed
+        if not auto.closed or auto.value == 0.0:
+            continue
+        exact = exact_residual_radius(np.vstack([uni, bi, -bi]))
+        assert auto.value == pytest.approx(exact, rel=1e-14, abs=0)
+        assert brute.value == pytest.approx(exact, rel=1e-14, abs=0)
+        checked += 1
+
+
 def test_a_radius_below_the_tolerance_is_bracketed_by_the_chain():
     # 1000 wrenches in a slab 2e-8 thick: r_linf = 2e-8 lies below the zonotope's tolerance
     # (1e-11 of ~2100), but the hull's l1 radius, at the input's scale, does not: the paper's

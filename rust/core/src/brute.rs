@@ -2,9 +2,9 @@
 //!
 //! * χ_con: every d-subset of the points `±bisense ∪ unisense` spans a hyperplane; it bounds a
 //!   facet when all other points lie on one side. The residual radius is the smallest facet
-//!   offset, O(N^(d+1)) for N points. "On one side" allows 1e-10 of the scale; the planes that
-//!   hold every point to a thousandth of that (exact facets, to rounding) are preferred, which
-//!   thin sets need.
+//!   offset, O(N^(d+1)) for N points. "On one side" allows 1e-10 of the scale; each such plane
+//!   counts with the set's support along its normal (which a true facet's offset equals), so a
+//!   plane that misses a point cannot bring the minimum below the radius.
 //! * χ_max: a facet of the zonotope `Σ [0, w_i] + Σ [-b_j, b_j]` is orthogonal to d − 1
 //!   independent generators, so the minimum of the support function over the normals of all
 //!   (d − 1)-subsets of generators is the residual radius, O(N^d).
@@ -216,11 +216,11 @@ pub fn min_offset_facet_for(
         return Ok(None); // flat: every hyperplane through d of the points holds them all
     }
     check_work(binomial(n, dim), n + dim * dim, "hull", dim)?;
-    // A plane that misses a point by less than `side` passes for a facet, which on a set thin
-    // against its scale (a radius of 5e-8 of it) made the minimum up to 1e-4 low: the planes
-    // that hold every point to a thousandth of `side` (exact facets, to rounding) come first
-    // in the key, the others count only when there are none.
-    let fine = 1e-3 * side;
+    // A plane that misses a point by less than `side` passes for a facet. Its own offset would
+    // then be below the set's support in its direction, which on a set thin against its scale
+    // made the minimum low (by 1e-4 at a radius of 5e-8 of it, and by 35 eps of the scale at
+    // 6e-10): each candidate counts with that support instead, `offset + miss`, an upper
+    // bound of the radius (any direction's is) that a true facet attains.
     let all: Vec<&[f64]> = rows(points, dim).collect();
     let best = min_over_subsets(n, dim, |s| {
         let pts: Vec<&[f64]> = s.iter().map(|&i| all[i]).collect();
@@ -235,15 +235,14 @@ pub fn min_offset_facet_for(
                 return None;
             }
         }
-        let (offset, normal, miss) = if hi <= side {
-            (offset, normal, hi)
+        let (support, normal) = if hi <= side {
+            (offset + hi, normal)
         } else {
-            (-offset, normal.iter().map(|x| -x).collect(), -lo)
+            (-offset - lo, normal.iter().map(|x| -x).collect())
         };
-        let margin = target.margin(offset, &normal);
-        Some(((miss > fine, margin), (offset, normal)))
+        Some((target.margin(support, &normal), (support, normal)))
     })?;
-    Ok(best.map(|((_, margin), (offset, normal))| Facet {
+    Ok(best.map(|(margin, (offset, normal))| Facet {
         normal,
         offset,
         margin,

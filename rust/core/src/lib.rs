@@ -38,6 +38,7 @@ pub mod pinch;
 pub mod planar;
 pub mod qst;
 pub mod ray;
+pub mod refine;
 pub mod screw;
 pub mod selection;
 pub mod support;

@@ -22,6 +22,7 @@ use crate::error::{invalid, Result};
 use crate::expand::{self, BallNorm, ExpandOptions};
 use crate::linalg::{dot, rows, span_split};
 pub use crate::null::null_metric;
+use crate::refine;
 use crate::support::{PointHull, SupportSet, Zonotope};
 use crate::support_sets::{ConeSlice, Hybrid, Smooth2};
 use crate::tol;
@@ -573,6 +574,7 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     let smooth;
     // `k` of the paper's chain `r <= k·r_con` (2.3): the wrenches, the groups, or √n for χ_2.
     let mut chain = ws.len() as f64;
+    let mut hull_points = None;
     let set: &dyn SupportSet = match metric {
         Metric::L1 => {
             // With no bisense wrenches the hull's points are the unisense rows themselves.
@@ -583,6 +585,7 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
                     PointHull::with_scale(&points, d, ws.scale())
                 }
             };
+            hull_points = Some(hull.points);
             &hull
         }
         Metric::Linf => {
@@ -647,6 +650,11 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     };
     let scale = set.scale().max(f64::MIN_POSITIVE);
     let side = tol::SIDE * scale;
+    if let Some(points) =
+        hull_points.filter(|_| shift.is_none() && engine.ball == BallNorm::Euclidean)
+    {
+        refine_radius(&mut e, points, d, scale);
+    }
     let direction = match engine.value_only {
         true => Vec::new(),
         false => std::mem::take(&mut e.direction),
@@ -700,7 +708,8 @@ fn bracketed_by_the_chain(q: Quality, ws: &WrenchSystem, chain: f64, eps: f64) -
         refine: true,
         ..ExpandOptions::default()
     };
-    let con = expand::residual_radius(&hull, &opts)?;
+    let mut con = expand::residual_radius(&hull, &opts)?;
+    refine_radius(&mut con, &points, ws.dim(), hull.scale());
     if !con.closed() {
         let value = q.bounds.1;
         return Ok(Quality {
@@ -719,6 +728,17 @@ fn bracketed_by_the_chain(q: Quality, ws: &WrenchSystem, chain: f64, eps: f64) -
         resolved: false,
         ..q
     })
+}
+
+/// An exact χ_con expansion of `points` (the hull's, largest norm `scale`) with its radius
+/// measured again where it is small ([`refine::small_radius`]).
+fn refine_radius(e: &mut expand::Expansion, points: &[f64], d: usize, scale: f64) {
+    if !(e.exact && e.closed()) {
+        return;
+    }
+    if let Some((r, n)) = refine::small_radius(points, d, scale, e.upper, &e.direction) {
+        (e.lower, e.upper, e.signed, e.direction) = (e.lower.min(r), r, r, n);
+    }
 }
 
 /// The quality an expansion reports.
@@ -950,16 +970,20 @@ pub fn residual_radius_brute(
             .map(|(_, &o)| o)
             .collect(),
     );
-    let r = facet.margin;
+    let plain = task.is_none() && target.shape.is_none() && target.ball == BallNorm::Euclidean;
+    let (r, normal) = match refine::small_radius(pts, d, scale, facet.margin, &facet.normal) {
+        Some(refined) if plain => refined,
+        _ => (facet.margin, facet.normal),
+    };
     if r > tol::RADIUS * scale {
-        Ok(Quality::exact(r, r, facet.normal, support))
+        Ok(Quality::exact(r, r, normal, support))
     } else {
         let signed = if task.is_some() || r < -tol::RADIUS * scale {
             task_outside(&hull, task)?
         } else {
             0.0
         };
-        Ok(Quality::exact(0.0, signed, facet.normal, support))
+        Ok(Quality::exact(0.0, signed, normal, support))
     }
 }
 
@@ -1214,6 +1238,67 @@ mod tests {
 
     fn cones(points: &[f64], mu: f64) -> CoulombCones {
         cones_of(points, mu, ConeSlice::Disc)
+    }
+
+    /// Nine Gaussian points in R⁴, 1e-9 thin across a direction off the axes (so that the
+    /// facets' offsets cancel in every coordinate): the radius, 3.9e-10 of the scale, is
+    /// 1.006968490361183e-9 in rational arithmetic (the tests' oracle). As measured, offsets
+    /// carry a few eps of the scale, 1e-7 of this radius; measured again both methods give it
+    /// to 4 eps.
+    #[test]
+    fn a_thin_sets_radius_is_measured_to_its_last_digits() {
+        let pts = [
+            0.7717341794876778,
+            0.8414049084940053,
+            1.1367451880876935,
+            2.0462986255700626,
+            -0.15814803617580983,
+            -0.0313554447168114,
+            0.77820346319695,
+            -0.7874409945266331,
+            -0.06043838575738483,
+            -0.22750410813787586,
+            -0.9498980135265709,
+            0.21548644446725504,
+            0.46214310182790375,
+            1.343596881202013,
+            -0.022012935481307266,
+            0.07254075339248368,
+            0.15152383355301438,
+            0.46017195084706913,
+            -1.0543847103358968,
+            0.1560318398066874,
+            -0.6368411461549681,
+            -1.0838410321577279,
+            0.46733589879982196,
+            -1.3206109686980367,
+            0.08147273047349797,
+            0.4944108185584779,
+            0.15347440443649019,
+            -0.39838966759002353,
+            0.11278739883871264,
+            -0.1904044198042739,
+            -1.7907045260005032,
+            1.0720730434210723,
+            0.38359311628022347,
+            0.8512838758166321,
+            1.7747913049666288,
+            0.17972081553078728,
+        ];
+        let exact = 1.006968490361183e-9;
+        let measured = expand::residual_radius(&PointHull::new(&pts, 4), &ExpandOptions::default())
+            .unwrap()
+            .value();
+        assert!((measured - exact).abs() > 1e-9 * exact, "{measured}");
+        let ws = WrenchSystem::new(4, Vec::new(), pts.to_vec()).unwrap();
+        for method in [Method::Auto, Method::Brute] {
+            let q = quality(&ws, &Request::new(Metric::L1).method(method)).unwrap();
+            assert!(
+                (q.value - exact).abs() <= 4.0 * f64::EPSILON * exact,
+                "{method:?}: {q:?}"
+            );
+            assert_eq!(q.bounds, (q.value, q.value));
+        }
     }
 
     #[test]
