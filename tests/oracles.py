@@ -100,14 +100,20 @@ def exact_ray(points: np.ndarray, b: np.ndarray) -> Fraction | None:
     return best
 
 
-def exact_residual_radius(points: np.ndarray) -> float:
-    """The residual radius of conv(points) for a hull that holds the origin in its interior
-    (the caller checks closure), to the rounding of its last square root: the hyperplanes
+def exact_residual_radius(points: np.ndarray, center: np.ndarray | None = None) -> float:
+    """The residual radius of conv(points) about ``center`` (default the origin) for a hull
+    that holds it in its interior (the caller checks), to the rounding of its last square
+    root (the points less the centre exactly, not rounded): the hyperplanes
     through d of the points, nearest first by float arithmetic, are checked in exact
     arithmetic until one is a facet (every point on or below it), and the facets within 1e-6
     of it decide. Unlike Qhull or the tolerant enumeration, a plane that misses a point by a
     hair is no facet, which thin sets need."""
     n, d = points.shape
+    center = np.zeros(d) if center is None else np.asarray(center, dtype=float)
+    exact = [
+        [Fraction(float(x)) - Fraction(float(c)) for x, c in zip(row, center)] for row in points
+    ]
+    points = points - center
     subsets = np.array(list(itertools.combinations(range(n), d)))
     rows = points[subsets]
     regular = np.abs(np.linalg.det(rows)) > 0
@@ -118,7 +124,6 @@ def exact_residual_radius(points: np.ndarray) -> float:
     # The float test only passes planes on: its rounding grows with the normal's length (the
     # inverse of the plane's distance), which a set thin against its size makes large.
     rounding = 1e-12 * np.abs(normals).sum(axis=1) * np.abs(points).max()
-    exact = [[Fraction(float(x)) for x in row] for row in points]
     found = None
     for k in np.argsort(distance):
         if beyond[k] > 1e-6 + rounding[k] or (

@@ -839,6 +839,32 @@ def test_thin_sets_off_the_axes_score_as_rational_arithmetic():
         checked += 1
 
 
+def test_an_offset_near_the_boundary_scores_as_rational_arithmetic():
+    """An offset that leaves a ball 1e-9.5 to 1e-7 of the scale around its centre -w: the
+    shifted points round by the shift, so that radius was measured to 3e-7. Measured again
+    about the centre, both methods equal rational arithmetic on the unshifted points to 1e-14
+    (seen: 3e-16)."""
+    rng = np.random.default_rng(8)
+    d, checked = 6, 0
+    while checked < 20:
+        points = rng.normal(size=(int(rng.integers(8, 12)), d))
+        points = points @ np.linalg.qr(rng.normal(size=(d, d)))[0] * 10.0 ** rng.uniform(-3, 3)
+        ws = gc.WrenchSystem(points)
+        plain = gc.quality(ws, "l1")
+        if not plain.closed:
+            continue
+        gap = 10.0 ** rng.uniform(-9.5, -7) * np.linalg.norm(points, axis=1).max()
+        w = -(plain.value - gap) * np.asarray(plain.direction)
+        auto = gc.quality(ws, "l1", offset=w)
+        brute = gc.quality(ws, "l1", offset=w, method="brute")
+        if auto.value == 0.0:
+            continue
+        exact = exact_residual_radius(points, -w)
+        assert auto.value == pytest.approx(exact, rel=1e-14, abs=0)
+        assert brute.value == pytest.approx(exact, rel=1e-14, abs=0)
+        checked += 1
+
+
 def test_a_radius_below_the_tolerance_is_bracketed_by_the_chain():
     # 1000 wrenches in a slab 2e-8 thick: r_linf = 2e-8 lies below the zonotope's tolerance
     # (1e-11 of ~2100), but the hull's l1 radius, at the input's scale, does not: the paper's

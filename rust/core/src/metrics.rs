@@ -650,10 +650,8 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     };
     let scale = set.scale().max(f64::MIN_POSITIVE);
     let side = tol::SIDE * scale;
-    if let Some(points) =
-        hull_points.filter(|_| shift.is_none() && engine.ball == BallNorm::Euclidean)
-    {
-        refine_radius(&mut e, points, d, scale);
+    if let Some(points) = hull_points.filter(|_| engine.ball == BallNorm::Euclidean) {
+        refine_radius(&mut e, points, d, scale, task.unwrap_or(&[]));
     }
     let direction = match engine.value_only {
         true => Vec::new(),
@@ -709,7 +707,7 @@ fn bracketed_by_the_chain(q: Quality, ws: &WrenchSystem, chain: f64, eps: f64) -
         ..ExpandOptions::default()
     };
     let mut con = expand::residual_radius(&hull, &opts)?;
-    refine_radius(&mut con, &points, ws.dim(), hull.scale());
+    refine_radius(&mut con, &points, ws.dim(), hull.scale(), &[]);
     if !con.closed() {
         let value = q.bounds.1;
         return Ok(Quality {
@@ -730,13 +728,14 @@ fn bracketed_by_the_chain(q: Quality, ws: &WrenchSystem, chain: f64, eps: f64) -
     })
 }
 
-/// An exact χ_con expansion of `points` (the hull's, largest norm `scale`) with its radius
-/// measured again where it is small ([`refine::small_radius`]).
-fn refine_radius(e: &mut expand::Expansion, points: &[f64], d: usize, scale: f64) {
+/// An exact χ_con expansion of `points` (the hull's, largest norm `scale`) about `centre` (an
+/// offset's ball centre, or the origin when empty) with its radius measured again where it is
+/// small ([`refine::small_radius`]).
+fn refine_radius(e: &mut expand::Expansion, points: &[f64], d: usize, scale: f64, centre: &[f64]) {
     if !(e.exact && e.closed()) {
         return;
     }
-    if let Some((r, n)) = refine::small_radius(points, d, scale, e.upper, &e.direction) {
+    if let Some((r, n)) = refine::small_radius(points, d, scale, centre, e.upper, &e.direction) {
         (e.lower, e.upper, e.signed, e.direction) = (e.lower.min(r), r, r, n);
     }
 }
@@ -970,11 +969,16 @@ pub fn residual_radius_brute(
             .map(|(_, &o)| o)
             .collect(),
     );
-    let plain = task.is_none() && target.shape.is_none() && target.ball == BallNorm::Euclidean;
-    let (r, normal) = match refine::small_radius(pts, d, scale, facet.margin, &facet.normal) {
-        Some(refined) if plain => refined,
-        _ => (facet.margin, facet.normal),
+    // A ball centred at the origin, or at one task wrench (an offset).
+    let centre = match task {
+        None => Some(&[][..]),
+        Some(t) => (t.len() == d).then_some(t),
     };
+    let plain = target.shape.is_none() && target.ball == BallNorm::Euclidean;
+    let refined = centre
+        .filter(|_| plain)
+        .and_then(|c| refine::small_radius(pts, d, scale, c, facet.margin, &facet.normal));
+    let (r, normal) = refined.unwrap_or((facet.margin, facet.normal));
     if r > tol::RADIUS * scale {
         Ok(Quality::exact(r, r, normal, support))
     } else {

@@ -3,7 +3,8 @@
 //! The expansion and the reference enumeration measure a facet's offset `n·p` in floating
 //! point, with terms of the points' scale S, so the radius r carries an error of a few eps·S:
 //! a relative error of eps·S/r, 1e-7 for a set whose radius is 1e-9 of its size (a thin set).
-//! Here the facet's plane `{x : a·x = 1}` through d of its points (`a = n / r`) is solved
+//! Here the facet's plane `{x : a·x = 1}` through d of its points (`a = n / r`; about the
+//! ball's centre, for an offset) is solved
 //! again, by iterative refinement whose residuals `1 - P a` are compensated dot products
 //! (Ogita, Rump and Oishi's Dot2: the products split exactly by a fused multiply-add, the sums
 //! by TwoSum). `1 / |a|` is then the plane's distance to a few eps of r; every point is
@@ -29,7 +30,8 @@ const NEAR: f64 = 1e-12;
 /// more, unless the points chosen do not span the facet.
 const MEASURED: f64 = 16.0 * f64::EPSILON;
 
-/// The χ_con radius `value` of `points` (row-major, `dim` columns, largest norm `scale`) with
+/// The χ_con radius `value` of `points` (row-major, `dim` columns, largest norm `scale`) about
+/// `centre` (the ball's centre: the origin when empty, minus the offset for an `offset`), with
 /// its facet normal `normal`, both as an engine measured them, measured again (module docs)
 /// when it is below [`REFINED_BELOW`] of the scale (and above [`tol::RADIUS`] of it: the
 /// radius 0 stands): `Some((r, n))` to report instead, `None` to keep the measured one.
@@ -37,6 +39,7 @@ pub fn small_radius(
     points: &[f64],
     dim: usize,
     scale: f64,
+    centre: &[f64],
     value: f64,
     normal: &[f64],
 ) -> Option<(f64, Vec<f64>)> {
@@ -44,7 +47,7 @@ pub fn small_radius(
     if !(value > zero && value <= REFINED_BELOW * scale) {
         return None;
     }
-    let (h, n) = facet_distance(points, dim, normal, NEAR * scale)?;
+    let (h, n) = facet_distance(points, dim, centre, normal, NEAR * scale)?;
     (h > zero && (h - value).abs() <= MEASURED * scale).then_some((h, n))
 }
 
@@ -56,10 +59,12 @@ fn two_sum(a: f64, b: f64) -> (f64, f64) {
     (s, (a - (s - z)) + (b - z))
 }
 
-/// `c + Σ x_k y_k`, as if computed in twice the working precision.
-fn dot2(c: f64, x: &[f64], y: &[f64]) -> f64 {
+/// `c + y·(x − centre)`, as if computed in twice the working precision (the difference too:
+/// its terms are summed apart; an empty `centre` is the origin).
+fn dot2(c: f64, x: &[f64], centre: &[f64], y: &[f64]) -> f64 {
     let (mut sum, mut err) = (c, 0.0);
-    for (&a, &b) in x.iter().zip(y) {
+    let terms = x.iter().zip(y).map(|(&a, &b)| (a, b));
+    for (a, b) in terms.chain(centre.iter().zip(y).map(|(&a, &b)| (-a, b))) {
         let p = a * b;
         let (s, e) = two_sum(sum, p);
         sum = s;
@@ -68,23 +73,26 @@ fn dot2(c: f64, x: &[f64], y: &[f64]) -> f64 {
     sum + err
 }
 
-/// The distance `r` from the origin to the facet with outer unit normal `normal` (the origin
-/// inside), refined, and the refined unit normal: `r = 1 / |a|` for the plane `a·x = 1` through
-/// d of the facet's points, to a few eps of r. The facet's points are taken to be those within
-/// a band beneath the support along `normal`, 16 eps of the points' scale first, then eight
-/// times wider up to `near` while the plane fails (a point 3e-13 of the scale beneath the
-/// facet of a fuzzed thin set is not one of its points, but is within `near`); d of them that
-/// span their plane are chosen by pivoted Gram–Schmidt ([`spanning`]). `None` when no band
-/// holds d points that span a plane away from the origin, whose refinement converges, and
-/// beyond whose plane no point lies by more than the rounding of `a` (16 eps of the points'
-/// scale).
+/// The distance `r` from `centre` to the facet with outer unit normal `normal` (the centre
+/// inside), refined, and the refined unit normal: `r = 1 / |a|` for the plane
+/// `a·(x − centre) = 1` through d of the facet's points, to a few eps of r. The facet's points
+/// are taken to be those within a band beneath the support along `normal`, 16 eps of the
+/// points' scale first, then eight times wider up to `near` while the plane fails (a point
+/// 3e-13 of the scale beneath the facet of a fuzzed thin set is not one of its points, but is
+/// within `near`); d of them that span their plane are chosen by pivoted Gram–Schmidt
+/// ([`spanning`]). `None` when no band holds d points that span a plane away from the centre,
+/// whose refinement converges, and beyond whose plane no point lies by more than the rounding
+/// of `a` (16 eps of the points' scale).
 fn facet_distance(
     points: &[f64],
     dim: usize,
+    centre: &[f64],
     normal: &[f64],
     near: f64,
 ) -> Option<(f64, Vec<f64>)> {
-    let heights: Vec<f64> = rows(points, dim).map(|p| dot2(0.0, p, normal)).collect();
+    let heights: Vec<f64> = rows(points, dim)
+        .map(|p| dot2(0.0, p, centre, normal))
+        .collect();
     let top = heights.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     if top.is_nan() || top <= 0.0 {
         return None;
@@ -100,13 +108,14 @@ fn facet_distance(
             .collect();
         if candidates.len() > tried {
             tried = candidates.len();
-            let plane = spanning(&candidates, dim).and_then(|chosen| refined_plane(&chosen, dim));
+            let plane =
+                spanning(&candidates, dim).and_then(|chosen| refined_plane(&chosen, dim, centre));
             if let Some(a) = plane {
                 let length = norm(&a);
                 // No point may lie beyond the plane by more than the rounding of `a` (to eps of
                 // each component) can put it there: a point chosen off the facet tilts it.
                 let beyond = rows(points, dim)
-                    .map(|p| dot2(-1.0, p, &a))
+                    .map(|p| dot2(-1.0, p, centre, &a))
                     .fold(f64::NEG_INFINITY, f64::max);
                 if beyond <= MEASURED * scale * length {
                     return Some((1.0 / length, a.iter().map(|x| x / length).collect()));
@@ -120,17 +129,23 @@ fn facet_distance(
     }
 }
 
-/// `a` with `a·p = 1` for the `dim` points (rows of a non-singular matrix), by iterative
+/// `a` with `a·(p − centre) = 1` for the `dim` points (non-singular), by iterative
 /// refinement with compensated residuals until a step changes no entry by more than 4 eps of
 /// the largest; `None` when the matrix is singular, the steps do not settle in four, or `a` is
 /// not finite.
-fn refined_plane(chosen: &[&[f64]], dim: usize) -> Option<Vec<f64>> {
-    let matrix: Vec<f64> = chosen.iter().flat_map(|p| p.iter().copied()).collect();
+fn refined_plane(chosen: &[&[f64]], dim: usize, centre: &[f64]) -> Option<Vec<f64>> {
+    let matrix: Vec<f64> = chosen
+        .iter()
+        .flat_map(|p| (0..dim).map(|k| p[k] - centre.get(k).unwrap_or(&0.0)))
+        .collect();
     let inv = inverse(&matrix, dim)?;
     let mut a: Vec<f64> = rows(&inv, dim).map(|row| row.iter().sum()).collect();
     for _ in 0..4 {
         let minus_a = negated(&a);
-        let residual: Vec<f64> = chosen.iter().map(|p| dot2(1.0, p, &minus_a)).collect();
+        let residual: Vec<f64> = chosen
+            .iter()
+            .map(|p| dot2(1.0, p, centre, &minus_a))
+            .collect();
         let step: Vec<f64> = rows(&inv, dim).map(|row| dot(row, &residual)).collect();
         let size = a.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
         a.iter_mut().zip(&step).for_each(|(x, s)| *x += s);
@@ -217,7 +232,7 @@ mod tests {
         // A normal off by 1e-14, as a measured one is, still finds the facet's points (every
         // other point is 2r or more beneath it).
         n[0] += 1e-14;
-        let (h, normal) = facet_distance(&points, d, &n, NEAR).expect("refined");
+        let (h, normal) = facet_distance(&points, d, &[], &n, NEAR).expect("refined");
         assert!(
             (h - exact).abs() <= 4.0 * f64::EPSILON * exact,
             "{h} vs {exact}"
@@ -228,11 +243,11 @@ mod tests {
     #[test]
     fn too_few_or_dependent_points_are_not_refined() {
         let square = [1.0, 1.0, 1.0, -1.0, -1.0, 1.0, -1.0, -1.0];
-        let (h, n) = facet_distance(&square, 2, &[1.0, 0.0], 1e-12).expect("an edge");
+        let (h, n) = facet_distance(&square, 2, &[], &[1.0, 0.0], 1e-12).expect("an edge");
         assert_eq!((h, n), (1.0, vec![1.0, 0.0]));
         // One point near the support along a tilted normal: no plane.
-        assert!(facet_distance(&square, 2, &[0.995, 0.0995], 1e-12).is_none());
+        assert!(facet_distance(&square, 2, &[], &[0.995, 0.0995], 1e-12).is_none());
         // Points on a line through the origin span no plane away from it.
-        assert!(facet_distance(&[1.0, 0.0, 2.0, 0.0], 2, &[1.0, 0.0], 3.0).is_none());
+        assert!(facet_distance(&[1.0, 0.0, 2.0, 0.0], 2, &[], &[1.0, 0.0], 3.0).is_none());
     }
 }
