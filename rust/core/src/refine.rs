@@ -3,15 +3,15 @@
 //! The expansion and the reference enumeration measure a facet's offset `n·p` in floating
 //! point, with terms of the points' scale S, so the radius r carries an error of a few eps·S:
 //! a relative error of eps·S/r, 1e-7 for a set whose radius is 1e-9 of its size (a thin set).
-//! Here the facet's plane `{x : a·x = 1}` through d of its points (`a = n / r`; about the
-//! ball's centre, for an offset) is solved
-//! again, by iterative refinement whose residuals `1 - P a` are compensated dot products
-//! (Ogita, Rump and Oishi's Dot2: the products split exactly by a fused multiply-add, the sums
-//! by TwoSum). `1 / |a|` is then the plane's distance to a few eps of r; every point is
-//! checked beneath the plane to within the rounding of `a`, and the result kept only where it
-//! is within the rounding of the measured radius (a plane through points that do not span the
-//! facet fails one or the other). (The support along the refined normal is no better than the
-//! measured one: a direction rounded to eps moves the support by eps·S.)
+//! Here the facet's plane `{x : a·x = 1}` through d of its points (`a = n / r`; relative to the
+//! ball's centre, for an offset) is solved again, by iterative refinement whose residuals
+//! `1 - P a` are compensated dot products (Ogita, Rump and Oishi's Dot2: the products split
+//! exactly by a fused multiply-add, the sums by TwoSum). `1 / |a|` is then the plane's distance
+//! to a few eps of r; every point is checked beneath the plane to within the rounding of `a`,
+//! and the result kept only where it is within the rounding of the measured radius (a plane
+//! through points that do not span the facet fails one or the other). (The support along the
+//! refined normal is no better than the measured one: a direction rounded to eps moves the
+//! support by eps·S.)
 
 use crate::linalg::{dot, inverse, norm, rows};
 use crate::tol;
@@ -167,9 +167,9 @@ fn negated(a: &[f64]) -> Vec<f64> {
 
 /// `dim` of the points that span their affine hull best: the first, then each with the
 /// largest part of its difference from the first orthogonal to those chosen before it (pivoted
-/// Gram–Schmidt); `None` when they do not span a hyperplane to 1e-8 of their size. (Their
-/// linear span is R^dim when the hyperplane misses the origin, if ill-conditioned for a plane
-/// near it: the refinement is for that.)
+/// Gram–Schmidt); `None` when they do not span a hyperplane to 1e-8 of their size. (Less a
+/// centre off that hyperplane they are then linearly independent, if ill-conditioned for a
+/// plane near the centre: the refinement is for that.)
 fn spanning<'p>(points: &[&'p [f64]], dim: usize) -> Option<Vec<&'p [f64]>> {
     let (&first, others) = points.split_first()?;
     if others.len() + 1 < dim {
