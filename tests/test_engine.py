@@ -840,10 +840,10 @@ def test_thin_sets_off_the_axes_score_as_rational_arithmetic():
 
 
 def test_an_offset_near_the_boundary_scores_as_rational_arithmetic():
-    """An offset that leaves a ball 1e-9.5 to 1e-7 of the scale around its centre -w: the
-    shifted points round by the shift, so that radius was measured to 3e-7. Measured again
-    about the centre, both methods equal rational arithmetic on the unshifted points to 1e-14
-    (seen: 3e-16)."""
+    """An offset that leaves a ball 1e-9.5 to 1e-7 of the scale around its centre -w, and a task
+    set of three wrenches whose nearest is -w: the shifted points round by the shift, so that
+    radius was measured to 3e-7. Measured again about the centre, both methods equal rational
+    arithmetic on the unshifted points to 1e-14 (seen: 3e-16)."""
     rng = np.random.default_rng(8)
     d, checked = 6, 0
     while checked < 20:
@@ -862,6 +862,11 @@ def test_an_offset_near_the_boundary_scores_as_rational_arithmetic():
         exact = exact_residual_radius(points, -w)
         assert auto.value == pytest.approx(exact, rel=1e-14, abs=0)
         assert brute.value == pytest.approx(exact, rel=1e-14, abs=0)
+        # A task set whose nearest wrench is that centre: the same radius.
+        task = np.vstack([-w, 0.1 * plain.value * rng.normal(size=(2, d))])
+        for method in ("auto", "brute"):
+            q = gc.quality(ws, "l1", task=task, method=method)
+            assert q.value == pytest.approx(exact, rel=1e-14, abs=0), method
         checked += 1
 
 

@@ -105,12 +105,12 @@ def quality(
     norm (``l1``) or 1e-11 of the summed norms (``linf``, ``hybrid``), and runs again at a
     thousandth of that when the bracket is still wider than 1e-10 of the radius (thin sets).
     An ``l1`` radius within 1e-10 of the largest wrench norm is 0 for every method (``closed``
-    is then the closure test's); one below 1e-6 of it (about the origin or an ``offset``'s
-    centre; no ``task`` set or ``ball``) is
-    measured again through its facet's points in compensated arithmetic, by both methods, to
-    a few eps of the radius where the facet has d points (floating-point offsets carry a few
-    eps of the scale: 1e-7 of a radius 1e-9 of it), and to a few eps of the scale where more
-    lie on it to rounding, as on a thin friction grasp. ``groups``: for
+    is then the closure test's); one below 1e-6 of it (about the origin, an ``offset``'s
+    centre or a ``task`` set's nearest wrench, in the Euclidean ball) is measured again
+    through its facet's points in compensated arithmetic, by both methods, to a few eps of the
+    radius where the facet has d points (floating-point offsets carry a few eps of the scale:
+    1e-7 of a radius 1e-9 of it), and to a few eps of the scale where more lie on it to
+    rounding, as on a thin friction grasp. ``groups``: for
     ``"hybrid"``, the group of every wrench (bisense first); default ``ws.contact``, the
     per-finger limit. ``offset``: a wrench ``w`` the grasp must
     also hold (for example gravity): the radius of the largest ball centred at ``-w`` inside G.

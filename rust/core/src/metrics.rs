@@ -969,10 +969,13 @@ pub fn residual_radius_brute(
             .map(|(_, &o)| o)
             .collect(),
     );
-    // A ball centred at the origin, or at one task wrench (an offset).
+    // A ball centred at the origin, or at the task wrench nearest the facet (an offset is a
+    // task of one wrench).
     let centre = match task {
         None => Some(&[][..]),
-        Some(t) => (t.len() == d).then_some(t),
+        Some(t) => {
+            rows(t, d).max_by(|a, b| dot(a, &facet.normal).total_cmp(&dot(b, &facet.normal)))
+        }
     };
     let plain = target.shape.is_none() && target.ball == BallNorm::Euclidean;
     let refined = centre
