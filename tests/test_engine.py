@@ -815,7 +815,8 @@ def test_thin_sets_off_the_axes_score_as_rational_arithmetic():
     """Thin Gaussian sets in R⁶ rotated off the axes, some with bisense wrenches, some with
     repeated points: their facets' offsets cancel in every coordinate, so a radius 1e-9 of the
     scale was measured to 1e-7 (a few eps of the scale), and the two methods disagreed there.
-    Measured again (`refine`), both equal rational arithmetic to 1e-14 (seen: 3e-16)."""
+    Measured again (`refine`), both equal rational arithmetic to 1e-14 (seen: 3e-16), and
+    each other in the p-norm balls."""
     rng = np.random.default_rng(5)
     d, checked = 6, 0
     while checked < 30:
@@ -836,6 +837,16 @@ def test_thin_sets_off_the_axes_score_as_rational_arithmetic():
         exact = exact_residual_radius(np.vstack([uni, bi, -bi]))
         assert auto.value == pytest.approx(exact, rel=1e-14, abs=0)
         assert brute.value == pytest.approx(exact, rel=1e-14, abs=0)
+        # In the p-norm balls (the radius over the ball's support along the facet normal),
+        # the methods agree as closely where the expansion closes (they differed by up to
+        # 2e-6; on some of these sets it stops short, and warns).
+        for ball in ("box", "cross", 3.0):
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", gc.InexactWarning)
+                a = gc.quality(ws, "l1", ball=ball)
+            if a.bounds[0] == a.bounds[1]:
+                b = gc.quality(ws, "l1", ball=ball, method="brute").value
+                assert b == pytest.approx(a.value, rel=1e-14, abs=0), ball
         checked += 1
 
 

@@ -106,7 +106,7 @@ def quality(
     thousandth of that when the bracket is still wider than 1e-10 of the radius (thin sets).
     An ``l1`` radius within 1e-10 of the largest wrench norm is 0 for every method (``closed``
     is then the closure test's); one below 1e-6 of it (about the origin, an ``offset``'s
-    centre or a ``task`` set's nearest wrench, in the Euclidean ball) is measured again
+    centre or a ``task`` set's nearest wrench, in a p-norm ball) is measured again
     through its facet's points in compensated arithmetic, by both methods, to a few eps of the
     radius where the facet has d points (floating-point offsets carry a few eps of the scale:
     1e-7 of a radius 1e-9 of it), and to a few eps of the scale where more lie on it to

@@ -650,8 +650,9 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     };
     let scale = set.scale().max(f64::MIN_POSITIVE);
     let side = tol::SIDE * scale;
-    if let Some(points) = hull_points.filter(|_| engine.ball == BallNorm::Euclidean) {
-        refine_radius(&mut e, points, d, scale, task.unwrap_or(&[]));
+    // Ellipsoids' radii are not refined: the enumeration measures them apart.
+    if let Some(points) = hull_points.filter(|_| !matches!(engine.ball, BallNorm::Shape(_))) {
+        refine_radius(&mut e, points, d, scale, task.unwrap_or(&[]), engine.ball);
     }
     let direction = match engine.value_only {
         true => Vec::new(),
@@ -707,7 +708,14 @@ fn bracketed_by_the_chain(q: Quality, ws: &WrenchSystem, chain: f64, eps: f64) -
         ..ExpandOptions::default()
     };
     let mut con = expand::residual_radius(&hull, &opts)?;
-    refine_radius(&mut con, &points, ws.dim(), hull.scale(), &[]);
+    refine_radius(
+        &mut con,
+        &points,
+        ws.dim(),
+        hull.scale(),
+        &[],
+        BallNorm::Euclidean,
+    );
     if !con.closed() {
         let value = q.bounds.1;
         return Ok(Quality {
@@ -728,14 +736,23 @@ fn bracketed_by_the_chain(q: Quality, ws: &WrenchSystem, chain: f64, eps: f64) -
     })
 }
 
-/// An exact χ_con expansion of `points` (the hull's, largest norm `scale`) about `centre` (an
-/// offset's ball centre, or the origin when empty) with its radius measured again where it is
-/// small ([`refine::small_radius`]).
-fn refine_radius(e: &mut expand::Expansion, points: &[f64], d: usize, scale: f64, centre: &[f64]) {
+/// An exact χ_con expansion of `points` (the hull's, largest norm `scale`) in `ball` about
+/// `centre` (an offset's ball centre, or the origin when empty) with its radius measured again
+/// where it is small ([`refine::small_radius`]).
+fn refine_radius(
+    e: &mut expand::Expansion,
+    points: &[f64],
+    d: usize,
+    scale: f64,
+    centre: &[f64],
+    ball: BallNorm<'_>,
+) {
     if !(e.exact && e.closed()) {
         return;
     }
-    if let Some((r, n)) = refine::small_radius(points, d, scale, centre, e.upper, &e.direction) {
+    if let Some((r, n)) =
+        refine::small_radius(points, d, scale, centre, ball, e.upper, &e.direction)
+    {
         (e.lower, e.upper, e.signed, e.direction) = (e.lower.min(r), r, r, n);
     }
 }
@@ -977,10 +994,9 @@ pub fn residual_radius_brute(
             rows(t, d).max_by(|a, b| dot(a, &facet.normal).total_cmp(&dot(b, &facet.normal)))
         }
     };
-    let plain = target.shape.is_none() && target.ball == BallNorm::Euclidean;
-    let refined = centre
-        .filter(|_| plain)
-        .and_then(|c| refine::small_radius(pts, d, scale, c, facet.margin, &facet.normal));
+    let refined = centre.filter(|_| target.shape.is_none()).and_then(|c| {
+        refine::small_radius(pts, d, scale, c, target.ball, facet.margin, &facet.normal)
+    });
     let (r, normal) = refined.unwrap_or((facet.margin, facet.normal));
     if r > tol::RADIUS * scale {
         Ok(Quality::exact(r, r, normal, support))

@@ -13,6 +13,7 @@
 //! refined normal is no better than the measured one: a direction rounded to eps moves the
 //! support by eps·S.)
 
+use crate::expand::BallNorm;
 use crate::linalg::{dot, inverse, norm, rows};
 use crate::tol;
 
@@ -30,16 +31,19 @@ const NEAR: f64 = 1e-12;
 /// more, unless the points chosen do not span the facet.
 const MEASURED: f64 = 16.0 * f64::EPSILON;
 
-/// The χ_con radius `value` of `points` (row-major, `dim` columns, largest norm `scale`) about
-/// `centre` (the ball's centre: the origin when empty, minus the offset for an `offset`), with
+/// The χ_con radius `value` of `points` (row-major, `dim` columns, largest norm `scale`) in the
+/// ball `ball` about `centre` (the origin when empty, minus the offset for an `offset`), with
 /// its facet normal `normal`, both as an engine measured them, measured again (module docs)
 /// when it is below [`REFINED_BELOW`] of the scale (and above [`tol::RADIUS`] of it: the
-/// radius 0 stands): `Some((r, n))` to report instead, `None` to keep the measured one.
+/// radius 0 stands): `Some((r, n))` to report instead, `None` to keep the measured one. In a
+/// ball B the radius is the facet's distance over `h_B(n)`, which the refinement does not
+/// change beyond its rounding.
 pub fn small_radius(
     points: &[f64],
     dim: usize,
     scale: f64,
     centre: &[f64],
+    ball: BallNorm<'_>,
     value: f64,
     normal: &[f64],
 ) -> Option<(f64, Vec<f64>)> {
@@ -47,8 +51,10 @@ pub fn small_radius(
     if !(value > zero && value <= REFINED_BELOW * scale) {
         return None;
     }
-    let (h, n) = facet_distance(points, dim, centre, normal, NEAR * scale)?;
-    (h > zero && (h - value).abs() <= MEASURED * scale).then_some((h, n))
+    let (distance, n) = facet_distance(points, dim, centre, normal, NEAR * scale)?;
+    let r = ball.ratio(distance, &n);
+    let consistent = (r - value).abs() * ball.support(&n) <= MEASURED * scale;
+    (r.is_finite() && r > zero && consistent).then_some((r, n))
 }
 
 /// `a + b` and its rounding error (Knuth's TwoSum).
