@@ -103,7 +103,7 @@ fn facet_distance(
     if top.is_nan() || top <= 0.0 {
         return None;
     }
-    let scale = points_scale(points, dim);
+    let scale = tol::scale(points, dim);
     let mut band = MEASURED * scale;
     let mut tried = 0;
     loop {
@@ -147,11 +147,8 @@ fn refined_plane(chosen: &[&[f64]], dim: usize, centre: &[f64]) -> Option<Vec<f6
     let inv = inverse(&matrix, dim)?;
     let mut a: Vec<f64> = rows(&inv, dim).map(|row| row.iter().sum()).collect();
     for _ in 0..4 {
-        let minus_a = negated(&a);
-        let residual: Vec<f64> = chosen
-            .iter()
-            .map(|p| dot2(1.0, p, centre, &minus_a))
-            .collect();
+        // 1 − a·(p − centre), negated exactly.
+        let residual: Vec<f64> = chosen.iter().map(|p| -dot2(-1.0, p, centre, &a)).collect();
         let step: Vec<f64> = rows(&inv, dim).map(|row| dot(row, &residual)).collect();
         let size = a.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
         a.iter_mut().zip(&step).for_each(|(x, s)| *x += s);
@@ -161,14 +158,6 @@ fn refined_plane(chosen: &[&[f64]], dim: usize, centre: &[f64]) -> Option<Vec<f6
         }
     }
     None
-}
-
-fn points_scale(points: &[f64], dim: usize) -> f64 {
-    rows(points, dim).map(norm).fold(0.0, f64::max)
-}
-
-fn negated(a: &[f64]) -> Vec<f64> {
-    a.iter().map(|x| -x).collect()
 }
 
 /// `dim` of the points that span their affine hull best: the first, then each with the
