@@ -881,6 +881,48 @@ def test_an_offset_near_the_boundary_scores_as_rational_arithmetic():
         checked += 1
 
 
+def test_thin_friction_grasps_score_as_rational_arithmetic():
+    """Friction grasps near the boundary of closure (mu bisected until the radius is 1e-9.5 to
+    1e-7 of the scale), in space (3 and 4 contacts, 4-edge cones) and in the plane (5
+    contacts). A cone's edges lie on one 2-plane, so a facet holds several wrenches coplanar
+    to rounding, and the hull of the rounded wrenches has several facets there, a few eps of
+    the scale apart; a planar grasp's set can be a slab whose two sides tie as closely. One
+    plane through d of the points, and the nearest facet as measured, were 1e-9 to 1e-7 off;
+    every d-subset's plane solved in double-double, the tied facets' too, gives rational
+    arithmetic's radius to 1e-14 (seen: 3e-16) by both methods."""
+    rng = np.random.default_rng(21)
+    checked = 0
+    for m, edges, dim in [(3, 4, 3)] * 8 + [(4, 4, 3)] * 4 + [(5, 2, 2)] * 8:
+        points = rng.normal(size=(m, dim))
+        points /= np.linalg.norm(points, axis=1, keepdims=True)
+        center = 0.3 * rng.normal(size=dim)
+
+        def grasp(mu, p=points, c=center, edges=edges):
+            return gc.contact_wrenches(p, -p, model="friction", mu=mu, edges=edges, center=c)
+
+        if not gc.quality(grasp(2.0), "l1").closed:
+            continue
+        target = 10.0 ** rng.uniform(-9.5, -7)
+        open_mu, closed_mu = 0.0, 2.0
+        for _ in range(80):
+            mu = 0.5 * (open_mu + closed_mu)
+            ws = grasp(mu)
+            v = gc.quality(ws, "l1").value
+            if v <= 0:
+                open_mu = mu
+                continue
+            closed_mu = mu
+            if v < target * np.linalg.norm(ws.unisense, axis=1).max():
+                break
+        ws = grasp(closed_mu)
+        exact = exact_residual_radius(ws.unisense)
+        for method in ("auto", "brute"):
+            q = gc.quality(ws, "l1", method=method)
+            assert q.value == pytest.approx(exact, rel=1e-14, abs=0), (m, method)
+        checked += 1
+    assert checked >= 12
+
+
 def test_a_radius_below_the_tolerance_is_bracketed_by_the_chain():
     # 1000 wrenches in a slab 2e-8 thick: r_linf = 2e-8 lies below the zonotope's tolerance
     # (1e-11 of ~2100), but the hull's l1 radius, at the input's scale, does not: the paper's

@@ -107,10 +107,10 @@ def quality(
     An ``l1`` radius within 1e-10 of the largest wrench norm is 0 for every method (``closed``
     is then the closure test's); one below 1e-6 of it (about the origin, an ``offset``'s
     centre or a ``task`` set's nearest wrench, in a p-norm ball) is measured again
-    through its facet's points in compensated arithmetic, by both methods, to a few eps of the
-    radius where the facet has d points (floating-point offsets carry a few eps of the scale:
-    1e-7 of a radius 1e-9 of it), and to a few eps of the scale where more lie on it to
-    rounding, as on a thin friction grasp. ``groups``: for
+    through its facet's points in double-double arithmetic, by both methods, with the facets
+    tied with it within rounding, to a few eps of the radius (floating-point offsets carry a
+    few eps of the scale: 1e-7 of a radius 1e-9 of it), also where more than d points lie on
+    the facet to rounding, as on a friction grasp near the boundary of closure. ``groups``: for
     ``"hybrid"``, the group of every wrench (bisense first); default ``ws.contact``, the
     per-finger limit. ``offset``: a wrench ``w`` the grasp must
     also hold (for example gravity): the radius of the largest ball centred at ``-w`` inside G.

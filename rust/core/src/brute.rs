@@ -222,31 +222,74 @@ pub fn min_offset_facet_for(
     // 6e-10): each candidate counts with that support instead, `offset + miss`, an upper
     // bound of the radius (any direction's is) that a true facet attains.
     let all: Vec<&[f64]> = rows(points, dim).collect();
-    let best = min_over_subsets(n, dim, |s| {
-        let pts: Vec<&[f64]> = s.iter().map(|&i| all[i]).collect();
-        let normal = hyperplane_normal(&pts, dim, scale)?;
-        let offset = dot(&normal, pts[0]);
-        let (mut lo, mut hi) = (0.0f64, 0.0f64);
-        for p in &all {
-            let v = dot(&normal, p) - offset;
-            lo = lo.min(v);
-            hi = hi.max(v);
-            if lo < -side && hi > side {
-                return None;
-            }
-        }
-        let (support, normal) = if hi <= side {
-            (offset + hi, normal)
-        } else {
-            (-offset - lo, normal.iter().map(|x| -x).collect())
-        };
-        Some((target.margin(support, &normal), (support, normal)))
-    })?;
+    let best = min_over_subsets(n, dim, |s| candidate_plane(&all, s, dim, scale, target))?;
     Ok(best.map(|(margin, (offset, normal))| Facet {
         normal,
         offset,
         margin,
     }))
+}
+
+/// The plane through the points `s` of `all` when every point lies on one side of it (to the
+/// geometric tolerance): its margin against `target`, the set's support along its outer
+/// normal (`offset + miss`, an upper bound of the radius, which a true facet attains) and that
+/// normal; `None` for a degenerate subset or a plane with points on both sides.
+fn candidate_plane(
+    all: &[&[f64]],
+    s: &[usize],
+    dim: usize,
+    scale: f64,
+    target: &Target<'_>,
+) -> Option<(f64, (f64, Vec<f64>))> {
+    let side = tol::SIDE * scale;
+    let pts: Vec<&[f64]> = s.iter().map(|&i| all[i]).collect();
+    let normal = hyperplane_normal(&pts, dim, scale)?;
+    let offset = dot(&normal, pts[0]);
+    let (mut lo, mut hi) = (0.0f64, 0.0f64);
+    for p in all {
+        let v = dot(&normal, p) - offset;
+        lo = lo.min(v);
+        hi = hi.max(v);
+        if lo < -side && hi > side {
+            return None;
+        }
+    }
+    let (support, normal) = if hi <= side {
+        (offset + hi, normal)
+    } else {
+        (-offset - lo, normal.iter().map(|x| -x).collect())
+    };
+    Some((target.margin(support, &normal), (support, normal)))
+}
+
+/// The outer normals of the candidate planes of [`min_offset_facet_for`] whose margins are at
+/// most `limit`: the facets that may be the nearest where margins are measured no better than
+/// their rounding (for [`crate::refine`]), in the enumeration's order.
+pub fn facets_within(
+    points: &[f64],
+    dim: usize,
+    target: &Target<'_>,
+    limit: f64,
+) -> Result<Vec<Vec<f64>>> {
+    let n = points.len() / dim;
+    let scale = tol::scale(points, dim);
+    let all: Vec<&[f64]> = rows(points, dim).collect();
+    let mut found = Vec::new();
+    let mut s: Vec<usize> = (0..dim).collect();
+    if dim == 0 || dim > n {
+        return Ok(found);
+    }
+    loop {
+        crate::interrupt::poll()?;
+        if let Some((margin, (_, normal))) = candidate_plane(&all, &s, dim, scale, target) {
+            if margin <= limit {
+                found.push(normal);
+            }
+        }
+        if !next_subset(&mut s, n) {
+            return Ok(found);
+        }
+    }
 }
 
 /// Whether the points lie within `width` of a hyperplane across the direction in which they

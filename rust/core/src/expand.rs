@@ -181,7 +181,21 @@ pub struct ExpandOptions<'a> {
     /// points that are not on one facet of G. For polytopes: a smooth set's bracket does not
     /// narrow that way.
     pub refine: bool,
+    /// Below this radius (a fraction of the set's scale; 0: never) a run that ends on a final
+    /// facet goes on to the facets whose keys are within [`TIE`] of it, making each final (by
+    /// insertion) or not, and reports the final ones' normals in [`Expansion::ties`]: their
+    /// offsets are measured no better than that, so any of them may be the nearest
+    /// (`crate::refine` measures each again for a hull's small radius).
+    pub ties_below: f64,
 }
+
+/// How near the nearest facet's key another facet's may be, relative to the set's scale
+/// (beyond both facets' plane errors), for [`ExpandOptions::ties_below`] to report it: the
+/// rounding of an offset measured at the points' scale, with room.
+pub const TIE: f64 = 64.0 * f64::EPSILON;
+
+/// The most support queries [`ExpandOptions::ties_below`] spends past the final facet.
+const MAX_TIE_QUERIES: usize = 256;
 
 impl Default for ExpandOptions<'_> {
     fn default() -> Self {
@@ -194,6 +208,7 @@ impl Default for ExpandOptions<'_> {
             flatness: 0.0,
             probe_outside: false,
             refine: false,
+            ties_below: 0.0,
         }
     }
 }
@@ -217,6 +232,9 @@ pub struct Expansion {
     /// Whether the run ended on an insertion that failed its checks (a rounding accident on
     /// nearly coplanar support points), not on a final facet, its tolerance or a limit.
     pub stuck: bool,
+    /// The outer unit normals of the final facet and of the others within [`TIE`] of it
+    /// ([`ExpandOptions::ties_below`]; otherwise empty).
+    pub ties: Vec<Vec<f64>>,
 }
 
 impl Expansion {
@@ -258,6 +276,7 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
             iterations: 0,
             exact: true,
             stuck: false,
+            ties: Vec::new(),
         });
     }
     if !(opts.side > 0.0 && opts.side < 1e-3) {
@@ -463,6 +482,14 @@ fn expand<const D: usize>(
                 return outside(set, oracle.calls);
             }
             let exact = upper - lower <= eps;
+            let mut ties = Vec::new();
+            if final_facet && exact && lower > 0.0 && upper <= opts.ties_below * set.scale() {
+                // The final facet's normal is not always the direction of the best support.
+                let within = TIE * set.scale() + poly.facets[f as usize].residual;
+                ties.push(normal.to_vec());
+                ties.extend(poly.ties(&mut oracle, &mut best, lower, within, support_points)?);
+            }
+            let upper = best.0;
             return Ok(Expansion {
                 lower: lower.max(0.0).min(upper),
                 upper,
@@ -471,6 +498,7 @@ fn expand<const D: usize>(
                 iterations: oracle.calls,
                 exact,
                 stuck,
+                ties,
             });
         }
     }
@@ -623,6 +651,7 @@ fn outside_at(set: &dyn SupportSet, np: NearestPoint, calls: usize) -> Result<Ex
         iterations: calls,
         exact: true,
         stuck: false,
+        ties: Vec::new(),
     })
 }
 
@@ -1000,6 +1029,51 @@ impl<'b, const D: usize> Polytope<'b, D> {
             poly.push(k);
         }
         Some(poly)
+    }
+
+    /// [`ExpandOptions::ties_below`]: past the final facet, whose key was `lower`, the facets
+    /// whose keys are within `within` (a distance) of it, plus their own plane errors, in
+    /// order. A final one's normal is a tie; another's support point is inserted, and the
+    /// facets it makes are queued in turn. `best` is the smallest support ratio, as in the
+    /// run. Ends on the first facet beyond, a failed insertion, a hull with all its points, or
+    /// [`MAX_TIE_QUERIES`].
+    fn ties(
+        &mut self,
+        oracle: &mut Oracle,
+        best: &mut (f64, [f64; D]),
+        lower: f64,
+        within: f64,
+        support_points: Option<usize>,
+    ) -> Result<Vec<Vec<f64>>> {
+        let mut ties = Vec::new();
+        let mut point = [0.0; D];
+        for _ in 0..MAX_TIE_QUERIES {
+            let Some((key, g)) = self.pop() else {
+                break;
+            };
+            let normal = *self.normal(g);
+            let window = within + self.facets[g as usize].residual;
+            if key > lower + self.ball.ratio(window, &normal) {
+                break;
+            }
+            let h = oracle.support(&normal, &mut point)?;
+            let ratio = self.ball.ratio(h, &normal);
+            if ratio < best.0 {
+                *best = (ratio, normal);
+            }
+            if h <= self.offset(g) + self.eps {
+                ties.push(normal.to_vec());
+                continue;
+            }
+            if support_points.is_some_and(|n| self.pts.len() >= n) {
+                break;
+            }
+            let pi = self.add_point(&point);
+            if !self.insert(pi, g, best.0) {
+                break;
+            }
+        }
+        Ok(ties)
     }
 
     fn n_facets(&self) -> usize {

@@ -639,6 +639,11 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         // The other sets hold the origin (f = 0) unless shifted.
         probe_outside: metric == Metric::L1 || shift.is_some(),
         refine: metric != Metric::L2,
+        // The hull's small radii are measured again, its tied facets too ([`refine_radius`]).
+        ties_below: match metric {
+            Metric::L1 if !matches!(engine.ball, BallNorm::Shape(_)) => refine::REFINED_BELOW,
+            _ => 0.0,
+        },
         ..ExpandOptions::default()
     };
     // The closure test decides first whether the origin is on the boundary of a set that holds
@@ -705,6 +710,7 @@ fn bracketed_by_the_chain(q: Quality, ws: &WrenchSystem, chain: f64, eps: f64) -
     let opts = ExpandOptions {
         probe_outside: true,
         refine: true,
+        ties_below: refine::REFINED_BELOW,
         ..ExpandOptions::default()
     };
     let mut con = expand::residual_radius(&hull, &opts)?;
@@ -750,9 +756,8 @@ fn refine_radius(
     if !(e.exact && e.closed()) {
         return;
     }
-    if let Some((r, n)) =
-        refine::small_radius(points, d, scale, centre, ball, e.upper, &e.direction)
-    {
+    let normals = std::iter::once(&e.direction[..]).chain(e.ties.iter().map(|t| &t[..]));
+    if let Some((r, n)) = refine::small_radius(points, d, scale, centre, ball, e.upper, normals) {
         (e.lower, e.upper, e.signed, e.direction) = (e.lower.min(r), r, r, n);
     }
 }
@@ -854,6 +859,7 @@ fn on_the_boundary(y: &[f64]) -> expand::Expansion {
         iterations: 0,
         exact: true,
         stuck: false,
+        ties: Vec::new(),
     }
 }
 
@@ -994,8 +1000,18 @@ pub fn residual_radius_brute(
             rows(t, d).max_by(|a, b| dot(a, &facet.normal).total_cmp(&dot(b, &facet.normal)))
         }
     };
+    // Where the radius is refined, the planes whose margins are within the rounding of the
+    // nearest's are measured again too: any of them may be the nearest.
+    let ties = match target.shape.is_none()
+        && facet.margin > tol::RADIUS * scale
+        && facet.margin <= refine::REFINED_BELOW * scale
+    {
+        true => crate::brute::facets_within(pts, d, target, facet.margin + refine::TIE * scale)?,
+        false => Vec::new(),
+    };
     let refined = centre.filter(|_| target.shape.is_none()).and_then(|c| {
-        refine::small_radius(pts, d, scale, c, target.ball, facet.margin, &facet.normal)
+        let normals = std::iter::once(&facet.normal[..]).chain(ties.iter().map(|t| &t[..]));
+        refine::small_radius(pts, d, scale, c, target.ball, facet.margin, normals)
     });
     let (r, normal) = refined.unwrap_or((facet.margin, facet.normal));
     if r > tol::RADIUS * scale {
@@ -1313,14 +1329,197 @@ mod tests {
             .unwrap()
             .value();
         assert!((measured - exact).abs() > 1e-9 * exact, "{measured}");
-        let ws = WrenchSystem::new(4, Vec::new(), pts.to_vec()).unwrap();
+        assert_radius_by_both_methods(&pts, 4, exact);
+    }
+
+    /// `l1` of the unisense points, by the expansion and by the enumeration: exact to 4 eps of
+    /// the radius `exact`, with equal bounds.
+    fn assert_radius_by_both_methods(pts: &[f64], dim: usize, exact: f64) {
+        let ws = WrenchSystem::new(dim, Vec::new(), pts.to_vec()).unwrap();
         for method in [Method::Auto, Method::Brute] {
             let q = quality(&ws, &Request::new(Metric::L1).method(method)).unwrap();
             assert!(
                 (q.value - exact).abs() <= 4.0 * f64::EPSILON * exact,
-                "{method:?}: {q:?}"
+                "{method:?}: {} vs {exact}",
+                q.value
             );
             assert_eq!(q.bounds, (q.value, q.value));
+        }
+    }
+
+    /// A friction grasp near the boundary of closure (3 contacts, 4-edge cones, μ bisected
+    /// until the radius is 8e-10 of the scale): seven of its twelve wrenches lie within half an
+    /// eps of the scale of one hyperplane, and the hull of the rounded wrenches has two facets
+    /// there, 2.3e-8 apart in distance. A plane through six of the seven, chosen as spanning
+    /// them best, was the farther one; every subset's plane in twice the working precision
+    /// finds the nearer, 9.984588446844182e-10 in rational arithmetic (the tests' oracle).
+    #[test]
+    fn a_friction_facet_coplanar_to_rounding_is_resolved() {
+        let pts = [
+            -0.9911797857465278,
+            0.10643806403120738,
+            0.0789529660795325,
+            0.006250941341132967,
+            0.09140770342747713,
+            -0.04475388913928516,
+            -0.8739285424639145,
+            -0.2478117710108524,
+            0.41813661501399596,
+            -0.11261230783363328,
+            -0.3015607052821044,
+            -0.4140881144455365,
+            -0.6833880794445019,
+            0.10643806403120734,
+            0.7222545752007692,
+            -0.09854281786390488,
+            -0.6692396907499487,
+            0.005385344927893235,
+            -0.8006393227271151,
+            0.4606878990732671,
+            0.3830709262663058,
+            0.020320431310861364,
+            -0.2762712820403674,
+            0.37471957023414454,
+            0.17664089002608077,
+            0.033410171434497336,
+            -0.9837081662848549,
+            0.04222098676354686,
+            0.5974096056897087,
+            0.027871589320995385,
+            -0.17607750862731336,
+            -0.3229331722599692,
+            -0.9298983155214938,
+            0.47636938797696216,
+            0.1423813659646059,
+            -0.1396470980056935,
+            -0.5240512714906551,
+            0.033410171434497295,
+            -0.8510311541264194,
+            0.030978732893876607,
+            -0.31648352348401215,
+            -0.03150085987806,
+            -0.17133287283726098,
+            0.38975351512896383,
+            -0.9048410048897805,
+            -0.4031696683195387,
+            0.13854471624109063,
+            0.1360178274486289,
+            0.8195237878482748,
+            -0.5041175189506681,
+            -0.272481720924246,
+            0.2802064738350546,
+            0.5590345278411355,
+            -0.19151093214295542,
+            0.4361373596305516,
+            -0.8043259749549985,
+            -0.40353925403507185,
+            0.462384463852779,
+            0.18952799900596207,
+            0.12197288398843356,
+            0.3351973053053153,
+            -0.5041175189506681,
+            -0.795932342352714,
+            0.023395152814570053,
+            -0.05723853774121651,
+            0.04610560453749485,
+            0.7185837335230385,
+            -0.20390906294633787,
+            -0.6648748092418884,
+            -0.15878283720315436,
+            0.31226799109395686,
+            -0.2673782115938941,
+        ];
+        assert_radius_by_both_methods(&pts, 6, 9.984588446844182e-10);
+    }
+
+    /// Planar friction grasps near the boundary of closure (5 and 6 contacts, 2-edge cones):
+    /// their sets are slabs whose two sides are within 1e-7 of the radius of each other, below
+    /// the rounding of the measured offsets. The expansion ended on one side's facet with the
+    /// other's as its best support; the enumeration's nearest plane by its measured margin was
+    /// 1.5e-8 below the radius, a plane within rounding of every point (not beneath all). Each
+    /// tied facet measured exactly, the nearest is rational arithmetic's radius.
+    #[test]
+    fn a_slabs_tied_sides_are_both_measured() {
+        let sets: [(&[f64], f64); 2] = [
+            (
+                &[
+                    0.12690692805490755,
+                    -0.9919146291953087,
+                    0.15299406650970246,
+                    0.12690692620732258,
+                    -0.9919146294316912,
+                    0.15299406867692747,
+                    -0.8066647795746965,
+                    -0.5910092498376879,
+                    0.21713150801967274,
+                    -0.806664780675537,
+                    -0.5910092483351576,
+                    0.21713150978029827,
+                    0.9902194300095039,
+                    0.1395187458073409,
+                    -0.16545367655015647,
+                    0.9902194302693778,
+                    0.13951874396291344,
+                    -0.1654536744064365,
+                    0.46271406113300356,
+                    0.8865075846431338,
+                    -0.2189976463244262,
+                    0.4627140627842526,
+                    0.8865075837812617,
+                    -0.21899764454886905,
+                    0.8154874132593707,
+                    0.5787748083802027,
+                    -0.2162806728141718,
+                    0.8154874143374228,
+                    0.578774806861239,
+                    -0.21628067084341834,
+                ],
+                9.088145805925938e-10,
+            ),
+            (
+                &[
+                    -0.7750692581588997,
+                    -0.6318762893613059,
+                    -0.3698412785683594,
+                    -0.7750692958216602,
+                    -0.6318762431635769,
+                    -0.3698412105579231,
+                    -0.16995342026465687,
+                    -0.985452096725328,
+                    -0.37158166717883134,
+                    -0.16995347900217872,
+                    -0.9854520865953129,
+                    -0.3715816157027175,
+                    0.34735874613722395,
+                    0.9377323186720055,
+                    0.3902587452290939,
+                    0.34735880203042513,
+                    0.9377322979678091,
+                    0.3902588087734676,
+                    -0.2938183454587494,
+                    -0.9558612764789057,
+                    -0.38590054888624215,
+                    -0.2938184024325208,
+                    -0.955861258965966,
+                    -0.3859004945293807,
+                    0.7687966714789382,
+                    0.6394932977935778,
+                    0.3712147448959304,
+                    0.7687967095957077,
+                    0.6394932519697242,
+                    0.37121479631270826,
+                    0.353162171651236,
+                    0.935562120072517,
+                    0.39066078882231325,
+                    0.3531622274150832,
+                    0.9355620990224096,
+                    0.39066085222248714,
+                ],
+                2.771055472561586e-08,
+            ),
+        ];
+        for (pts, exact) in sets {
+            assert_radius_by_both_methods(pts, 3, exact);
         }
     }
 
@@ -1397,6 +1596,7 @@ mod tests {
             iterations: 1,
             exact: false,
             stuck: true,
+            ties: Vec::new(),
         }
     }
 

@@ -6,13 +6,24 @@
 //! Here the facet's plane `{x : a·x = 1}` through d of its points (`a = n / r`; relative to the
 //! ball's centre, for an offset) is solved again, by iterative refinement whose residuals
 //! `1 - P a` are compensated dot products (Ogita, Rump and Oishi's Dot2: the products split
-//! exactly by a fused multiply-add, the sums by TwoSum). `1 / |a|` is then the plane's distance
-//! to a few eps of r; every point is checked beneath the plane to within the rounding of `a`,
-//! and the result kept only where it is within the rounding of the measured radius (a plane
-//! through points that do not span the facet fails one or the other). (The support along the
-//! refined normal is no better than the measured one: a direction rounded to eps moves the
-//! support by eps·S.)
+//! exactly by a fused multiply-add, the sums by TwoSum), its steps added in double-double, so
+//! that every point's side of it is known to about eps²·S.
+//!
+//! Which d points: more than d can lie on a facet to rounding (a friction cone's edges lie on
+//! one 2-plane, so a facet can carry two cones' worth), and then the hull of the points as
+//! given has several facets there, their distances a few eps·S apart, which the measured
+//! normal cannot tell apart. So every plane through d of the points near the facet is solved,
+//! and those beneath which every point lies are facets; any such plane is at least r from the
+//! centre, and the nearest facet is among them. The facets whose measured offsets tie with the
+//! nearest's within their rounding (a slab's two sides, a neighbour) are measured the same way
+//! ([`crate::expand::ExpandOptions::ties_below`], [`crate::brute::facets_within`]), and the
+//! nearest of all is the radius. Only where no plane is a facet (too many points near it, or
+//! none exact) is the plane through the d that span them best kept, if every point is beneath
+//! it to the rounding of `a`. A result is kept only within the rounding of the measured radius.
+//! (The support along the refined normal is no better than the measured one: a direction
+//! rounded to eps moves the support by eps·S.)
 
+use crate::brute::{binomial, next_subset};
 use crate::expand::BallNorm;
 use crate::linalg::{dot, inverse, norm, rows};
 use crate::tol;
@@ -20,6 +31,11 @@ use crate::tol;
 /// Radii above this fraction of the scale are exact to better than 1e-9 relative as measured,
 /// and are not refined.
 pub const REFINED_BELOW: f64 = 1e-6;
+
+/// How near the nearest facet's measured distance another's may be, relative to the scale, to
+/// be measured again too: the rounding of a measured offset, with room (the expansion's
+/// [`crate::expand::TIE`]).
+pub const TIE: f64 = crate::expand::TIE;
 
 /// How near the measured support a point is taken to be on the facet, relative to the scale:
 /// well above the error of a measured facet normal (the expansion's facets are flat to 1e-13
@@ -33,28 +49,79 @@ const MEASURED: f64 = 16.0 * f64::EPSILON;
 
 /// The χ_con radius `value` of `points` (row-major, `dim` columns, largest norm `scale`) in the
 /// ball `ball` about `centre` (the origin when empty, minus the offset for an `offset`), with
-/// its facet normal `normal`, both as an engine measured them, measured again (module docs)
-/// when it is below [`REFINED_BELOW`] of the scale (and above [`tol::RADIUS`] of it: the
-/// radius 0 stands): `Some((r, n))` to report instead, `None` to keep the measured one. In a
-/// ball B the radius is the facet's distance over `h_B(n)`, which the refinement does not
-/// change beyond its rounding.
-pub fn small_radius(
+/// the normals of its nearest facet and of those tied with it within the rounding of their
+/// offsets (`normals`), all as an engine measured them, measured again (module docs) when it
+/// is below [`REFINED_BELOW`] of the scale (and above [`tol::RADIUS`] of it: the radius 0
+/// stands): `Some((r, n))` to report instead, the nearest of the facets measured again,
+/// `None` to keep the measured one. In a ball B the radius is the facet's distance over
+/// `h_B(n)`, which the refinement does not change beyond its rounding.
+pub fn small_radius<'n>(
     points: &[f64],
     dim: usize,
     scale: f64,
     centre: &[f64],
     ball: BallNorm<'_>,
     value: f64,
-    normal: &[f64],
+    normals: impl IntoIterator<Item = &'n [f64]>,
 ) -> Option<(f64, Vec<f64>)> {
     let zero = tol::RADIUS * scale;
     if !(value > zero && value <= REFINED_BELOW * scale) {
         return None;
     }
-    let (distance, n) = facet_distance(points, dim, centre, normal, NEAR * scale)?;
-    let r = ball.ratio(distance, &n);
-    let consistent = (r - value).abs() * ball.support(&n) <= MEASURED * scale;
-    (r.is_finite() && r > zero && consistent).then_some((r, n))
+    let size = tol::scale(points, dim);
+    let accepted = |a: Vec<f64>| {
+        let length = norm(&a);
+        let n: Vec<f64> = a.iter().map(|x| x / length).collect();
+        let r = ball.ratio(1.0 / length, &n);
+        let consistent = (r - value).abs() * ball.support(&n) <= MEASURED * scale;
+        (r.is_finite() && r > zero && consistent).then_some((r, n))
+    };
+    let near = |i: &usize| &points[i * dim..(i + 1) * dim];
+    let all = Band {
+        points,
+        candidates: &[],
+        dim,
+        centre,
+        scale: size,
+    };
+    let normals: Vec<&[f64]> = normals.into_iter().collect();
+    // Tied normals often pick the same points: each set is measured once.
+    let mut tried: Vec<Vec<usize>> = Vec::new();
+    let mut nearest: Option<(f64, Vec<f64>)> = None;
+    for normal in &normals {
+        for band in bands(points, dim, centre, normal, NEAR * scale) {
+            if tried.contains(&band) {
+                continue;
+            }
+            let candidates: Vec<&[f64]> = band.iter().map(near).collect();
+            tried.push(band);
+            let found = nearest_exact_facet(&Band {
+                candidates: &candidates,
+                ..all
+            });
+            if let Some((r, n)) = found.and_then(accepted) {
+                if nearest.as_ref().is_none_or(|b| r < b.0) {
+                    nearest = Some((r, n));
+                }
+            }
+        }
+    }
+    // Without an exact facet, the plane through the points that span the first normal's facet
+    // best, to the rounding of its normal. (Only there: such a plane can be nearer than the
+    // radius, and the least of several would be.)
+    nearest.or_else(|| {
+        let first = normals.first()?;
+        bands(points, dim, centre, first, NEAR * scale)
+            .into_iter()
+            .find_map(|band| {
+                let candidates: Vec<&[f64]> = band.iter().map(near).collect();
+                tolerant_facet(&Band {
+                    candidates: &candidates,
+                    ..all
+                })
+                .and_then(accepted)
+            })
+    })
 }
 
 /// `a + b` and its rounding error (Knuth's TwoSum).
@@ -79,60 +146,173 @@ fn dot2(c: f64, x: &[f64], centre: &[f64], y: &[f64]) -> f64 {
     sum + err
 }
 
-/// The distance `r` from `centre` to the facet with outer unit normal `normal` (the centre
-/// inside), refined, and the refined unit normal: `r = 1 / |a|` for the plane
-/// `a·(x − centre) = 1` through d of the facet's points, to a few eps of r. The facet's points
-/// are taken to be those within a band beneath the support along `normal`, 16 eps of the
-/// points' scale first, then eight times wider up to `near` while the plane fails (a point
-/// 3e-13 of the scale beneath the facet of a fuzzed thin set is not one of its points, but is
-/// within `near`); d of them that span their plane are chosen by pivoted Gram–Schmidt
-/// ([`spanning`]). `None` when no band holds d points that span a plane away from the centre,
-/// whose refinement converges, and beyond whose plane no point lies by more than the rounding
-/// of `a` (16 eps of the points' scale).
-fn facet_distance(
-    points: &[f64],
-    dim: usize,
-    centre: &[f64],
-    normal: &[f64],
-    near: f64,
-) -> Option<(f64, Vec<f64>)> {
+/// The points taken to be on the facet with outer unit normal `normal` (the centre inside),
+/// as index lists: those within a band beneath the support along `normal`, 16 eps of the
+/// points' scale first, then eight times wider up to `near` (a point 3e-13 of the scale
+/// beneath the facet of a fuzzed thin set is not one of its points, but is within `near`),
+/// each set once; none when the support is not positive.
+fn bands(points: &[f64], dim: usize, centre: &[f64], normal: &[f64], near: f64) -> Vec<Vec<usize>> {
     let heights: Vec<f64> = rows(points, dim)
         .map(|p| dot2(0.0, p, centre, normal))
         .collect();
     let top = heights.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let mut bands: Vec<Vec<usize>> = Vec::new();
     if top.is_nan() || top <= 0.0 {
-        return None;
+        return bands;
     }
-    let scale = tol::scale(points, dim);
-    let mut band = MEASURED * scale;
-    let mut tried = 0;
+    let mut band = MEASURED * tol::scale(points, dim);
     loop {
-        let candidates: Vec<&[f64]> = rows(points, dim)
-            .zip(&heights)
-            .filter(|(_, &h)| h >= top - band.min(near))
-            .map(|(p, _)| p)
+        let indices: Vec<usize> = (0..heights.len())
+            .filter(|&i| heights[i] >= top - band.min(near))
             .collect();
-        if candidates.len() > tried {
-            tried = candidates.len();
-            let plane =
-                spanning(&candidates, dim).and_then(|chosen| refined_plane(&chosen, dim, centre));
-            if let Some(a) = plane {
-                let length = norm(&a);
-                // No point may lie beyond the plane by more than the rounding of `a` (to eps of
-                // each component) can put it there: a point chosen off the facet tilts it.
-                let beyond = rows(points, dim)
-                    .map(|p| dot2(-1.0, p, centre, &a))
-                    .fold(f64::NEG_INFINITY, f64::max);
-                if beyond <= MEASURED * scale * length {
-                    return Some((1.0 / length, a.iter().map(|x| x / length).collect()));
-                }
-            }
+        if bands.last() != Some(&indices) {
+            bands.push(indices);
         }
         if band >= near {
-            return None;
+            return bands;
         }
         band *= 8.0;
     }
+}
+
+/// The plane of the facet nearest the centre among those spanned by `dim` of the
+/// `candidates`, as `a` of `a·(x − centre) = 1`: every d-subset's plane is solved to twice
+/// the working precision ([`double_double_plane`]), and those beneath which every point lies,
+/// to [`ON_PLANE`] of the scale, are facets. Where the candidates are coplanar to rounding
+/// (a friction cone's edges lie on one 2-plane, so a facet can hold two cones' worth), the
+/// hull of the points as given has several facets there, their distances apart by a few eps
+/// of the scale, and one plane through d of them is not always one of its facets. Any plane
+/// beneath which every point lies is at least the radius from the centre, and the facet
+/// itself is among the subsets: the largest `|a|` is the radius. `None` when no subset's plane
+/// is a facet, or there are more than [`MAX_SUBSETS`] subsets.
+fn nearest_exact_facet(band: &Band<'_, '_>) -> Option<Vec<f64>> {
+    let Band {
+        points,
+        candidates,
+        dim,
+        centre,
+        scale,
+    } = *band;
+    if candidates.len() < dim || binomial(candidates.len(), dim) > MAX_SUBSETS {
+        return None;
+    }
+    let mut best: Option<(f64, Vec<f64>)> = None;
+    let mut subset: Vec<usize> = (0..dim).collect();
+    loop {
+        let chosen: Vec<&[f64]> = subset.iter().map(|&i| candidates[i]).collect();
+        if let Some((hi, lo)) = double_double_plane(&chosen, dim, centre, scale) {
+            let length = norm(&hi);
+            let on = ON_PLANE * scale * length;
+            // A plain product rounds by less than 2d eps of |a|·|p − c| ≤ 2 S |a|: a point
+            // that far beneath is beneath.
+            let clearly = 4.0 * dim as f64 * f64::EPSILON * scale * length;
+            let facet = rows(points, dim).all(|p| {
+                let plain = p.iter().zip(&hi).map(|(x, a)| x * a).sum::<f64>()
+                    - centre.iter().zip(&hi).map(|(x, a)| x * a).sum::<f64>()
+                    - 1.0;
+                plain < -clearly || side(p, centre, &hi, &lo) <= on
+            });
+            if facet && best.as_ref().is_none_or(|b| length > b.0) {
+                best = Some((length, hi));
+            }
+        }
+        if !next_subset(&mut subset, candidates.len()) {
+            return best.map(|b| b.1);
+        }
+    }
+}
+
+/// The subsets [`nearest_exact_facet`] tries at most: C(14, 6) = 3003 in 6-d (about 10 ms).
+const MAX_SUBSETS: f64 = 3003.0;
+
+/// How near a facet's plane a point may lie beyond it, relative to the scale (in distance):
+/// well above the error of a plane solved to twice the working precision (~eps² of the
+/// scale), far below the gaps of a few eps of it between the planes of points coplanar to
+/// rounding. A point that near beyond moves the radius by no more.
+const ON_PLANE: f64 = 1e-10 * f64::EPSILON;
+
+/// `a·(p − centre) − 1` for `a = hi + lo`, to about eps² of `|a|·|p − centre|`.
+fn side(p: &[f64], centre: &[f64], hi: &[f64], lo: &[f64]) -> f64 {
+    dot2(-1.0, p, centre, hi) + dot2(0.0, p, centre, lo)
+}
+
+/// `a = hi + lo` with `a·(p − centre) = 1` for the `dim` points, to twice the working
+/// precision: iterative refinement whose residuals are [`side`], its steps added in
+/// double-double, until a step is below eps² of `a` or stops shrinking; `None` unless every
+/// point is then on the plane to a sixteenth of [`ON_PLANE`] (a singular or too ill-conditioned
+/// matrix is not).
+fn double_double_plane(
+    chosen: &[&[f64]],
+    dim: usize,
+    centre: &[f64],
+    scale: f64,
+) -> Option<(Vec<f64>, Vec<f64>)> {
+    let (inv, mut hi) = first_plane(chosen, dim, centre)?;
+    let mut lo = vec![0.0; dim];
+    let mut previous = f64::INFINITY;
+    for _ in 0..12 {
+        let residual: Vec<f64> = chosen.iter().map(|p| -side(p, centre, &hi, &lo)).collect();
+        let step: Vec<f64> = rows(&inv, dim).map(|row| dot(row, &residual)).collect();
+        let size = hi.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        let change = step.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        for k in 0..dim {
+            let (s, e) = two_sum(hi[k], step[k]);
+            let t = lo[k] + e;
+            hi[k] = s + t;
+            lo[k] = t - (hi[k] - s);
+        }
+        if !change.is_finite() || change <= f64::EPSILON * f64::EPSILON * size {
+            break;
+        }
+        if change >= 0.5 * previous {
+            break;
+        }
+        previous = change;
+    }
+    let length = norm(&hi);
+    let on = ON_PLANE * scale * length / 16.0;
+    let settled = length.is_finite()
+        && length > 0.0
+        && chosen.iter().all(|p| side(p, centre, &hi, &lo).abs() <= on);
+    settled.then_some((hi, lo))
+}
+
+/// The plane through `dim` of the candidates that span them best ([`spanning`],
+/// [`refined_plane`]), when no point lies beyond it by more than the rounding of `a` (to eps
+/// of each component) can put it there (16 eps of the scale): a point chosen off the facet
+/// tilts it. For bands with too many subsets for [`nearest_exact_facet`], or no exact facet.
+fn tolerant_facet(band: &Band<'_, '_>) -> Option<Vec<f64>> {
+    let (dim, centre) = (band.dim, band.centre);
+    let a =
+        spanning(band.candidates, dim).and_then(|chosen| refined_plane(&chosen, dim, centre))?;
+    let beyond = rows(band.points, dim)
+        .map(|p| dot2(-1.0, p, centre, &a))
+        .fold(f64::NEG_INFINITY, f64::max);
+    (beyond <= MEASURED * band.scale * norm(&a)).then_some(a)
+}
+
+/// The points near a facet (`candidates`) among all `points` (row-major, `dim` columns,
+/// largest norm `scale`), and the ball's centre (empty: the origin): what measuring the
+/// facet's plane again needs.
+#[derive(Clone, Copy)]
+struct Band<'p, 'c> {
+    points: &'p [f64],
+    candidates: &'c [&'p [f64]],
+    dim: usize,
+    centre: &'p [f64],
+    scale: f64,
+}
+
+/// The inverse of the matrix of the `dim` points less the centre, and the plane
+/// `a·(p − centre) = 1` through them as it gives it (unrefined); `None` when singular.
+fn first_plane(chosen: &[&[f64]], dim: usize, centre: &[f64]) -> Option<(Vec<f64>, Vec<f64>)> {
+    let matrix: Vec<f64> = chosen
+        .iter()
+        .flat_map(|p| (0..dim).map(|k| p[k] - centre.get(k).unwrap_or(&0.0)))
+        .collect();
+    let inv = inverse(&matrix, dim)?;
+    let a = rows(&inv, dim).map(|row| row.iter().sum()).collect();
+    Some((inv, a))
 }
 
 /// `a` with `a·(p − centre) = 1` for the `dim` points (non-singular), by iterative
@@ -140,12 +320,7 @@ fn facet_distance(
 /// the largest; `None` when the matrix is singular, the steps do not settle in four, or `a` is
 /// not finite.
 fn refined_plane(chosen: &[&[f64]], dim: usize, centre: &[f64]) -> Option<Vec<f64>> {
-    let matrix: Vec<f64> = chosen
-        .iter()
-        .flat_map(|p| (0..dim).map(|k| p[k] - centre.get(k).unwrap_or(&0.0)))
-        .collect();
-    let inv = inverse(&matrix, dim)?;
-    let mut a: Vec<f64> = rows(&inv, dim).map(|row| row.iter().sum()).collect();
+    let (inv, mut a) = first_plane(chosen, dim, centre)?;
     for _ in 0..4 {
         // 1 − a·(p − centre), negated exactly.
         let residual: Vec<f64> = chosen.iter().map(|p| -dot2(-1.0, p, centre, &a)).collect();
@@ -205,6 +380,35 @@ fn spanning<'p>(points: &[&'p [f64]], dim: usize) -> Option<Vec<&'p [f64]>> {
 mod tests {
     use super::*;
 
+    /// The refined distance and unit normal of the facet along `normal` (the origin inside),
+    /// as [`small_radius`] measures one normal's bands: an exact facet, or the tolerant plane.
+    fn facet_distance(
+        points: &[f64],
+        dim: usize,
+        normal: &[f64],
+        near: f64,
+    ) -> Option<(f64, Vec<f64>)> {
+        let size = tol::scale(points, dim);
+        let a = bands(points, dim, &[], normal, near)
+            .into_iter()
+            .find_map(|band| {
+                let c: Vec<&[f64]> = band
+                    .iter()
+                    .map(|&i| &points[i * dim..(i + 1) * dim])
+                    .collect();
+                let band = Band {
+                    points,
+                    candidates: &c,
+                    dim,
+                    centre: &[],
+                    scale: size,
+                };
+                nearest_exact_facet(&band).or_else(|| tolerant_facet(&band))
+            })?;
+        let length = norm(&a);
+        Some((1.0 / length, a.iter().map(|x| x / length).collect()))
+    }
+
     /// The regular simplex's facets are at 1/d of its circumradius; a slab of the cross
     /// polytope pulled in to ±t has radius 1/√(d − 1 + 1/t²).
     #[test]
@@ -227,7 +431,7 @@ mod tests {
         // A normal off by 1e-14, as a measured one is, still finds the facet's points (every
         // other point is 2r or more beneath it).
         n[0] += 1e-14;
-        let (h, normal) = facet_distance(&points, d, &[], &n, NEAR).expect("refined");
+        let (h, normal) = facet_distance(&points, d, &n, NEAR).expect("refined");
         assert!(
             (h - exact).abs() <= 4.0 * f64::EPSILON * exact,
             "{h} vs {exact}"
@@ -238,11 +442,11 @@ mod tests {
     #[test]
     fn too_few_or_dependent_points_are_not_refined() {
         let square = [1.0, 1.0, 1.0, -1.0, -1.0, 1.0, -1.0, -1.0];
-        let (h, n) = facet_distance(&square, 2, &[], &[1.0, 0.0], 1e-12).expect("an edge");
+        let (h, n) = facet_distance(&square, 2, &[1.0, 0.0], 1e-12).expect("an edge");
         assert_eq!((h, n), (1.0, vec![1.0, 0.0]));
         // One point near the support along a tilted normal: no plane.
-        assert!(facet_distance(&square, 2, &[], &[0.995, 0.0995], 1e-12).is_none());
+        assert!(facet_distance(&square, 2, &[0.995, 0.0995], 1e-12).is_none());
         // Points on a line through the origin span no plane away from it.
-        assert!(facet_distance(&[1.0, 0.0, 2.0, 0.0], 2, &[], &[1.0, 0.0], 3.0).is_none());
+        assert!(facet_distance(&[1.0, 0.0, 2.0, 0.0], 2, &[1.0, 0.0], 3.0).is_none());
     }
 }
