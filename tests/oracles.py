@@ -155,3 +155,72 @@ def _solve_exactly(rows: list[list[Fraction]]) -> list[Fraction] | None:
                 f = rows[r][c] / rows[c][c]
                 rows[r] = [a - f * e for a, e in zip(rows[r], rows[c])]
     return [rows[i][k] / rows[i][i] for i in range(k)]
+
+
+def exact_linf_radius(unisense: np.ndarray, bisense: np.ndarray | None = None) -> float:
+    """chi_max's radius min_u h(u) / |u|, h(u) = sum |u.b| + sum max(0, u.w), for a zonotope
+    that holds the origin in its interior (the caller checks), to the rounding of its last
+    square root: the normals to d - 1 of the generators, nearest first by float arithmetic,
+    are solved in exact arithmetic (cofactors), and h summed exactly along those within 1e-6
+    of the float minimum (plus the float error of h)."""
+    unisense = np.asarray(unisense, dtype=float)
+    d = unisense.shape[1]
+    bisense = np.zeros((0, d)) if bisense is None else np.asarray(bisense, dtype=float)
+    gens = np.vstack([bisense, unisense])
+    n_bi = len(bisense)
+    exact = [[Fraction(float(x)) for x in row] for row in gens]
+
+    def support(u):
+        t = gens @ u
+        return np.abs(t[:n_bi]).sum() + np.maximum(t[n_bi:], 0.0).sum()
+
+    candidates = []
+    for s in itertools.combinations(range(len(gens)), d - 1):
+        rows = gens[list(s)]
+        if np.linalg.matrix_rank(rows) < d - 1:
+            continue
+        u = np.linalg.svd(rows)[2][-1]
+        candidates += [(support(u), s, 1), (support(-u), s, -1)]
+    candidates.sort(key=lambda c: c[0])
+    limit = candidates[0][0] * (1 + 1e-6) + 1e-13 * np.abs(gens).sum()
+    best = None
+    for h, s, sign in candidates:
+        if h > limit:
+            break
+        normal = _cofactor_normal([exact[i] for i in s])
+        if normal is None:
+            continue
+        u = sign * np.linalg.svd(gens[list(s)])[2][-1]
+        if np.dot([float(x) for x in normal], u) < 0:
+            normal = [-x for x in normal]
+        terms = [sum(a * x for a, x in zip(normal, row)) for row in exact]
+        h_exact = sum(abs(t) for t in terms[:n_bi]) + sum(t for t in terms[n_bi:] if t > 0)
+        r2 = h_exact * h_exact / sum(x * x for x in normal)
+        best = r2 if best is None else min(best, r2)
+    assert best is not None and best > 0, "the origin is not interior"
+    return math.sqrt(float(best))
+
+
+def _cofactor_normal(rows: list[list[Fraction]]) -> list[Fraction] | None:
+    """The normal to d - 1 rows in R^d by signed cofactors, or None when they are dependent."""
+    d = len(rows[0])
+    normal = [(-1) ** j * _det([r[:j] + r[j + 1 :] for r in rows]) for j in range(d)]
+    return None if all(x == 0 for x in normal) else normal
+
+
+def _det(m: list[list[Fraction]]) -> Fraction:
+    m = [r[:] for r in m]
+    k, det = len(m), Fraction(1)
+    for c in range(k):
+        pivot = next((r for r in range(c, k) if m[r][c] != 0), None)
+        if pivot is None:
+            return Fraction(0)
+        if pivot != c:
+            m[c], m[pivot] = m[pivot], m[c]
+            det = -det
+        det *= m[c][c]
+        for r in range(c + 1, k):
+            f = m[r][c] / m[c][c]
+            if f:
+                m[r] = [a - f * b for a, b in zip(m[r], m[c])]
+    return det

@@ -12,7 +12,14 @@ import pytest
 
 import graspcore as gc
 from graspcore.screw import wrench_on_twist
-from oracles import exact_residual_radius, hull_radius, lp_closure, slab, sphere_grasp
+from oracles import (
+    exact_linf_radius,
+    exact_residual_radius,
+    hull_radius,
+    lp_closure,
+    slab,
+    sphere_grasp,
+)
 
 
 def hull_points(ws: gc.WrenchSystem) -> np.ndarray:
@@ -921,6 +928,32 @@ def test_thin_friction_grasps_score_as_rational_arithmetic():
             assert q.value == pytest.approx(exact, rel=1e-14, abs=0), (m, method)
         checked += 1
     assert checked >= 12
+
+
+def test_thin_zonotopes_score_as_rational_arithmetic():
+    """chi_max of Gaussian sets thin across a direction off the axes (d = 3, 4 and 6, some with
+    bisense wrenches), radii 1e-10 to 1e-6 of the summed norms: support values measured in
+    floating point carry a few eps of those norms, and both methods were up to 4e-7 off. The
+    facet normals near the measured ones (and their ties), solved in double-double, give
+    rational arithmetic's radius to 1e-14 (seen: 3e-16) by both methods."""
+    rng = np.random.default_rng(13)
+    checked = 0
+    while checked < 10:
+        d = int(rng.choice([3, 4, 6]))
+        points = rng.normal(size=(int(rng.integers(d + 2, d + 5)), d))
+        points[:, -1] *= 10.0 ** rng.uniform(-9, -6)
+        points = points @ np.linalg.qr(rng.normal(size=(d, d)))[0] * 10.0 ** rng.uniform(-3, 3)
+        k = checked % 3
+        ws = gc.WrenchSystem(points[k:], points[:k])
+        auto = gc.quality(ws, "linf")
+        summed = np.linalg.norm(points, axis=1).sum()
+        if not auto.closed or auto.value <= 1e-10 * summed:
+            continue
+        exact = exact_linf_radius(points[k:], points[:k])
+        assert auto.value == pytest.approx(exact, rel=1e-14, abs=0)
+        brute = gc.quality(ws, "linf", method="brute")
+        assert brute.value == pytest.approx(exact, rel=1e-14, abs=0)
+        checked += 1
 
 
 def test_a_radius_below_the_tolerance_is_bracketed_by_the_chain():

@@ -274,17 +274,29 @@ pub fn facets_within(
     let n = points.len() / dim;
     let scale = tol::scale(points, dim);
     let all: Vec<&[f64]> = rows(points, dim).collect();
+    normals_within(n, dim, limit, |s| {
+        candidate_plane(&all, s, dim, scale, target).map(|(margin, (_, normal))| (margin, normal))
+    })
+}
+
+/// The normals of the `k`-subsets of `0..n` whose `candidate` (margin, normal) has a margin
+/// of at most `limit`, in lexicographic order of the subsets.
+fn normals_within(
+    n: usize,
+    k: usize,
+    limit: f64,
+    candidate: impl Fn(&[usize]) -> Option<(f64, Vec<f64>)>,
+) -> Result<Vec<Vec<f64>>> {
     let mut found = Vec::new();
-    let mut s: Vec<usize> = (0..dim).collect();
-    if dim == 0 || dim > n {
+    if k == 0 || k > n {
         return Ok(found);
     }
+    let mut s: Vec<usize> = (0..k).collect();
     loop {
         crate::interrupt::poll()?;
-        if let Some((margin, (_, normal))) = candidate_plane(&all, &s, dim, scale, target) {
-            if margin <= limit {
-                found.push(normal);
-            }
+        match candidate(&s) {
+            Some((margin, normal)) if margin <= limit => found.push(normal),
+            _ => {}
         }
         if !next_subset(&mut s, n) {
             return Ok(found);
@@ -354,32 +366,74 @@ pub fn min_zonotope_support_for(
         return Ok(None);
     }
     let zono = Zonotope::new(unisense, bisense, dim);
-    let facet = |normal: Vec<f64>| -> (f64, Facet) {
-        let offset = zono.support_value(&normal);
-        let margin = target.margin(offset, &normal);
-        (
-            margin,
-            Facet {
-                normal,
-                offset,
-                margin,
-            },
-        )
-    };
-    let better = |a: (f64, Facet), b: (f64, Facet)| if b.0 < a.0 { b } else { a };
     if dim == 1 {
-        let best = better(facet(vec![1.0]), facet(vec![-1.0]));
-        return Ok(Some(best.1));
+        let (a, b) = (vec![1.0], vec![-1.0]);
+        return Ok(Some(better_side(&zono, target, a, b).1));
     }
     check_work(binomial(n, dim - 1), 2 * n + dim * dim, "zonotope", dim)?;
     let all: Vec<&[f64]> = rows(&gens, dim).collect();
     let best = min_over_subsets(n, dim - 1, |s| {
-        let vs: Vec<&[f64]> = s.iter().map(|&i| all[i]).collect();
-        let normal = orthogonal_normal(&vs, dim, scale)?;
-        let neg: Vec<f64> = normal.iter().map(|x| -x).collect();
-        Some(better(facet(normal), facet(neg)))
+        zonotope_candidate(&all, s, dim, scale, &zono, target)
     })?;
     Ok(best.map(|(_, f)| f))
+}
+
+/// The better side of the two normals to the generators `s` of `all`; `None` when they are
+/// dependent.
+fn zonotope_candidate(
+    all: &[&[f64]],
+    s: &[usize],
+    dim: usize,
+    scale: f64,
+    zono: &Zonotope<'_>,
+    target: &Target<'_>,
+) -> Option<(f64, Facet)> {
+    let vs: Vec<&[f64]> = s.iter().map(|&i| all[i]).collect();
+    let normal = orthogonal_normal(&vs, dim, scale)?;
+    let neg: Vec<f64> = normal.iter().map(|x| -x).collect();
+    Some(better_side(zono, target, normal, neg))
+}
+
+/// Of the zonotope's facets along two normals, the one of smaller margin against `target`
+/// (the first on a tie), with its margin.
+fn better_side(zono: &Zonotope<'_>, target: &Target<'_>, a: Vec<f64>, b: Vec<f64>) -> (f64, Facet) {
+    let facet = |normal: Vec<f64>| {
+        let offset = zono.support_value(&normal);
+        let margin = target.margin(offset, &normal);
+        Facet {
+            normal,
+            offset,
+            margin,
+        }
+    };
+    let (a, b) = (facet(a), facet(b));
+    if b.margin < a.margin {
+        (b.margin, b)
+    } else {
+        (a.margin, a)
+    }
+}
+
+/// The normals of the zonotope's candidate facets of [`min_zonotope_support_for`] whose
+/// margins are at most `limit` (each subset's better side), in the enumeration's order: the
+/// facets that may be the nearest where margins are measured no better than their rounding
+/// (for [`crate::refine`]).
+pub fn zonotope_normals_within(
+    unisense: &[f64],
+    bisense: &[f64],
+    dim: usize,
+    target: &Target<'_>,
+    limit: f64,
+) -> Result<Vec<Vec<f64>>> {
+    let mut gens = bisense.to_vec();
+    gens.extend_from_slice(unisense);
+    let n = gens.len() / dim;
+    let scale = tol::scale(&gens, dim);
+    let zono = Zonotope::new(unisense, bisense, dim);
+    let all: Vec<&[f64]> = rows(&gens, dim).collect();
+    normals_within(n, dim.saturating_sub(1), limit, |s| {
+        zonotope_candidate(&all, s, dim, scale, &zono, target).map(|(margin, f)| (margin, f.normal))
+    })
 }
 
 #[cfg(test)]

@@ -641,7 +641,9 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         refine: metric != Metric::L2,
         // The hull's small radii are measured again, its tied facets too ([`refine_radius`]).
         ties_below: match metric {
-            Metric::L1 if !matches!(engine.ball, BallNorm::Shape(_)) => refine::REFINED_BELOW,
+            _ if matches!(engine.ball, BallNorm::Shape(_)) => 0.0,
+            Metric::L1 => refine::REFINED_BELOW,
+            Metric::Linf if shift.is_none() => refine::REFINED_BELOW,
             _ => 0.0,
         },
         ..ExpandOptions::default()
@@ -658,6 +660,9 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     // Ellipsoids' radii are not refined: the enumeration measures them apart.
     if let Some(points) = hull_points.filter(|_| !matches!(engine.ball, BallNorm::Shape(_))) {
         refine_radius(&mut e, points, d, scale, task.unwrap_or(&[]), engine.ball);
+    }
+    if opts.ties_below > 0.0 && metric == Metric::Linf {
+        refine_zonotope_radius(&mut e, ws, scale, engine.ball);
     }
     let direction = match engine.value_only {
         true => Vec::new(),
@@ -753,11 +758,36 @@ fn refine_radius(
     centre: &[f64],
     ball: BallNorm<'_>,
 ) {
+    refined_by(e, |value, normals| {
+        refine::small_radius(points, d, scale, centre, ball, value, normals)
+    });
+}
+
+/// An exact χ_max expansion of the zonotope of `ws` (its summed norms `scale`) in `ball` with
+/// its radius measured again where it is small ([`refine::small_zonotope_radius`]).
+fn refine_zonotope_radius(
+    e: &mut expand::Expansion,
+    ws: &WrenchSystem,
+    scale: f64,
+    ball: BallNorm<'_>,
+) {
+    refined_by(e, |value, normals| {
+        let (uni, bi) = (ws.unisense(), ws.bisense());
+        refine::small_zonotope_radius(uni, bi, ws.dim(), scale, ball, value, normals)
+    });
+}
+
+/// An exact, closed expansion with the radius `measure` gives for its value and its normals
+/// (the best support's direction, then [`expand::Expansion::ties`]), where it gives one.
+fn refined_by(
+    e: &mut expand::Expansion,
+    measure: impl FnOnce(f64, &mut dyn Iterator<Item = &[f64]>) -> Option<(f64, Vec<f64>)>,
+) {
     if !(e.exact && e.closed()) {
         return;
     }
-    let normals = std::iter::once(&e.direction[..]).chain(e.ties.iter().map(|t| &t[..]));
-    if let Some((r, n)) = refine::small_radius(points, d, scale, centre, ball, e.upper, normals) {
+    let mut normals = std::iter::once(&e.direction[..]).chain(e.ties.iter().map(|t| &t[..]));
+    if let Some((r, n)) = measure(e.upper, &mut normals) {
         (e.lower, e.upper, e.signed, e.direction) = (e.lower.min(r), r, r, n);
     }
 }
@@ -1053,12 +1083,34 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
         .filter(|(_, w)| dot(w, &facet.normal).abs() <= side)
         .map(|(i, _)| i)
         .collect();
-    let r = facet.margin;
     let zonotope_scale = rows(&all, d).map(crate::linalg::norm).sum::<f64>();
+    // A small radius about the origin is measured again, with the facets tied with the
+    // nearest within the rounding of their margins ([`refine::small_zonotope_radius`]).
+    let small = facet.margin > radius_tolerance(Metric::Linf) * zonotope_scale
+        && facet.margin <= refine::REFINED_BELOW * zonotope_scale;
+    let refined = match task.is_none() && target.shape.is_none() && small {
+        true => {
+            let (uni, bi) = (ws.unisense(), ws.bisense());
+            let limit = facet.margin + refine::TIE * zonotope_scale;
+            let ties = crate::brute::zonotope_normals_within(uni, bi, d, target, limit)?;
+            let normals = std::iter::once(&facet.normal[..]).chain(ties.iter().map(|t| &t[..]));
+            refine::small_zonotope_radius(
+                uni,
+                bi,
+                d,
+                zonotope_scale,
+                target.ball,
+                facet.margin,
+                normals,
+            )
+        }
+        false => None,
+    };
+    let (r, normal) = refined.unwrap_or((facet.margin, facet.normal));
     if r > radius_tolerance(Metric::Linf) * zonotope_scale {
-        Ok(Quality::exact(r, r, facet.normal, support))
+        Ok(Quality::exact(r, r, normal, support))
     } else {
-        Ok(Quality::exact(0.0, signed()?, facet.normal, support))
+        Ok(Quality::exact(0.0, signed()?, normal, support))
     }
 }
 
@@ -1329,15 +1381,15 @@ mod tests {
             .unwrap()
             .value();
         assert!((measured - exact).abs() > 1e-9 * exact, "{measured}");
-        assert_radius_by_both_methods(&pts, 4, exact);
+        assert_radius_by_both_methods(&pts, 4, Metric::L1, exact);
     }
 
-    /// `l1` of the unisense points, by the expansion and by the enumeration: exact to 4 eps of
-    /// the radius `exact`, with equal bounds.
-    fn assert_radius_by_both_methods(pts: &[f64], dim: usize, exact: f64) {
+    /// `metric` of the unisense points, by the expansion and by the enumeration: exact to 4 eps
+    /// of the radius `exact`, with equal bounds.
+    fn assert_radius_by_both_methods(pts: &[f64], dim: usize, metric: Metric, exact: f64) {
         let ws = WrenchSystem::new(dim, Vec::new(), pts.to_vec()).unwrap();
         for method in [Method::Auto, Method::Brute] {
-            let q = quality(&ws, &Request::new(Metric::L1).method(method)).unwrap();
+            let q = quality(&ws, &Request::new(metric).method(method)).unwrap();
             assert!(
                 (q.value - exact).abs() <= 4.0 * f64::EPSILON * exact,
                 "{method:?}: {} vs {exact}",
@@ -1429,7 +1481,7 @@ mod tests {
             0.31226799109395686,
             -0.2673782115938941,
         ];
-        assert_radius_by_both_methods(&pts, 6, 9.984588446844182e-10);
+        assert_radius_by_both_methods(&pts, 6, Metric::L1, 9.984588446844182e-10);
     }
 
     /// Planar friction grasps near the boundary of closure (5 and 6 contacts, 2-edge cones):
@@ -1519,8 +1571,104 @@ mod tests {
             ),
         ];
         for (pts, exact) in sets {
-            assert_radius_by_both_methods(pts, 3, exact);
+            assert_radius_by_both_methods(pts, 3, Metric::L1, exact);
         }
+    }
+
+    /// Nine Gaussian points in R⁶ thin across a direction off the axes: χ_max's radius,
+    /// 2.2e-11 of the summed norms, is 3.0947209283717824e-11 in rational arithmetic (the tests'
+    /// oracle). Support values measured in floating point carry a few eps of those norms, and
+    /// the two methods were 3.1e-7 and 2.5e-7 off; the facet normals near the measured one,
+    /// solved in double-double, give it to 4 eps.
+    #[test]
+    fn a_thin_zonotopes_radius_is_measured_to_its_last_digits() {
+        let pts = [
+            0.004100476245386912,
+            0.034018127371048555,
+            -0.05565151395349692,
+            0.09138055837074516,
+            -0.009638723583045865,
+            0.07955347373455084,
+            0.06071660990747898,
+            -0.02264264347805333,
+            -0.041478744978469526,
+            0.06454206905151638,
+            -0.04176446268868018,
+            -0.05444128902926165,
+            -0.05696450095765371,
+            -0.02750799754930043,
+            0.033402946971661865,
+            0.051733807025275386,
+            -0.09826195530049757,
+            0.07599800172943619,
+            -0.058435351431676864,
+            0.061236874548115515,
+            0.035316012684614054,
+            0.0780053934693124,
+            0.11937283928010094,
+            0.1066868688766716,
+            0.011460366101590572,
+            0.00012052609494963793,
+            -0.08462480574818679,
+            -0.07837972487061236,
+            0.05869708259432118,
+            -0.03640624162002,
+            0.04726590975096747,
+            0.08606532709582819,
+            0.0457651308278408,
+            -0.041376649617271506,
+            -0.12257856976999569,
+            0.08394056867515663,
+            0.05277619816547431,
+            -0.06416697197729244,
+            0.03951729631078651,
+            -0.0033761599363329718,
+            0.013011252723733229,
+            -0.1580449007500796,
+            -0.028965445144047797,
+            0.013471747673734748,
+            -0.07255668272246507,
+            0.062310807233103886,
+            -0.0006337394697798184,
+            0.08440656170807434,
+            -0.024529045584911206,
+            -0.012719068022515512,
+            0.13356645949890678,
+            0.02716566990342908,
+            0.03681975117862347,
+            -0.029241276734061995,
+        ];
+        assert_radius_by_both_methods(&pts, 6, Metric::Linf, 3.0947209283717824e-11);
+        // A planar friction grasp (4 contacts, 2-edge cones) near the boundary of closure: the
+        // expansion's facet normal is 1e-9 from the zonotope's, so one of the facet's two
+        // generators is 1.4e-9 of its norm from orthogonal to it.
+        let planar = [
+            -0.6569180959596902,
+            0.7539619454592489,
+            -1.4451988001283373,
+            0.7103234024283923,
+            0.7038754605486345,
+            0.35300324743248435,
+            0.2530281319689871,
+            0.9674589213151559,
+            -1.3465057702886345,
+            0.9816828929746992,
+            -0.19052217099546503,
+            1.110269510405337,
+            -0.9195870492111051,
+            0.3928863180656873,
+            -1.2462007772363892,
+            0.33316019572885275,
+            0.9428702370856302,
+            0.06330681274005306,
+            0.4509979575644764,
+            0.8925249813157449,
+            -1.2328203991848454,
+            0.91958704419198,
+            -0.3928863298134174,
+            1.2462007847220415,
+        ];
+        assert_radius_by_both_methods(&planar, 3, Metric::Linf, 4.502427341513998e-9);
     }
 
     #[test]

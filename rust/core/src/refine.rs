@@ -1,4 +1,4 @@
-//! A small χ_con radius (section 2.3) to the precision of its input.
+//! A small χ_con or χ_max radius (section 2.3) to the precision of its input.
 //!
 //! The expansion and the reference enumeration measure a facet's offset `n·p` in floating
 //! point, with terms of the points' scale S, so the radius r carries an error of a few eps·S:
@@ -22,6 +22,14 @@
 //! it to the rounding of `a`. A result is kept only within the rounding of the measured radius.
 //! (The support along the refined normal is no better than the measured one: a direction
 //! rounded to eps moves the support by eps·S.)
+//!
+//! χ_max's zonotope ([`small_zonotope_radius`]) needs no beneath-check: its support along any
+//! direction bounds the radius from above, and the radius is the least over the facet
+//! normals, each normal to d − 1 generators. Those normals near the measured one are solved in
+//! double-double, and the support summed from double-double products (its terms are not
+//! negative, so nothing cancels).
+
+use std::collections::HashSet;
 
 use crate::brute::{binomial, next_subset};
 use crate::expand::BallNorm;
@@ -41,6 +49,12 @@ pub const TIE: f64 = crate::expand::TIE;
 /// well above the error of a measured facet normal (the expansion's facets are flat to 1e-13
 /// of it).
 const NEAR: f64 = 1e-12;
+
+/// How far from orthogonal to a measured zonotope normal a facet's generators may be,
+/// relative to their largest norm: the expansion's facets of a thin zonotope can be tilted
+/// from the zonotope's by 1e-9 (a sliver through nearby vertices), and any normal tried only
+/// bounds the radius from above, so more candidates cost time alone.
+const ACROSS: f64 = 1e-6;
 
 /// The rounding of a measured offset or support value, relative to the scale: a refined
 /// radius differs from the measured one by less, and no point is beyond the refined plane by
@@ -124,6 +138,108 @@ pub fn small_radius<'n>(
     })
 }
 
+/// The χ_max radius `value` of the zonotope of `unisense` and `bisense` (row-major, `dim`
+/// columns; `scale` its generators' summed norms) in the ball `ball`, with the normals of its
+/// nearest facet and of those tied with it (`normals`), as an engine measured them, measured
+/// again when below [`REFINED_BELOW`] of the scale (and above [`tol::SUMMED_SIDE`] of it,
+/// where the radius 0 stands). A facet of the zonotope is normal to d − 1 of its generators,
+/// and `h(u) = Σ|u·b| + Σ max(0, u·w)` along any u bounds the radius from above: every normal
+/// to d − 1 of the generators nearly orthogonal to a measured normal (in bands, as a hull's
+/// facet points) is solved in double-double, `h` is summed there from double-double products
+/// (its terms are not negative: no cancellation), and the least ratio is the radius. Kept
+/// unless above the measured value by more than the rounding of `h` (a band without the
+/// facet's generators).
+pub fn small_zonotope_radius<'n>(
+    unisense: &[f64],
+    bisense: &[f64],
+    dim: usize,
+    scale: f64,
+    ball: BallNorm<'_>,
+    value: f64,
+    normals: impl IntoIterator<Item = &'n [f64]>,
+) -> Option<(f64, Vec<f64>)> {
+    if dim < 2 || !(value > tol::SUMMED_SIDE * scale && value <= REFINED_BELOW * scale) {
+        return None;
+    }
+    let n_bisense = bisense.len() / dim;
+    let generators: Vec<&[f64]> = rows(bisense, dim).chain(rows(unisense, dim)).collect();
+    let largest = generators.iter().map(|g| norm(g)).fold(0.0, f64::max);
+    let rounding = (generators.len() as f64 + 16.0) * f64::EPSILON * scale;
+    // h(u) = Σ|u·b| + Σ max(0, u·w), from the products `term` gives.
+    let summed = |term: &dyn Fn(&[f64]) -> f64| -> f64 {
+        let both: f64 = generators[..n_bisense].iter().map(|g| term(g).abs()).sum();
+        let positive: f64 = generators[n_bisense..]
+            .iter()
+            .map(|g| term(g).max(0.0))
+            .sum();
+        both + positive
+    };
+    let support =
+        |hi: &[f64], lo: &[f64]| summed(&|g| dot2(0.0, g, &[], hi) + dot2(0.0, g, &[], lo));
+    let plain_support = |u: &[f64]| summed(&|g| dot(g, u));
+    // The facet's normal n solves `g·n = 0` for its generators and `L u·n = L` (L the largest
+    // norm, so that every row has the generators' scale) for the measured u.
+    let mut rhs = vec![0.0; dim];
+    rhs[dim - 1] = largest;
+    let mut tried: Vec<Vec<usize>> = Vec::new();
+    let mut solved: HashSet<Vec<usize>> = HashSet::new();
+    let mut nearest: Option<(f64, Vec<f64>)> = None;
+    for normal in normals {
+        let across: Vec<f64> = normal.iter().map(|x| x * largest).collect();
+        let heights: Vec<f64> = generators
+            .iter()
+            .map(|g| dot2(0.0, g, &[], normal).abs())
+            .collect();
+        let mut band = MEASURED * largest;
+        // Bands up to [`ACROSS`], but no more than two past the first that gave a radius.
+        let mut after_found = None;
+        loop {
+            let near: Vec<usize> = (0..generators.len())
+                .filter(|&i| heights[i] <= band.min(ACROSS * largest))
+                .collect();
+            let few = near.len() + 1 >= dim && binomial(near.len(), dim - 1) <= MAX_SUBSETS;
+            if few && !tried.contains(&near) {
+                let mut subset: Vec<usize> = (0..dim - 1).collect();
+                loop {
+                    let indices: Vec<usize> = subset.iter().map(|&k| near[k]).collect();
+                    let mut chosen: Vec<&[f64]> = indices.iter().map(|&i| generators[i]).collect();
+                    chosen.push(&across);
+                    // A wider band holds the narrower one's subsets again; each is solved once.
+                    let solved = match solved.insert(indices) {
+                        true => double_double_solve(&chosen, &rhs, dim, &[], largest),
+                        false => None,
+                    };
+                    if let Some((hi, lo)) = solved {
+                        let length = norm(&hi);
+                        let unit: Vec<f64> = hi.iter().map(|x| x / length).collect();
+                        let slack = ball.ratio(rounding, &unit);
+                        let bar = nearest.as_ref().map_or(value + rounding, |b| b.0);
+                        // In plain arithmetic first: within its rounding of the best or not.
+                        let rough = ball.ratio(plain_support(&hi) / length, &unit);
+                        if rough - slack <= bar {
+                            let r = ball.ratio(support(&hi, &lo) / length, &unit);
+                            if r.is_finite() && r > 0.0 && r <= bar.min(value + rounding) {
+                                nearest = Some((r, unit));
+                                after_found = after_found.or(Some(0));
+                            }
+                        }
+                    }
+                    if !next_subset(&mut subset, near.len()) {
+                        break;
+                    }
+                }
+                tried.push(near);
+            }
+            after_found = after_found.map(|k| k + 1);
+            if band >= ACROSS * largest || after_found.is_some_and(|k| k > 2) {
+                break;
+            }
+            band *= 8.0;
+        }
+    }
+    nearest
+}
+
 /// `a + b` and its rounding error (Knuth's TwoSum).
 #[inline]
 fn two_sum(a: f64, b: f64) -> (f64, f64) {
@@ -177,7 +293,7 @@ fn bands(points: &[f64], dim: usize, centre: &[f64], normal: &[f64], near: f64) 
 
 /// The plane of the facet nearest the centre among those spanned by `dim` of the
 /// `candidates`, as `a` of `a·(x − centre) = 1`: every d-subset's plane is solved to twice
-/// the working precision ([`double_double_plane`]), and those beneath which every point lies,
+/// the working precision ([`double_double_solve`]), and those beneath which every point lies,
 /// to [`ON_PLANE`] of the scale, are facets. Where the candidates are coplanar to rounding
 /// (a friction cone's edges lie on one 2-plane, so a facet can hold two cones' worth), the
 /// hull of the points as given has several facets there, their distances apart by a few eps
@@ -197,10 +313,11 @@ fn nearest_exact_facet(band: &Band<'_, '_>) -> Option<Vec<f64>> {
         return None;
     }
     let mut best: Option<(f64, Vec<f64>)> = None;
+    let ones = vec![1.0; dim];
     let mut subset: Vec<usize> = (0..dim).collect();
     loop {
         let chosen: Vec<&[f64]> = subset.iter().map(|&i| candidates[i]).collect();
-        if let Some((hi, lo)) = double_double_plane(&chosen, dim, centre, scale) {
+        if let Some((hi, lo)) = double_double_solve(&chosen, &ones, dim, centre, scale) {
             let length = norm(&hi);
             let on = ON_PLANE * scale * length;
             // A plain product rounds by less than 2d eps of |a|·|p − c| ≤ 2 S |a|: a point
@@ -236,22 +353,30 @@ fn side(p: &[f64], centre: &[f64], hi: &[f64], lo: &[f64]) -> f64 {
     dot2(-1.0, p, centre, hi) + dot2(0.0, p, centre, lo)
 }
 
-/// `a = hi + lo` with `a·(p − centre) = 1` for the `dim` points, to twice the working
-/// precision: iterative refinement whose residuals are [`side`], its steps added in
-/// double-double, until a step is below eps² of `a` or stops shrinking; `None` unless every
-/// point is then on the plane to a sixteenth of [`ON_PLANE`] (a singular or too ill-conditioned
-/// matrix is not).
-fn double_double_plane(
+/// `x = hi + lo` with `x·(p_i − centre) = rhs_i` for the `dim` rows `p_i`, to twice the
+/// working precision: iterative refinement whose residuals are compensated (Dot2 of `hi` and
+/// of `lo`), its steps added in double-double, until a step is below eps² of `x` or stops
+/// shrinking; `None` unless every residual is then below a sixteenth of [`ON_PLANE`] of
+/// `scale·|x|` (a singular or too ill-conditioned matrix is not).
+fn double_double_solve(
     chosen: &[&[f64]],
+    rhs: &[f64],
     dim: usize,
     centre: &[f64],
     scale: f64,
 ) -> Option<(Vec<f64>, Vec<f64>)> {
-    let (inv, mut hi) = first_plane(chosen, dim, centre)?;
+    let (inv, mut hi) = first_solution(chosen, rhs, dim, centre)?;
     let mut lo = vec![0.0; dim];
+    let residuals = |hi: &[f64], lo: &[f64]| -> Vec<f64> {
+        chosen
+            .iter()
+            .zip(rhs)
+            .map(|(p, &b)| -(dot2(-b, p, centre, hi) + dot2(0.0, p, centre, lo)))
+            .collect()
+    };
     let mut previous = f64::INFINITY;
     for _ in 0..12 {
-        let residual: Vec<f64> = chosen.iter().map(|p| -side(p, centre, &hi, &lo)).collect();
+        let residual = residuals(&hi, &lo);
         let step: Vec<f64> = rows(&inv, dim).map(|row| dot(row, &residual)).collect();
         let size = hi.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
         let change = step.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
@@ -271,9 +396,8 @@ fn double_double_plane(
     }
     let length = norm(&hi);
     let on = ON_PLANE * scale * length / 16.0;
-    let settled = length.is_finite()
-        && length > 0.0
-        && chosen.iter().all(|p| side(p, centre, &hi, &lo).abs() <= on);
+    let settled =
+        length.is_finite() && length > 0.0 && residuals(&hi, &lo).iter().all(|r| r.abs() <= on);
     settled.then_some((hi, lo))
 }
 
@@ -303,16 +427,21 @@ struct Band<'p, 'c> {
     scale: f64,
 }
 
-/// The inverse of the matrix of the `dim` points less the centre, and the plane
-/// `a·(p − centre) = 1` through them as it gives it (unrefined); `None` when singular.
-fn first_plane(chosen: &[&[f64]], dim: usize, centre: &[f64]) -> Option<(Vec<f64>, Vec<f64>)> {
+/// The inverse of the matrix of the `dim` rows less the centre, and the solution `x` of
+/// `x·(p_i − centre) = rhs_i` it gives (unrefined); `None` when singular.
+fn first_solution(
+    chosen: &[&[f64]],
+    rhs: &[f64],
+    dim: usize,
+    centre: &[f64],
+) -> Option<(Vec<f64>, Vec<f64>)> {
     let matrix: Vec<f64> = chosen
         .iter()
         .flat_map(|p| (0..dim).map(|k| p[k] - centre.get(k).unwrap_or(&0.0)))
         .collect();
     let inv = inverse(&matrix, dim)?;
-    let a = rows(&inv, dim).map(|row| row.iter().sum()).collect();
-    Some((inv, a))
+    let x = rows(&inv, dim).map(|row| dot(row, rhs)).collect();
+    Some((inv, x))
 }
 
 /// `a` with `a·(p − centre) = 1` for the `dim` points (non-singular), by iterative
@@ -320,7 +449,7 @@ fn first_plane(chosen: &[&[f64]], dim: usize, centre: &[f64]) -> Option<(Vec<f64
 /// the largest; `None` when the matrix is singular, the steps do not settle in four, or `a` is
 /// not finite.
 fn refined_plane(chosen: &[&[f64]], dim: usize, centre: &[f64]) -> Option<Vec<f64>> {
-    let (inv, mut a) = first_plane(chosen, dim, centre)?;
+    let (inv, mut a) = first_solution(chosen, &vec![1.0; dim], dim, centre)?;
     for _ in 0..4 {
         // 1 − a·(p − centre), negated exactly.
         let residual: Vec<f64> = chosen.iter().map(|p| -dot2(-1.0, p, centre, &a)).collect();
