@@ -102,17 +102,21 @@ pub fn small_radius<'n>(
     // Tied normals often pick the same points: each set is measured once.
     let mut tried: Vec<Vec<usize>> = Vec::new();
     let mut nearest: Option<(f64, Vec<f64>)> = None;
+    let mut work = 0;
     for normal in &normals {
         for band in bands(points, dim, centre, normal, NEAR * scale) {
-            if tried.contains(&band) {
+            if work > WORK || tried.contains(&band) {
                 continue;
             }
             let candidates: Vec<&[f64]> = band.iter().map(near).collect();
             tried.push(band);
-            let found = nearest_exact_facet(&Band {
-                candidates: &candidates,
-                ..all
-            });
+            let found = nearest_exact_facet(
+                &Band {
+                    candidates: &candidates,
+                    ..all
+                },
+                &mut work,
+            );
             if let Some((r, n)) = found.and_then(accepted) {
                 if nearest.as_ref().is_none_or(|b| r < b.0) {
                     nearest = Some((r, n));
@@ -184,7 +188,8 @@ pub fn small_zonotope_radius<'n>(
     let mut tried: Vec<Vec<usize>> = Vec::new();
     let mut solved: HashSet<Vec<usize>> = HashSet::new();
     let mut nearest: Option<(f64, Vec<f64>)> = None;
-    for normal in normals {
+    let mut work = 0;
+    'normals: for normal in normals {
         let across: Vec<f64> = normal.iter().map(|x| x * largest).collect();
         let heights: Vec<f64> = generators
             .iter()
@@ -210,6 +215,7 @@ pub fn small_zonotope_radius<'n>(
                         false => None,
                     };
                     if let Some((hi, lo)) = solved {
+                        work += generators.len();
                         let length = norm(&hi);
                         let unit: Vec<f64> = hi.iter().map(|x| x / length).collect();
                         let slack = ball.ratio(rounding, &unit);
@@ -217,12 +223,16 @@ pub fn small_zonotope_radius<'n>(
                         // In plain arithmetic first: within its rounding of the best or not.
                         let rough = ball.ratio(plain_support(&hi) / length, &unit);
                         if rough - slack <= bar {
+                            work += DOUBLE_DOUBLE * generators.len();
                             let r = ball.ratio(support(&hi, &lo) / length, &unit);
                             if r.is_finite() && r > 0.0 && r <= bar.min(value + rounding) {
                                 nearest = Some((r, unit));
                                 after_found = after_found.or(Some(0));
                             }
                         }
+                    }
+                    if work > WORK {
+                        break 'normals;
                     }
                     if !next_subset(&mut subset, near.len()) {
                         break;
@@ -301,7 +311,7 @@ fn bands(points: &[f64], dim: usize, centre: &[f64], normal: &[f64], near: f64) 
 /// beneath which every point lies is at least the radius from the centre, and the facet
 /// itself is among the subsets: the largest `|a|` is the radius. `None` when no subset's plane
 /// is a facet, or there are more than [`MAX_SUBSETS`] subsets.
-fn nearest_exact_facet(band: &Band<'_, '_>) -> Option<Vec<f64>> {
+fn nearest_exact_facet(band: &Band<'_, '_>, work: &mut usize) -> Option<Vec<f64>> {
     let Band {
         points,
         candidates,
@@ -318,6 +328,7 @@ fn nearest_exact_facet(band: &Band<'_, '_>) -> Option<Vec<f64>> {
     loop {
         let chosen: Vec<&[f64]> = subset.iter().map(|&i| candidates[i]).collect();
         if let Some((hi, lo)) = double_double_solve(&chosen, &ones, dim, centre, scale) {
+            *work += points.len() / dim;
             let length = norm(&hi);
             let on = ON_PLANE * scale * length;
             // A plain product rounds by less than 2d eps of |a|·|p − c| ≤ 2 S |a|: a point
@@ -333,11 +344,22 @@ fn nearest_exact_facet(band: &Band<'_, '_>) -> Option<Vec<f64>> {
                 best = Some((length, hi));
             }
         }
+        if *work > WORK {
+            return best.map(|b| b.1);
+        }
         if !next_subset(&mut subset, candidates.len()) {
             return best.map(|b| b.1);
         }
     }
 }
+
+/// The most work one radius is measured again with, in products of a point with a normal
+/// (about 0.1 s): on thousands of nearly coplanar wrenches the candidates' subsets would take
+/// seconds. The nearest found by then stands (it bounds the radius as every candidate does).
+const WORK: usize = 30_000_000;
+
+/// What a double-double product costs against a plain one, for [`WORK`].
+const DOUBLE_DOUBLE: usize = 8;
 
 /// The subsets [`nearest_exact_facet`] tries at most: C(14, 6) = 3003 in 6-d (about 10 ms).
 const MAX_SUBSETS: f64 = 3003.0;
@@ -532,7 +554,7 @@ mod tests {
                     centre: &[],
                     scale: size,
                 };
-                nearest_exact_facet(&band).or_else(|| tolerant_facet(&band))
+                nearest_exact_facet(&band, &mut 0).or_else(|| tolerant_facet(&band))
             })?;
         let length = norm(&a);
         Some((1.0 / length, a.iter().map(|x| x / length).collect()))
