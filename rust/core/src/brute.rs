@@ -14,7 +14,7 @@
 
 use crate::error::{Error, Result};
 use crate::expand::BallNorm;
-use crate::linalg::{dot, hyperplane_normal, orthogonal_normal, rows, span_split};
+use crate::linalg::{dot, hyperplane_normal, orthogonal_normal, rows};
 use crate::parallel::map_indexed;
 use crate::support::{SupportSet, Zonotope};
 use crate::tol;
@@ -319,6 +319,21 @@ fn thinner_than(points: &[f64], dim: usize, width: f64) -> bool {
     hi - lo <= width
 }
 
+/// Whether the zonotope of `gens` (its first `n_bisense` bisense) is at most `width` wide
+/// across the direction in which its generators are thinnest (their last right singular
+/// vector v: `Σ|v·w| + 2 Σ|v·b|`), the expansion's test of a flat set as [`thinner_than`] is
+/// for a hull, so both call the same zonotopes flat. (The generators' rank, relative to the
+/// largest, called zonotopes up to ~10 times thicker flat.)
+fn zonotope_thinner_than(gens: &[f64], n_bisense: usize, dim: usize, width: f64) -> bool {
+    let svd = crate::svd::right_svd(gens, gens.len() / dim, dim);
+    let thin = &svd.vectors[(dim - 1) * dim..];
+    let across: f64 = rows(gens, dim)
+        .enumerate()
+        .map(|(i, g)| dot(thin, g).abs() * if i < n_bisense { 2.0 } else { 1.0 })
+        .sum();
+    across <= width
+}
+
 /// The points less the first, row-major: their span is the affine hull's direction.
 pub fn differences(points: &[f64], dim: usize) -> Vec<f64> {
     let first = &points[..dim.min(points.len())];
@@ -362,10 +377,15 @@ pub fn min_zonotope_support_for(
     if n < dim || scale == 0.0 {
         return Ok(None);
     }
-    if span_split(&gens, dim, scale, tol::RANK).rank < dim {
-        return Ok(None);
-    }
     let zono = Zonotope::new(unisense, bisense, dim);
+    if zonotope_thinner_than(
+        &gens,
+        bisense.len() / dim,
+        dim,
+        tol::SUMMED_SIDE * zono.scale(),
+    ) {
+        return Ok(None); // flat: it holds no ball
+    }
     if dim == 1 {
         let (a, b) = (vec![1.0], vec![-1.0]);
         return Ok(Some(better_side(&zono, target, a, b).1));
@@ -440,6 +460,7 @@ pub fn zonotope_normals_within(
 mod tests {
     use super::*;
     use crate::fixtures::cross_polytope;
+    use crate::linalg::span_split;
 
     #[test]
     fn cross_polytope_radius() {

@@ -1381,13 +1381,19 @@ mod tests {
             .unwrap()
             .value();
         assert!((measured - exact).abs() > 1e-9 * exact, "{measured}");
-        assert_radius_by_both_methods(&pts, 4, Metric::L1, exact);
+        assert_radius_by_both_methods(&pts, &[], 4, Metric::L1, exact);
     }
 
-    /// `metric` of the unisense points, by the expansion and by the enumeration: exact to 4 eps
-    /// of the radius `exact`, with equal bounds.
-    fn assert_radius_by_both_methods(pts: &[f64], dim: usize, metric: Metric, exact: f64) {
-        let ws = WrenchSystem::new(dim, Vec::new(), pts.to_vec()).unwrap();
+    /// `metric` of the unisense points `pts` and the bisense `bi`, by the expansion and by the
+    /// enumeration: exact to 4 eps of the radius `exact`, with equal bounds.
+    fn assert_radius_by_both_methods(
+        pts: &[f64],
+        bi: &[f64],
+        dim: usize,
+        metric: Metric,
+        exact: f64,
+    ) {
+        let ws = WrenchSystem::new(dim, bi.to_vec(), pts.to_vec()).unwrap();
         for method in [Method::Auto, Method::Brute] {
             let q = quality(&ws, &Request::new(metric).method(method)).unwrap();
             assert!(
@@ -1481,7 +1487,7 @@ mod tests {
             0.31226799109395686,
             -0.2673782115938941,
         ];
-        assert_radius_by_both_methods(&pts, 6, Metric::L1, 9.984588446844182e-10);
+        assert_radius_by_both_methods(&pts, &[], 6, Metric::L1, 9.984588446844182e-10);
     }
 
     /// Planar friction grasps near the boundary of closure (5 and 6 contacts, 2-edge cones):
@@ -1571,7 +1577,7 @@ mod tests {
             ),
         ];
         for (pts, exact) in sets {
-            assert_radius_by_both_methods(pts, 3, Metric::L1, exact);
+            assert_radius_by_both_methods(pts, &[], 3, Metric::L1, exact);
         }
     }
 
@@ -1638,7 +1644,7 @@ mod tests {
             0.03681975117862347,
             -0.029241276734061995,
         ];
-        assert_radius_by_both_methods(&pts, 6, Metric::Linf, 3.0947209283717824e-11);
+        assert_radius_by_both_methods(&pts, &[], 6, Metric::Linf, 3.0947209283717824e-11);
         // A planar friction grasp (4 contacts, 2-edge cones) near the boundary of closure: the
         // expansion's facet normal is 1e-9 from the zonotope's, so one of the facet's two
         // generators is 1.4e-9 of its norm from orthogonal to it.
@@ -1668,7 +1674,39 @@ mod tests {
             -0.3928863298134174,
             1.2462007847220415,
         ];
-        assert_radius_by_both_methods(&planar, 3, Metric::Linf, 4.502427341513998e-9);
+        assert_radius_by_both_methods(&planar, &[], 3, Metric::Linf, 4.502427341513998e-9);
+    }
+
+    /// Four unisense and two bisense generators in R³, 4.2e-11 of their summed norms thin:
+    /// the enumeration called the zonotope flat by its generators' rank (1e-10 of the largest)
+    /// and scored 0, where the expansion, whose flatness test is the width across the thinnest
+    /// direction within 1e-11 of the summed norms, measured it. Both now use the width, and
+    /// both give rational arithmetic's 1.989525881461096e-12.
+    #[test]
+    fn a_thin_zonotope_is_flat_by_the_same_test_for_both_methods() {
+        let uni = [
+            0.001992233183533194,
+            0.009358296426371551,
+            0.0013522231293483515,
+            -0.00839635773981236,
+            -0.0016351714888712342,
+            0.0012327049211426529,
+            -0.0022200270079021605,
+            -0.0030764559298801595,
+            -0.0001588673977327081,
+            0.0034000981760418346,
+            0.0035688037413781253,
+            3.3751443707657e-05,
+        ];
+        let bi = [
+            -0.00431786644141524,
+            0.0014508758054180256,
+            0.0010541215211852769,
+            0.004465699491668617,
+            0.014410153953848016,
+            0.001827023285158336,
+        ];
+        assert_radius_by_both_methods(&uni, &bi, 3, Metric::Linf, 1.989525881461096e-12);
     }
 
     #[test]
