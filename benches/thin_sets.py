@@ -14,6 +14,8 @@ measured again in double-double. Each grasp is timed as the mean of three warm c
 from __future__ import annotations
 
 import argparse
+import pathlib
+import sys
 import time
 import warnings
 
@@ -21,32 +23,16 @@ import numpy as np
 
 import graspcore as gc
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "tests"))
+from oracles import near_closure_boundary  # noqa: E402
+
 
 def thin_grasps(rng: np.random.Generator, m: int, edges: int, count: int) -> list:
     found = []
     while len(found) < count:
-        p = rng.normal(size=(m, 3))
-        p /= np.linalg.norm(p, axis=1, keepdims=True)
-        center = 0.3 * rng.normal(size=3)
-
-        def grasp(mu, p=p, center=center):
-            return gc.contact_wrenches(p, -p, model="friction", mu=mu, edges=edges, center=center)
-
-        if not gc.quality(grasp(2.0)).closed:
+        ws = near_closure_boundary(rng, m, edges)
+        if ws is None:
             continue
-        target = 10.0 ** rng.uniform(-9.5, -7)
-        open_mu, closed_mu = 0.0, 2.0
-        for _ in range(80):
-            mu = 0.5 * (open_mu + closed_mu)
-            ws = grasp(mu)
-            v = gc.quality(ws).value
-            if v <= 0:
-                open_mu = mu
-                continue
-            closed_mu = mu
-            if v < target * np.linalg.norm(ws.unisense, axis=1).max():
-                break
-        ws = grasp(closed_mu)
         if 0 < gc.quality(ws).value <= 1e-6 * np.linalg.norm(ws.unisense, axis=1).max():
             found.append(ws)
     return found

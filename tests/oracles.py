@@ -32,6 +32,39 @@ def sphere_grasp(rng: np.random.Generator, m: int, edges: int, mu: float = 0.5, 
     return gc.contact_wrenches(p, -p, model="friction", mu=mu, edges=edges)
 
 
+def near_closure_boundary(
+    rng: np.random.Generator, m: int, edges: int, dim: int = 3
+) -> gc.WrenchSystem | None:
+    """A thin set: a Coulomb grasp of ``m`` contacts at random points of the unit sphere
+    (``dim`` 3) or circle (2) with inward normals, ``edges``-edge cones and a random torque
+    origin, its mu bisected until its ``l1`` radius is 1e-9.5 to 1e-7 of its largest wrench
+    norm. None when the grasp is not closure at mu = 2."""
+    points = rng.normal(size=(m, dim))
+    points /= np.linalg.norm(points, axis=1, keepdims=True)
+    center = 0.3 * rng.normal(size=dim)
+
+    def grasp(mu):
+        return gc.contact_wrenches(
+            points, -points, model="friction", mu=mu, edges=edges, center=center
+        )
+
+    if not gc.quality(grasp(2.0), "l1").closed:
+        return None
+    target = 10.0 ** rng.uniform(-9.5, -7)
+    open_mu, closed_mu = 0.0, 2.0
+    for _ in range(80):
+        mu = 0.5 * (open_mu + closed_mu)
+        ws = grasp(mu)
+        v = gc.quality(ws, "l1").value
+        if v <= 0:
+            open_mu = mu
+            continue
+        closed_mu = mu
+        if v < target * np.linalg.norm(ws.unisense, axis=1).max():
+            break
+    return grasp(closed_mu)
+
+
 def slab(n: int, t: float) -> np.ndarray:
     """``(n, 6)`` Gaussian wrenches (seeded by n) in the hyperplane x6 = 0, but for two at
     x6 = t and two at -t: the t = 1 set under diag(1, ..., 1, t), exactly, so every radius and

@@ -17,6 +17,7 @@ from oracles import (
     exact_residual_radius,
     hull_radius,
     lp_closure,
+    near_closure_boundary,
     slab,
     sphere_grasp,
 )
@@ -900,28 +901,9 @@ def test_thin_friction_grasps_score_as_rational_arithmetic():
     rng = np.random.default_rng(21)
     checked = 0
     for m, edges, dim in [(3, 4, 3)] * 8 + [(4, 4, 3)] * 4 + [(5, 2, 2)] * 8:
-        points = rng.normal(size=(m, dim))
-        points /= np.linalg.norm(points, axis=1, keepdims=True)
-        center = 0.3 * rng.normal(size=dim)
-
-        def grasp(mu, p=points, c=center, edges=edges):
-            return gc.contact_wrenches(p, -p, model="friction", mu=mu, edges=edges, center=c)
-
-        if not gc.quality(grasp(2.0), "l1").closed:
+        ws = near_closure_boundary(rng, m, edges, dim)
+        if ws is None:
             continue
-        target = 10.0 ** rng.uniform(-9.5, -7)
-        open_mu, closed_mu = 0.0, 2.0
-        for _ in range(80):
-            mu = 0.5 * (open_mu + closed_mu)
-            ws = grasp(mu)
-            v = gc.quality(ws, "l1").value
-            if v <= 0:
-                open_mu = mu
-                continue
-            closed_mu = mu
-            if v < target * np.linalg.norm(ws.unisense, axis=1).max():
-                break
-        ws = grasp(closed_mu)
         exact = exact_residual_radius(ws.unisense)
         for method in ("auto", "brute"):
             q = gc.quality(ws, "l1", method=method)
