@@ -1033,8 +1033,7 @@ pub fn residual_radius_brute(
     // Where the radius is refined, the planes whose margins are within the rounding of the
     // nearest's are measured again too: any of them may be the nearest.
     let ties = match target.shape.is_none()
-        && facet.margin > tol::RADIUS * scale
-        && facet.margin <= refine::REFINED_BELOW * scale
+        && refine::measured_again(facet.margin, tol::RADIUS, scale)
     {
         true => crate::brute::facets_within(pts, d, target, facet.margin + refine::TIE * scale)?,
         false => Vec::new(),
@@ -1086,8 +1085,8 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
     let zonotope_scale = rows(&all, d).map(crate::linalg::norm).sum::<f64>();
     // A small radius about the origin is measured again, with the facets tied with the
     // nearest within the rounding of their margins ([`refine::small_zonotope_radius`]).
-    let small = facet.margin > radius_tolerance(Metric::Linf) * zonotope_scale
-        && facet.margin <= refine::REFINED_BELOW * zonotope_scale;
+    let small =
+        refine::measured_again(facet.margin, radius_tolerance(Metric::Linf), zonotope_scale);
     let refined = match task.is_none() && target.shape.is_none() && small {
         true => {
             let (uni, bi) = (ws.unisense(), ws.bisense());

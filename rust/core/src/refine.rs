@@ -61,6 +61,12 @@ const ACROSS: f64 = 1e-6;
 /// more, unless the points chosen do not span the facet.
 const MEASURED: f64 = 16.0 * f64::EPSILON;
 
+/// Whether a radius `value` is measured again: at most [`REFINED_BELOW`] of `scale`, and above
+/// `floor` of it (below, the radius is 0).
+pub fn measured_again(value: f64, floor: f64, scale: f64) -> bool {
+    value > floor * scale && value <= REFINED_BELOW * scale
+}
+
 /// The χ_con radius `value` of `points` (row-major, `dim` columns, largest norm `scale`) in the
 /// ball `ball` about `centre` (the origin when empty, minus the offset for an `offset`), with
 /// the normals of its nearest facet and of those tied with it within the rounding of their
@@ -79,7 +85,7 @@ pub fn small_radius<'n>(
     normals: impl IntoIterator<Item = &'n [f64]>,
 ) -> Option<(f64, Vec<f64>)> {
     let zero = tol::RADIUS * scale;
-    if !(value > zero && value <= REFINED_BELOW * scale) {
+    if !measured_again(value, tol::RADIUS, scale) {
         return None;
     }
     let size = tol::scale(points, dim);
@@ -162,7 +168,7 @@ pub fn small_zonotope_radius<'n>(
     value: f64,
     normals: impl IntoIterator<Item = &'n [f64]>,
 ) -> Option<(f64, Vec<f64>)> {
-    if dim < 2 || !(value > tol::SUMMED_SIDE * scale && value <= REFINED_BELOW * scale) {
+    if dim < 2 || !measured_again(value, tol::SUMMED_SIDE, scale) {
         return None;
     }
     let n_bisense = bisense.len() / dim;
@@ -335,19 +341,14 @@ fn nearest_exact_facet(band: &Band<'_, '_>, work: &mut usize) -> Option<Vec<f64>
             // that far beneath is beneath.
             let clearly = 4.0 * dim as f64 * f64::EPSILON * scale * length;
             let facet = rows(points, dim).all(|p| {
-                let plain = p.iter().zip(&hi).map(|(x, a)| x * a).sum::<f64>()
-                    - centre.iter().zip(&hi).map(|(x, a)| x * a).sum::<f64>()
-                    - 1.0;
+                let plain = dot(p, &hi) - dot(centre, &hi) - 1.0;
                 plain < -clearly || side(p, centre, &hi, &lo) <= on
             });
             if facet && best.as_ref().is_none_or(|b| length > b.0) {
                 best = Some((length, hi));
             }
         }
-        if *work > WORK {
-            return best.map(|b| b.1);
-        }
-        if !next_subset(&mut subset, candidates.len()) {
+        if *work > WORK || !next_subset(&mut subset, candidates.len()) {
             return best.map(|b| b.1);
         }
     }
