@@ -8,7 +8,8 @@ Usage::
 Grasps: Coulomb contacts (8- or 16-edge cones) at random points of the unit sphere with
 inward normals and a random torque origin, mu bisected until the ``l1`` radius is 1e-9.5 to
 1e-7 of the largest wrench norm: thin sets, whose ``l1`` (and mostly ``linf``) radii are
-measured again in double-double. Each grasp is timed as the mean of three warm calls.
+measured again in double-double, and so are their ``hybrid`` (per contact) radii. Each grasp
+is timed as the mean of three warm calls.
 """
 
 from __future__ import annotations
@@ -54,7 +55,7 @@ def main() -> None:
     rng = np.random.default_rng(1)
     for m, edges, count in [(4, 8, 20), (10, 8, 10), (20, 16, 6)]:
         grasps = thin_grasps(rng, m, edges, count * args.scale)
-        for metric in ("l1", "linf"):
+        for metric in ("l1", "linf", "hybrid"):
             ms = 1e3 * np.array([mean_time(ws, metric) for ws in grasps])
             print(
                 f"{m} x {edges}, {len(grasps)} thin grasps, {metric}: "

@@ -234,6 +234,68 @@ def exact_linf_radius(unisense: np.ndarray, bisense: np.ndarray | None = None) -
     return math.sqrt(float(best))
 
 
+def exact_hybrid_radius(
+    unisense: np.ndarray,
+    groups,
+    bisense: np.ndarray | None = None,
+    bisense_groups=(),
+    ball: str | None = None,
+) -> float:
+    """chi_hyb's radius min_u h(u) / |u|_* (the ball's dual norm: Euclidean, or "box" and
+    "cross"), h(u) = sum over groups of max(0, u.w, |u.b|) over the group's wrenches, for a
+    sum of per-group hulls that holds the origin in its interior (the caller checks), to the
+    rounding of its last operation. A facet of the sum is normal to d - 1 edges of its
+    summands conv({0} u W_g u +-B_g), and every direction bounds the radius from above: the
+    normals to d - 1 of the differences between a group's vertices, nearest first by float
+    arithmetic (both orientations), are solved by cofactors and measured in exact arithmetic
+    within 1e-6 of the float minimum."""
+    unisense = np.asarray(unisense, dtype=float)
+    d = unisense.shape[1]
+    bisense = np.zeros((0, d)) if bisense is None else np.asarray(bisense, dtype=float)
+    vertex_sets = []
+    for g in sorted(set(groups) | set(bisense_groups)):
+        b = bisense[np.asarray(bisense_groups, dtype=int) == g] if len(bisense) else bisense
+        w = unisense[np.asarray(groups) == g]
+        vertex_sets.append(np.vstack([np.zeros((1, d)), w, b, -b]))
+    exact_sets = [[[Fraction(float(x)) for x in v] for v in vs] for vs in vertex_sets]
+    edges, exact_edges = [], []
+    for vs, ex in zip(vertex_sets, exact_sets):
+        for i, j in itertools.combinations(range(len(vs)), 2):
+            edges.append(vs[j] - vs[i])
+            exact_edges.append([b - a for a, b in zip(ex[i], ex[j])])
+    edges = np.array(edges)
+    subsets = np.array(list(itertools.combinations(range(len(edges)), d - 1)))
+    normals = np.vstack(
+        [
+            np.linalg.svd(edges[c])[2][:, -1]
+            for c in np.array_split(subsets, len(subsets) // 4096 + 1)
+        ]
+    )
+    dual = {
+        None: lambda u: np.linalg.norm(u, axis=-1),
+        "box": lambda u: np.abs(u).sum(axis=-1),
+        "cross": lambda u: np.abs(u).max(axis=-1),
+    }[ball]
+
+    def support(u):
+        return sum(np.maximum(0.0, (u @ vs.T).max(axis=-1)) for vs in vertex_sets)
+
+    ratios = np.minimum(support(normals), support(-normals)) / dual(normals)
+    scale = sum(np.linalg.norm(vs, axis=1).max() for vs in vertex_sets)
+    best = None
+    for k in np.nonzero(ratios <= ratios.min() * (1 + 1e-6) + 1e-13 * scale)[0]:
+        normal = _cofactor_normal([exact_edges[i] for i in subsets[k]])
+        for n in [] if normal is None else [normal, [-x for x in normal]]:
+            h = sum(max(sum(a * x for a, x in zip(n, v)) for v in ex) for ex in exact_sets)
+            if ball is None:
+                ratio = h * h / sum(x * x for x in n)  # squared, rooted at the end
+            else:
+                ratio = h / (sum(map(abs, n)) if ball == "box" else max(map(abs, n)))
+            best = ratio if best is None else min(best, ratio)
+    assert best is not None and best > 0, "the origin is not interior"
+    return math.sqrt(best) if ball is None else float(best)
+
+
 def _cofactor_normal(rows: list[list[Fraction]]) -> list[Fraction] | None:
     """The normal to d - 1 rows in R^d by signed cofactors, or None when they are dependent."""
     d = len(rows[0])

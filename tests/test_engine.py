@@ -13,6 +13,7 @@ import pytest
 import graspcore as gc
 from graspcore.screw import wrench_on_twist
 from oracles import (
+    exact_hybrid_radius,
     exact_linf_radius,
     exact_residual_radius,
     hull_radius,
@@ -936,6 +937,41 @@ def test_thin_zonotopes_score_as_rational_arithmetic():
         brute = gc.quality(ws, "linf", method="brute")
         assert brute.value == pytest.approx(exact, rel=1e-14, abs=0)
         checked += 1
+
+
+def test_thin_sums_of_hulls_score_as_rational_arithmetic():
+    """chi_hyb per contact of friction grasps near the boundary of closure (3 contacts, 4-edge
+    cones; planar ones with 2-edge cones, slabs whose two sides tie), and of thin Gaussian sets
+    in groups, some with bisense wrenches: radii 1e-10 to 1e-6 of the scale were up to 4e-7
+    off. The normals to the summands' edges near the measured normals, solved in
+    double-double, give rational arithmetic's radius to 1e-14 (seen: 4e-16), in the Euclidean
+    and the cross-polytope ball."""
+    rng = np.random.default_rng(21)
+    checked = {"friction": 0, "planar": 0, "gaussian": 0}
+    while min(checked.values()) < 4:
+        kind = min(checked, key=checked.get)
+        if kind == "gaussian":
+            d = int(rng.choice([3, 4]))
+            points = rng.normal(size=(int(rng.integers(d + 3, d + 6)), d))
+            points[:, -1] *= 10.0 ** rng.uniform(-9, -6)
+            points = points @ np.linalg.qr(rng.normal(size=(d, d)))[0]
+            groups = rng.integers(0, 3, size=len(points))
+            k = checked[kind] % 3
+            ws = gc.WrenchSystem(points[k:], points[:k], contact=groups)
+            uni, bi, ug, bg = points[k:], points[:k], groups[k:], groups[:k]
+        else:
+            ws = near_closure_boundary(rng, *((3, 4, 3) if kind == "friction" else (4, 2, 2)))
+            if ws is None:
+                continue
+            uni, bi, ug, bg = ws.unisense, None, ws.contact, ()
+        summed = np.linalg.norm(points if kind == "gaussian" else uni, axis=1).sum()
+        if gc.quality(ws, "hybrid").value <= 1e-10 * summed:
+            continue  # open, or below the tolerance: the radius 0 stands
+        for ball in (None, "cross"):
+            q = gc.quality(ws, "hybrid", ball=ball)
+            exact = exact_hybrid_radius(uni, ug, bi, bg, ball=ball)
+            assert q.value == pytest.approx(exact, rel=1e-14, abs=0), (kind, ball)
+        checked[kind] += 1
 
 
 def test_a_radius_below_the_tolerance_is_bracketed_by_the_chain():

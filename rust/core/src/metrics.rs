@@ -575,6 +575,7 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     // `k` of the paper's chain `r <= k·r_con` (2.3): the wrenches, the groups, or √n for χ_2.
     let mut chain = ws.len() as f64;
     let mut hull_points = None;
+    let mut groups_hull = None;
     let set: &dyn SupportSet = match metric {
         Metric::L1 => {
             // With no bisense wrenches the hull's points are the unisense rows themselves.
@@ -602,6 +603,7 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
             };
             hybrid = Hybrid::from_system(ws, g)?;
             chain = hybrid.n_groups() as f64;
+            groups_hull = Some(&hybrid);
             &hybrid
         }
         Metric::L2 => {
@@ -643,7 +645,7 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         ties_below: match metric {
             _ if matches!(engine.ball, BallNorm::Shape(_)) => 0.0,
             Metric::L1 => refine::REFINED_BELOW,
-            Metric::Linf if shift.is_none() => refine::REFINED_BELOW,
+            Metric::Linf | Metric::Hybrid if shift.is_none() => refine::REFINED_BELOW,
             _ => 0.0,
         },
         ..ExpandOptions::default()
@@ -661,8 +663,12 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     if let Some(points) = hull_points.filter(|_| !matches!(engine.ball, BallNorm::Shape(_))) {
         refine_radius(&mut e, points, d, scale, task.unwrap_or(&[]), engine.ball);
     }
-    if opts.ties_below > 0.0 && metric == Metric::Linf {
-        refine_zonotope_radius(&mut e, ws, scale, engine.ball);
+    if opts.ties_below > 0.0 && metric != Metric::L1 {
+        let sum = match groups_hull {
+            Some(hybrid) => hybrid.summands(),
+            None => refine::Summands::zonotope(ws.unisense(), ws.bisense(), d),
+        };
+        refine_sum_radius(&mut e, &sum, scale, engine.ball);
     }
     let direction = match engine.value_only {
         true => Vec::new(),
@@ -763,17 +769,17 @@ fn refine_radius(
     });
 }
 
-/// An exact χ_max expansion of the zonotope of `ws` (its summed norms `scale`) in `ball` with
-/// its radius measured again where it is small ([`refine::small_zonotope_radius`]).
-fn refine_zonotope_radius(
+/// An exact χ_max or χ_hyb expansion of the Minkowski sum `sum` (its summands' summed sizes
+/// `scale`) in `ball` with its radius measured again where it is small
+/// ([`refine::small_sum_radius`]).
+fn refine_sum_radius(
     e: &mut expand::Expansion,
-    ws: &WrenchSystem,
+    sum: &refine::Summands,
     scale: f64,
     ball: BallNorm<'_>,
 ) {
     refined_by(e, |value, normals| {
-        let (uni, bi) = (ws.unisense(), ws.bisense());
-        refine::small_zonotope_radius(uni, bi, ws.dim(), scale, ball, value, normals)
+        refine::small_sum_radius(sum, scale, ball, value, normals)
     });
 }
 
@@ -1084,7 +1090,7 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
         .collect();
     let zonotope_scale = rows(&all, d).map(crate::linalg::norm).sum::<f64>();
     // A small radius about the origin is measured again, with the facets tied with the
-    // nearest within the rounding of their margins ([`refine::small_zonotope_radius`]).
+    // nearest within the rounding of their margins ([`refine::small_sum_radius`]).
     let small =
         refine::measured_again(facet.margin, radius_tolerance(Metric::Linf), zonotope_scale);
     let refined = match task.is_none() && target.shape.is_none() && small {
@@ -1093,10 +1099,8 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
             let limit = facet.margin + refine::TIE * zonotope_scale;
             let ties = crate::brute::zonotope_normals_within(uni, bi, d, target, limit)?;
             let normals = std::iter::once(&facet.normal[..]).chain(ties.iter().map(|t| &t[..]));
-            refine::small_zonotope_radius(
-                uni,
-                bi,
-                d,
+            refine::small_sum_radius(
+                &refine::Summands::zonotope(uni, bi, d),
                 zonotope_scale,
                 target.ball,
                 facet.margin,
@@ -1393,11 +1397,18 @@ mod tests {
         exact: f64,
     ) {
         let ws = WrenchSystem::new(dim, bi.to_vec(), pts.to_vec()).unwrap();
-        for method in [Method::Auto, Method::Brute] {
-            let q = quality(&ws, &Request::new(metric).method(method)).unwrap();
+        let brute = Request::new(metric).method(Method::Brute);
+        assert_radius(&ws, &[Request::new(metric), brute], exact);
+    }
+
+    /// Every request's radius is `exact` to 4 eps, its bracket closed.
+    fn assert_radius(ws: &WrenchSystem, requests: &[Request<'_>], exact: f64) {
+        for request in requests {
+            let q = quality(ws, request).unwrap();
             assert!(
                 (q.value - exact).abs() <= 4.0 * f64::EPSILON * exact,
-                "{method:?}: {} vs {exact}",
+                "{:?}: {} vs {exact}",
+                request.method,
                 q.value
             );
             assert_eq!(q.bounds, (q.value, q.value));
@@ -1674,6 +1685,129 @@ mod tests {
             1.2462007847220415,
         ];
         assert_radius_by_both_methods(&planar, &[], 3, Metric::Linf, 4.502427341513998e-9);
+    }
+
+    /// χ_hyb's radius by the expansion against rational arithmetic (the tests' oracle: every
+    /// normal to d − 1 edges of the summands, `exact_hybrid_radius`), to 4 eps.
+    fn assert_hybrid_radius(pts: &[f64], groups: &[usize], dim: usize, exact: f64) {
+        let ws = WrenchSystem::new(dim, Vec::new(), pts.to_vec()).unwrap();
+        assert_radius(&ws, &[Request::new(Metric::Hybrid).groups(groups)], exact);
+    }
+
+    /// Two sums of per-contact hulls whose χ_hyb radius is 1e-8 of their size, measured again
+    /// by [`refine::small_sum_radius`] (they were 2.2e-9 and 1.1e-9 high):
+    /// - a planar friction grasp (4 contacts, 2-edge cones) near the boundary of closure: a
+    ///   slab, whose two sides tie to 2e-17. The expansion's final facet is on the farther
+    ///   side, its tie on the nearer; both solve the same pair of edges, for opposite normals,
+    ///   so both sides of a solved subset are measured;
+    /// - a friction grasp (3 contacts, 4-edge cones): two contacts' faces hold the origin and
+    ///   all four of their cone's edges, so every pair of them is too many subsets, and only
+    ///   the edges from one vertex are tried.
+    #[test]
+    fn a_thin_sum_of_hulls_radius_is_measured_to_its_last_digits() {
+        let planar = [
+            0.996764342299471,
+            -0.08037938740935485,
+            0.151761738973356,
+            0.9967643417005978,
+            -0.08037939483582793,
+            0.15176174643302373,
+            0.5700474187740138,
+            0.821611794188158,
+            0.07515429678155588,
+            0.5700474248954986,
+            0.8216117899409738,
+            0.07515430521451022,
+            -0.8544090406836186,
+            -0.5196009922989937,
+            -0.12219324672375165,
+            -0.8544090445549476,
+            -0.5196009859331503,
+            -0.12219323994380299,
+            -0.9840868586344298,
+            -0.1776880825013874,
+            -0.14638348306563642,
+            -0.9840868599583092,
+            -0.17768807516936896,
+            -0.14638347591354353,
+        ];
+        assert_hybrid_radius(&planar, &[0, 0, 1, 1, 2, 2, 3, 3], 3, 1.2962953767094813e-8);
+        let friction = [
+            0.96875018650352,
+            -0.23024479181030053,
+            -0.09225189425494992,
+            0.031064567692920608,
+            0.06417041950577534,
+            0.1660551362159071,
+            0.8437364608658042,
+            -0.45157830461055437,
+            -0.290147926773059,
+            0.04622921826326154,
+            -0.21421541257784432,
+            0.4678313967259899,
+            0.8205962053089713,
+            -0.23024479181030055,
+            -0.5230766709352921,
+            -0.02691388812499297,
+            -0.5184657988632811,
+            0.18599303096542255,
+            0.945609930946687,
+            -0.008911279010046652,
+            -0.32518063841718303,
+            -0.04207853869533392,
+            -0.24007996677966156,
+            -0.11578322954466039,
+            -0.623874609408285,
+            0.008047531471220736,
+            -0.7814830189920186,
+            0.08212415052854882,
+            0.0190411789685484,
+            -0.06536538428291655,
+            -0.7663205310594414,
+            -0.21973823000621617,
+            -0.6037118136582312,
+            0.17454119915841054,
+            -0.12510785650988493,
+            -0.17601697213370782,
+            -0.9058087012464597,
+            0.008047531471220708,
+            -0.42361047435518123,
+            0.04270419609595309,
+            -0.268774015788648,
+            -0.09642065583087571,
+            -0.7633627795953033,
+            0.23583329294865762,
+            -0.6013816796889684,
+            -0.04971285253390863,
+            -0.12462498031021468,
+            0.014230932019915585,
+            -0.6540443440661492,
+            -0.37574065122668443,
+            0.6565401427261152,
+            -0.15948775857660263,
+            0.5353037797692007,
+            0.14747510177783885,
+            -0.4132703394424061,
+            -0.585890798731267,
+            0.6970936798588812,
+            -0.3414561431932299,
+            0.30949193581256385,
+            0.05768920653546751,
+            -0.2621504763035455,
+            -0.37574065122668443,
+            0.8888734953802883,
+            -0.09350513363517365,
+            0.15082072875526736,
+            0.03617732296983615,
+            -0.5029244809272886,
+            -0.1655905037221018,
+            0.8483199582475223,
+            0.08846325098145366,
+            0.37663257271190426,
+            0.1259632182122075,
+        ];
+        let contacts: Vec<usize> = (0..12).map(|i| i / 4).collect();
+        assert_hybrid_radius(&friction, &contacts, 6, 8.654402462944051e-8);
     }
 
     /// Four unisense and two bisense generators in R³, 4.2e-11 of their summed norms thin:

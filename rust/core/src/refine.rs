@@ -1,4 +1,4 @@
-//! A small χ_con or χ_max radius (section 2.3) to the precision of its input.
+//! A small χ_con, χ_max or χ_hyb radius (section 2.3) to the precision of its input.
 //!
 //! The expansion and the reference enumeration measure a facet's offset `n·p` in floating
 //! point, with terms of the points' scale S, so the radius r carries an error of a few eps·S:
@@ -23,11 +23,12 @@
 //! (The support along the refined normal is no better than the measured one: a direction
 //! rounded to eps moves the support by eps·S.)
 //!
-//! χ_max's zonotope ([`small_zonotope_radius`]) needs no beneath-check: its support along any
-//! direction bounds the radius from above, and the radius is the least over the facet
-//! normals, each normal to d − 1 generators. Those normals near the measured one are solved in
-//! double-double, and the support summed from double-double products (its terms are not
-//! negative, so nothing cancels).
+//! χ_max's zonotope and χ_hyb's sum of per-group hulls ([`small_sum_radius`]) need no
+//! beneath-check: the support along any direction bounds the radius from above, and the radius
+//! is the least over the facet normals, each normal to d − 1 edges of the summands. Those
+//! normals near the measured one are solved in double-double, each edge's difference taken
+//! exactly, and the support summed from double-double products (its terms are not negative,
+//! so nothing cancels).
 
 use std::collections::HashSet;
 
@@ -148,80 +149,164 @@ pub fn small_radius<'n>(
     })
 }
 
-/// The χ_max radius `value` of the zonotope of `unisense` and `bisense` (row-major, `dim`
-/// columns; `scale` its generators' summed norms) in the ball `ball`, with the normals of its
-/// nearest facet and of those tied with it (`normals`), as an engine measured them, measured
-/// again when below [`REFINED_BELOW`] of the scale (and above [`tol::SUMMED_SIDE`] of it,
-/// where the radius 0 stands). A facet of the zonotope is normal to d − 1 of its generators,
-/// and `h(u) = Σ|u·b| + Σ max(0, u·w)` along any u bounds the radius from above: every normal
-/// to d − 1 of the generators nearly orthogonal to a measured normal (in bands, as a hull's
-/// facet points) is solved in double-double, `h` is summed there from double-double products
-/// (its terms are not negative: no cancellation), and the least ratio is the radius. Kept
-/// unless above the measured value by more than the rounding of `h` (a band without the
-/// facet's generators).
-pub fn small_zonotope_radius<'n>(
-    unisense: &[f64],
-    bisense: &[f64],
+/// A Minkowski sum of polytopes `P_c = conv(V_c)` that hold the origin, by the vertices `V_c`
+/// that may span its faces: χ_max's zonotope (a segment `[0, w]` or `[−b, b]` per wrench) or
+/// χ_hyb's per-group hulls `conv({0} ∪ W_c ∪ ±B_c)` (2.3). A face of the sum is the sum of the
+/// summands' faces, so a facet's normal is normal to d − 1 edges `v − v'` of the summands.
+pub struct Summands {
     dim: usize,
+    /// The vertices, row-major, a group's rows together (a bisense wrench's `b` and `−b`).
+    vertices: Vec<f64>,
+    /// Each group's rows of `vertices`, and whether the origin is one of its vertices too (it
+    /// is not when the group has a bisense wrench: the origin halves `[−b, b]`).
+    groups: Vec<(std::ops::Range<usize>, bool)>,
+}
+
+impl Summands {
+    /// The summands of the groups given as (unisense rows, bisense rows), row-major, `dim`
+    /// columns.
+    pub fn new<'g>(dim: usize, groups: impl IntoIterator<Item = (&'g [f64], &'g [f64])>) -> Self {
+        let mut vertices = Vec::new();
+        let mut ranges = Vec::new();
+        for (unisense, bisense) in groups {
+            let first = vertices.len() / dim;
+            vertices.extend_from_slice(unisense);
+            for b in rows(bisense, dim) {
+                vertices.extend_from_slice(b);
+                vertices.extend(b.iter().map(|x| -x));
+            }
+            ranges.push((first..vertices.len() / dim, bisense.is_empty()));
+        }
+        Self {
+            dim,
+            vertices,
+            groups: ranges,
+        }
+    }
+
+    /// χ_max's zonotope: one segment per wrench, the bisense first.
+    pub fn zonotope(unisense: &[f64], bisense: &[f64], dim: usize) -> Self {
+        let segments = rows(bisense, dim).map(|b| (&[][..], b));
+        Self::new(
+            dim,
+            segments.chain(rows(unisense, dim).map(|w| (w, &[][..]))),
+        )
+    }
+
+    /// The edges between the vertices of each group within `band` of the group's support
+    /// (`heights`: each vertex's product with the normal; the origin's is 0), as pairs of
+    /// vertex indices, the second `None` for the origin: every pair, or with `from_first` only
+    /// those from the first (the origin when it is near), which span the same directions and
+    /// are fewer where many vertices are near (a friction cone's edges, on one 2-plane).
+    fn edges_near(&self, heights: &[f64], band: f64, from_first: bool) -> Vec<Edge> {
+        let mut edges = Vec::new();
+        for (range, origin) in &self.groups {
+            let top = heights[range.clone()].iter().copied().fold(0.0, f64::max);
+            let near: Vec<usize> = range
+                .clone()
+                .filter(|&i| top - heights[i] <= band)
+                .collect();
+            if *origin && top <= band {
+                edges.extend(near.iter().map(|&i| (i, None)));
+                if from_first {
+                    continue;
+                }
+            }
+            for (k, &to) in near.iter().enumerate() {
+                let before = if from_first {
+                    &near[..k.min(1)]
+                } else {
+                    &near[..k]
+                };
+                edges.extend(before.iter().map(|&from| (to, Some(from))));
+            }
+        }
+        edges
+    }
+}
+
+/// An edge of a summand: vertex `.0` less vertex `.1` (`None`: the origin).
+type Edge = (usize, Option<usize>);
+
+/// The χ_max or χ_hyb radius `value` of the Minkowski sum `sum` (`scale` its summands' summed
+/// sizes) in the ball `ball`, with the normals of its nearest facet and of those tied with it
+/// (`normals`), as an engine measured them, measured again when below [`REFINED_BELOW`] of the
+/// scale (and above [`tol::SUMMED_SIDE`] of it, where the radius 0 stands). A facet of the sum
+/// is normal to d − 1 of its summands' edges, and `h(u) = Σ_c max(0, max_{V_c} u·v)` along any
+/// u bounds the radius from above: every normal to d − 1 edges between vertices near their
+/// summand's support along a measured normal (in bands, as a hull's facet points) is solved in
+/// double-double, each edge's difference taken exactly, `h` is summed there from
+/// double-double products (its terms are not negative: no cancellation), and the least ratio
+/// is the radius. Kept unless above the measured value by more than the rounding of `h` (a
+/// band without the facet's edges).
+pub fn small_sum_radius<'n>(
+    sum: &Summands,
     scale: f64,
     ball: BallNorm<'_>,
     value: f64,
     normals: impl IntoIterator<Item = &'n [f64]>,
 ) -> Option<(f64, Vec<f64>)> {
+    let dim = sum.dim;
     if dim < 2 || !measured_again(value, tol::SUMMED_SIDE, scale) {
         return None;
     }
-    let n_bisense = bisense.len() / dim;
-    let generators: Vec<&[f64]> = rows(bisense, dim).chain(rows(unisense, dim)).collect();
-    let largest = generators.iter().map(|g| norm(g)).fold(0.0, f64::max);
-    let rounding = (generators.len() as f64 + 16.0) * f64::EPSILON * scale;
-    // h(u) = Σ|u·b| + Σ max(0, u·w), from the products `term` gives.
+    let vertices: Vec<&[f64]> = rows(&sum.vertices, dim).collect();
+    let largest = vertices.iter().map(|v| norm(v)).fold(0.0, f64::max);
+    let rounding = (vertices.len() as f64 + 16.0) * f64::EPSILON * scale;
+    // h(u) = Σ_c max(0, max_{V_c} u·v), from the products `term` gives.
     let summed = |term: &dyn Fn(&[f64]) -> f64| -> f64 {
-        let both: f64 = generators[..n_bisense].iter().map(|g| term(g).abs()).sum();
-        let positive: f64 = generators[n_bisense..]
-            .iter()
-            .map(|g| term(g).max(0.0))
-            .sum();
-        both + positive
+        let group = |range: &std::ops::Range<usize>| {
+            vertices[range.clone()]
+                .iter()
+                .map(|v| term(v))
+                .fold(0.0, f64::max)
+        };
+        sum.groups.iter().map(|(range, _)| group(range)).sum()
     };
     let support =
-        |hi: &[f64], lo: &[f64]| summed(&|g| dot2(0.0, g, &[], hi) + dot2(0.0, g, &[], lo));
-    let plain_support = |u: &[f64]| summed(&|g| dot(g, u));
-    // The facet's normal n solves `g·n = 0` for its generators and `L u·n = L` (L the largest
-    // norm, so that every row has the generators' scale) for the measured u.
+        |hi: &[f64], lo: &[f64]| summed(&|v| dot2(0.0, v, &[], hi) + dot2(0.0, v, &[], lo));
+    let plain_support = |u: &[f64]| summed(&|v| dot(v, u));
+    let edge_row = |&(to, from): &Edge| (vertices[to], from.map_or(&[][..], |i| vertices[i]));
+    // The facet's normal n solves `e·n = 0` for its edges and `L u·n = L` (L the largest
+    // norm, so that every row has the vertices' scale) for the measured u.
     let mut rhs = vec![0.0; dim];
     rhs[dim - 1] = largest;
-    let mut tried: Vec<Vec<usize>> = Vec::new();
-    let mut solved: HashSet<Vec<usize>> = HashSet::new();
+    let mut tried: Vec<Vec<Edge>> = Vec::new();
+    let mut solved: HashSet<Vec<Edge>> = HashSet::new();
     let mut nearest: Option<(f64, Vec<f64>)> = None;
     let mut work = 0;
     'normals: for normal in normals {
         let across: Vec<f64> = normal.iter().map(|x| x * largest).collect();
-        let heights: Vec<f64> = generators
-            .iter()
-            .map(|g| dot2(0.0, g, &[], normal).abs())
-            .collect();
+        let heights: Vec<f64> = vertices.iter().map(|v| dot2(0.0, v, &[], normal)).collect();
         let mut band = MEASURED * largest;
         // Bands up to [`ACROSS`], but no more than two past the first that gave a radius.
         let mut after_found = None;
         loop {
-            let near: Vec<usize> = (0..generators.len())
-                .filter(|&i| heights[i] <= band.min(ACROSS * largest))
-                .collect();
-            let few = near.len() + 1 >= dim && binomial(near.len(), dim - 1) <= MAX_SUBSETS;
-            if few && !tried.contains(&near) {
+            let near = [false, true]
+                .map(|from_first| sum.edges_near(&heights, band.min(ACROSS * largest), from_first))
+                .into_iter()
+                .find(|edges| binomial(edges.len(), dim - 1) <= MAX_SUBSETS)
+                .unwrap_or_default();
+            if near.len() + 1 >= dim && !tried.contains(&near) {
                 let mut subset: Vec<usize> = (0..dim - 1).collect();
                 loop {
-                    let indices: Vec<usize> = subset.iter().map(|&k| near[k]).collect();
-                    let mut chosen: Vec<&[f64]> = indices.iter().map(|&i| generators[i]).collect();
-                    chosen.push(&across);
+                    let edges: Vec<Edge> = subset.iter().map(|&k| near[k]).collect();
+                    let mut chosen: Vec<(&[f64], &[f64])> = edges.iter().map(edge_row).collect();
+                    chosen.push((&across, &[]));
                     // A wider band holds the narrower one's subsets again; each is solved once.
-                    let solved = match solved.insert(indices) {
-                        true => double_double_solve(&chosen, &rhs, dim, &[], largest),
+                    let solved = match solved.insert(edges) {
+                        true => double_double_solve(&chosen, &rhs, dim, largest),
                         false => None,
                     };
-                    if let Some((hi, lo)) = solved {
-                        work += generators.len();
+                    // Both sides: the edges fix a line of normals, and another measured normal
+                    // (a slab's other side) would solve the same subset for the opposite one.
+                    let sides = solved.into_iter().flat_map(|(hi, lo)| {
+                        let minus = |v: &[f64]| v.iter().map(|x| -x).collect::<Vec<f64>>();
+                        let opposite = (minus(&hi), minus(&lo));
+                        [(hi, lo), opposite]
+                    });
+                    for (hi, lo) in sides {
+                        work += vertices.len();
                         let length = norm(&hi);
                         let unit: Vec<f64> = hi.iter().map(|x| x / length).collect();
                         let slack = ball.ratio(rounding, &unit);
@@ -229,7 +314,7 @@ pub fn small_zonotope_radius<'n>(
                         // In plain arithmetic first: within its rounding of the best or not.
                         let rough = ball.ratio(plain_support(&hi) / length, &unit);
                         if rough - slack <= bar {
-                            work += DOUBLE_DOUBLE * generators.len();
+                            work += DOUBLE_DOUBLE * vertices.len();
                             let r = ball.ratio(support(&hi, &lo) / length, &unit);
                             if r.is_finite() && r > 0.0 && r <= bar.min(value + rounding) {
                                 nearest = Some((r, unit));
@@ -332,8 +417,9 @@ fn nearest_exact_facet(band: &Band<'_, '_>, work: &mut usize) -> Option<Vec<f64>
     let ones = vec![1.0; dim];
     let mut subset: Vec<usize> = (0..dim).collect();
     loop {
-        let chosen: Vec<&[f64]> = subset.iter().map(|&i| candidates[i]).collect();
-        if let Some((hi, lo)) = double_double_solve(&chosen, &ones, dim, centre, scale) {
+        let chosen: Vec<(&[f64], &[f64])> =
+            subset.iter().map(|&i| (candidates[i], centre)).collect();
+        if let Some((hi, lo)) = double_double_solve(&chosen, &ones, dim, scale) {
             *work += points.len() / dim;
             let length = norm(&hi);
             let on = ON_PLANE * scale * length;
@@ -376,25 +462,24 @@ fn side(p: &[f64], centre: &[f64], hi: &[f64], lo: &[f64]) -> f64 {
     dot2(-1.0, p, centre, hi) + dot2(0.0, p, centre, lo)
 }
 
-/// `x = hi + lo` with `x·(p_i − centre) = rhs_i` for the `dim` rows `p_i`, to twice the
-/// working precision: iterative refinement whose residuals are compensated (Dot2 of `hi` and
+/// `x = hi + lo` with `x·(p_i − m_i) = rhs_i` for the `dim` rows `(p_i, m_i)` (an empty `m_i`
+/// is the origin; the differences are summed apart), to twice the working precision: iterative refinement whose residuals are compensated (Dot2 of `hi` and
 /// of `lo`), its steps added in double-double, until a step is below eps² of `x` or stops
 /// shrinking; `None` unless every residual is then below a sixteenth of [`ON_PLANE`] of
 /// `scale·|x|` (a singular or too ill-conditioned matrix is not).
 fn double_double_solve(
-    chosen: &[&[f64]],
+    chosen: &[(&[f64], &[f64])],
     rhs: &[f64],
     dim: usize,
-    centre: &[f64],
     scale: f64,
 ) -> Option<(Vec<f64>, Vec<f64>)> {
-    let (inv, mut hi) = first_solution(chosen, rhs, dim, centre)?;
+    let (inv, mut hi) = first_solution(chosen, rhs, dim)?;
     let mut lo = vec![0.0; dim];
     let residuals = |hi: &[f64], lo: &[f64]| -> Vec<f64> {
         chosen
             .iter()
             .zip(rhs)
-            .map(|(p, &b)| -(dot2(-b, p, centre, hi) + dot2(0.0, p, centre, lo)))
+            .map(|(&(p, minus), &b)| -(dot2(-b, p, minus, hi) + dot2(0.0, p, minus, lo)))
             .collect()
     };
     let mut previous = f64::INFINITY;
@@ -450,17 +535,16 @@ struct Band<'p, 'c> {
     scale: f64,
 }
 
-/// The inverse of the matrix of the `dim` rows less the centre, and the solution `x` of
-/// `x·(p_i − centre) = rhs_i` it gives (unrefined); `None` when singular.
+/// The inverse of the matrix of the `dim` rows `p_i − m_i`, and the solution `x` of
+/// `x·(p_i − m_i) = rhs_i` it gives (unrefined); `None` when singular.
 fn first_solution(
-    chosen: &[&[f64]],
+    chosen: &[(&[f64], &[f64])],
     rhs: &[f64],
     dim: usize,
-    centre: &[f64],
 ) -> Option<(Vec<f64>, Vec<f64>)> {
     let matrix: Vec<f64> = chosen
         .iter()
-        .flat_map(|p| (0..dim).map(|k| p[k] - centre.get(k).unwrap_or(&0.0)))
+        .flat_map(|&(p, minus)| (0..dim).map(move |k| p[k] - minus.get(k).unwrap_or(&0.0)))
         .collect();
     let inv = inverse(&matrix, dim)?;
     let x = rows(&inv, dim).map(|row| dot(row, rhs)).collect();
@@ -472,7 +556,8 @@ fn first_solution(
 /// the largest; `None` when the matrix is singular, the steps do not settle in four, or `a` is
 /// not finite.
 fn refined_plane(chosen: &[&[f64]], dim: usize, centre: &[f64]) -> Option<Vec<f64>> {
-    let (inv, mut a) = first_solution(chosen, &vec![1.0; dim], dim, centre)?;
+    let less_centre: Vec<(&[f64], &[f64])> = chosen.iter().map(|&p| (p, centre)).collect();
+    let (inv, mut a) = first_solution(&less_centre, &vec![1.0; dim], dim)?;
     for _ in 0..4 {
         // 1 − a·(p − centre), negated exactly.
         let residual: Vec<f64> = chosen.iter().map(|p| -dot2(-1.0, p, centre, &a)).collect();

@@ -113,6 +113,12 @@ impl Hybrid {
     pub fn n_groups(&self) -> usize {
         self.groups.len()
     }
+
+    /// The per-group hulls whose Minkowski sum this is, for measuring a small radius again.
+    pub fn summands(&self) -> crate::refine::Summands {
+        let groups = self.groups.iter();
+        crate::refine::Summands::new(self.dim, groups.map(|g| (&g.unisense[..], &g.bisense[..])))
+    }
 }
 
 impl SupportSet for Hybrid {
