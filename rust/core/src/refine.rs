@@ -198,7 +198,14 @@ impl Summands {
     /// vertex indices, the second `None` for the origin: every pair, or with `from_first` only
     /// those from the first (the origin when it is near), which span the same directions and
     /// are fewer where many vertices are near (a friction cone's edges, on one 2-plane).
-    fn edges_near(&self, heights: &[f64], band: f64, from_first: bool) -> Vec<Edge> {
+    /// `None` when there are more than `most`.
+    fn edges_near(
+        &self,
+        heights: &[f64],
+        band: f64,
+        from_first: bool,
+        most: usize,
+    ) -> Option<Vec<Edge>> {
         let mut edges = Vec::new();
         for (range, origin) in &self.groups {
             let top = heights[range.clone()].iter().copied().fold(0.0, f64::max);
@@ -219,9 +226,12 @@ impl Summands {
                     &near[..k]
                 };
                 edges.extend(before.iter().map(|&from| (to, Some(from))));
+                if edges.len() > most {
+                    return None;
+                }
             }
         }
-        edges
+        Some(edges)
     }
 }
 
@@ -282,9 +292,13 @@ pub fn small_sum_radius<'n>(
         // Bands up to [`ACROSS`], but no more than two past the first that gave a radius.
         let mut after_found = None;
         loop {
+            // At most MAX_SUBSETS subsets, so at most as many edges.
+            let most = MAX_SUBSETS as usize;
             let near = [false, true]
-                .map(|from_first| sum.edges_near(&heights, band.min(ACROSS * largest), from_first))
                 .into_iter()
+                .filter_map(|from_first| {
+                    sum.edges_near(&heights, band.min(ACROSS * largest), from_first, most)
+                })
                 .find(|edges| binomial(edges.len(), dim - 1) <= MAX_SUBSETS)
                 .unwrap_or_default();
             if near.len() + 1 >= dim && !tried.contains(&near) {
