@@ -240,15 +240,17 @@ def exact_hybrid_radius(
     bisense: np.ndarray | None = None,
     bisense_groups=(),
     ball: str | None = None,
+    centre: np.ndarray | None = None,
 ) -> float:
-    """chi_hyb's radius min_u h(u) / |u|_* (the ball's dual norm: Euclidean, or "box" and
+    """chi_hyb's radius min_u (h(u) - u.c) / |u|_* about ``centre`` c (default the origin; an
+    offset w's ball is centred at -w) in the ball's dual norm (Euclidean, or "box" and
     "cross"), h(u) = sum over groups of max(0, u.w, |u.b|) over the group's wrenches, for a
-    sum of per-group hulls that holds the origin in its interior (the caller checks), to the
-    rounding of its last operation. A facet of the sum is normal to d - 1 edges of its
-    summands conv({0} u W_g u +-B_g), and every direction bounds the radius from above: the
-    normals to d - 1 of the differences between a group's vertices, nearest first by float
-    arithmetic (both orientations), are solved by cofactors and measured in exact arithmetic
-    within 1e-6 of the float minimum."""
+    sum of per-group hulls that holds c in its interior (the caller checks), to the rounding
+    of its last operation. With one group per wrench it is chi_max's. A facet of the sum is
+    normal to d - 1 edges of its summands conv({0} u W_g u +-B_g), and every direction bounds
+    the radius from above: the normals to d - 1 of the differences between a group's
+    vertices, nearest first by float arithmetic (both orientations), are solved by cofactors
+    and measured in exact arithmetic within 1e-6 of the float minimum."""
     unisense = np.asarray(unisense, dtype=float)
     d = unisense.shape[1]
     bisense = np.zeros((0, d)) if bisense is None else np.asarray(bisense, dtype=float)
@@ -277,8 +279,11 @@ def exact_hybrid_radius(
         "cross": lambda u: np.abs(u).max(axis=-1),
     }[ball]
 
+    c = np.zeros(d) if centre is None else np.asarray(centre, dtype=float)
+    exact_centre = [Fraction(float(x)) for x in c]
+
     def support(u):
-        return sum(np.maximum(0.0, (u @ vs.T).max(axis=-1)) for vs in vertex_sets)
+        return sum(np.maximum(0.0, (u @ vs.T).max(axis=-1)) for vs in vertex_sets) - u @ c
 
     ratios = np.minimum(support(normals), support(-normals)) / dual(normals)
     scale = sum(np.linalg.norm(vs, axis=1).max() for vs in vertex_sets)
@@ -287,6 +292,9 @@ def exact_hybrid_radius(
         normal = _cofactor_normal([exact_edges[i] for i in subsets[k]])
         for n in [] if normal is None else [normal, [-x for x in normal]]:
             h = sum(max(sum(a * x for a, x in zip(n, v)) for v in ex) for ex in exact_sets)
+            h -= sum(a * x for a, x in zip(n, exact_centre))
+            if h <= 0:
+                continue
             if ball is None:
                 ratio = h * h / sum(x * x for x in n)  # squared, rooted at the end
             else:

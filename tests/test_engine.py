@@ -974,6 +974,39 @@ def test_thin_sums_of_hulls_score_as_rational_arithmetic():
         checked[kind] += 1
 
 
+def test_thin_offsets_score_as_rational_arithmetic():
+    """chi_max and chi_hyb about an offset's ball centre c (a point of G) on Gaussian sets thin
+    across a direction off the axes (d = 3 and 4, in groups for hybrid): h(u) and u.c are of
+    the set's size and their difference of the radius, 1e-9 to 1e-6 of it, so both methods
+    were up to 1e-7 off and apart. Measured again in double-double (the support and u.c
+    summed in it), they give rational arithmetic's radius to 1e-14 (seen: 3e-16)."""
+    rng = np.random.default_rng(1)
+    checked = 0
+    while checked < 12:
+        d = int(rng.choice([3, 4]))
+        points = rng.normal(size=(int(rng.integers(d + 2, d + 6)), d))
+        points[:, -1] *= 10.0 ** rng.uniform(-9, -6)
+        points = points @ np.linalg.qr(rng.normal(size=(d, d)))[0]
+        groups = rng.integers(0, 3, size=len(points))
+        ws = gc.WrenchSystem(points, contact=groups)
+        metric = ("linf", "hybrid")[checked % 2]
+        if metric == "linf":
+            centre = rng.uniform(0, 0.2, size=len(points)) @ points
+        else:
+            picks = [rng.choice(np.nonzero(groups == g)[0]) for g in np.unique(groups)]
+            centre = sum(rng.uniform(0, 0.5) * points[i] for i in picks)
+        q = gc.quality(ws, metric, offset=-centre)
+        if not q.closed or q.value <= 1e-10 * np.linalg.norm(points, axis=1).sum():
+            continue
+        own = np.arange(len(points)) if metric == "linf" else groups
+        exact = exact_hybrid_radius(points, own, centre=centre)
+        assert q.value == pytest.approx(exact, rel=1e-14, abs=0), metric
+        if metric == "linf":
+            brute = gc.quality(ws, metric, offset=-centre, method="brute")
+            assert brute.value == pytest.approx(exact, rel=1e-14, abs=0)
+        checked += 1
+
+
 def test_a_radius_below_the_tolerance_is_bracketed_by_the_chain():
     # 1000 wrenches in a slab 2e-8 thick: r_linf = 2e-8 lies below the zonotope's tolerance
     # (1e-11 of ~2100), but the hull's l1 radius, at the input's scale, does not: the paper's

@@ -112,9 +112,9 @@ def quality(
     few eps of the scale: 1e-7 of a radius 1e-9 of it), also where more than d points lie on
     the facet to rounding, as on a friction grasp near the boundary of closure. A ``linf``
     radius below 1e-6 of the summed norms, and a ``hybrid`` one below 1e-6 of the groups'
-    summed sizes (no ``offset`` or ``task``), are measured again as well, along the facet
-    normals near the measured one (normal to d - 1 of the summands' edges) solved in
-    double-double. ``groups``: for
+    summed sizes (about the origin, an ``offset``'s centre or a ``task`` set), are measured
+    again as well, along the facet normals near the measured one (normal to d - 1 of the
+    summands' edges) solved in double-double. ``groups``: for
     ``"hybrid"``, the group of every wrench (bisense first); default ``ws.contact``, the
     per-finger limit. ``offset``: a wrench ``w`` the grasp must
     also hold (for example gravity): the radius of the largest ball centred at ``-w`` inside G.

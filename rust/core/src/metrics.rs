@@ -645,7 +645,7 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         ties_below: match metric {
             _ if matches!(engine.ball, BallNorm::Shape(_)) => 0.0,
             Metric::L1 => refine::REFINED_BELOW,
-            Metric::Linf | Metric::Hybrid if shift.is_none() => refine::REFINED_BELOW,
+            Metric::Linf | Metric::Hybrid => refine::REFINED_BELOW,
             _ => 0.0,
         },
         ..ExpandOptions::default()
@@ -668,7 +668,7 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
             Some(hybrid) => hybrid.summands(),
             None => refine::Summands::zonotope(ws.unisense(), ws.bisense(), d),
         };
-        refine_sum_radius(&mut e, &sum, scale, engine.ball);
+        refine_sum_radius(&mut e, &sum, task.unwrap_or(&[]), scale, engine.ball);
     }
     let direction = match engine.value_only {
         true => Vec::new(),
@@ -770,16 +770,17 @@ fn refine_radius(
 }
 
 /// An exact χ_max or χ_hyb expansion of the Minkowski sum `sum` (its summands' summed sizes
-/// `scale`) in `ball` with its radius measured again where it is small
-/// ([`refine::small_sum_radius`]).
+/// `scale`) in `ball` about `centre` (an offset's ball centre, or the origin when empty) with
+/// its radius measured again where it is small ([`refine::small_sum_radius`]).
 fn refine_sum_radius(
     e: &mut expand::Expansion,
     sum: &refine::Summands,
+    centre: &[f64],
     scale: f64,
     ball: BallNorm<'_>,
 ) {
     refined_by(e, |value, normals| {
-        refine::small_sum_radius(sum, scale, ball, value, normals)
+        refine::small_sum_radius(sum, centre, scale, ball, value, normals)
     });
 }
 
@@ -1089,11 +1090,11 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
         .map(|(i, _)| i)
         .collect();
     let zonotope_scale = rows(&all, d).map(crate::linalg::norm).sum::<f64>();
-    // A small radius about the origin is measured again, with the facets tied with the
-    // nearest within the rounding of their margins ([`refine::small_sum_radius`]).
+    // A small radius (about the origin or the task set) is measured again, with the facets
+    // tied with the nearest within the rounding of their margins ([`refine::small_sum_radius`]).
     let small =
         refine::measured_again(facet.margin, radius_tolerance(Metric::Linf), zonotope_scale);
-    let refined = match task.is_none() && target.shape.is_none() && small {
+    let refined = match target.shape.is_none() && small {
         true => {
             let (uni, bi) = (ws.unisense(), ws.bisense());
             let limit = facet.margin + refine::TIE * zonotope_scale;
@@ -1101,6 +1102,7 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
             let normals = std::iter::once(&facet.normal[..]).chain(ties.iter().map(|t| &t[..]));
             refine::small_sum_radius(
                 &refine::Summands::zonotope(uni, bi, d),
+                task.unwrap_or(&[]),
                 zonotope_scale,
                 target.ball,
                 facet.margin,
@@ -1808,6 +1810,44 @@ mod tests {
         ];
         let contacts: Vec<usize> = (0..12).map(|i| i / 4).collect();
         assert_hybrid_radius(&friction, &contacts, 6, 8.654402462944051e-8);
+    }
+
+    /// χ_max about a ball centre c inside a zonotope of six generators in R³, 2e-10 of their
+    /// summed norms thin: h(u) and u·c are of the generators' size and their difference of
+    /// the radius, so the expansion was 1.1e-7 above rational arithmetic's
+    /// 2.4212040308899395e-9 and the enumeration 1.8e-8 below it. Summed in double-double
+    /// ([`refine::small_sum_radius`] about the task), both give it.
+    #[test]
+    fn a_thin_zonotopes_radius_about_an_offset_is_measured_to_its_last_digits() {
+        let pts = [
+            -0.03581062604954138,
+            -1.0643321581152523,
+            -1.6472438367331486,
+            0.3844864771012092,
+            0.20329996317282661,
+            1.1162788638135877,
+            -0.1288105634861598,
+            1.4026905668974463,
+            1.7973037567860208,
+            0.24749030871267183,
+            -0.5540867619047455,
+            -0.2926228107563757,
+            -0.12715779918415357,
+            1.2999282395775542,
+            1.6491084753212573,
+            0.1751562919547253,
+            0.2605657610288174,
+            0.7564692459010487,
+        ];
+        let centre = [
+            0.009709559578058542,
+            0.1642207159056563,
+            0.26304265939916627,
+        ];
+        let ws = WrenchSystem::new(3, Vec::new(), pts.to_vec()).unwrap();
+        let about = Request::new(Metric::Linf).task(&centre);
+        let exact = 2.4212040308899395e-9;
+        assert_radius(&ws, &[about, about.method(Method::Brute)], exact);
     }
 
     /// Four unisense and two bisense generators in R³, 4.2e-11 of their summed norms thin:

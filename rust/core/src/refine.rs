@@ -239,18 +239,21 @@ impl Summands {
 type Edge = (usize, Option<usize>);
 
 /// The χ_max or χ_hyb radius `value` of the Minkowski sum `sum` (`scale` its summands' summed
-/// sizes) in the ball `ball`, with the normals of its nearest facet and of those tied with it
-/// (`normals`), as an engine measured them, measured again when below [`REFINED_BELOW`] of the
-/// scale (and above [`tol::SUMMED_SIDE`] of it, where the radius 0 stands). A facet of the sum
-/// is normal to d − 1 of its summands' edges, and `h(u) = Σ_c max(0, max_{V_c} u·v)` along any
-/// u bounds the radius from above: every normal to d − 1 edges between vertices near their
-/// summand's support along a measured normal (in bands, as a hull's facet points) is solved in
-/// double-double, each edge's difference taken exactly, `h` is summed there from
-/// double-double products (its terms are not negative: no cancellation), and the least ratio
-/// is the radius. Kept unless above the measured value by more than the rounding of `h` (a
-/// band without the facet's edges).
+/// sizes) in the ball `ball` about the task set `task` (row-major: an offset's ball centre, or
+/// several wrenches; empty: the origin), with the normals of its nearest facet and of those
+/// tied with it (`normals`), as an engine measured them, measured again when below
+/// [`REFINED_BELOW`] of the scale (and above [`tol::SUMMED_SIDE`] of it, where the radius 0
+/// stands). A facet of the sum is normal to d − 1 of its summands' edges, and
+/// `h(u) − h_T(u)`, `h(u) = Σ_c max(0, max_{V_c} u·v)`, along any u bounds the radius from
+/// above: every normal to d − 1 edges between vertices near their summand's support along a
+/// measured normal (in bands, as a hull's facet points) is solved in double-double, each
+/// edge's difference taken exactly, `h − h_T` is summed there in double-double (about a task,
+/// `h` and `h_T` are of the scale and their difference of the radius), and the least ratio is
+/// the radius. Kept unless above the measured value by more than the rounding of `h` (a band
+/// without the facet's edges).
 pub fn small_sum_radius<'n>(
     sum: &Summands,
+    task: &[f64],
     scale: f64,
     ball: BallNorm<'_>,
     value: f64,
@@ -262,20 +265,29 @@ pub fn small_sum_radius<'n>(
     }
     let vertices: Vec<&[f64]> = rows(&sum.vertices, dim).collect();
     let largest = vertices.iter().map(|v| norm(v)).fold(0.0, f64::max);
-    let rounding = (vertices.len() as f64 + 16.0) * f64::EPSILON * scale;
-    // h(u) = Σ_c max(0, max_{V_c} u·v), from the products `term` gives.
-    let summed = |term: &dyn Fn(&[f64]) -> f64| -> f64 {
+    let reach = tol::scale(task, dim);
+    let rounding = (vertices.len() as f64 + 16.0) * f64::EPSILON * (scale + reach);
+    // h(u) − h_T(u) from the products `product` gives and the arithmetic `add`, `max` on
+    // them: plain to screen, double-double to measure.
+    let margin = |product: &dyn Fn(&[f64]) -> DoubleDouble| -> f64 {
         let group = |range: &std::ops::Range<usize>| {
-            vertices[range.clone()]
-                .iter()
-                .map(|v| term(v))
-                .fold(0.0, f64::max)
+            let products = vertices[range.clone()].iter().map(|v| product(v));
+            products.fold((0.0, 0.0), dd_max)
         };
-        sum.groups.iter().map(|(range, _)| group(range)).sum()
+        let h = sum
+            .groups
+            .iter()
+            .map(|(range, _)| group(range))
+            .fold((0.0, 0.0), dd_add);
+        let reach = rows(task, dim)
+            .map(product)
+            .reduce(dd_max)
+            .unwrap_or((0.0, 0.0));
+        let (m, e) = dd_add(h, (-reach.0, -reach.1));
+        m + e
     };
-    let support =
-        |hi: &[f64], lo: &[f64]| summed(&|v| dot2(0.0, v, &[], hi) + dot2(0.0, v, &[], lo));
-    let plain_support = |u: &[f64]| summed(&|v| dot(v, u));
+    let plain_margin = |u: &[f64]| margin(&|v| (dot(v, u), 0.0));
+    let double_double_margin = |hi: &[f64], lo: &[f64]| margin(&|v| dot_dd(v, hi, lo));
     let edge_row = |&(to, from): &Edge| (vertices[to], from.map_or(&[][..], |i| vertices[i]));
     // The facet's normal n solves `e·n = 0` for its edges and `L u·n = L` (L the largest
     // norm, so that every row has the vertices' scale) for the measured u.
@@ -326,10 +338,10 @@ pub fn small_sum_radius<'n>(
                         let slack = ball.ratio(rounding, &unit);
                         let bar = nearest.as_ref().map_or(value + rounding, |b| b.0);
                         // In plain arithmetic first: within its rounding of the best or not.
-                        let rough = ball.ratio(plain_support(&hi) / length, &unit);
+                        let rough = ball.ratio(plain_margin(&hi) / length, &unit);
                         if rough - slack <= bar {
                             work += DOUBLE_DOUBLE * vertices.len();
-                            let r = ball.ratio(support(&hi, &lo) / length, &unit);
+                            let r = ball.ratio(double_double_margin(&hi, &lo) / length, &unit);
                             if r.is_finite() && r > 0.0 && r <= bar.min(value + rounding) {
                                 nearest = Some((r, unit));
                                 after_found = after_found.or(Some(0));
@@ -353,6 +365,35 @@ pub fn small_sum_radius<'n>(
         }
     }
     nearest
+}
+
+/// A number as an unevaluated sum `hi + lo`, `|lo|` at most half an ulp of `hi`.
+type DoubleDouble = (f64, f64);
+
+/// `x·(hi + lo)` in double-double: the products of `hi` split exactly by a fused multiply-add,
+/// summed by TwoSum; those of `lo` are below eps of them and need no more.
+fn dot_dd(x: &[f64], hi: &[f64], lo: &[f64]) -> DoubleDouble {
+    let (mut sum, mut err) = (0.0, 0.0);
+    for ((&a, &b), &c) in x.iter().zip(hi).zip(lo) {
+        let p = a * b;
+        let (s, e) = two_sum(sum, p);
+        sum = s;
+        err += e + a.mul_add(b, -p) + a * c;
+    }
+    two_sum(sum, err)
+}
+
+fn dd_add(a: DoubleDouble, b: DoubleDouble) -> DoubleDouble {
+    let (s, e) = two_sum(a.0, b.0);
+    two_sum(s, e + a.1 + b.1)
+}
+
+fn dd_max(a: DoubleDouble, b: DoubleDouble) -> DoubleDouble {
+    if (a.0 - b.0) + (a.1 - b.1) >= 0.0 {
+        a
+    } else {
+        b
+    }
 }
 
 /// `a + b` and its rounding error (Knuth's TwoSum).
