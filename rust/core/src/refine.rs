@@ -267,27 +267,29 @@ pub fn small_sum_radius<'n>(
     let largest = vertices.iter().map(|v| norm(v)).fold(0.0, f64::max);
     let reach = tol::scale(task, dim);
     let rounding = (vertices.len() as f64 + 16.0) * f64::EPSILON * (scale + reach);
-    // h(u) − h_T(u) from the products `product` gives and the arithmetic `add`, `max` on
-    // them: plain to screen, double-double to measure.
-    let margin = |product: &dyn Fn(&[f64]) -> DoubleDouble| -> f64 {
+    // h(u) − h_T(u): in plain arithmetic to screen; from double-double products and sums to
+    // measure (h_T is the origin's 0 without a task).
+    let plain_margin = |u: &[f64]| -> f64 {
         let group = |range: &std::ops::Range<usize>| {
-            let products = vertices[range.clone()].iter().map(|v| product(v));
+            let products = vertices[range.clone()].iter().map(|v| dot(v, u));
+            products.fold(0.0, f64::max)
+        };
+        let h: f64 = sum.groups.iter().map(|(range, _)| group(range)).sum();
+        let products = rows(task, dim).map(|t| dot(t, u));
+        h - products.reduce(f64::max).unwrap_or(0.0)
+    };
+    let double_double_margin = |hi: &[f64], lo: &[f64]| -> f64 {
+        let group = |range: &std::ops::Range<usize>| {
+            let products = vertices[range.clone()].iter().map(|v| dot_dd(v, hi, lo));
             products.fold((0.0, 0.0), dd_max)
         };
-        let h = sum
-            .groups
-            .iter()
-            .map(|(range, _)| group(range))
-            .fold((0.0, 0.0), dd_add);
-        let reach = rows(task, dim)
-            .map(product)
-            .reduce(dd_max)
-            .unwrap_or((0.0, 0.0));
+        let groups = sum.groups.iter().map(|(range, _)| group(range));
+        let h = groups.fold((0.0, 0.0), dd_add);
+        let products = rows(task, dim).map(|t| dot_dd(t, hi, lo));
+        let reach = products.reduce(dd_max).unwrap_or((0.0, 0.0));
         let (m, e) = dd_add(h, (-reach.0, -reach.1));
         m + e
     };
-    let plain_margin = |u: &[f64]| margin(&|v| (dot(v, u), 0.0));
-    let double_double_margin = |hi: &[f64], lo: &[f64]| margin(&|v| dot_dd(v, hi, lo));
     let edge_row = |&(to, from): &Edge| (vertices[to], from.map_or(&[][..], |i| vertices[i]));
     // The facet's normal n solves `e·n = 0` for its edges and `L u·n = L` (L the largest
     // norm, so that every row has the vertices' scale) for the measured u.
@@ -319,11 +321,30 @@ pub fn small_sum_radius<'n>(
                     let edges: Vec<Edge> = subset.iter().map(|&k| near[k]).collect();
                     let mut chosen: Vec<(&[f64], &[f64])> = edges.iter().map(edge_row).collect();
                     chosen.push((&across, &[]));
-                    // A wider band holds the narrower one's subsets again; each is solved once.
-                    let solved = match solved.insert(edges) {
-                        true => double_double_solve(&chosen, &rhs, dim, largest),
+                    // A wider band holds the narrower one's subsets again; each is solved once,
+                    // and in double-double only where the plain solution's margin, within its
+                    // error, can beat the best on either side.
+                    let plain = match solved.insert(edges) {
+                        true => first_solution(&chosen, &rhs, dim),
                         false => None,
                     };
+                    let bar = nearest.as_ref().map_or(value + rounding, |b| b.0);
+                    let promising = |(inv, x): &(Vec<f64>, Vec<f64>)| {
+                        let length = norm(x);
+                        let error = SOLVED * dim as f64 * condition(&chosen, inv, dim);
+                        let spread = rounding + error * (scale + reach);
+                        // Past an error of 1 the refinement does not converge either.
+                        error < 1.0
+                            && [1.0, -1.0].iter().any(|sign| {
+                                let u: Vec<f64> = x.iter().map(|v| sign * v / length).collect();
+                                ball.ratio(plain_margin(&u) - spread, &u) <= bar
+                            })
+                    };
+                    work += plain.as_ref().map_or(0, |_| 2 * vertices.len());
+                    let solved = plain.filter(promising).and_then(|(inv, x)| {
+                        work += DOUBLE_DOUBLE * dim * dim;
+                        refined_solution(&chosen, &rhs, dim, largest, &inv, x)
+                    });
                     // Both sides: the edges fix a line of normals, and another measured normal
                     // (a slab's other side) would solve the same subset for the opposite one.
                     let sides = solved.into_iter().flat_map(|(hi, lo)| {
@@ -500,6 +521,26 @@ fn nearest_exact_facet(band: &Band<'_, '_>, work: &mut usize) -> Option<Vec<f64>
 /// seconds. The nearest found by then stands (it bounds the radius as every candidate does).
 const WORK: usize = 30_000_000;
 
+/// The relative error of a plain solution of a linear system per row and unit of its
+/// condition number ([`condition`]), with room (Gaussian elimination's is a small multiple of
+/// eps).
+const SOLVED: f64 = 8.0 * f64::EPSILON;
+
+/// The condition number `‖DA‖∞ ‖(DA)⁻¹‖∞` of the rows `p_i − m_i`, each scaled by `D` to a
+/// unit sum of magnitudes (the solutions here do not depend on a row's scale: a short edge is
+/// not ill-conditioned), from their inverse `inv`.
+fn condition(chosen: &[(&[f64], &[f64])], inv: &[f64], dim: usize) -> f64 {
+    let row_sum = |(p, minus): &(&[f64], &[f64])| -> f64 {
+        (0..dim)
+            .map(|k| (p[k] - minus.get(k).unwrap_or(&0.0)).abs())
+            .sum()
+    };
+    let sums: Vec<f64> = chosen.iter().map(row_sum).collect();
+    rows(inv, dim)
+        .map(|row| row.iter().zip(&sums).map(|(x, s)| x.abs() * s).sum::<f64>())
+        .fold(0.0, f64::max)
+}
+
 /// What a double-double product costs against a plain one, for [`WORK`].
 const DOUBLE_DOUBLE: usize = 8;
 
@@ -518,17 +559,32 @@ fn side(p: &[f64], centre: &[f64], hi: &[f64], lo: &[f64]) -> f64 {
 }
 
 /// `x = hi + lo` with `x·(p_i − m_i) = rhs_i` for the `dim` rows `(p_i, m_i)` (an empty `m_i`
-/// is the origin; the differences are summed apart), to twice the working precision: iterative refinement whose residuals are compensated (Dot2 of `hi` and
-/// of `lo`), its steps added in double-double, until a step is below eps² of `x` or stops
-/// shrinking; `None` unless every residual is then below a sixteenth of [`ON_PLANE`] of
-/// `scale·|x|` (a singular or too ill-conditioned matrix is not).
+/// is the origin; the differences are summed apart), to twice the working precision
+/// ([`refined_solution`]).
 fn double_double_solve(
     chosen: &[(&[f64], &[f64])],
     rhs: &[f64],
     dim: usize,
     scale: f64,
 ) -> Option<(Vec<f64>, Vec<f64>)> {
-    let (inv, mut hi) = first_solution(chosen, rhs, dim)?;
+    let (inv, x) = first_solution(chosen, rhs, dim)?;
+    refined_solution(chosen, rhs, dim, scale, &inv, x)
+}
+
+/// The plain solution `x` of [`first_solution`] (with the inverse `inv`) refined to twice the
+/// working precision: iterative refinement whose residuals are compensated (Dot2 of `hi` and
+/// of `lo`), its steps added in double-double, until a step is below eps² of `x` or stops
+/// shrinking; `None` unless every residual is then below a sixteenth of [`ON_PLANE`] of
+/// `scale·|x|` (a singular or too ill-conditioned matrix is not).
+fn refined_solution(
+    chosen: &[(&[f64], &[f64])],
+    rhs: &[f64],
+    dim: usize,
+    scale: f64,
+    inv: &[f64],
+    x: Vec<f64>,
+) -> Option<(Vec<f64>, Vec<f64>)> {
+    let mut hi = x;
     let mut lo = vec![0.0; dim];
     let residuals = |hi: &[f64], lo: &[f64]| -> Vec<f64> {
         chosen
@@ -540,7 +596,7 @@ fn double_double_solve(
     let mut previous = f64::INFINITY;
     for _ in 0..12 {
         let residual = residuals(&hi, &lo);
-        let step: Vec<f64> = rows(&inv, dim).map(|row| dot(row, &residual)).collect();
+        let step: Vec<f64> = rows(inv, dim).map(|row| dot(row, &residual)).collect();
         let size = hi.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
         let change = step.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
         for k in 0..dim {
