@@ -1696,15 +1696,19 @@ mod tests {
         assert_radius(&ws, &[Request::new(Metric::Hybrid).groups(groups)], exact);
     }
 
-    /// Two sums of per-contact hulls whose χ_hyb radius is 1e-8 of their size, measured again
-    /// by [`refine::small_sum_radius`] (they were 2.2e-9 and 1.1e-9 high):
+    /// Three sums of per-contact hulls whose χ_hyb radius is 1e-10 to 1e-8 of their size,
+    /// measured again by [`refine::small_sum_radius`] (before: 2.2e-9, 1.1e-9 and 5.2e-8
+    /// high):
     /// - a planar friction grasp (4 contacts, 2-edge cones) near the boundary of closure: a
     ///   slab, whose two sides tie to 2e-17. The expansion's final facet is on the farther
     ///   side, its tie on the nearer; both solve the same pair of edges, for opposite normals,
     ///   so both sides of a solved subset are measured;
     /// - a friction grasp (3 contacts, 4-edge cones): two contacts' faces hold the origin and
     ///   all four of their cone's edges, so every pair of them is too many subsets, and only
-    ///   the edges from one vertex are tried.
+    ///   the edges from one vertex are tried;
+    /// - another (radius 9e-11 of the scale), whose two such faces miss the origin by
+    ///   rounding: the edges from the origin do not span the facet, those from each face's
+    ///   highest vertex do (5.3e-10 high from the origin alone).
     #[test]
     fn a_thin_sum_of_hulls_radius_is_measured_to_its_last_digits() {
         let planar = [
@@ -1810,6 +1814,81 @@ mod tests {
         ];
         let contacts: Vec<usize> = (0..12).map(|i| i / 4).collect();
         assert_hybrid_radius(&friction, &contacts, 6, 8.654402462944051e-8);
+        let origin_off_the_facet = [
+            0.4504733526009536,
+            0.8709518042872839,
+            0.19625675327280268,
+            0.10630963470308957,
+            -0.2739422117800181,
+            0.9716904151404808,
+            -0.4107283249654533,
+            0.7040191704700098,
+            -0.5793610710789882,
+            0.677248467391497,
+            0.530566589404356,
+            0.16460188009667875,
+            -0.9798737095168202,
+            0.036480134218014715,
+            0.1962567532728026,
+            -0.14620906995432542,
+            0.15889379726812286,
+            -0.7595299947956364,
+            -0.11867203195041343,
+            0.20341276803528868,
+            0.9718745776245935,
+            -0.717147902642733,
+            -0.6456150039162512,
+            0.04755854024816543,
+            -0.07213527270900945,
+            -0.12665928658247838,
+            -0.9893199318489516,
+            0.8193055650362407,
+            0.30350101471910323,
+            -0.0985950542661975,
+            -0.8932406353177781,
+            0.3383638830465926,
+            -0.2960254213183794,
+            -0.0183660237713017,
+            -0.5196592219915497,
+            -0.5385639948159229,
+            -0.07213527270900955,
+            0.9637147406576817,
+            0.2570027258032377,
+            -0.86474002520682,
+            -0.142487403264288,
+            0.29158816549095135,
+            0.7489700898997592,
+            0.49869157102861084,
+            -0.43629178472733443,
+            -0.027068436399277696,
+            0.680672833446365,
+            0.7315571060406769,
+            0.9753628028773418,
+            -0.03762724657683686,
+            0.21737431559018533,
+            -0.17684606916905604,
+            -0.2691215956581326,
+            0.7469271271666341,
+            0.4707770891064458,
+            0.6931068217000393,
+            -0.5458679932779826,
+            0.6477846778688217,
+            -0.3178021152028214,
+            0.15514991181015114,
+            -0.3944944199149642,
+            0.8928172038987905,
+            0.21737431559018525,
+            0.13975491051247835,
+            0.19699772886271424,
+            -0.5554953848935074,
+            0.1100912938559318,
+            0.16208313562191434,
+            0.9806166244583532,
+            -0.6848758365253993,
+            0.24567824840740307,
+            0.036281830462975576,
+        ];
+        assert_hybrid_radius(&origin_off_the_facet, &contacts, 6, 3.7493623523240273e-10);
     }
 
     /// χ_max about a ball centre c inside a zonotope of six generators in R³, 2e-10 of their

@@ -195,15 +195,13 @@ impl Summands {
 
     /// The edges between the vertices of each group within `band` of the group's support
     /// (`heights`: each vertex's product with the normal; the origin's is 0), as pairs of
-    /// vertex indices, the second `None` for the origin: every pair, or with `from_first` only
-    /// those from the first (the origin when it is near), which span the same directions and
-    /// are fewer where many vertices are near (a friction cone's edges, on one 2-plane).
-    /// `None` when there are more than `most`.
+    /// vertex indices, the second `None` for the origin, as `spanning` says; `None` when there
+    /// are more than `most`.
     fn edges_near(
         &self,
         heights: &[f64],
         band: f64,
-        from_first: bool,
+        spanning: Spanning,
         most: usize,
     ) -> Option<Vec<Edge>> {
         let mut edges = Vec::new();
@@ -213,26 +211,54 @@ impl Summands {
                 .clone()
                 .filter(|&i| top - heights[i] <= band)
                 .collect();
-            if *origin && top <= band {
-                edges.extend(near.iter().map(|&i| (i, None)));
-                if from_first {
-                    continue;
+            let origin_near = *origin && top <= band;
+            match spanning {
+                Spanning::Pairs => {
+                    if origin_near {
+                        edges.extend(near.iter().map(|&i| (i, None)));
+                    }
+                    for (k, &to) in near.iter().enumerate() {
+                        edges.extend(near[..k].iter().map(|&from| (to, Some(from))));
+                        if edges.len() > most {
+                            return None;
+                        }
+                    }
+                }
+                Spanning::FromOrigin if origin_near => {
+                    edges.extend(near.iter().map(|&i| (i, None)));
+                }
+                Spanning::FromOrigin | Spanning::FromTop => {
+                    let highest = |&i: &usize, &j: &usize| heights[i].total_cmp(&heights[j]);
+                    let base = match spanning {
+                        Spanning::FromTop => near.iter().copied().max_by(highest),
+                        _ => near.first().copied(),
+                    };
+                    let Some(base) = base else { continue };
+                    let others = near.iter().filter(|&&i| i != base);
+                    edges.extend(others.map(|&i| (i, Some(base))));
+                    if origin_near {
+                        edges.push((base, None));
+                    }
                 }
             }
-            for (k, &to) in near.iter().enumerate() {
-                let before = if from_first {
-                    &near[..k.min(1)]
-                } else {
-                    &near[..k]
-                };
-                edges.extend(before.iter().map(|&from| (to, Some(from))));
-                if edges.len() > most {
-                    return None;
-                }
+            if edges.len() > most {
+                return None;
             }
         }
         Some(edges)
     }
+}
+
+/// Which edges of a group's near vertices [`Summands::edges_near`] lists: every pair, or,
+/// where those are too many (a friction cone's edges lie on one 2-plane, so a face can hold
+/// them all), only those from one vertex, which span the same directions: the origin (or the
+/// first vertex), or the highest. Either base may be off the facet by rounding, so both are
+/// tried.
+#[derive(Clone, Copy)]
+enum Spanning {
+    Pairs,
+    FromOrigin,
+    FromTop,
 }
 
 /// An edge of a summand: vertex `.0` less vertex `.1` (`None`: the origin).
@@ -308,75 +334,82 @@ pub fn small_sum_radius<'n>(
         loop {
             // At most MAX_SUBSETS subsets, so at most as many edges.
             let most = MAX_SUBSETS as usize;
-            let near = [false, true]
-                .into_iter()
-                .filter_map(|from_first| {
-                    sum.edges_near(&heights, band.min(ACROSS * largest), from_first, most)
-                })
-                .find(|edges| binomial(edges.len(), dim - 1) <= MAX_SUBSETS)
-                .unwrap_or_default();
-            if near.len() + 1 >= dim && !tried.contains(&near) {
-                let mut subset: Vec<usize> = (0..dim - 1).collect();
-                loop {
-                    let edges: Vec<Edge> = subset.iter().map(|&k| near[k]).collect();
-                    let mut chosen: Vec<(&[f64], &[f64])> = edges.iter().map(edge_row).collect();
-                    chosen.push((&across, &[]));
-                    // A wider band holds the narrower one's subsets again; each is solved once,
-                    // and in double-double only where the plain solution's margin, within its
-                    // error, can beat the best on either side.
-                    let plain = match solved.insert(edges) {
-                        true => first_solution(&chosen, &rhs, dim),
-                        false => None,
-                    };
-                    let bar = nearest.as_ref().map_or(value + rounding, |b| b.0);
-                    let promising = |(inv, x): &(Vec<f64>, Vec<f64>)| {
-                        let length = norm(x);
-                        let error = SOLVED * dim as f64 * condition(&chosen, inv, dim);
-                        let spread = rounding + error * (scale + reach);
-                        // Past an error of 1 the refinement does not converge either.
-                        error < 1.0
-                            && [1.0, -1.0].iter().any(|sign| {
-                                let u: Vec<f64> = x.iter().map(|v| sign * v / length).collect();
-                                ball.ratio(plain_margin(&u) - spread, &u) <= bar
-                            })
-                    };
-                    work += plain.as_ref().map_or(0, |_| 2 * vertices.len());
-                    let solved = plain.filter(promising).and_then(|(inv, x)| {
-                        work += DOUBLE_DOUBLE * dim * dim;
-                        refined_solution(&chosen, &rhs, dim, largest, &inv, x)
-                    });
-                    // Both sides: the edges fix a line of normals, and another measured normal
-                    // (a slab's other side) would solve the same subset for the opposite one.
-                    let sides = solved.into_iter().flat_map(|(hi, lo)| {
-                        let minus = |v: &[f64]| v.iter().map(|x| -x).collect::<Vec<f64>>();
-                        let opposite = (minus(&hi), minus(&lo));
-                        [(hi, lo), opposite]
-                    });
-                    for (hi, lo) in sides {
-                        work += vertices.len();
-                        let length = norm(&hi);
-                        let unit: Vec<f64> = hi.iter().map(|x| x / length).collect();
-                        let slack = ball.ratio(rounding, &unit);
+            let fits = |spanning| {
+                let edges = sum.edges_near(&heights, band.min(ACROSS * largest), spanning, most);
+                edges.filter(|e| binomial(e.len(), dim - 1) <= MAX_SUBSETS)
+            };
+            let lists: Vec<Vec<Edge>> = match fits(Spanning::Pairs) {
+                Some(all) => vec![all],
+                None => [Spanning::FromOrigin, Spanning::FromTop]
+                    .into_iter()
+                    .filter_map(fits)
+                    .collect(),
+            };
+            for near in lists {
+                if near.len() + 1 >= dim && !tried.contains(&near) {
+                    let mut subset: Vec<usize> = (0..dim - 1).collect();
+                    loop {
+                        let edges: Vec<Edge> = subset.iter().map(|&k| near[k]).collect();
+                        let mut chosen: Vec<(&[f64], &[f64])> =
+                            edges.iter().map(edge_row).collect();
+                        chosen.push((&across, &[]));
+                        // A wider band holds the narrower one's subsets again; each is solved once,
+                        // and in double-double only where the plain solution's margin, within its
+                        // error, can beat the best on either side.
+                        let plain = match solved.insert(edges) {
+                            true => first_solution(&chosen, &rhs, dim),
+                            false => None,
+                        };
                         let bar = nearest.as_ref().map_or(value + rounding, |b| b.0);
-                        // In plain arithmetic first: within its rounding of the best or not.
-                        let rough = ball.ratio(plain_margin(&hi) / length, &unit);
-                        if rough - slack <= bar {
-                            work += DOUBLE_DOUBLE * vertices.len();
-                            let r = ball.ratio(double_double_margin(&hi, &lo) / length, &unit);
-                            if r.is_finite() && r > 0.0 && r <= bar.min(value + rounding) {
-                                nearest = Some((r, unit));
-                                after_found = after_found.or(Some(0));
+                        let promising = |(inv, x): &(Vec<f64>, Vec<f64>)| {
+                            let length = norm(x);
+                            let error = SOLVED * dim as f64 * condition(&chosen, inv, dim);
+                            let spread = rounding + error * (scale + reach);
+                            // Past an error of 1 the refinement does not converge either.
+                            error < 1.0
+                                && [1.0, -1.0].iter().any(|sign| {
+                                    let u: Vec<f64> = x.iter().map(|v| sign * v / length).collect();
+                                    ball.ratio(plain_margin(&u) - spread, &u) <= bar
+                                })
+                        };
+                        work += plain.as_ref().map_or(0, |_| 2 * vertices.len());
+                        let solved = plain.filter(promising).and_then(|(inv, x)| {
+                            work += DOUBLE_DOUBLE * dim * dim;
+                            refined_solution(&chosen, &rhs, dim, largest, &inv, x)
+                        });
+                        // Both sides: the edges fix a line of normals, and another measured normal
+                        // (a slab's other side) would solve the same subset for the opposite one.
+                        let sides = solved.into_iter().flat_map(|(hi, lo)| {
+                            let minus = |v: &[f64]| v.iter().map(|x| -x).collect::<Vec<f64>>();
+                            let opposite = (minus(&hi), minus(&lo));
+                            [(hi, lo), opposite]
+                        });
+                        for (hi, lo) in sides {
+                            work += vertices.len();
+                            let length = norm(&hi);
+                            let unit: Vec<f64> = hi.iter().map(|x| x / length).collect();
+                            let slack = ball.ratio(rounding, &unit);
+                            let bar = nearest.as_ref().map_or(value + rounding, |b| b.0);
+                            // In plain arithmetic first: within its rounding of the best or not.
+                            let rough = ball.ratio(plain_margin(&hi) / length, &unit);
+                            if rough - slack <= bar {
+                                work += DOUBLE_DOUBLE * vertices.len();
+                                let r = ball.ratio(double_double_margin(&hi, &lo) / length, &unit);
+                                if r.is_finite() && r > 0.0 && r <= bar.min(value + rounding) {
+                                    nearest = Some((r, unit));
+                                    after_found = after_found.or(Some(0));
+                                }
                             }
                         }
+                        if work > WORK {
+                            break 'normals;
+                        }
+                        if !next_subset(&mut subset, near.len()) {
+                            break;
+                        }
                     }
-                    if work > WORK {
-                        break 'normals;
-                    }
-                    if !next_subset(&mut subset, near.len()) {
-                        break;
-                    }
+                    tried.push(near);
                 }
-                tried.push(near);
             }
             after_found = after_found.map(|k| k + 1);
             if band >= ACROSS * largest || after_found.is_some_and(|k| k > 2) {
