@@ -249,6 +249,26 @@ impl Summands {
     }
 }
 
+impl Summands {
+    /// The lists of edges near their groups' supports ([`Summands::edges_near`]) whose
+    /// subsets of `dim − 1` are few enough to solve: every pair, or the edges from the origin
+    /// and those from the highest vertex.
+    fn edge_lists(&self, heights: &[f64], band: f64, dim: usize) -> Vec<Vec<Edge>> {
+        // At most MAX_SUBSETS subsets, so at most as many edges.
+        let fits = |spanning| {
+            let edges = self.edges_near(heights, band, spanning, MAX_SUBSETS as usize);
+            edges.filter(|e| binomial(e.len(), dim - 1) <= MAX_SUBSETS)
+        };
+        match fits(Spanning::Pairs) {
+            Some(all) => vec![all],
+            None => [Spanning::FromOrigin, Spanning::FromTop]
+                .into_iter()
+                .filter_map(fits)
+                .collect(),
+        }
+    }
+}
+
 /// Which edges of a group's near vertices [`Summands::edges_near`] lists: every pair, or,
 /// where those are too many (a friction cone's edges lie on one 2-plane, so a face can hold
 /// them all), only those from one vertex, which span the same directions: the origin (or the
@@ -292,123 +312,38 @@ pub fn small_sum_radius<'n>(
     let vertices: Vec<&[f64]> = rows(&sum.vertices, dim).collect();
     let largest = vertices.iter().map(|v| norm(v)).fold(0.0, f64::max);
     let reach = tol::scale(task, dim);
-    let rounding = (vertices.len() as f64 + 16.0) * f64::EPSILON * (scale + reach);
-    // h(u) − h_T(u): in plain arithmetic to screen; from double-double products and sums to
-    // measure (h_T is the origin's 0 without a task).
-    let plain_margin = |u: &[f64]| -> f64 {
-        let group = |range: &std::ops::Range<usize>| {
-            let products = vertices[range.clone()].iter().map(|v| dot(v, u));
-            products.fold(0.0, f64::max)
-        };
-        let h: f64 = sum.groups.iter().map(|(range, _)| group(range)).sum();
-        let products = rows(task, dim).map(|t| dot(t, u));
-        h - products.reduce(f64::max).unwrap_or(0.0)
+    let mut measure = SumMeasure {
+        sum,
+        vertices,
+        task,
+        ball,
+        value,
+        largest,
+        size: scale + reach,
+        rounding: (sum.vertices.len() / dim + 16) as f64 * f64::EPSILON * (scale + reach),
+        solved: HashSet::new(),
+        nearest: None,
+        work: 0,
     };
-    let double_double_margin = |hi: &[f64], lo: &[f64]| -> f64 {
-        let group = |range: &std::ops::Range<usize>| {
-            let products = vertices[range.clone()].iter().map(|v| dot_dd(v, hi, lo));
-            products.fold((0.0, 0.0), dd_max)
-        };
-        let groups = sum.groups.iter().map(|(range, _)| group(range));
-        let h = groups.fold((0.0, 0.0), dd_add);
-        let products = rows(task, dim).map(|t| dot_dd(t, hi, lo));
-        let reach = products.reduce(dd_max).unwrap_or((0.0, 0.0));
-        let (m, e) = dd_add(h, (-reach.0, -reach.1));
-        m + e
-    };
-    let edge_row = |&(to, from): &Edge| (vertices[to], from.map_or(&[][..], |i| vertices[i]));
-    // The facet's normal n solves `e·n = 0` for its edges and `L u·n = L` (L the largest
-    // norm, so that every row has the vertices' scale) for the measured u.
-    let mut rhs = vec![0.0; dim];
-    rhs[dim - 1] = largest;
     let mut tried: Vec<Vec<Edge>> = Vec::new();
-    let mut solved: HashSet<Vec<Edge>> = HashSet::new();
-    let mut nearest: Option<(f64, Vec<f64>)> = None;
-    let mut work = 0;
-    'normals: for normal in normals {
-        let across: Vec<f64> = normal.iter().map(|x| x * largest).collect();
-        let heights: Vec<f64> = vertices.iter().map(|v| dot2(0.0, v, &[], normal)).collect();
+    for normal in normals {
+        let heights: Vec<f64> = (measure.vertices.iter())
+            .map(|v| dot2(0.0, v, &[], normal))
+            .collect();
         let mut band = MEASURED * largest;
         // Bands up to [`ACROSS`], but no more than two past the first that gave a radius.
         let mut after_found = None;
         loop {
-            // At most MAX_SUBSETS subsets, so at most as many edges.
-            let most = MAX_SUBSETS as usize;
-            let fits = |spanning| {
-                let edges = sum.edges_near(&heights, band.min(ACROSS * largest), spanning, most);
-                edges.filter(|e| binomial(e.len(), dim - 1) <= MAX_SUBSETS)
-            };
-            let lists: Vec<Vec<Edge>> = match fits(Spanning::Pairs) {
-                Some(all) => vec![all],
-                None => [Spanning::FromOrigin, Spanning::FromTop]
-                    .into_iter()
-                    .filter_map(fits)
-                    .collect(),
-            };
-            for near in lists {
-                if near.len() + 1 >= dim && !tried.contains(&near) {
-                    let mut subset: Vec<usize> = (0..dim - 1).collect();
-                    loop {
-                        let edges: Vec<Edge> = subset.iter().map(|&k| near[k]).collect();
-                        let mut chosen: Vec<(&[f64], &[f64])> =
-                            edges.iter().map(edge_row).collect();
-                        chosen.push((&across, &[]));
-                        // A wider band holds the narrower one's subsets again; each is solved once,
-                        // and in double-double only where the plain solution's margin, within its
-                        // error, can beat the best on either side.
-                        let plain = match solved.insert(edges) {
-                            true => first_solution(&chosen, &rhs, dim),
-                            false => None,
-                        };
-                        let bar = nearest.as_ref().map_or(value + rounding, |b| b.0);
-                        let promising = |(inv, x): &(Vec<f64>, Vec<f64>)| {
-                            let length = norm(x);
-                            let error = SOLVED * dim as f64 * condition(&chosen, inv, dim);
-                            let spread = rounding + error * (scale + reach);
-                            // Past an error of 1 the refinement does not converge either.
-                            error < 1.0
-                                && [1.0, -1.0].iter().any(|sign| {
-                                    let u: Vec<f64> = x.iter().map(|v| sign * v / length).collect();
-                                    ball.ratio(plain_margin(&u) - spread, &u) <= bar
-                                })
-                        };
-                        work += plain.as_ref().map_or(0, |_| 2 * vertices.len());
-                        let solved = plain.filter(promising).and_then(|(inv, x)| {
-                            work += DOUBLE_DOUBLE * dim * dim;
-                            refined_solution(&chosen, &rhs, dim, largest, &inv, x)
-                        });
-                        // Both sides: the edges fix a line of normals, and another measured normal
-                        // (a slab's other side) would solve the same subset for the opposite one.
-                        let sides = solved.into_iter().flat_map(|(hi, lo)| {
-                            let minus = |v: &[f64]| v.iter().map(|x| -x).collect::<Vec<f64>>();
-                            let opposite = (minus(&hi), minus(&lo));
-                            [(hi, lo), opposite]
-                        });
-                        for (hi, lo) in sides {
-                            work += vertices.len();
-                            let length = norm(&hi);
-                            let unit: Vec<f64> = hi.iter().map(|x| x / length).collect();
-                            let slack = ball.ratio(rounding, &unit);
-                            let bar = nearest.as_ref().map_or(value + rounding, |b| b.0);
-                            // In plain arithmetic first: within its rounding of the best or not.
-                            let rough = ball.ratio(plain_margin(&hi) / length, &unit);
-                            if rough - slack <= bar {
-                                work += DOUBLE_DOUBLE * vertices.len();
-                                let r = ball.ratio(double_double_margin(&hi, &lo) / length, &unit);
-                                if r.is_finite() && r > 0.0 && r <= bar.min(value + rounding) {
-                                    nearest = Some((r, unit));
-                                    after_found = after_found.or(Some(0));
-                                }
-                            }
-                        }
-                        if work > WORK {
-                            break 'normals;
-                        }
-                        if !next_subset(&mut subset, near.len()) {
-                            break;
-                        }
+            let near = band.min(ACROSS * largest);
+            for edges in sum.edge_lists(&heights, near, dim) {
+                if edges.len() + 1 >= dim && !tried.contains(&edges) {
+                    if measure.along(&edges, normal) {
+                        after_found = after_found.or(Some(0));
                     }
-                    tried.push(near);
+                    if measure.work > WORK {
+                        return measure.nearest;
+                    }
+                    tried.push(edges);
                 }
             }
             after_found = after_found.map(|k| k + 1);
@@ -418,7 +353,146 @@ pub fn small_sum_radius<'n>(
             band *= 8.0;
         }
     }
-    nearest
+    measure.nearest
+}
+
+/// What [`small_sum_radius`] measures with and has measured: the sum's vertices, the task,
+/// the ball, the measured `value`, the vertices' largest norm, the sizes `h` and `h_T` are
+/// of (`size`) and the rounding of a margin; the subsets solved, the nearest facet found and
+/// the work spent.
+struct SumMeasure<'s> {
+    sum: &'s Summands,
+    vertices: Vec<&'s [f64]>,
+    task: &'s [f64],
+    ball: BallNorm<'s>,
+    value: f64,
+    largest: f64,
+    size: f64,
+    rounding: f64,
+    solved: HashSet<Vec<Edge>>,
+    nearest: Option<(f64, Vec<f64>)>,
+    work: usize,
+}
+
+impl SumMeasure<'_> {
+    /// Every normal to `dim − 1` of `edges` near the measured `normal`, each subset once:
+    /// whether one gave the nearest facet so far.
+    fn along(&mut self, edges: &[Edge], normal: &[f64]) -> bool {
+        let dim = self.sum.dim;
+        // The facet's normal n solves `e·n = 0` for its edges and `L u·n = L` (L the largest
+        // norm, so that every row has the vertices' scale) for the measured u.
+        let across: Vec<f64> = normal.iter().map(|x| x * self.largest).collect();
+        let mut rhs = vec![0.0; dim];
+        rhs[dim - 1] = self.largest;
+        let mut found = false;
+        let mut subset: Vec<usize> = (0..dim - 1).collect();
+        loop {
+            let chosen: Vec<Edge> = subset.iter().map(|&k| edges[k]).collect();
+            // A wider band holds the narrower one's subsets again; each is solved once.
+            if self.solved.insert(chosen.clone()) {
+                let vertex = |i: Option<usize>| i.map_or(&[][..], |i| self.vertices[i]);
+                let mut rows: Vec<(&[f64], &[f64])> = (chosen.iter())
+                    .map(|&(to, from)| (vertex(Some(to)), vertex(from)))
+                    .collect();
+                rows.push((&across, &[]));
+                if let Some((hi, lo)) = self.solve(&rows, &rhs) {
+                    let opposite: (Vec<f64>, Vec<f64>) = (negated(&hi), negated(&lo));
+                    // Both sides: the edges fix a line of normals, and another measured normal
+                    // (a slab's other side) would solve the same subset for the opposite one.
+                    for (hi, lo) in [(hi, lo), opposite] {
+                        found |= self.measure(hi, &lo);
+                    }
+                }
+            }
+            if self.work > WORK || !next_subset(&mut subset, edges.len()) {
+                return found;
+            }
+        }
+    }
+
+    /// The solution of the rows in double-double, or `None` where neither side of its plain
+    /// solution's normal can beat the nearest facet, its margin's error (8·d·eps of the
+    /// row-scaled condition number, of the size) allowed for; past an error of 1 the
+    /// refinement does not converge either.
+    fn solve(&mut self, rows: &[(&[f64], &[f64])], rhs: &[f64]) -> Option<(Vec<f64>, Vec<f64>)> {
+        let dim = self.sum.dim;
+        let (inv, x) = first_solution(rows, rhs, dim)?;
+        self.work += 2 * self.vertices.len();
+        let error = SOLVED * dim as f64 * condition(rows, &inv, dim);
+        let spread = self.rounding + error * self.size;
+        let bar = self.bar();
+        let length = norm(&x);
+        let promising = [1.0, -1.0].iter().any(|sign| {
+            let u: Vec<f64> = x.iter().map(|v| sign * v / length).collect();
+            self.ball.ratio(self.plain_margin(&u) - spread, &u) <= bar
+        });
+        if !(error < 1.0 && promising) {
+            return None;
+        }
+        self.work += DOUBLE_DOUBLE * dim * dim;
+        refined_solution(rows, rhs, dim, self.largest, &inv, x)
+    }
+
+    /// The ratio along the normal `hi + lo`, kept if it is the nearest so far (screened in
+    /// plain arithmetic first, within its rounding of the best or not).
+    fn measure(&mut self, hi: Vec<f64>, lo: &[f64]) -> bool {
+        self.work += self.vertices.len();
+        let length = norm(&hi);
+        let unit: Vec<f64> = hi.iter().map(|x| x / length).collect();
+        let slack = self.ball.ratio(self.rounding, &unit);
+        let bar = self.bar();
+        let rough = self.ball.ratio(self.plain_margin(&hi) / length, &unit);
+        if rough - slack > bar {
+            return false;
+        }
+        self.work += DOUBLE_DOUBLE * self.vertices.len();
+        let r = (self.ball).ratio(self.double_double_margin(&hi, lo) / length, &unit);
+        let kept = r.is_finite() && r > 0.0 && r <= bar.min(self.value + self.rounding);
+        if kept {
+            self.nearest = Some((r, unit));
+        }
+        kept
+    }
+
+    /// The nearest facet's ratio so far, or the measured value within its rounding.
+    fn bar(&self) -> f64 {
+        let measured = self.value + self.rounding;
+        self.nearest.as_ref().map_or(measured, |b| b.0)
+    }
+
+    /// `h(u) − h_T(u)` in plain arithmetic (`h_T` is the origin's 0 without a task).
+    fn plain_margin(&self, u: &[f64]) -> f64 {
+        let dim = self.sum.dim;
+        let group = |range: &std::ops::Range<usize>| {
+            let products = self.vertices[range.clone()].iter().map(|v| dot(v, u));
+            products.fold(0.0, f64::max)
+        };
+        let h: f64 = self.sum.groups.iter().map(|(range, _)| group(range)).sum();
+        let products = rows(self.task, dim).map(|t| dot(t, u));
+        h - products.reduce(f64::max).unwrap_or(0.0)
+    }
+
+    /// `h(u) − h_T(u)` along `u = hi + lo` from double-double products and sums: about a
+    /// task, `h` and `h_T` are of the size and their difference of the radius.
+    fn double_double_margin(&self, hi: &[f64], lo: &[f64]) -> f64 {
+        let dim = self.sum.dim;
+        let group = |range: &std::ops::Range<usize>| {
+            let products = self.vertices[range.clone()]
+                .iter()
+                .map(|v| dot_dd(v, hi, lo));
+            products.fold((0.0, 0.0), dd_max)
+        };
+        let groups = self.sum.groups.iter().map(|(range, _)| group(range));
+        let h = groups.fold((0.0, 0.0), dd_add);
+        let products = rows(self.task, dim).map(|t| dot_dd(t, hi, lo));
+        let reach = products.reduce(dd_max).unwrap_or((0.0, 0.0));
+        let (m, e) = dd_add(h, (-reach.0, -reach.1));
+        m + e
+    }
+}
+
+fn negated(v: &[f64]) -> Vec<f64> {
+    v.iter().map(|x| -x).collect()
 }
 
 /// A number as an unevaluated sum `hi + lo`, `|lo|` at most half an ulp of `hi`.
