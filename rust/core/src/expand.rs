@@ -185,7 +185,8 @@ pub struct ExpandOptions<'a> {
     /// facet goes on to the facets whose keys are within [`TIE`] of it, making each final (by
     /// insertion) or not, and reports the final ones' normals in [`Expansion::ties`]: their
     /// offsets are measured no better than that, so any of them may be the nearest
-    /// (`crate::refine` measures each again for a hull's or a zonotope's small radius).
+    /// (`crate::refine` measures each again for a hull's, a zonotope's or a sum of hulls'
+    /// small radius).
     pub ties_below: f64,
 }
 

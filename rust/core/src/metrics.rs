@@ -664,11 +664,11 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         refine_radius(&mut e, points, d, scale, task.unwrap_or(&[]), engine.ball);
     }
     if opts.ties_below > 0.0 && metric != Metric::L1 {
-        let sum = match groups_hull {
+        let sum = || match groups_hull {
             Some(hybrid) => hybrid.summands(),
             None => refine::Summands::zonotope(ws.unisense(), ws.bisense(), d),
         };
-        refine_sum_radius(&mut e, &sum, task.unwrap_or(&[]), scale, engine.ball);
+        refine_sum_radius(&mut e, sum, task.unwrap_or(&[]), scale, engine.ball);
     }
     let direction = match engine.value_only {
         true => Vec::new(),
@@ -770,11 +770,12 @@ fn refine_radius(
 }
 
 /// An exact χ_max or χ_hyb expansion of the Minkowski sum `sum` (its summands' summed sizes
-/// `scale`) in `ball` about `centre` (an offset's ball centre, or the origin when empty) with
-/// its radius measured again where it is small ([`refine::small_sum_radius`]).
+/// `scale`, built by `sum` only when needed) in `ball` about `centre` (an offset's ball
+/// centre, or the origin when empty) with its radius measured again where it is small
+/// ([`refine::small_sum_radius`]).
 fn refine_sum_radius(
     e: &mut expand::Expansion,
-    sum: &refine::Summands,
+    sum: impl FnOnce() -> refine::Summands,
     centre: &[f64],
     scale: f64,
     ball: BallNorm<'_>,
@@ -1101,7 +1102,7 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
             let ties = crate::brute::zonotope_normals_within(uni, bi, d, target, limit)?;
             let normals = std::iter::once(&facet.normal[..]).chain(ties.iter().map(|t| &t[..]));
             refine::small_sum_radius(
-                &refine::Summands::zonotope(uni, bi, d),
+                || refine::Summands::zonotope(uni, bi, d),
                 task.unwrap_or(&[]),
                 zonotope_scale,
                 target.ball,

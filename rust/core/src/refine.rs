@@ -284,8 +284,8 @@ enum Spanning {
 /// An edge of a summand: vertex `.0` less vertex `.1` (`None`: the origin).
 type Edge = (usize, Option<usize>);
 
-/// The χ_max or χ_hyb radius `value` of the Minkowski sum `sum` (`scale` its summands' summed
-/// sizes) in the ball `ball` about the task set `task` (row-major: an offset's ball centre, or
+/// The χ_max or χ_hyb radius `value` of the Minkowski sum `sum` builds (`scale` its summands'
+/// summed sizes) in the ball `ball` about the task set `task` (row-major: an offset's ball centre, or
 /// several wrenches; empty: the origin), with the normals of its nearest facet and of those
 /// tied with it (`normals`), as an engine measured them, measured again when below
 /// [`REFINED_BELOW`] of the scale (and above [`tol::SUMMED_SIDE`] of it, where the radius 0
@@ -298,15 +298,20 @@ type Edge = (usize, Option<usize>);
 /// the radius. Kept unless above the measured value by more than the rounding of `h` (a band
 /// without the facet's edges).
 pub fn small_sum_radius<'n>(
-    sum: &Summands,
+    sum: impl FnOnce() -> Summands,
     task: &[f64],
     scale: f64,
     ball: BallNorm<'_>,
     value: f64,
     normals: impl IntoIterator<Item = &'n [f64]>,
 ) -> Option<(f64, Vec<f64>)> {
+    if !measured_again(value, tol::SUMMED_SIDE, scale) {
+        return None;
+    }
+    // Built only here: most radii are not measured again.
+    let sum = &sum();
     let dim = sum.dim;
-    if dim < 2 || !measured_again(value, tol::SUMMED_SIDE, scale) {
+    if dim < 2 {
         return None;
     }
     let vertices: Vec<&[f64]> = rows(&sum.vertices, dim).collect();
@@ -498,15 +503,25 @@ fn negated(v: &[f64]) -> Vec<f64> {
 /// A number as an unevaluated sum `hi + lo`, `|lo|` at most half an ulp of `hi`.
 type DoubleDouble = (f64, f64);
 
-/// `x·(hi + lo)` in double-double: the products of `hi` split exactly by a fused multiply-add,
-/// summed by TwoSum; those of `lo` are below eps of them and need no more.
+/// `x·(hi + lo)` in double-double ([`products_dd`]; the products of `lo` are below eps of
+/// those of `hi` and need no more than plain arithmetic).
 fn dot_dd(x: &[f64], hi: &[f64], lo: &[f64]) -> DoubleDouble {
-    let (mut sum, mut err) = (0.0, 0.0);
-    for ((&a, &b), &c) in x.iter().zip(hi).zip(lo) {
+    products_dd(
+        0.0,
+        x.iter().zip(hi).zip(lo).map(|((&a, &b), &c)| (a, b, c)),
+    )
+}
+
+/// `c + Σ a·(b + b')` over the `terms` `(a, b, b')`, as a double-double: each `a·b` split
+/// exactly by a fused multiply-add and summed by TwoSum (Ogita, Rump and Oishi's Dot2), each
+/// `a·b'` added to the error term in plain arithmetic.
+fn products_dd(c: f64, terms: impl Iterator<Item = (f64, f64, f64)>) -> DoubleDouble {
+    let (mut sum, mut err) = (c, 0.0);
+    for (a, b, b_low) in terms {
         let p = a * b;
         let (s, e) = two_sum(sum, p);
         sum = s;
-        err += e + a.mul_add(b, -p) + a * c;
+        err += e + a.mul_add(b, -p) + a * b_low;
     }
     two_sum(sum, err)
 }
@@ -533,17 +548,11 @@ fn two_sum(a: f64, b: f64) -> (f64, f64) {
 }
 
 /// `c + y·(x − centre)`, as if computed in twice the working precision (the difference too:
-/// its terms are summed apart; an empty `centre` is the origin).
+/// its terms are summed apart; an empty `centre` is the origin), rounded once.
 fn dot2(c: f64, x: &[f64], centre: &[f64], y: &[f64]) -> f64 {
-    let (mut sum, mut err) = (c, 0.0);
-    let terms = x.iter().zip(y).map(|(&a, &b)| (a, b));
-    for (a, b) in terms.chain(centre.iter().zip(y).map(|(&a, &b)| (-a, b))) {
-        let p = a * b;
-        let (s, e) = two_sum(sum, p);
-        sum = s;
-        err += e + a.mul_add(b, -p);
-    }
-    sum + err
+    let terms = x.iter().zip(y).map(|(&a, &b)| (a, b, 0.0));
+    let less = centre.iter().zip(y).map(|(&a, &b)| (-a, b, 0.0));
+    products_dd(c, terms.chain(less)).0
 }
 
 /// The points taken to be on the facet with outer unit normal `normal` (the centre inside),
