@@ -3,12 +3,12 @@ Qhull, and Qhull of explicit Minkowski-sum vertices; smooth sets against their b
 
 from __future__ import annotations
 
-import itertools
 import pathlib
 import warnings
 
 import numpy as np
 import pytest
+from scipy.spatial import ConvexHull
 
 import graspcore as gc
 from graspcore.screw import wrench_on_twist
@@ -121,11 +121,12 @@ def ws_scale(ws):
 
 
 def minkowski_vertices(ws: gc.WrenchSystem, groups) -> np.ndarray:
-    """All sums of one point (or the origin) per group: a superset of G_hyb's vertices."""
+    """A superset of G_hyb's vertices: the sums of one point (or the origin) per group, group
+    by group, a partial sum of more than 1000 cut to its hull's vertices by Qhull."""
     labels = np.unique(groups)
     allw = np.concatenate([ws.bisense, ws.unisense])
     k = len(ws.bisense)
-    choices = []
+    sums = np.zeros((1, ws.dim))
     for g in labels:
         members = [i for i in range(len(allw)) if groups[i] == g]
         pts = [np.zeros(ws.dim)]
@@ -133,8 +134,12 @@ def minkowski_vertices(ws: gc.WrenchSystem, groups) -> np.ndarray:
             pts.append(allw[i])
             if i < k:
                 pts.append(-allw[i])
-        choices.append(pts)
-    return np.array([np.sum(c, axis=0) for c in itertools.product(*choices)])
+        sums = (sums[:, None, :] + np.array(pts)[None, :, :]).reshape(-1, ws.dim)
+        if len(sums) > 1000:
+            spread = np.linalg.svd(sums - sums.mean(axis=0), compute_uv=False)
+            if spread[-1] > 1e-9 * spread[0]:
+                sums = sums[ConvexHull(sums).vertices]
+    return sums
 
 
 @pytest.mark.parametrize("seed", range(4))
@@ -148,6 +153,31 @@ def test_hybrid_equals_qhull_of_minkowski_sum(seed):
         q = gc.quality(ws, "hybrid")  # groups default to ws.contact: per-finger limits
         ref = hull_radius(minkowski_vertices(ws, ws.contact))
         assert q.value == pytest.approx(ref, rel=1e-9, abs=1e-12)
+
+
+def test_large_friction_grasps_equal_their_references():
+    """The issue's larger spatial friction grasps, scaled 1e-6 to 1e6: ``l1`` of 7 to 20
+    contacts with 4- to 16-edge cones against Qhull, ``linf`` of 7 and 8 contacts against the
+    reference enumeration (C(40, 5) hyperplanes), and ``hybrid`` per contact of 5 and 6
+    contacts against Qhull of the Minkowski sum's vertices."""
+    rng = np.random.default_rng(2026)
+
+    def grasp(m, edges):
+        ws = sphere_grasp(rng, m, edges, mu=float(rng.uniform(0.2, 1.0)))
+        return gc.WrenchSystem(ws.unisense * 10.0 ** rng.uniform(-6, 6), None, ws.contact)
+
+    for m, edges in [(7, 4), (10, 8), (12, 12), (15, 6), (8, 16), (20, 16)]:
+        ws = grasp(m, edges)
+        ref = hull_radius(ws.unisense)
+        assert gc.quality(ws, "l1").value == pytest.approx(ref, rel=1e-9), (m, edges)
+    for m, edges in [(7, 4), (8, 5)]:
+        ws = grasp(m, edges)
+        ref = gc.quality(ws, "linf", method="brute").value
+        assert gc.quality(ws, "linf").value == pytest.approx(ref, rel=1e-9), (m, edges)
+    for m, edges in [(5, 3), (6, 3)]:
+        ws = grasp(m, edges)
+        ref = hull_radius(minkowski_vertices(ws, ws.contact))
+        assert gc.quality(ws, "hybrid").value == pytest.approx(ref, rel=1e-9), (m, edges)
 
 
 def test_hybrid_groups_interpolate_between_l1_and_linf(rng):

@@ -30,11 +30,11 @@
 //! exactly, and the support summed from double-double products (its terms are not negative,
 //! so nothing cancels).
 
-use std::collections::HashSet;
+use rustc_hash::FxHashSet;
 
 use crate::brute::{binomial, next_subset};
 use crate::expand::BallNorm;
-use crate::linalg::{dot, inverse, norm, rows};
+use crate::linalg::{dot, inverse_into, norm, rows};
 use crate::tol;
 
 /// Radii above this fraction of the scale are exact to better than 1e-9 relative as measured,
@@ -326,7 +326,8 @@ pub fn small_sum_radius<'n>(
         largest,
         size: scale + reach,
         rounding: (sum.vertices.len() / dim + 16) as f64 * f64::EPSILON * (scale + reach),
-        solved: HashSet::new(),
+        solved: FxHashSet::default(),
+        scratch: Scratch::new(dim),
         nearest: None,
         work: 0,
     };
@@ -364,7 +365,7 @@ pub fn small_sum_radius<'n>(
 /// What [`small_sum_radius`] measures with and has measured: the sum's vertices, the task,
 /// the ball, the measured `value`, the vertices' largest norm, the sizes `h` and `h_T` are
 /// of (`size`) and the rounding of a margin; the subsets solved, the nearest facet found and
-/// the work spent.
+/// the work spent; and the buffers one subset's solve reuses.
 struct SumMeasure<'s> {
     sum: &'s Summands,
     vertices: Vec<&'s [f64]>,
@@ -374,9 +375,83 @@ struct SumMeasure<'s> {
     largest: f64,
     size: f64,
     rounding: f64,
-    solved: HashSet<Vec<Edge>>,
+    solved: FxHashSet<Vec<Edge>>,
     nearest: Option<(f64, Vec<f64>)>,
     work: usize,
+    scratch: Scratch,
+}
+
+/// One subset's edges, its matrix (the edges' differences and the measured normal's row),
+/// that matrix's inverse and the plain solution: thousands of subsets are solved per radius,
+/// most of them only to be screened out.
+#[derive(Default)]
+struct Scratch {
+    chosen: Vec<Edge>,
+    matrix: Vec<f64>,
+    work: Vec<f64>,
+    inverse: Vec<f64>,
+    x: Vec<f64>,
+    unit: Vec<f64>,
+    sums: Vec<f64>,
+}
+
+impl Scratch {
+    fn new(dim: usize) -> Self {
+        Self {
+            chosen: Vec::with_capacity(dim),
+            matrix: vec![0.0; dim * dim],
+            work: vec![0.0; dim * dim],
+            inverse: vec![0.0; dim * dim],
+            x: vec![0.0; dim],
+            unit: vec![0.0; dim],
+            sums: vec![0.0; dim],
+        }
+    }
+
+    /// The matrix of the `dim` rows `p_i − m_i` (an empty `m_i` is the origin), its inverse
+    /// and the solution `x` of `x·(p_i − m_i) = rhs_i` it gives (unrefined); false when
+    /// singular.
+    fn solve<'r>(
+        &mut self,
+        rows_pm: impl Iterator<Item = (&'r [f64], &'r [f64])>,
+        rhs: &[f64],
+        dim: usize,
+    ) -> bool {
+        for ((p, minus), row) in rows_pm.zip(self.matrix.chunks_exact_mut(dim)) {
+            for (k, entry) in row.iter_mut().enumerate() {
+                *entry = p[k] - minus.get(k).unwrap_or(&0.0);
+            }
+        }
+        self.work.copy_from_slice(&self.matrix);
+        let (work, inverse) = (&mut self.work, &mut self.inverse);
+        // Unrolled at the wrenches' dimensions (the same operations in the same order).
+        let invertible = match dim {
+            6 => inverse_into::<6>(work, inverse, dim),
+            3 => inverse_into::<3>(work, inverse, dim),
+            _ => inverse_into::<0>(work, inverse, dim),
+        };
+        for (x, row) in self.x.iter_mut().zip(rows(&self.inverse, dim)) {
+            *x = dot(row, rhs);
+        }
+        invertible
+    }
+
+    /// The condition number `‖DA‖∞ ‖(DA)⁻¹‖∞` of the matrix A, each row scaled by `D` to a
+    /// unit sum of magnitudes (the solutions here do not depend on a row's scale: a short
+    /// edge is not ill-conditioned), from its inverse.
+    fn condition(&mut self, dim: usize) -> f64 {
+        for (sum, row) in self.sums.iter_mut().zip(rows(&self.matrix, dim)) {
+            *sum = row.iter().map(|x| x.abs()).sum();
+        }
+        rows(&self.inverse, dim)
+            .map(|row| {
+                row.iter()
+                    .zip(&self.sums)
+                    .map(|(x, s)| x.abs() * s)
+                    .sum::<f64>()
+            })
+            .fold(0.0, f64::max)
+    }
 }
 
 impl SumMeasure<'_> {
@@ -392,15 +467,13 @@ impl SumMeasure<'_> {
         let mut found = false;
         let mut subset: Vec<usize> = (0..dim - 1).collect();
         loop {
-            let chosen: Vec<Edge> = subset.iter().map(|&k| edges[k]).collect();
+            let mut chosen = std::mem::take(&mut self.scratch.chosen);
+            chosen.clear();
+            chosen.extend(subset.iter().map(|&k| edges[k]));
             // A wider band holds the narrower one's subsets again; each is solved once.
-            if self.solved.insert(chosen.clone()) {
-                let vertex = |i: Option<usize>| i.map_or(&[][..], |i| self.vertices[i]);
-                let mut rows: Vec<(&[f64], &[f64])> = (chosen.iter())
-                    .map(|&(to, from)| (vertex(Some(to)), vertex(from)))
-                    .collect();
-                rows.push((&across, &[]));
-                if let Some((hi, lo)) = self.solve(&rows, &rhs) {
+            if !self.solved.contains(&chosen) {
+                self.solved.insert(chosen.clone());
+                if let Some((hi, lo)) = self.solve(&chosen, &across, &rhs) {
                     let opposite: (Vec<f64>, Vec<f64>) = (negated(&hi), negated(&lo));
                     // Both sides: the edges fix a line of normals, and another measured normal
                     // (a slab's other side) would solve the same subset for the opposite one.
@@ -409,33 +482,80 @@ impl SumMeasure<'_> {
                     }
                 }
             }
+            self.scratch.chosen = chosen;
             if self.work > WORK || !next_subset(&mut subset, edges.len()) {
                 return found;
             }
         }
     }
 
-    /// The solution of the rows in double-double, or `None` where neither side of its plain
-    /// solution's normal can beat the nearest facet, its margin's error (8·d·eps of the
-    /// row-scaled condition number, of the size) allowed for; past an error of 1 the
-    /// refinement does not converge either.
-    fn solve(&mut self, rows: &[(&[f64], &[f64])], rhs: &[f64]) -> Option<(Vec<f64>, Vec<f64>)> {
+    /// The edge's vertex `to` and the one it is taken from (empty: the origin).
+    fn ends(&self, (to, from): Edge) -> (&[f64], &[f64]) {
+        (
+            self.vertices[to],
+            from.map_or(&[][..], |i| self.vertices[i]),
+        )
+    }
+
+    /// The normal to the `chosen` edges with `across·n = rhs_last`, in double-double, or
+    /// `None` where neither side of its plain solution's normal can beat the nearest facet, its
+    /// margin's error (8·d·eps of the row-scaled condition number, of the size) allowed for;
+    /// past an error of 1 the refinement does not converge either.
+    fn solve(
+        &mut self,
+        chosen: &[Edge],
+        across: &[f64],
+        rhs: &[f64],
+    ) -> Option<(Vec<f64>, Vec<f64>)> {
         let dim = self.sum.dim;
-        let (inv, x) = first_solution(rows, rhs, dim)?;
-        self.work += 2 * self.vertices.len();
-        let error = SOLVED * dim as f64 * condition(rows, &inv, dim);
-        let spread = self.rounding + error * self.size;
-        let bar = self.bar();
-        let length = norm(&x);
-        let promising = [1.0, -1.0].iter().any(|sign| {
-            let u: Vec<f64> = x.iter().map(|v| sign * v / length).collect();
-            self.ball.ratio(self.plain_margin(&u) - spread, &u) <= bar
+        let mut scratch = std::mem::take(&mut self.scratch);
+        let plain = self.first_solution(chosen, across, rhs, &mut scratch);
+        let refined = plain.then(|| {
+            self.work += 2 * self.vertices.len();
+            let error = SOLVED * dim as f64 * scratch.condition(dim);
+            let spread = self.rounding + error * self.size;
+            let bar = self.bar();
+            let length = norm(&scratch.x);
+            let unit = &mut scratch.unit;
+            unit.iter_mut()
+                .zip(&scratch.x)
+                .for_each(|(u, v)| *u = v / length);
+            let (ahead, behind) = self.plain_margins(unit);
+            let mut promising = self.ball.ratio(ahead - spread, unit) <= bar;
+            if !promising {
+                unit.iter_mut().for_each(|x| *x = -*x);
+                promising = self.ball.ratio(behind - spread, unit) <= bar;
+            }
+            if !(error < 1.0 && promising) {
+                return None;
+            }
+            self.work += DOUBLE_DOUBLE * dim * dim;
+            let mut rows: Vec<(&[f64], &[f64])> = chosen.iter().map(|&e| self.ends(e)).collect();
+            rows.push((across, &[]));
+            refined_solution(
+                &rows,
+                rhs,
+                dim,
+                self.largest,
+                &scratch.inverse,
+                scratch.x.clone(),
+            )
         });
-        if !(error < 1.0 && promising) {
-            return None;
-        }
-        self.work += DOUBLE_DOUBLE * dim * dim;
-        refined_solution(rows, rhs, dim, self.largest, &inv, x)
+        self.scratch = scratch;
+        refined.flatten()
+    }
+
+    /// The plain solution of the `chosen` edges' rows and `across` into `scratch`; false
+    /// when singular.
+    fn first_solution(
+        &self,
+        chosen: &[Edge],
+        across: &[f64],
+        rhs: &[f64],
+        scratch: &mut Scratch,
+    ) -> bool {
+        let edge_rows = chosen.iter().map(|&e| self.ends(e));
+        scratch.solve(edge_rows.chain([(across, &[][..])]), rhs, self.sum.dim)
     }
 
     /// The ratio along the normal `hi + lo`, kept if it is the nearest so far (screened in
@@ -465,16 +585,35 @@ impl SumMeasure<'_> {
         self.nearest.as_ref().map_or(measured, |b| b.0)
     }
 
+    /// `h(u) − h_T(u)` and `h(−u) − h_T(−u)` in plain arithmetic, in one pass (`h_T` is the
+    /// origin's 0 without a task).
+    fn plain_margins(&self, u: &[f64]) -> (f64, f64) {
+        let dim = self.sum.dim;
+        // Both signs' maxima of the products (`v·(−u)` is `−(v·u)` exactly), from `start`.
+        let extremes = |products: &mut dyn Iterator<Item = f64>, start: f64| {
+            products.fold((start, start), |(ahead, behind), p| {
+                (ahead.max(p), behind.max(-p))
+            })
+        };
+        let (mut ahead, mut behind) = (0.0, 0.0);
+        for (range, _) in &self.sum.groups {
+            let mut products = self.vertices[range.clone()].iter().map(|v| dot(v, u));
+            let (a, b) = extremes(&mut products, 0.0);
+            ahead += a;
+            behind += b;
+        }
+        if !self.task.is_empty() {
+            let mut products = rows(self.task, dim).map(|t| dot(t, u));
+            let (a, b) = extremes(&mut products, f64::NEG_INFINITY);
+            ahead -= a;
+            behind -= b;
+        }
+        (ahead, behind)
+    }
+
     /// `h(u) − h_T(u)` in plain arithmetic (`h_T` is the origin's 0 without a task).
     fn plain_margin(&self, u: &[f64]) -> f64 {
-        let dim = self.sum.dim;
-        let group = |range: &std::ops::Range<usize>| {
-            let products = self.vertices[range.clone()].iter().map(|v| dot(v, u));
-            products.fold(0.0, f64::max)
-        };
-        let h: f64 = self.sum.groups.iter().map(|(range, _)| group(range)).sum();
-        let products = rows(self.task, dim).map(|t| dot(t, u));
-        h - products.reduce(f64::max).unwrap_or(0.0)
+        self.plain_margins(u).0
     }
 
     /// `h(u) − h_T(u)` along `u = hi + lo` from double-double products and sums: about a
@@ -638,24 +777,9 @@ fn nearest_exact_facet(band: &Band<'_, '_>, work: &mut usize) -> Option<Vec<f64>
 const WORK: usize = 30_000_000;
 
 /// The relative error of a plain solution of a linear system per row and unit of its
-/// condition number ([`condition`]), with room (Gaussian elimination's is a small multiple of
-/// eps).
+/// condition number ([`Scratch::condition`]), with room (Gaussian elimination's is a small
+/// multiple of eps).
 const SOLVED: f64 = 8.0 * f64::EPSILON;
-
-/// The condition number `‖DA‖∞ ‖(DA)⁻¹‖∞` of the rows `p_i − m_i`, each scaled by `D` to a
-/// unit sum of magnitudes (the solutions here do not depend on a row's scale: a short edge is
-/// not ill-conditioned), from their inverse `inv`.
-fn condition(chosen: &[(&[f64], &[f64])], inv: &[f64], dim: usize) -> f64 {
-    let row_sum = |(p, minus): &(&[f64], &[f64])| -> f64 {
-        (0..dim)
-            .map(|k| (p[k] - minus.get(k).unwrap_or(&0.0)).abs())
-            .sum()
-    };
-    let sums: Vec<f64> = chosen.iter().map(row_sum).collect();
-    rows(inv, dim)
-        .map(|row| row.iter().zip(&sums).map(|(x, s)| x.abs() * s).sum::<f64>())
-        .fold(0.0, f64::max)
-}
 
 /// What a double-double product costs against a plain one, for [`WORK`].
 const DOUBLE_DOUBLE: usize = 8;
@@ -762,20 +886,16 @@ struct Band<'p, 'c> {
     scale: f64,
 }
 
-/// The inverse of the matrix of the `dim` rows `p_i − m_i`, and the solution `x` of
-/// `x·(p_i − m_i) = rhs_i` it gives (unrefined); `None` when singular.
+/// The inverse of the matrix of the `dim` rows `p_i − m_i` and the solution `x` of
+/// `x·(p_i − m_i) = rhs_i` it gives ([`Scratch::solve`]); `None` when singular.
 fn first_solution(
     chosen: &[(&[f64], &[f64])],
     rhs: &[f64],
     dim: usize,
 ) -> Option<(Vec<f64>, Vec<f64>)> {
-    let matrix: Vec<f64> = chosen
-        .iter()
-        .flat_map(|&(p, minus)| (0..dim).map(move |k| p[k] - minus.get(k).unwrap_or(&0.0)))
-        .collect();
-    let inv = inverse(&matrix, dim)?;
-    let x = rows(&inv, dim).map(|row| dot(row, rhs)).collect();
-    Some((inv, x))
+    let mut scratch = Scratch::new(dim);
+    let solved = scratch.solve(chosen.iter().copied(), rhs, dim);
+    solved.then_some((scratch.inverse, scratch.x))
 }
 
 /// `a` with `a·(p − centre) = 1` for the `dim` points (non-singular), by iterative
