@@ -969,6 +969,16 @@ def test_thin_zonotopes_score_as_rational_arithmetic():
         checked += 1
 
 
+def thin_gaussian_groups(rng: np.random.Generator, fewest: int):
+    """Gaussian points in d = 3 or 4 (d + ``fewest`` to d + 5 of them), thin across a random
+    direction (1e-9 to 1e-6 of their size), in three random groups."""
+    d = int(rng.choice([3, 4]))
+    points = rng.normal(size=(int(rng.integers(d + fewest, d + 6)), d))
+    points[:, -1] *= 10.0 ** rng.uniform(-9, -6)
+    points = points @ np.linalg.qr(rng.normal(size=(d, d)))[0]
+    return points, rng.integers(0, 3, size=len(points))
+
+
 def test_thin_sums_of_hulls_score_as_rational_arithmetic():
     """chi_hyb per contact of friction grasps near the boundary of closure (3 contacts, 4-edge
     cones; planar ones with 2-edge cones, slabs whose two sides tie), and of thin Gaussian sets
@@ -981,11 +991,7 @@ def test_thin_sums_of_hulls_score_as_rational_arithmetic():
     while min(checked.values()) < 4:
         kind = min(checked, key=checked.get)
         if kind == "gaussian":
-            d = int(rng.choice([3, 4]))
-            points = rng.normal(size=(int(rng.integers(d + 3, d + 6)), d))
-            points[:, -1] *= 10.0 ** rng.uniform(-9, -6)
-            points = points @ np.linalg.qr(rng.normal(size=(d, d)))[0]
-            groups = rng.integers(0, 3, size=len(points))
+            points, groups = thin_gaussian_groups(rng, fewest=3)
             k = checked[kind] % 3
             ws = gc.WrenchSystem(points[k:], points[:k], contact=groups)
             uni, bi, ug, bg = points[k:], points[:k], groups[k:], groups[:k]
@@ -1013,11 +1019,7 @@ def test_thin_offsets_score_as_rational_arithmetic():
     rng = np.random.default_rng(1)
     checked = 0
     while checked < 12:
-        d = int(rng.choice([3, 4]))
-        points = rng.normal(size=(int(rng.integers(d + 2, d + 6)), d))
-        points[:, -1] *= 10.0 ** rng.uniform(-9, -6)
-        points = points @ np.linalg.qr(rng.normal(size=(d, d)))[0]
-        groups = rng.integers(0, 3, size=len(points))
+        points, groups = thin_gaussian_groups(rng, fewest=2)
         ws = gc.WrenchSystem(points, contact=groups)
         metric = ("linf", "hybrid")[checked % 2]
         if metric == "linf":
@@ -1035,6 +1037,42 @@ def test_thin_offsets_score_as_rational_arithmetic():
             brute = gc.quality(ws, metric, offset=-centre, method="brute")
             assert brute.value == pytest.approx(exact, rel=1e-14, abs=0)
         checked += 1
+
+
+@pytest.mark.parametrize("kind", ["gaussian", "planar"])
+def test_offsets_in_the_cross_ball_and_about_planar_grasps_are_exact(kind):
+    """chi_max and chi_hyb about an offset's ball centre: Gaussian sets thin across a direction
+    off the axes in the cross-polytope ball (the ball's ratio offset/|u|_inf stretches the
+    expansion's tolerance by up to sqrt(d), so 3 of 100 ended with brackets 2-3 % wide and a
+    warning), and planar friction grasps near closure in both balls (the expansion had
+    stopped at its 1e-9 relative gap short of the final facet: 8e-10 off, no warning). Both
+    now end on the facet and are measured again: rational arithmetic's radius to 1e-14."""
+    rng = np.random.default_rng(5 if kind == "gaussian" else 3)
+    checked = 0
+    for _ in range(100 if kind == "gaussian" else 60):
+        if kind == "gaussian":
+            points, groups = thin_gaussian_groups(rng, fewest=2)
+            ws = gc.WrenchSystem(points, contact=groups)
+        else:
+            ws = near_closure_boundary(rng, int(rng.integers(3, 6)), 2, 2)
+            if ws is None:
+                continue
+            points, groups = ws.unisense, np.asarray(ws.contact)
+        centre = rng.uniform(0, 0.2, size=len(points)) @ points
+        picks = [rng.choice(np.nonzero(groups == g)[0]) for g in np.unique(groups)]
+        group_centre = sum(rng.uniform(0, 0.5) * points[i] for i in picks)
+        summed = np.linalg.norm(points, axis=1).sum()
+        for metric, c in (("linf", centre), ("hybrid", group_centre)):
+            for ball in ("cross",) if kind == "gaussian" else (None, "cross"):
+                q = gc.quality(ws, metric, offset=-c, ball=ball)
+                if not q.closed or q.value <= 1e-10 * summed:
+                    continue
+                own = np.arange(len(points)) if metric == "linf" else groups
+                exact = exact_hybrid_radius(points, own, ball=ball, centre=c)
+                assert q.value == pytest.approx(exact, rel=1e-14, abs=0), (metric, ball)
+                assert q.bounds == (q.value, q.value)
+                checked += 1
+    assert checked >= 60
 
 
 def test_a_radius_below_the_tolerance_is_bracketed_by_the_chain():

@@ -14,7 +14,9 @@
 //!    in a priority queue by offset. Pop the nearest facet F, with outer unit normal n and offset
 //!    o, and query the support point x of G along n. Then `o <= r_P <= r <= h(n)`, so
 //!    `lower = o` and `upper = min h over queried normals` bracket r at every step. If
-//!    `h(n) <= o + eps`, F lies on a facet of G and the bracket is closed: exact, stop.
+//!    `h(n) <= o + eps`, F lies on a facet of G and the bracket is closed: exact, stop (in a
+//!    ball B other than the Euclidean one the bracket is of `o / h_B(n)`, closed within
+//!    `eps / h_B(n)`).
 //!    Otherwise x is inserted by beneath–beyond: the facets x is strictly beyond (by more than
 //!    eps) are found by a search from F, removed, and the horizon's ridges are coned to x.
 //!    On a thin polytope (a radius far below the scale) a bracket closed within eps can still
@@ -151,8 +153,9 @@ impl BallNorm<'_> {
 /// Stopping rules of the expansion.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ExpandOptions<'a> {
-    /// Relative gap `(upper - lower) / upper` at which a smooth set's expansion stops. Polytopes
-    /// normally end exactly before the gap gets this small.
+    /// Relative gap `(upper - lower) / upper` at which a smooth set's expansion stops. The
+    /// polytope metrics ask for 1e-13, so that a polytope's runs end on their final facet (a
+    /// bracket about an offset's centre can reach 1e-9 before it).
     pub tolerance: f64,
     /// The most support queries of the expansion.
     pub max_iterations: usize,
@@ -354,7 +357,7 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
         let next = run(begin, tolerance)?;
         let limited = !(next.stuck || next.undecided() || next.exact || converged(&next))
             || next.iterations >= opts.max_iterations;
-        best = narrowed(best, next, eps);
+        best = narrowed(best, next, eps, opts.ball);
         if limited || (!best.undecided() && (best.exact || converged(&best))) {
             break;
         }
@@ -382,7 +385,7 @@ fn refined(
         return Ok(best);
     }
     match run(1e-3 * eps) {
-        Ok(fine) => Ok(narrowed(best, fine, eps)),
+        Ok(fine) => Ok(narrowed(best, fine, eps, opts.ball)),
         // The first run's bracket stands; only a stop from outside ends the call.
         Err(Error::Interrupted) => Err(Error::Interrupted),
         Err(_) => Ok(best),
@@ -393,7 +396,7 @@ fn refined(
 /// of the one with the smaller upper bound; stuck only if both were (a stuck run whose bracket
 /// had closed within eps is exact, and not run again). A run that found the origin outside (a
 /// rounding accident when the other proved it inside) is ignored.
-pub fn narrowed(best: Expansion, next: Expansion, eps: f64) -> Expansion {
+pub fn narrowed(best: Expansion, next: Expansion, eps: f64, ball: BallNorm<'_>) -> Expansion {
     if next.upper <= 0.0 {
         return best;
     }
@@ -401,9 +404,25 @@ pub fn narrowed(best: Expansion, next: Expansion, eps: f64) -> Expansion {
     let stuck = best.stuck && next.stuck;
     let mut e = if next.upper < best.upper { next } else { best };
     e.lower = lower.min(e.upper);
-    e.exact = e.upper - e.lower <= eps;
+    e.exact = e.upper - e.lower <= closed_within(ball, eps, &e.direction);
     e.stuck = stuck;
     e
+}
+
+/// The widest bracket that is closed within `eps`, in the units of the ball's radius along
+/// the unit `normal`: a facet whose support is within eps of its offset brackets the ratio
+/// `offset / h_B(normal)` within `eps / h_B(normal)`, which exceeds eps where `h_B < 1` (the
+/// cross-polytope's `|u|_∞` is as small as `1/√d`). Never below eps, nor above `√d·eps` (a
+/// flat ellipsoid's `h_B` can vanish).
+fn closed_within(ball: BallNorm<'_>, eps: f64, normal: &[f64]) -> f64 {
+    let reach = ball.support(normal);
+    let most = (normal.len() as f64).sqrt();
+    let stretch = if reach > 0.0 {
+        (1.0 / reach).clamp(1.0, most)
+    } else {
+        1.0
+    };
+    eps * stretch
 }
 
 /// The largest dimension the engine is compiled for (wrench spaces have d = 3 or 6).
@@ -482,7 +501,7 @@ fn expand<const D: usize>(
                 // The origin is on the boundary (or outside by less than eps).
                 return outside(set, oracle.calls);
             }
-            let exact = upper - lower <= eps;
+            let exact = upper - lower <= closed_within(opts.ball, eps, &normal);
             let mut ties = Vec::new();
             if final_facet && exact && lower > 0.0 && upper <= opts.ties_below * set.scale() {
                 // The final facet's normal is not always the direction of the best support.

@@ -206,6 +206,11 @@ pub struct Quality {
     pub resolved: bool,
 }
 
+/// The relative gap at which a polytope's expansion stops short of its final facet: far below
+/// the 1e-9 of a smooth set's default, which a bracket about an offset's centre could reach
+/// first (8e-10 off on a planar `linf` grasp), so that the runs end on a facet.
+const POLYTOPE_GAP: f64 = 1e-13;
+
 /// The widest relative bracket `(upper - lower) / upper` of a finished [`quality`]: the
 /// polytope metrics end with equal bounds, `l2` within its 1e-9 tolerance (a task's minima of
 /// brackets can be slightly wider, hence the slack).
@@ -629,6 +634,10 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     };
     let opts = ExpandOptions {
         ball: engine.ball,
+        tolerance: match metric {
+            Metric::L2 => ExpandOptions::default().tolerance,
+            _ => POLYTOPE_GAP,
+        },
         side: match metric {
             Metric::L2 => tol::SMOOTH_SIDE,
             Metric::Linf | Metric::Hybrid => tol::SUMMED_SIDE,
@@ -1198,7 +1207,7 @@ pub fn exact_cone_quality(
         pinch => {
             let e = expansion_in_full(cones, &opts)?;
             match pinch.filter(|(p, _)| p.closed() && e.closed()) {
-                Some((p, _)) => expand::narrowed(e, p, opts.side * cones.scale()),
+                Some((p, _)) => expand::narrowed(e, p, opts.side * cones.scale(), opts.ball),
                 None => e,
             }
         }
