@@ -133,10 +133,13 @@ def exact_ray(points: np.ndarray, b: np.ndarray) -> Fraction | None:
     return best
 
 
-def exact_residual_radius(points: np.ndarray, center: np.ndarray | None = None) -> float:
+def exact_residual_radius(
+    points: np.ndarray, center: np.ndarray | None = None, shape: np.ndarray | None = None
+) -> float:
     """The residual radius of conv(points) about ``center`` (default the origin) for a hull
     that holds it in its interior (the caller checks), to the rounding of its last square
-    root (the points less the centre exactly, not rounded): the hyperplanes
+    root (the points less the centre exactly, not rounded); in the ellipsoid A·B of a
+    symmetric ``shape`` A, a facet a·x = 1 is 1/|A a| away. The hyperplanes
     through d of the points, nearest first by float arithmetic, are checked in exact
     arithmetic until one is a facet (every point on or below it), and the facets within 1e-6
     of it decide. Unlike Qhull or the tolerant enumeration, a plane that misses a point by a
@@ -152,7 +155,9 @@ def exact_residual_radius(points: np.ndarray, center: np.ndarray | None = None) 
     regular = np.abs(np.linalg.det(rows)) > 0
     subsets, rows = subsets[regular], rows[regular]
     normals = np.linalg.solve(rows, np.ones((len(rows), d, 1)))[..., 0]  # n·x = 1 on the plane
-    distance = 1.0 / np.linalg.norm(normals, axis=1)
+    shape = np.eye(d) if shape is None else np.asarray(shape, dtype=float)
+    exact_shape = [[Fraction(float(x)) for x in row] for row in shape]
+    distance = 1.0 / np.maximum(np.linalg.norm(normals @ shape, axis=1), 1e-300)
     beyond = (normals @ points.T).max(axis=1) - 1.0
     # The float test only passes planes on: its rounding grows with the normal's length (the
     # inverse of the plane's distance), which a set thin against its size makes large.
@@ -169,7 +174,8 @@ def exact_residual_radius(points: np.ndarray, center: np.ndarray | None = None) 
         if normal is None:
             continue  # singular in exact arithmetic (a plane through the origin)
         if max(sum(a * x for a, x in zip(normal, row)) for row in exact) <= 1:
-            r = 1.0 / math.sqrt(float(sum(a * a for a in normal)))
+            stretched = [sum(x * a for x, a in zip(row, normal)) for row in exact_shape]
+            r = 1.0 / math.sqrt(float(sum(x * x for x in stretched)))
             found = r if found is None else min(found, r)
     assert found is not None, "no facet: the origin is not interior"
     return found
@@ -239,17 +245,18 @@ def exact_hybrid_radius(
     groups,
     bisense: np.ndarray | None = None,
     bisense_groups=(),
-    ball: str | None = None,
+    ball: str | np.ndarray | None = None,
     centre: np.ndarray | None = None,
 ) -> float:
     """chi_hyb's radius min_u (h(u) - u.c) / |u|_* about ``centre`` c (default the origin; an
-    offset w's ball is centred at -w) in the ball's dual norm (Euclidean, or "box" and
-    "cross"), h(u) = sum over groups of max(0, u.w, |u.b|) over the group's wrenches, for a
-    sum of per-group hulls that holds c in its interior (the caller checks), to the rounding
-    of its last operation. With one group per wrench it is chi_max's. A facet of the sum is
-    normal to d - 1 edges of its summands conv({0} u W_g u +-B_g), and every direction bounds
-    the radius from above: the normals to d - 1 of the differences between a group's
-    vertices, nearest first by float arithmetic (both orientations), are solved by cofactors
+    offset w's ball is centred at -w) in the ball's dual norm (Euclidean, "box", "cross", or
+    |A u| for an ellipsoid's symmetric matrix A), h(u) = sum over groups of max(0, u.w, |u.b|)
+    over the group's wrenches, for a sum of per-group hulls that holds c in its interior (the
+    caller checks), to the rounding of its last operation. With one group per wrench it is
+    chi_max's. A facet of the sum is normal to d - 1 edges of its summands
+    conv({0} u W_g u +-B_g), and every direction bounds the radius from above: the normals to
+    d - 1 of the differences between a group's vertices, nearest first by float arithmetic
+    (both orientations), are solved by cofactors
     and measured in exact arithmetic within 1e-6 of the float minimum."""
     unisense = np.asarray(unisense, dtype=float)
     d = unisense.shape[1]
@@ -273,10 +280,15 @@ def exact_hybrid_radius(
             for c in np.array_split(subsets, len(subsets) // 4096 + 1)
         ]
     )
+    shape = None if ball is None or isinstance(ball, str) else np.asarray(ball, dtype=float)
+    if shape is not None:
+        exact_shape = [[Fraction(float(x)) for x in row] for row in shape]
+        ball = "shape"
     dual = {
         None: lambda u: np.linalg.norm(u, axis=-1),
         "box": lambda u: np.abs(u).sum(axis=-1),
         "cross": lambda u: np.abs(u).max(axis=-1),
+        "shape": lambda u: np.linalg.norm(u @ shape, axis=-1),
     }[ball]
 
     c = np.zeros(d) if centre is None else np.asarray(centre, dtype=float)
@@ -297,11 +309,14 @@ def exact_hybrid_radius(
                 continue
             if ball is None:
                 ratio = h * h / sum(x * x for x in n)  # squared, rooted at the end
+            elif ball == "shape":
+                stretched = [sum(x * a for x, a in zip(row, n)) for row in exact_shape]
+                ratio = h * h / sum(x * x for x in stretched)
             else:
                 ratio = h / (sum(map(abs, n)) if ball == "box" else max(map(abs, n)))
             best = ratio if best is None else min(best, ratio)
     assert best is not None and best > 0, "the origin is not interior"
-    return math.sqrt(best) if ball is None else float(best)
+    return math.sqrt(best) if ball in (None, "shape") else float(best)
 
 
 def _cofactor_normal(rows: list[list[Fraction]]) -> list[Fraction] | None:

@@ -1075,6 +1075,38 @@ def test_offsets_in_the_cross_ball_and_about_planar_grasps_are_exact(kind):
     assert checked >= 60
 
 
+def test_thin_grasps_in_ellipsoids_score_as_rational_arithmetic():
+    """Friction grasps near the boundary of closure in an ellipsoid A·B, A invertible or flat
+    (a section): mapped by A⁻¹ the wrenches were rounded, and in a flat A the radius was not
+    measured again, so `l1` was up to 2e-8 off and `linf` and `hybrid` up to 6e-7. Such a
+    radius is now measured in wrench coordinates, the ratio c / |A n| of refined facets:
+    rational arithmetic's to 1e-14 (seen: 4e-16)."""
+    rng = np.random.default_rng(3)
+    checked = 0
+    while checked < 12:
+        ws = near_closure_boundary(rng, 3, 4, 3)
+        if ws is None:
+            continue
+        rotation = np.linalg.qr(rng.normal(size=(6, 6)))[0]
+        for flat in (False, True):
+            stretch = rng.uniform(0.5, 2, size=6)
+            stretch[:3] *= not flat
+            a = (rotation * stretch) @ rotation.T
+            a = 0.5 * (a + a.T)
+            summed = np.linalg.norm(ws.unisense, axis=1).sum()
+            for metric in ("l1", "linf", "hybrid"):
+                q = gc.quality(ws, metric, ball=a)
+                if not q.closed or q.value <= 1e-10 * summed:
+                    continue
+                if metric == "l1":
+                    exact = exact_residual_radius(ws.unisense, shape=a)
+                else:
+                    own = np.arange(len(ws.unisense)) if metric == "linf" else ws.contact
+                    exact = exact_hybrid_radius(ws.unisense, own, ball=a)
+                assert q.value == pytest.approx(exact, rel=1e-14, abs=0), (metric, flat)
+                checked += 1
+
+
 def test_a_radius_below_the_tolerance_is_bracketed_by_the_chain():
     # 1000 wrenches in a slab 2e-8 thick: r_linf = 2e-8 lies below the zonotope's tolerance
     # (1e-11 of ~2100), but the hull's l1 radius, at the input's scale, does not: the paper's

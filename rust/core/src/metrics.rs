@@ -372,52 +372,19 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
         shape: None,
         ..*req
     };
+    // Mapped by A⁻¹, the wrenches are rounded: a thin set's radius moves by eps of the scale,
+    // 1e-8 of a radius 1e-8 of it. Such a radius is measured again in wrench coordinates, by
+    // the expansion in the ball `Shape(a)` (which refines small radii), as a flat A is.
+    let summed: f64 = (rows(ws.unisense(), d).chain(rows(ws.bisense(), d)))
+        .map(crate::linalg::norm)
+        .sum();
+    let small = |q: &Quality| q.closed && q.value <= refine::REFINED_BELOW * summed;
     if lo > 1e-9 * hi {
-        let inv = nalgebra::DMatrix::from_row_slice(d, d, a)
-            .try_inverse()
-            .ok_or_else(|| invalid("ball", "is singular"))?;
-        let map = |v: &[f64]| -> Vec<f64> {
-            rows(v, d)
-                .flat_map(|x| {
-                    (0..d)
-                        .map(|i| (0..d).map(|j| inv[(i, j)] * x[j]).sum::<f64>())
-                        .collect::<Vec<_>>()
-                })
-                .collect()
-        };
-        let mapped = WrenchSystem::new(d, map(ws.bisense()), map(ws.unisense()))?;
-        let task = req.task.map(map);
-        let inner = Request {
-            task: task.as_deref(),
-            ..inner
-        };
-        let mut q = quality(&mapped, &inner)?;
-        if q.direction.len() == d {
-            // A facet u·y <= c of A⁻¹G is (A⁻¹u)·x <= c in wrench coordinates (A symmetric).
-            let back: Vec<f64> = (0..d)
-                .map(|i| (0..d).map(|j| inv[(i, j)] * q.direction[j]).sum())
-                .collect();
-            let n = crate::linalg::norm(&back);
-            if n > 0.0 {
-                q.direction = back.iter().map(|x| x / n).collect();
-            }
+        let q = quality_in_mapped_shape(ws, req, a, &inner)?;
+        let measured_again = req.method != Method::Brute && req.metric != Metric::L2;
+        if !(measured_again && small(&q)) {
+            return Ok(q);
         }
-        // A negative `signed` is a distance in the mapped coordinates; the contract's is the
-        // Euclidean distance in wrench space, whatever the ball, as the other balls report it.
-        if q.signed < 0.0 {
-            q.signed = quality(
-                ws,
-                &Request {
-                    shape: None,
-                    ..*req
-                },
-            )?
-            .signed
-            .min(0.0);
-        }
-        // Closure is invariant under A⁻¹, but near its boundary the test on the mapped
-        // wrenches can decide otherwise than on the given ones, which decide.
-        return Ok(with_closure_of(q, ws, req.task.is_some()));
     }
     if req.method != Method::Brute {
         // A flat ellipsoid: the expansion ranks facets by `c_f / |A n_f|` (BallNorm::Shape).
@@ -491,6 +458,61 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
             ))
         }
     };
+    Ok(with_closure_of(q, ws, req.task.is_some()))
+}
+
+/// [`quality_in_shape`] for an invertible A: the quality of `A⁻¹G` in the unit ball.
+fn quality_in_mapped_shape(
+    ws: &WrenchSystem,
+    req: &Request<'_>,
+    a: &[f64],
+    inner: &Request<'_>,
+) -> Result<Quality> {
+    let d = ws.dim();
+    let inv = nalgebra::DMatrix::from_row_slice(d, d, a)
+        .try_inverse()
+        .ok_or_else(|| invalid("ball", "is singular"))?;
+    let map = |v: &[f64]| -> Vec<f64> {
+        rows(v, d)
+            .flat_map(|x| {
+                (0..d)
+                    .map(|i| (0..d).map(|j| inv[(i, j)] * x[j]).sum::<f64>())
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    };
+    let mapped = WrenchSystem::new(d, map(ws.bisense()), map(ws.unisense()))?;
+    let task = req.task.map(map);
+    let inner = Request {
+        task: task.as_deref(),
+        ..*inner
+    };
+    let mut q = quality(&mapped, &inner)?;
+    if q.direction.len() == d {
+        // A facet u·y <= c of A⁻¹G is (A⁻¹u)·x <= c in wrench coordinates (A symmetric).
+        let back: Vec<f64> = (0..d)
+            .map(|i| (0..d).map(|j| inv[(i, j)] * q.direction[j]).sum())
+            .collect();
+        let n = crate::linalg::norm(&back);
+        if n > 0.0 {
+            q.direction = back.iter().map(|x| x / n).collect();
+        }
+    }
+    // A negative `signed` is a distance in the mapped coordinates; the contract's is the
+    // Euclidean distance in wrench space, whatever the ball, as the other balls report it.
+    if q.signed < 0.0 {
+        q.signed = quality(
+            ws,
+            &Request {
+                shape: None,
+                ..*req
+            },
+        )?
+        .signed
+        .min(0.0);
+    }
+    // Closure is invariant under A⁻¹, but near its boundary the test on the mapped
+    // wrenches can decide otherwise than on the given ones, which decide.
     Ok(with_closure_of(q, ws, req.task.is_some()))
 }
 
@@ -652,9 +674,7 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         refine: metric != Metric::L2,
         // The hull's small radii are measured again, its tied facets too ([`refine_radius`]).
         ties_below: match metric {
-            _ if matches!(engine.ball, BallNorm::Shape(_)) => 0.0,
-            Metric::L1 => refine::REFINED_BELOW,
-            Metric::Linf | Metric::Hybrid => refine::REFINED_BELOW,
+            Metric::L1 | Metric::Linf | Metric::Hybrid => refine::REFINED_BELOW,
             _ => 0.0,
         },
         ..ExpandOptions::default()
@@ -668,8 +688,7 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     };
     let scale = set.scale().max(f64::MIN_POSITIVE);
     let side = tol::SIDE * scale;
-    // Ellipsoids' radii are not refined: the enumeration measures them apart.
-    if let Some(points) = hull_points.filter(|_| !matches!(engine.ball, BallNorm::Shape(_))) {
+    if let Some(points) = hull_points {
         refine_radius(&mut e, points, d, scale, task.unwrap_or(&[]), engine.ball);
     }
     if opts.ties_below > 0.0 && metric != Metric::L1 {
