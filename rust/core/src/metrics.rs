@@ -373,12 +373,13 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
         ..*req
     };
     // Mapped by A⁻¹, the wrenches are rounded: a thin set's radius moves by eps of the scale,
-    // 1e-8 of a radius 1e-8 of it. Such a radius is measured again in wrench coordinates, by
-    // the expansion in the ball `Shape(a)` (which refines small radii), as a flat A is.
+    // 1e-8 of a radius 1e-8 of it. Such a radius (its facet's distance, at most r·λ_max, small
+    // against the scale) is measured again in wrench coordinates, by the expansion in the
+    // ball `Shape(a)` (which refines radii below 1e-6 of the scale), as a flat A is.
     let summed: f64 = (rows(ws.unisense(), d).chain(rows(ws.bisense(), d)))
         .map(crate::linalg::norm)
         .sum();
-    let small = |q: &Quality| q.closed && q.value <= refine::REFINED_BELOW * summed;
+    let small = |q: &Quality| q.closed && q.value * hi <= refine::REFINED_BELOW * summed;
     if lo > 1e-9 * hi {
         let q = quality_in_mapped_shape(ws, req, a, &inner)?;
         let measured_again = req.method != Method::Brute && req.metric != Metric::L2;
