@@ -336,7 +336,8 @@ fn quality_at_unit_scale(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality
 /// ball (`r·A·B ⊆ G - t  <=>  r·B ⊆ A⁻¹(G - t)`, a linear image of the same kind of set, so
 /// every engine applies); a singular A (a subspace) is `r = min_f (c_f - h_T(n_f)) / |A n_f|`,
 /// by the expansion with facets ranked by that ratio ([`BallNorm::Shape`]) or, with
-/// `method="brute"`, facet by facet in the reference enumeration.
+/// `method="brute"`, facet by facet in the reference enumeration. An invertible A's small
+/// radius is measured that way too, where its refinement reaches it.
 fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Quality> {
     let d = ws.dim();
     if a.len() != d * d || a.iter().any(|x| !x.is_finite()) {
@@ -388,7 +389,8 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
         }
     }
     if req.method != Method::Brute {
-        // A flat ellipsoid: the expansion ranks facets by `c_f / |A n_f|` (BallNorm::Shape).
+        // A flat ellipsoid, or an invertible one's small radius: the expansion ranks facets by
+        // `c_f / |A n_f|` (BallNorm::Shape) and refines the nearest.
         let mut q = quality(
             ws,
             &Request {
