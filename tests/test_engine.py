@@ -1080,7 +1080,7 @@ def test_thin_grasps_in_ellipsoids_score_as_rational_arithmetic():
     (a section): mapped by A⁻¹ the wrenches were rounded, and in a flat A the radius was not
     measured again, so `l1` was up to 2e-8 off and `linf` and `hybrid` up to 6e-7. Such a
     radius is now measured in wrench coordinates, the ratio c / |A n| of refined facets:
-    rational arithmetic's to 1e-14 (seen: 4e-16)."""
+    rational arithmetic's to 1e-14 (seen: 4e-16), by both methods."""
     rng = np.random.default_rng(3)
     checked = 0
     while checked < 12:
@@ -1104,6 +1104,9 @@ def test_thin_grasps_in_ellipsoids_score_as_rational_arithmetic():
                     own = np.arange(len(ws.unisense)) if metric == "linf" else ws.contact
                     exact = exact_hybrid_radius(ws.unisense, own, ball=a)
                 assert q.value == pytest.approx(exact, rel=1e-14, abs=0), (metric, flat)
+                if metric != "hybrid":
+                    brute = gc.quality(ws, metric, ball=a, method="brute")
+                    assert brute.value == pytest.approx(exact, rel=1e-14, abs=0), (metric, flat)
                 checked += 1
 
 

@@ -46,6 +46,11 @@ pub struct Target<'a> {
 }
 
 impl Target<'_> {
+    /// The ball the margins are measured in: `A·B` for a shape A, else `ball`.
+    pub fn measured_in(&self) -> BallNorm<'_> {
+        self.shape.map_or(self.ball, BallNorm::Shape)
+    }
+
     /// The facet's margin `(offset - h_T(normal)) / |A normal|`.
     pub fn margin(&self, offset: f64, normal: &[f64]) -> f64 {
         let reach = task_support(self.task, normal);

@@ -376,15 +376,15 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
     // Mapped by A⁻¹, the wrenches are rounded: a thin set's radius moves by eps of the scale,
     // 1e-8 of a radius 1e-8 of it. Such a radius (its facet's distance, at most r·λ_max, small
     // against the scale) is measured again in wrench coordinates, by the expansion in the
-    // ball `Shape(a)` (which refines radii below 1e-6 of the scale), as a flat A is.
+    // ball `Shape(a)` (which refines radii below 1e-6 of the scale) or the enumeration, as a
+    // flat A is.
     let summed: f64 = (rows(ws.unisense(), d).chain(rows(ws.bisense(), d)))
         .map(crate::linalg::norm)
         .sum();
     let small = |q: &Quality| q.closed && q.value * hi <= refine::REFINED_BELOW * summed;
     if lo > 1e-9 * hi {
         let q = quality_in_mapped_shape(ws, req, a, &inner)?;
-        let measured_again = req.method != Method::Brute && req.metric != Metric::L2;
-        if !(measured_again && small(&q)) {
+        if req.metric == Metric::L2 || !small(&q) {
             return Ok(q);
         }
     }
@@ -409,51 +409,11 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
         shape: Some(a),
         ..Default::default()
     };
-    // A task set beyond a facet parallel to the section, or a flat G (which holds no ball):
-    // value 0, and `signed` minus the task's distance (the origin's without a task).
+    // A task set beyond a facet parallel to the section (margin −∞), or a flat G (which holds
+    // no ball): value 0, and `signed` minus the task's distance (the origin's without a task).
     let q = match req.metric {
-        Metric::L1 => {
-            let (pts, origin) = ws.hull_points();
-            let scale = tol::scale(&pts, d);
-            let hull = PointHull::with_scale(&pts, d, scale);
-            match min_offset_facet_for(&pts, d, &target)? {
-                Some(f) if f.margin.is_finite() => {
-                    let side = tol::SIDE * scale.max(f64::MIN_POSITIVE);
-                    let support = dedup_sorted(
-                        rows(&pts, d)
-                            .zip(&origin)
-                            .filter(|(p, _)| (dot(p, &f.normal) - f.offset).abs() <= side)
-                            .map(|(_, &o)| o)
-                            .collect(),
-                    );
-                    let signed = euclidean_signed(f.margin, &hull, req.task)?;
-                    Quality::exact(f.margin.max(0.0), signed, f.normal, support)
-                }
-                beyond_or_flat => {
-                    let signed = task_outside(&hull, req.task)?;
-                    let direction = beyond_or_flat
-                        .map_or_else(|| orthogonal_direction(&pts, d, scale), |f| f.normal);
-                    Quality::exact(0.0, signed, direction, Vec::new())
-                }
-            }
-        }
-        Metric::Linf => {
-            let all = ws.all_rows();
-            let scale = tol::scale(&all, d);
-            let zonotope = Zonotope::new(ws.unisense(), ws.bisense(), d);
-            match min_zonotope_support_for(ws.unisense(), ws.bisense(), d, &target)? {
-                Some(f) if f.margin.is_finite() => {
-                    let signed = euclidean_signed(f.margin, &zonotope, req.task)?;
-                    Quality::exact(f.margin.max(0.0), signed, f.normal, Vec::new())
-                }
-                beyond_or_flat => {
-                    let signed = task_outside(&zonotope, req.task)?;
-                    let direction = beyond_or_flat
-                        .map_or_else(|| orthogonal_direction(&all, d, scale), |f| f.normal);
-                    Quality::exact(0.0, signed, direction, Vec::new())
-                }
-            }
-        }
+        Metric::L1 => l1_brute(ws, &target)?,
+        Metric::Linf => linf_brute(ws, &target)?,
         _ => {
             return Err(invalid(
                 "method",
@@ -1071,15 +1031,14 @@ pub fn residual_radius_brute(
     };
     // Where the radius is refined, the planes whose margins are within the rounding of the
     // nearest's are measured again too: any of them may be the nearest.
-    let ties = match target.shape.is_none()
-        && refine::measured_again(facet.margin, tol::RADIUS, scale)
-    {
+    let ties = match refine::measured_again(facet.margin, tol::RADIUS, scale) {
         true => crate::brute::facets_within(pts, d, target, facet.margin + refine::TIE * scale)?,
         false => Vec::new(),
     };
-    let refined = centre.filter(|_| target.shape.is_none()).and_then(|c| {
+    let ball = target.measured_in();
+    let refined = centre.and_then(|c| {
         let normals = std::iter::once(&facet.normal[..]).chain(ties.iter().map(|t| &t[..]));
-        refine::small_radius(pts, d, scale, c, target.ball, facet.margin, normals)
+        refine::small_radius(pts, d, scale, c, ball, facet.margin, normals)
     });
     let (r, normal) = refined.unwrap_or((facet.margin, facet.normal));
     if r > tol::RADIUS * scale {
@@ -1126,7 +1085,7 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
     // tied with the nearest within the rounding of their margins ([`refine::small_sum_radius`]).
     let small =
         refine::measured_again(facet.margin, radius_tolerance(Metric::Linf), zonotope_scale);
-    let refined = match target.shape.is_none() && small {
+    let refined = match small {
         true => {
             let (uni, bi) = (ws.unisense(), ws.bisense());
             let limit = facet.margin + refine::TIE * zonotope_scale;
@@ -1136,7 +1095,7 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
                 || refine::Summands::zonotope(uni, bi, d),
                 task.unwrap_or(&[]),
                 zonotope_scale,
-                target.ball,
+                target.measured_in(),
                 facet.margin,
                 normals,
             )
@@ -1148,17 +1107,6 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
         Ok(Quality::exact(r, r, normal, support))
     } else {
         Ok(Quality::exact(0.0, signed()?, normal, support))
-    }
-}
-
-/// A section's `margin` (`min_f (c_f - h_T(n_f)) / |A n_f|`) as `signed`: itself when the task
-/// set is inside G, else [`task_outside`]'s Euclidean distance, which every ball reports (the
-/// margin's scale would depend on A).
-fn euclidean_signed(margin: f64, set: &dyn SupportSet, task: Option<&[f64]>) -> Result<f64> {
-    if margin < 0.0 {
-        task_outside(set, task)
-    } else {
-        Ok(margin)
     }
 }
 
