@@ -378,13 +378,11 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
     // against the scale) is measured again in wrench coordinates, by the expansion in the
     // ball `Shape(a)` (which refines radii below 1e-6 of the scale) or the enumeration, as a
     // flat A is.
-    let summed: f64 = (rows(ws.unisense(), d).chain(rows(ws.bisense(), d)))
-        .map(crate::linalg::norm)
-        .sum();
-    let small = |q: &Quality| q.closed && q.value * hi <= refine::REFINED_BELOW * summed;
     if lo > 1e-9 * hi {
-        let q = quality_in_mapped_shape(ws, req, a, &inner)?;
-        if req.metric == Metric::L2 || !small(&q) {
+        let q = quality_in_mapped_shape(ws, req, a)?;
+        let summed = Zonotope::new(ws.unisense(), ws.bisense(), d).scale();
+        let small = q.closed && q.value * hi <= refine::REFINED_BELOW * summed;
+        if req.metric == Metric::L2 || !small {
             return Ok(q);
         }
     }
@@ -425,12 +423,7 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
 }
 
 /// [`quality_in_shape`] for an invertible A: the quality of `A⁻¹G` in the unit ball.
-fn quality_in_mapped_shape(
-    ws: &WrenchSystem,
-    req: &Request<'_>,
-    a: &[f64],
-    inner: &Request<'_>,
-) -> Result<Quality> {
+fn quality_in_mapped_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Quality> {
     let d = ws.dim();
     let inv = nalgebra::DMatrix::from_row_slice(d, d, a)
         .try_inverse()
@@ -448,7 +441,8 @@ fn quality_in_mapped_shape(
     let task = req.task.map(map);
     let inner = Request {
         task: task.as_deref(),
-        ..*inner
+        shape: None,
+        ..*req
     };
     let mut q = quality(&mapped, &inner)?;
     if q.direction.len() == d {

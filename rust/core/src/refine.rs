@@ -247,9 +247,7 @@ impl Summands {
         }
         Some(edges)
     }
-}
 
-impl Summands {
     /// The lists of edges near their groups' supports ([`Summands::edges_near`]) whose
     /// subsets of `dim − 1` are few enough to solve: every pair, or the edges from the origin
     /// and those from the highest vertex.
@@ -381,16 +379,11 @@ struct SumMeasure<'s> {
     scratch: Scratch,
 }
 
-/// One subset's edges, its matrix (the edges' differences and the measured normal's row),
-/// that matrix's inverse and the plain solution: thousands of subsets are solved per radius,
-/// most of them only to be screened out.
-#[derive(Default)]
+/// One subset's edges, its plain solve, the unit normal and the row sums of the condition
+/// number: thousands of subsets are solved per radius, most of them only to be screened out.
 struct Scratch {
     chosen: Vec<Edge>,
-    matrix: Vec<f64>,
-    work: Vec<f64>,
-    inverse: Vec<f64>,
-    x: Vec<f64>,
+    plain: PlainSolve,
     unit: Vec<f64>,
     sums: Vec<f64>,
 }
@@ -399,12 +392,45 @@ impl Scratch {
     fn new(dim: usize) -> Self {
         Self {
             chosen: Vec::with_capacity(dim),
+            plain: PlainSolve::new(dim),
+            unit: vec![0.0; dim],
+            sums: vec![0.0; dim],
+        }
+    }
+
+    /// The condition number `‖DA‖∞ ‖(DA)⁻¹‖∞` of the plain solve's matrix A, each row scaled
+    /// by `D` to a unit sum of magnitudes (the solutions here do not depend on a row's scale:
+    /// a short edge is not ill-conditioned), from its inverse.
+    fn condition(&mut self, dim: usize) -> f64 {
+        for (sum, row) in self.sums.iter_mut().zip(rows(&self.plain.matrix, dim)) {
+            *sum = row.iter().map(|x| x.abs()).sum();
+        }
+        rows(&self.plain.inverse, dim)
+            .map(|row| {
+                row.iter()
+                    .zip(&self.sums)
+                    .map(|(x, s)| x.abs() * s)
+                    .sum::<f64>()
+            })
+            .fold(0.0, f64::max)
+    }
+}
+
+/// A linear system's matrix, a copy for the elimination, the inverse and the plain solution.
+struct PlainSolve {
+    matrix: Vec<f64>,
+    work: Vec<f64>,
+    inverse: Vec<f64>,
+    x: Vec<f64>,
+}
+
+impl PlainSolve {
+    fn new(dim: usize) -> Self {
+        Self {
             matrix: vec![0.0; dim * dim],
             work: vec![0.0; dim * dim],
             inverse: vec![0.0; dim * dim],
             x: vec![0.0; dim],
-            unit: vec![0.0; dim],
-            sums: vec![0.0; dim],
         }
     }
 
@@ -434,23 +460,6 @@ impl Scratch {
             *x = dot(row, rhs);
         }
         invertible
-    }
-
-    /// The condition number `‖DA‖∞ ‖(DA)⁻¹‖∞` of the matrix A, each row scaled by `D` to a
-    /// unit sum of magnitudes (the solutions here do not depend on a row's scale: a short
-    /// edge is not ill-conditioned), from its inverse.
-    fn condition(&mut self, dim: usize) -> f64 {
-        for (sum, row) in self.sums.iter_mut().zip(rows(&self.matrix, dim)) {
-            *sum = row.iter().map(|x| x.abs()).sum();
-        }
-        rows(&self.inverse, dim)
-            .map(|row| {
-                row.iter()
-                    .zip(&self.sums)
-                    .map(|(x, s)| x.abs() * s)
-                    .sum::<f64>()
-            })
-            .fold(0.0, f64::max)
     }
 }
 
@@ -508,18 +517,19 @@ impl SumMeasure<'_> {
         rhs: &[f64],
     ) -> Option<(Vec<f64>, Vec<f64>)> {
         let dim = self.sum.dim;
-        let mut scratch = std::mem::take(&mut self.scratch);
-        let plain = self.first_solution(chosen, across, rhs, &mut scratch);
+        let mut scratch = std::mem::replace(&mut self.scratch, Scratch::new(0));
+        let edge_rows = chosen.iter().map(|&e| self.ends(e));
+        let across_row = [(across, &[][..])];
+        let plain = (scratch.plain).solve(edge_rows.chain(across_row), rhs, dim);
         let refined = plain.then(|| {
             self.work += 2 * self.vertices.len();
             let error = SOLVED * dim as f64 * scratch.condition(dim);
             let spread = self.rounding + error * self.size;
             let bar = self.bar();
-            let length = norm(&scratch.x);
+            let x = &scratch.plain.x;
+            let length = norm(x);
             let unit = &mut scratch.unit;
-            unit.iter_mut()
-                .zip(&scratch.x)
-                .for_each(|(u, v)| *u = v / length);
+            unit.iter_mut().zip(x).for_each(|(u, v)| *u = v / length);
             let (ahead, behind) = self.plain_margins(unit);
             let mut promising = self.ball.ratio(ahead - spread, unit) <= bar;
             if !promising {
@@ -537,25 +547,12 @@ impl SumMeasure<'_> {
                 rhs,
                 dim,
                 self.largest,
-                &scratch.inverse,
-                scratch.x.clone(),
+                &scratch.plain.inverse,
+                x.clone(),
             )
         });
         self.scratch = scratch;
         refined.flatten()
-    }
-
-    /// The plain solution of the `chosen` edges' rows and `across` into `scratch`; false
-    /// when singular.
-    fn first_solution(
-        &self,
-        chosen: &[Edge],
-        across: &[f64],
-        rhs: &[f64],
-        scratch: &mut Scratch,
-    ) -> bool {
-        let edge_rows = chosen.iter().map(|&e| self.ends(e));
-        scratch.solve(edge_rows.chain([(across, &[][..])]), rhs, self.sum.dim)
     }
 
     /// The ratio along the normal `hi + lo`, kept if it is the nearest so far (screened in
@@ -887,15 +884,15 @@ struct Band<'p, 'c> {
 }
 
 /// The inverse of the matrix of the `dim` rows `p_i − m_i` and the solution `x` of
-/// `x·(p_i − m_i) = rhs_i` it gives ([`Scratch::solve`]); `None` when singular.
+/// `x·(p_i − m_i) = rhs_i` it gives ([`PlainSolve::solve`]); `None` when singular.
 fn first_solution(
     chosen: &[(&[f64], &[f64])],
     rhs: &[f64],
     dim: usize,
 ) -> Option<(Vec<f64>, Vec<f64>)> {
-    let mut scratch = Scratch::new(dim);
-    let solved = scratch.solve(chosen.iter().copied(), rhs, dim);
-    solved.then_some((scratch.inverse, scratch.x))
+    let mut plain = PlainSolve::new(dim);
+    let solved = plain.solve(chosen.iter().copied(), rhs, dim);
+    solved.then_some((plain.inverse, plain.x))
 }
 
 /// `a` with `a·(p − centre) = 1` for the `dim` points (non-singular), by iterative
