@@ -3,6 +3,7 @@ Qhull, and Qhull of explicit Minkowski-sum vertices; smooth sets against their b
 
 from __future__ import annotations
 
+import itertools
 import pathlib
 import warnings
 
@@ -1075,6 +1076,21 @@ def test_offsets_in_the_cross_ball_and_about_planar_grasps_are_exact(kind):
     assert checked >= 60
 
 
+def thin_grasps_and_rotations(rng):
+    """Friction grasps near the boundary of closure (3 contacts, 4 edges), each with a random
+    rotation of R⁶, without end."""
+    while True:
+        ws = near_closure_boundary(rng, 3, 4, 3)
+        if ws is not None:
+            yield ws, np.linalg.qr(rng.normal(size=(6, 6)))[0]
+
+
+def ellipsoid(rotation, stretch):
+    """The symmetric matrix with eigenvectors `rotation`'s columns and eigenvalues `stretch`."""
+    a = (rotation * stretch) @ rotation.T
+    return 0.5 * (a + a.T)
+
+
 def test_thin_grasps_in_ellipsoids_score_as_rational_arithmetic():
     """Friction grasps near the boundary of closure in an ellipsoid A·B, A invertible or flat
     (a section): mapped by A⁻¹ the wrenches were rounded, and in a flat A the radius was not
@@ -1083,16 +1099,13 @@ def test_thin_grasps_in_ellipsoids_score_as_rational_arithmetic():
     rational arithmetic's to 1e-14 (seen: 4e-16), by both methods."""
     rng = np.random.default_rng(3)
     checked = 0
-    while checked < 12:
-        ws = near_closure_boundary(rng, 3, 4, 3)
-        if ws is None:
-            continue
-        rotation = np.linalg.qr(rng.normal(size=(6, 6)))[0]
+    for ws, rotation in thin_grasps_and_rotations(rng):
+        if checked >= 12:
+            break
         for flat in (False, True):
             stretch = rng.uniform(0.5, 2, size=6)
             stretch[:3] *= not flat
-            a = (rotation * stretch) @ rotation.T
-            a = 0.5 * (a + a.T)
+            a = ellipsoid(rotation, stretch)
             summed = np.linalg.norm(ws.unisense, axis=1).sum()
             for metric in ("l1", "linf", "hybrid"):
                 q = gc.quality(ws, metric, ball=a)
@@ -1108,6 +1121,41 @@ def test_thin_grasps_in_ellipsoids_score_as_rational_arithmetic():
                     brute = gc.quality(ws, metric, ball=a, method="brute")
                     assert brute.value == pytest.approx(exact, rel=1e-14, abs=0), (metric, flat)
                 checked += 1
+
+
+def test_ellipsoids_of_any_size_and_conditioning_score_as_rational_arithmetic():
+    """`r(c·A) = r(A) / c`. The engines' tolerances are relative to the wrenches' scale, so
+    they measured the ratio `c_f / |A n_f|` as a facet's distance only for λ_max(A) near 1:
+    with A 100 times larger a thin grasp's radius (1e-11) was reported 0, 1e-4 times smaller
+    it was not measured again (1e-7 off), and along an eigenvalue 1e-6 of the largest not
+    either (2e-9 off). A is now scaled by a power of two to λ_max in [1, 2), whether a radius
+    is measured again is decided by its facet's distance, r·|A n|, and a mapped radius is
+    measured again in wrench coordinates where r·λ_min (not r·λ_max) is small."""
+    rng = np.random.default_rng(11)
+    for ws, rotation in itertools.islice(thin_grasps_and_rotations(rng), 3):
+        for size, spread in ((1e-4, 1.0), (1e4, 1.0), (1.0, 1e-6)):
+            stretch = size * rng.uniform(0.5, 2, size=6) * spread ** rng.uniform(0, 1, size=6)
+            a = ellipsoid(rotation, stretch)
+            runs = (("l1", "auto"), ("l1", "brute"), ("linf", "auto"), ("hybrid", "auto"))
+            for metric, method in runs:
+                q = gc.quality(ws, metric, ball=a, method=method)
+                assert q.closed and q.value > 0, (metric, size, spread)
+                if metric == "l1":
+                    exact = exact_residual_radius(ws.unisense, shape=a)
+                else:
+                    own = np.arange(len(ws.unisense)) if metric == "linf" else ws.contact
+                    exact = exact_hybrid_radius(ws.unisense, own, ball=a)
+                assert q.value == pytest.approx(exact, rel=1e-13, abs=0), (metric, size, spread)
+                assert q.bounds == (q.value, q.value)
+                doubled = gc.quality(ws, metric, ball=a * 2.0**40, method=method)
+                assert doubled.value == q.value * 2.0**-40
+            # About an offset the radius is larger (1e-3), but mapped by A⁻¹ the wrenches are
+            # rounded by eps·S/λ_min: it was 4e-9 off along an eigenvalue 1e-6 of the largest.
+            centre = rng.uniform(0, 0.3, size=len(ws.unisense)) @ ws.unisense * 1e-3
+            exact = exact_residual_radius(ws.unisense, center=centre, shape=a)
+            for method in ("auto", "brute"):
+                q = gc.quality(ws, "l1", ball=a, offset=-centre, method=method)
+                assert q.value == pytest.approx(exact, rel=1e-10, abs=0), (method, size, spread)
 
 
 def test_a_radius_below_the_tolerance_is_bracketed_by_the_chain():

@@ -131,10 +131,10 @@ def quality(
     ``"force"`` / ``"torque"``: the radius of the force-only or torque-only section (d = 6 or
     3; a singular A is a flat ellipsoid, measured by the expansion for every support-function
     metric, or with ``method="brute"`` by the reference enumeration; an invertible A maps G
-    by A⁻¹ to the unit ball, and where the radius is below 1e-6 of the summed wrench norms,
-    which the mapping's rounding would move by 1e-8 relative, the expansion (or with
-    ``"brute"`` the enumeration) measures it again in wrench coordinates, as the unit
-    ball's), or a ball of another
+    by A⁻¹ to the unit ball, and where the radius's facet lies within 1e-6 of the summed
+    wrench norms, which the mapping's rounding would move by 1e-8 relative, the expansion (or
+    with ``"brute"`` the enumeration) measures it again in wrench coordinates, as the unit
+    ball's; ``r(c·A) = r(A) / c``, to the bit for powers of two), or a ball of another
     norm: ``"box"`` (the largest cube ``r·[-1, 1]^d``, the L∞ ball: every wrench with all
     components ``<= r`` in magnitude), ``"cross"`` (the largest cross-polytope
     ``r·conv{±e_i}``, the L1 ball), or a number ``p >= 1`` (the unit ball of the p-norm;

@@ -184,7 +184,8 @@ pub struct ExpandOptions<'a> {
     /// points that are not on one facet of G. For polytopes: a smooth set's bracket does not
     /// narrow that way.
     pub refine: bool,
-    /// Below this radius (a fraction of the set's scale; 0: never) a run that ends on a final
+    /// Below this distance of its final facet (a fraction of the set's scale: the radius
+    /// times `h_B` along the facet's normal; 0: never) a run that ends on a final
     /// facet goes on to the facets whose keys are within [`TIE`] of it, making each final (by
     /// insertion) or not, and reports the final ones' normals in [`Expansion::ties`]: their
     /// offsets are measured no better than that, so any of them may be the nearest
@@ -503,7 +504,9 @@ fn expand<const D: usize>(
             }
             let exact = upper - lower <= closed_within(opts.ball, eps, &normal);
             let mut ties = Vec::new();
-            if final_facet && exact && lower > 0.0 && upper <= opts.ties_below * set.scale() {
+            // The final facet's distance is `upper·h_B(normal)`, its rounding eps of the scale.
+            let distance = upper * opts.ball.support(&normal);
+            if final_facet && exact && lower > 0.0 && distance <= opts.ties_below * set.scale() {
                 // The final facet's normal is not always the direction of the best support.
                 let within = TIE * set.scale() + poly.facets[f as usize].residual;
                 ties.push(normal.to_vec());

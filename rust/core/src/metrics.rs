@@ -369,19 +369,43 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
             format!("is not defined for metric '{}'", req.metric.name()),
         ));
     }
+    // `r(c·A) = r(A) / c`: the engines' tolerances are relative to the wrenches' scale, so they
+    // measure the ratio `c_f / |A n_f|` in the units of a facet's distance only for λ_max(A)
+    // near 1. A power of two `c` scales every figure exactly.
+    let unit = 2f64.powi(hi.log2().floor() as i32);
+    let scaled: Vec<f64> = a.iter().map(|x| x / unit).collect();
+    let mut q = quality_in_unit_shape(ws, req, &scaled, (lo / unit, hi / unit))?;
+    q.value /= unit;
+    q.bounds = (q.bounds.0 / unit, q.bounds.1 / unit);
+    // A negative `signed` is a Euclidean distance, which A does not scale.
+    if q.signed > 0.0 {
+        q.signed /= unit;
+    }
+    Ok(q)
+}
+
+/// [`quality_in_shape`] for a validated A whose largest eigenvalue is in [1, 2) (`eig`: its
+/// least and largest).
+fn quality_in_unit_shape(
+    ws: &WrenchSystem,
+    req: &Request<'_>,
+    a: &[f64],
+    (lo, hi): (f64, f64),
+) -> Result<Quality> {
+    let d = ws.dim();
     let inner = Request {
         shape: None,
         ..*req
     };
-    // Mapped by A⁻¹, the wrenches are rounded: a thin set's radius moves by eps of the scale,
-    // 1e-8 of a radius 1e-8 of it. Such a radius (its facet's distance, at most r·λ_max, small
-    // against the scale) is measured again in wrench coordinates, by the expansion in the
-    // ball `Shape(a)` (which refines radii below 1e-6 of the scale) or the enumeration, as a
-    // flat A is.
+    // Mapped by A⁻¹, the wrenches are rounded by eps of their mapped scale, up to S/λ_min: the
+    // radius r moves by eps·S/λ_min, 1e-8 of it where r·λ_min is 1e-8 of S (a thin set, or an
+    // ill-conditioned A). Such a radius is measured again in wrench coordinates, by the
+    // expansion in the ball `Shape(a)` (which refines radii whose facets lie within 1e-6 of
+    // the scale) or the enumeration, as a flat A is.
     if lo > 1e-9 * hi {
         let q = quality_in_mapped_shape(ws, req, a)?;
         let summed = Zonotope::new(ws.unisense(), ws.bisense(), d).scale();
-        let small = q.closed && q.value * hi <= refine::REFINED_BELOW * summed;
+        let small = q.closed && q.value * lo <= refine::REFINED_BELOW * summed;
         if req.metric == Metric::L2 || !small {
             return Ok(q);
         }
@@ -1025,11 +1049,12 @@ pub fn residual_radius_brute(
     };
     // Where the radius is refined, the planes whose margins are within the rounding of the
     // nearest's are measured again too: any of them may be the nearest.
-    let ties = match refine::measured_again(facet.margin, tol::RADIUS, scale) {
+    let ball = target.measured_in();
+    let reach = ball.support(&facet.normal);
+    let ties = match refine::measured_again(facet.margin, reach, tol::RADIUS, scale) {
         true => crate::brute::facets_within(pts, d, target, facet.margin + refine::TIE * scale)?,
         false => Vec::new(),
     };
-    let ball = target.measured_in();
     let refined = centre.and_then(|c| {
         let normals = std::iter::once(&facet.normal[..]).chain(ties.iter().map(|t| &t[..]));
         refine::small_radius(pts, d, scale, c, ball, facet.margin, normals)
@@ -1077,8 +1102,10 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
     let zonotope_scale = rows(&all, d).map(crate::linalg::norm).sum::<f64>();
     // A small radius (about the origin or the task set) is measured again, with the facets
     // tied with the nearest within the rounding of their margins ([`refine::small_sum_radius`]).
-    let small =
-        refine::measured_again(facet.margin, radius_tolerance(Metric::Linf), zonotope_scale);
+    let ball = target.measured_in();
+    let reach = ball.support(&facet.normal);
+    let floor = radius_tolerance(Metric::Linf);
+    let small = refine::measured_again(facet.margin, reach, floor, zonotope_scale);
     let refined = match small {
         true => {
             let (uni, bi) = (ws.unisense(), ws.bisense());
@@ -1089,7 +1116,7 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
                 || refine::Summands::zonotope(uni, bi, d),
                 task.unwrap_or(&[]),
                 zonotope_scale,
-                target.measured_in(),
+                ball,
                 facet.margin,
                 normals,
             )

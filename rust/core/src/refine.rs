@@ -62,18 +62,20 @@ const ACROSS: f64 = 1e-6;
 /// more, unless the points chosen do not span the facet.
 const MEASURED: f64 = 16.0 * f64::EPSILON;
 
-/// Whether a radius `value` is measured again: at most [`REFINED_BELOW`] of `scale`, and above
-/// `floor` of it (below, the radius is 0).
-pub fn measured_again(value: f64, floor: f64, scale: f64) -> bool {
-    value > floor * scale && value <= REFINED_BELOW * scale
+/// Whether a radius `value` in a ball whose support along the facet's normal is `reach` is
+/// measured again: its facet's distance `value·reach` (whose rounding is eps of the scale,
+/// whatever the ball) at most [`REFINED_BELOW`] of `scale`, and the radius above `floor` of
+/// it (below, the radius is 0).
+pub fn measured_again(value: f64, reach: f64, floor: f64, scale: f64) -> bool {
+    value > floor * scale && value * reach <= REFINED_BELOW * scale
 }
 
 /// The χ_con radius `value` of `points` (row-major, `dim` columns, largest norm `scale`) in the
 /// ball `ball` about `centre` (the origin when empty, minus the offset for an `offset`), with
 /// the normals of its nearest facet and of those tied with it within the rounding of their
-/// offsets (`normals`), all as an engine measured them, measured again (module docs) when it
-/// is below [`REFINED_BELOW`] of the scale (and above [`tol::RADIUS`] of it: the radius 0
-/// stands): `Some((r, n))` to report instead, the nearest of the facets measured again,
+/// offsets (`normals`), all as an engine measured them, measured again (module docs) when its
+/// facet's distance is below [`REFINED_BELOW`] of the scale (and the radius above
+/// [`tol::RADIUS`] of it: the radius 0 stands; [`measured_again`]): `Some((r, n))` to report instead, the nearest of the facets measured again,
 /// `None` to keep the measured one. In a ball B the radius is the facet's distance over
 /// `h_B(n)`, which the refinement does not change beyond its rounding.
 pub fn small_radius<'n>(
@@ -86,9 +88,12 @@ pub fn small_radius<'n>(
     normals: impl IntoIterator<Item = &'n [f64]>,
 ) -> Option<(f64, Vec<f64>)> {
     let zero = tol::RADIUS * scale;
-    if !measured_again(value, tol::RADIUS, scale) {
+    let mut normals = normals.into_iter().peekable();
+    let reach = normals.peek().map_or(1.0, |n| ball.support(n));
+    if !measured_again(value, reach, tol::RADIUS, scale) {
         return None;
     }
+    let normals: Vec<&[f64]> = normals.collect();
     let size = tol::scale(points, dim);
     let accepted = |a: Vec<f64>| {
         let length = norm(&a);
@@ -105,7 +110,6 @@ pub fn small_radius<'n>(
         centre,
         scale: size,
     };
-    let normals: Vec<&[f64]> = normals.into_iter().collect();
     // Tied normals often pick the same points: each set is measured once.
     let mut tried: Vec<Vec<usize>> = Vec::new();
     let mut nearest: Option<(f64, Vec<f64>)> = None;
@@ -285,9 +289,9 @@ type Edge = (usize, Option<usize>);
 /// The χ_max or χ_hyb radius `value` of the Minkowski sum `sum` builds (`scale` its summands'
 /// summed sizes) in the ball `ball` about the task set `task` (row-major: an offset's ball centre, or
 /// several wrenches; empty: the origin), with the normals of its nearest facet and of those
-/// tied with it (`normals`), as an engine measured them, measured again when below
-/// [`REFINED_BELOW`] of the scale (and above [`tol::SUMMED_SIDE`] of it, where the radius 0
-/// stands). A facet of the sum is normal to d − 1 of its summands' edges, and
+/// tied with it (`normals`), as an engine measured them, measured again when its facet's
+/// distance is below [`REFINED_BELOW`] of the scale (and the radius above
+/// [`tol::SUMMED_SIDE`] of it, where the radius 0 stands; [`measured_again`]). A facet of the sum is normal to d − 1 of its summands' edges, and
 /// `h(u) − h_T(u)`, `h(u) = Σ_c max(0, max_{V_c} u·v)`, along any u bounds the radius from
 /// above: every normal to d − 1 edges between vertices near their summand's support along a
 /// measured normal (in bands, as a hull's facet points) is solved in double-double, each
@@ -303,7 +307,9 @@ pub fn small_sum_radius<'n>(
     value: f64,
     normals: impl IntoIterator<Item = &'n [f64]>,
 ) -> Option<(f64, Vec<f64>)> {
-    if !measured_again(value, tol::SUMMED_SIDE, scale) {
+    let mut normals = normals.into_iter().peekable();
+    let reach = normals.peek().map_or(1.0, |n| ball.support(n));
+    if !measured_again(value, reach, tol::SUMMED_SIDE, scale) {
         return None;
     }
     // Built only here: most radii are not measured again.
