@@ -1174,6 +1174,18 @@ def test_a_radius_below_the_tolerance_is_bracketed_by_the_chain():
     with pytest.warns(gc.InexactWarning, match="1 of 1 grasps"):
         v = gc.quality_batch(ws.unisense[None], "linf")
     assert v[0] == hi
+    # The chain holds in every ball; in another ball such a radius was an exact 0, below the
+    # hull's radius. The slab's sides (normal e6, offset 2e-8) are the nearest facets; the
+    # support that ended the expansion bounds r·h_B, so r by the tolerance over B's inradius.
+    stretched = np.diag([1.0, 1, 1, 1, 1, 2])
+    for ball, side, inradius in (("box", 1, 1), ("cross", 1, 6**-0.5), (stretched, 2, 1)):
+        l1 = gc.quality(ws, "l1", ball=ball).value
+        for metric in ("linf", "hybrid"):
+            with pytest.warns(gc.InexactWarning, match=rf"too thin .*{metric}: bounds = \("):
+                q = gc.quality(ws, metric, ball=ball)
+            lo, hi = q.bounds
+            assert q.closed and q.value == hi
+            assert lo == l1 <= 2e-8 / side <= hi < 2.2e-8 / inradius
 
 
 def test_batch_is_bit_identical_across_workers(rng):

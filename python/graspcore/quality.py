@@ -143,7 +143,8 @@ def quality(
     of Gaussian wrenches under ``"linf"`` or ``"l2"``, and ``"l2"`` on rare, mostly degenerate
     grasps), or the set be too thin for its tolerances (a few 1e-11 of its size, which for
     ``"linf"`` and ``"hybrid"`` sums the wrenches' or groups' norms: a closure grasp's radius
-    below that is bracketed by the paper's chain, ``l1 <= r <= n·l1``), ``bounds`` are a wider
+    below that is bracketed by the paper's chain, ``l1 <= r <= n·l1``, in the same ``ball``),
+    ``bounds`` are a wider
     bracket, ``value`` is its upper bound, and an :class:`~graspcore.InexactWarning` says so.
     """
     ws = _require_system(ws)

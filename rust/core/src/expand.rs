@@ -138,6 +138,31 @@ impl BallNorm<'_> {
         }
     }
 
+    /// `min_{|u|=1} h_B(u)` in `d` dimensions, the largest Euclidean ball inside B: 1 for the
+    /// cube and the Euclidean ball, `1/√d` for the cross-polytope, `d^(1/q - 1/2)` for a p-norm
+    /// ball with `q > 2` (1 otherwise), `λ_min(A)` for `A·B`; 0 for an orbit body (unknown).
+    pub fn inradius(self, d: usize) -> f64 {
+        let d = d as f64;
+        match self {
+            BallNorm::Euclidean | BallNorm::Box => 1.0,
+            BallNorm::Cross => 1.0 / d.sqrt(),
+            BallNorm::Lp(p) => {
+                let q = p / (p - 1.0);
+                if q > 2.0 {
+                    d.powf(1.0 / q - 0.5)
+                } else {
+                    1.0
+                }
+            }
+            BallNorm::Shape(a) => {
+                let n = d as usize;
+                let eig = nalgebra::DMatrix::from_row_slice(n, n, a).symmetric_eigenvalues();
+                eig.min().max(0.0)
+            }
+            BallNorm::Orbit(_) => 0.0,
+        }
+    }
+
     /// `offset / h_B(u)`: the largest r with `r·B` beneath the hyperplane; infinite when B is
     /// flat along u (`h_B(u)` below 1e-12).
     pub fn ratio(self, offset: f64, u: &[f64]) -> f64 {

@@ -707,8 +707,8 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     };
     let q = expansion_quality(e, metric, scale, direction, support);
     Ok(match verdict {
-        Some(c) if c.closed && q.value == 0.0 && engine.ball == BallNorm::Euclidean => {
-            bracketed_by_the_chain(q, ws, chain, opts.side * scale)?
+        Some(c) if c.closed && q.value == 0.0 => {
+            bracketed_by_the_chain(q, ws, chain, opts.side * scale, engine.ball)?
         }
         Some(c) => q.with_closure(c.closed),
         None if shift.is_none() => decided_near_the_boundary_of_closure(q, ws, scale),
@@ -716,32 +716,33 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     })
 }
 
-/// A closure grasp whose χ_max, χ_hyb or χ_2 radius r the expansion could not tell from 0: a
-/// set thinner than the expansion's tolerance `eps`, which is relative to the set's scale, up to
-/// n times the input's. The paper's chain brackets r instead (2.3: `G_con ⊆ G`, and
-/// `G ⊆ k·G_con` with `k` the wrenches, the groups, or √n for χ_2), measured on the hull, whose
-/// tolerance is the input's scale; and `r <= eps`, the support that ended the expansion (or
-/// the upper bound of an expansion stopped undecided). The bracket is not exact: `value` is its
-/// upper end, as for any result short of exact. Should the hull not prove a radius either, `q`
-/// stands: a radius of 0, or its own open bracket, whose upper end is then the value.
-fn bracketed_by_the_chain(q: Quality, ws: &WrenchSystem, chain: f64, eps: f64) -> Result<Quality> {
+/// A closure grasp whose χ_max, χ_hyb or χ_2 radius r in `ball` the expansion could not tell
+/// from 0: a set thinner than the expansion's tolerance `eps`, which is relative to the set's
+/// scale, up to n times the input's. The paper's chain brackets r instead (2.3: `G_con ⊆ G`,
+/// and `G ⊆ k·G_con` with `k` the wrenches, the groups, or √n for χ_2; inclusions, so in any
+/// ball), measured on the hull in the same ball, whose tolerance is the input's scale; and
+/// `r <= eps / min h_B`, the support that ended the expansion (or the upper bound of an
+/// expansion stopped undecided). The bracket is not exact: `value` is its upper end, as for
+/// any result short of exact. Should the hull not prove a radius either, `q` stands: a radius
+/// of 0, or its own open bracket, whose upper end is then the value.
+fn bracketed_by_the_chain(
+    q: Quality,
+    ws: &WrenchSystem,
+    chain: f64,
+    eps: f64,
+    ball: BallNorm<'_>,
+) -> Result<Quality> {
     let points = ws.hull_points().0;
     let hull = PointHull::with_scale(&points, ws.dim(), ws.scale());
     let opts = ExpandOptions {
+        ball,
         probe_outside: true,
         refine: true,
         ties_below: refine::REFINED_BELOW,
         ..ExpandOptions::default()
     };
     let mut con = expand::residual_radius(&hull, &opts)?;
-    refine_radius(
-        &mut con,
-        &points,
-        ws.dim(),
-        hull.scale(),
-        &[],
-        BallNorm::Euclidean,
-    );
+    refine_radius(&mut con, &points, ws.dim(), hull.scale(), &[], ball);
     if !con.closed() {
         let value = q.bounds.1;
         return Ok(Quality {
@@ -750,7 +751,11 @@ fn bracketed_by_the_chain(q: Quality, ws: &WrenchSystem, chain: f64, eps: f64) -
             ..q.with_closure(true)
         });
     }
-    let known = if q.bounds.1 > 0.0 { q.bounds.1 } else { eps };
+    // A support of at most eps bounds `r·h_B(u)`, whose u the result does not keep.
+    let known = match q.bounds.1 > 0.0 {
+        true => q.bounds.1,
+        false => eps / ball.inradius(ws.dim()),
+    };
     let upper = known.min(chain * con.upper).max(con.lower);
     Ok(Quality {
         value: upper,

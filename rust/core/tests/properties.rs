@@ -1,6 +1,7 @@
 //! Property tests of the core against independent computations: Seidel's LP against vertex
 //! enumeration, closure against the hull enumeration, and the metric desiderata.
 
+use graspcore_core::expand::BallNorm;
 use graspcore_core::linalg::dot;
 use graspcore_core::lp::{maximize, maximize_seidel, LpOutcome};
 use graspcore_core::metrics::{l1_brute, linf_brute};
@@ -165,6 +166,37 @@ proptest! {
         let rmax = linf_brute(&ws, &Default::default()).unwrap().value;
         prop_assert!(q.value <= rmax * (1.0 + 1e-9) + 1e-12);
         prop_assert!(rmax <= (n + k) as f64 * q.value * (1.0 + 1e-9) + 1e-9);
+    }
+
+    #[test]
+    fn a_balls_inradius_is_its_least_support(d in 2usize..7, raw in coords(48), p in 1.05f64..8.0) {
+        let mut u = raw[..d].to_vec();
+        let length = dot(&u, &u).sqrt();
+        prop_assume!(length > 1e-3);
+        u.iter_mut().for_each(|x| *x /= length);
+        // A symmetric positive definite A = MᵀM / d + I / 10 from the other coordinates.
+        let m = DMatrix::from_row_slice(d, d, &raw[d..d + d * d]);
+        let a = (m.transpose() * &m) / d as f64 + DMatrix::identity(d, d) / 10.0;
+        let a_rows: Vec<f64> = a.transpose().iter().copied().collect();
+        let diagonal = vec![1.0 / (d as f64).sqrt(); d];
+        let eig = a.clone().symmetric_eigen();
+        let (least, _) = eig.eigenvalues.iter().enumerate().fold((0, f64::INFINITY), |b, (i, &x)| {
+            if x < b.1 { (i, x) } else { b }
+        });
+        let weakest: Vec<f64> = eig.eigenvectors.column(least).iter().copied().collect();
+        let e0: Vec<f64> = (0..d).map(|i| f64::from(i == 0)).collect();
+        let balls = [
+            (BallNorm::Euclidean, e0.clone()),
+            (BallNorm::Box, e0.clone()),
+            (BallNorm::Cross, diagonal.clone()),
+            (BallNorm::Lp(p), if p < 2.0 { diagonal.clone() } else { e0.clone() }),
+            (BallNorm::Shape(&a_rows), weakest),
+        ];
+        for (ball, attains) in balls {
+            let inradius = ball.inradius(d);
+            prop_assert!(ball.support(&u) >= inradius * (1.0 - 1e-12), "{ball:?} along {u:?}");
+            prop_assert!((ball.support(&attains) - inradius).abs() <= 1e-12, "{ball:?}");
+        }
     }
 
     #[test]
