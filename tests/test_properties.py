@@ -69,6 +69,39 @@ def test_positivity_and_chain(w):
 
 
 @settings(max_examples=100, deadline=None)
+@given(
+    wrench_sets(min_n=4, max_n=8),
+    st.lists(st.integers(0, 2), min_size=8, max_size=8),
+    st.sampled_from([None, "box", "cross", 3.0]),
+    st.one_of(st.just(1.0), st.floats(1e-13, 1e-8)),
+)
+def test_the_papers_chain_in_every_ball(w, labels, ball, thickness):
+    """2.3: r_con <= r_hyb <= r_max <= n r_con and r_hyb <= k r_con (k groups), nested sets,
+    so in every ball; 2.4 (1): r_con <= r_chi2 <= sigma_min in the Euclidean one. Some sets
+    are flattened along the last axis by `thickness`, to below the summed sets' tolerance; a
+    radius the engine brackets there is checked by its bounds."""
+    w = w * np.array([1.0, 1.0, thickness])
+    groups = np.array(labels[: len(w)])
+    ws = gc.WrenchSystem(w, contact=groups)
+    kw = {} if ball is None else {"ball": ball}
+    metrics = ("l1", "hybrid", "linf") + (("l2", "sigma_min") if ball is None else ())
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", gc.InexactWarning)
+        q = {m: gc.quality(ws, m, **kw) for m in metrics}
+    lo = {m: r.bounds[0] if r.bounds[1] > 0 else r.value for m, r in q.items()}
+    hi = {m: r.value for m, r in q.items()}
+    slack = {m: engine_tolerance(w, m) + 1e-9 * hi[m] for m in metrics}
+    n, k = len(w), len(set(groups.tolist()))
+    assert lo["l1"] <= hi["hybrid"] + slack["l1"] + slack["hybrid"]
+    assert lo["hybrid"] <= hi["linf"] + slack["hybrid"] + slack["linf"]
+    assert lo["linf"] <= n * hi["l1"] + slack["linf"] + n * slack["l1"]
+    assert lo["hybrid"] <= k * hi["l1"] + slack["hybrid"] + k * slack["l1"]
+    if ball is None:
+        assert lo["l1"] <= hi["l2"] + slack["l1"] + slack["l2"]
+        assert lo["l2"] <= q["sigma_min"].value * (1 + 1e-9) + slack["l2"]
+
+
+@settings(max_examples=100, deadline=None)
 @given(wrench_sets(), st.randoms(use_true_random=False))
 def test_order_invariance(w, rnd):
     perm = list(range(len(w)))
