@@ -1186,6 +1186,21 @@ def test_a_radius_below_the_tolerance_is_bracketed_by_the_chain():
             lo, hi = q.bounds
             assert q.closed and q.value == hi
             assert lo == l1 <= 2e-8 / side <= hi < 2.2e-8 / inradius
+    # The reference enumeration brackets it the same way (it had scored an exact 0): 300
+    # wrenches in R³, a slab 2e-9 thick (r_linf = 2e-9, its tolerance 3.7e-9).
+    w = np.random.default_rng(300).normal(size=(300, 3))
+    w[:, 2] = 0.0
+    w[:2, 2], w[2:4, 2] = 1e-9, -1e-9
+    ws = gc.WrenchSystem(w)
+    for ball, side in ((None, 1), ("box", 1), (np.diag([1.0, 1, 2]), 2)):
+        l1 = gc.quality(ws, "l1", ball=ball).value
+        with pytest.warns(gc.InexactWarning, match=r"too thin .*linf: bounds = \("):
+            brute = gc.quality(ws, "linf", ball=ball, method="brute")
+        with pytest.warns(gc.InexactWarning):
+            auto = gc.quality(ws, "linf", ball=ball)
+        assert brute.closed and brute.bounds == auto.bounds
+        lo, hi = brute.bounds
+        assert lo == pytest.approx(l1, rel=1e-15) and l1 <= 2e-9 / side <= brute.value == hi
 
 
 def test_batch_is_bit_identical_across_workers(rng):
