@@ -384,8 +384,8 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
     Ok(q)
 }
 
-/// [`quality_in_shape`] for a validated A whose largest eigenvalue is in [1, 2) (`eig`: its
-/// least and largest).
+/// [`quality_in_shape`] for a validated A whose largest eigenvalue is in [1, 2) (`lo`, `hi`: its
+/// least and largest eigenvalues).
 fn quality_in_unit_shape(
     ws: &WrenchSystem,
     req: &Request<'_>,
