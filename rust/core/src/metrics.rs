@@ -1107,9 +1107,10 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
     let scale = ws.scale();
     let facet = min_zonotope_support_for(ws.unisense(), ws.bisense(), d, target)?;
     let all = ws.all_rows();
+    let zonotope = Zonotope::new(ws.unisense(), ws.bisense(), d);
     // Without a task the zonotope holds the origin: min h = 0 exactly.
     let signed = || match task {
-        Some(_) => task_outside(&Zonotope::new(ws.unisense(), ws.bisense(), d), task),
+        Some(_) => task_outside(&zonotope, task),
         None => Ok(0.0),
     };
     let Some(facet) = facet else {
@@ -1127,7 +1128,7 @@ pub fn linf_brute(ws: &WrenchSystem, target: &Target<'_>) -> Result<Quality> {
         .filter(|(_, w)| dot(w, &facet.normal).abs() <= side)
         .map(|(i, _)| i)
         .collect();
-    let zonotope_scale = rows(&all, d).map(crate::linalg::norm).sum::<f64>();
+    let zonotope_scale = zonotope.scale();
     // A small radius (about the origin or the task set) is measured again, with the facets
     // tied with the nearest within the rounding of their margins ([`refine::small_sum_radius`]).
     let ball = target.measured_in();
