@@ -144,8 +144,8 @@ def quality(
     grasps), or the set be too thin for its tolerances (a few 1e-11 of its size, which for
     ``"linf"`` and ``"hybrid"`` sums the wrenches' or groups' norms: a closure grasp's radius
     below that is bracketed by the paper's chain, ``l1 <= r <= n·l1``, in the same ``ball``),
-    ``bounds`` are a wider
-    bracket, ``value`` is its upper bound, and an :class:`~graspcore.InexactWarning` says so.
+    ``bounds`` are a wider bracket, ``value`` is its upper bound, and an
+    :class:`~graspcore.InexactWarning` says so.
     """
     ws = _require_system(ws)
     metric = as_choice(metric, "metric", METRICS)

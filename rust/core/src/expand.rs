@@ -530,8 +530,8 @@ fn expand<const D: usize>(
             let exact = upper - lower <= closed_within(opts.ball, eps, &normal);
             let mut ties = Vec::new();
             // The final facet's distance is `upper·h_B(normal)`, its rounding eps of the scale.
-            let distance = upper * opts.ball.support(&normal);
-            if final_facet && exact && lower > 0.0 && distance <= opts.ties_below * set.scale() {
+            let near = || upper * opts.ball.support(&normal) <= opts.ties_below * set.scale();
+            if final_facet && exact && lower > 0.0 && near() {
                 // The final facet's normal is not always the direction of the best support.
                 let within = TIE * set.scale() + poly.facets[f as usize].residual;
                 ties.push(normal.to_vec());

@@ -443,11 +443,12 @@ fn quality_in_unit_shape(
             ))
         }
     };
-    let q = with_closure_of(q, ws, req.task.is_some());
-    match req.metric == Metric::Linf && req.task.is_none() {
-        true => zonotope_below_its_tolerance(q, ws, BallNorm::Shape(a)),
-        false => Ok(q),
-    }
+    zonotope_below_its_tolerance(
+        with_closure_of(q, ws, req.task.is_some()),
+        ws,
+        req,
+        BallNorm::Shape(a),
+    )
 }
 
 /// [`quality_in_shape`] for an invertible A: the quality of `A⁻¹G` in the unit ball.
@@ -547,22 +548,21 @@ fn quality_in_ball(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
         q = with_closure_of(q, ws, true);
     } else if req.method == Method::Brute {
         q = decided_near_the_boundary_of_closure(q, ws, ws.scale());
-        if req.metric == Metric::Linf {
-            q = zonotope_below_its_tolerance(q, ws, req.ball)?;
-        }
+        q = zonotope_below_its_tolerance(q, ws, req, req.ball)?;
     }
     Ok(q)
 }
 
-/// The reference enumeration's χ_max radius of a closure grasp in `ball` where it is 0 (below
-/// the zonotope's tolerance, or a zonotope flat to it): bracketed by the paper's chain, as the
-/// expansion's is ([`bracketed_by_the_chain`]).
+/// The reference enumeration's result `q` for `req` in `ball`: a χ_max radius of 0 of a closure
+/// grasp without a task (below the zonotope's tolerance, or a zonotope flat to it) is
+/// bracketed by the paper's chain, as the expansion's is ([`bracketed_by_the_chain`]).
 fn zonotope_below_its_tolerance(
     q: Quality,
     ws: &WrenchSystem,
+    req: &Request<'_>,
     ball: BallNorm<'_>,
 ) -> Result<Quality> {
-    if !(q.closed && q.value == 0.0) {
+    if !(req.metric == Metric::Linf && req.task.is_none() && q.closed && q.value == 0.0) {
         return Ok(q);
     }
     let summed = Zonotope::new(ws.unisense(), ws.bisense(), ws.dim()).scale();

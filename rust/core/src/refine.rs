@@ -71,13 +71,13 @@ pub fn measured_again(value: f64, reach: f64, floor: f64, scale: f64) -> bool {
 }
 
 /// The χ_con radius `value` of `points` (row-major, `dim` columns, largest norm `scale`) in the
-/// ball `ball` about `centre` (the origin when empty, minus the offset for an `offset`), with
-/// the normals of its nearest facet and of those tied with it within the rounding of their
-/// offsets (`normals`), all as an engine measured them, measured again (module docs) when its
-/// facet's distance is below [`REFINED_BELOW`] of the scale (and the radius above
-/// [`tol::RADIUS`] of it: the radius 0 stands; [`measured_again`]): `Some((r, n))` to report instead, the nearest of the facets measured again,
-/// `None` to keep the measured one. In a ball B the radius is the facet's distance over
-/// `h_B(n)`, which the refinement does not change beyond its rounding.
+/// ball `ball` about `centre` (the origin when empty, minus the offset for an `offset`), with the
+/// normals of its nearest facet and of those tied with it within the rounding of their offsets
+/// (`normals`), all as an engine measured them, measured again (module docs) when its facet's
+/// distance is below [`REFINED_BELOW`] of the scale (and the radius above [`tol::RADIUS`] of it:
+/// the radius 0 stands; [`measured_again`]): `Some((r, n))` to report instead, the nearest of the
+/// facets measured again, `None` to keep the measured one. In a ball B the radius is the facet's
+/// distance over `h_B(n)`, which the refinement does not change beyond its rounding.
 pub fn small_radius<'n>(
     points: &[f64],
     dim: usize,
@@ -287,18 +287,18 @@ enum Spanning {
 type Edge = (usize, Option<usize>);
 
 /// The χ_max or χ_hyb radius `value` of the Minkowski sum `sum` builds (`scale` its summands'
-/// summed sizes) in the ball `ball` about the task set `task` (row-major: an offset's ball centre, or
-/// several wrenches; empty: the origin), with the normals of its nearest facet and of those
-/// tied with it (`normals`), as an engine measured them, measured again when its facet's
-/// distance is below [`REFINED_BELOW`] of the scale (and the radius above
-/// [`tol::SUMMED_SIDE`] of it, where the radius 0 stands; [`measured_again`]). A facet of the sum is normal to d − 1 of its summands' edges, and
-/// `h(u) − h_T(u)`, `h(u) = Σ_c max(0, max_{V_c} u·v)`, along any u bounds the radius from
-/// above: every normal to d − 1 edges between vertices near their summand's support along a
-/// measured normal (in bands, as a hull's facet points) is solved in double-double, each
-/// edge's difference taken exactly, `h − h_T` is summed there in double-double (about a task,
-/// `h` and `h_T` are of the scale and their difference of the radius), and the least ratio is
-/// the radius. Kept unless above the measured value by more than the rounding of `h` (a band
-/// without the facet's edges).
+/// summed sizes) in the ball `ball` about the task set `task` (row-major: an offset's ball centre,
+/// or several wrenches; empty: the origin), with the normals of its nearest facet and of those tied
+/// with it (`normals`), as an engine measured them, measured again when its facet's distance is
+/// below [`REFINED_BELOW`] of the scale (and the radius above [`tol::SUMMED_SIDE`] of it, where the
+/// radius 0 stands; [`measured_again`]). A facet of the sum is normal to d − 1 of its summands'
+/// edges, and `h(u) − h_T(u)`, `h(u) = Σ_c max(0, max_{V_c} u·v)`, along any u bounds the radius
+/// from above: every normal to d − 1 edges between vertices near their summand's support along a
+/// measured normal (in bands, as a hull's facet points) is solved in double-double, each edge's
+/// difference taken exactly, `h − h_T` is summed there in double-double (about a task, `h` and
+/// `h_T` are of the scale and their difference of the radius), and the least ratio is the radius.
+/// Kept unless above the measured value by more than the rounding of `h` (a band without the
+/// facet's edges).
 pub fn small_sum_radius<'n>(
     sum: impl FnOnce() -> Summands,
     task: &[f64],
