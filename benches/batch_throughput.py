@@ -7,6 +7,7 @@ Usage::
     python benches/batch_throughput.py --memory   # peak RSS of a 1 000 000-grasp batch
     python benches/batch_throughput.py --closure  # building the wrenches, and closure_batch
     python benches/batch_throughput.py --systems  # the same grasps as a list of WrenchSystem
+    python benches/batch_throughput.py --targets  # in other balls, about offsets and tasks
 
 Grasps: 4 Coulomb contacts (mu = 0.5, 8-edge cones) at random points of the unit sphere with
 inward normals, torques about the centre: about 75 % are force closure. ``--closure`` also
@@ -98,12 +99,34 @@ def systems_throughput(count: int, repeat: int) -> None:
             )
 
 
+def targets_throughput(count: int, repeat: int) -> None:
+    """l1 of the same grasps, one worker, in the balls and about the task sets a batch takes."""
+    arr = random_grasps(count)
+    rng = np.random.default_rng(1)
+    m = rng.normal(size=(6, 6))
+    gravity = [0.0, 0.0, -0.1, 0.0, 0.0, 0.0]
+    for name, kw in (
+        ("the Euclidean ball", {}),
+        ("a diagonal ellipsoid", dict(ball=np.diag([1.0, 1, 1, 2, 2, 2]))),
+        ("a full ellipsoid", dict(ball=m @ m.T / 6 + 0.1 * np.eye(6))),
+        ("the box", dict(ball="box")),
+        ("the force section", dict(ball="force")),
+        ("the torque section", dict(ball="torque")),
+        ("an offset (gravity)", dict(offset=gravity)),
+        ("gravity in the force section", dict(offset=gravity, ball="force")),
+        ("a task of two wrenches", dict(task=[gravity, [0.0, 0.05, 0, 0, 0, 0]])),
+    ):
+        dt, _ = best_of(repeat, lambda k=kw: gc.quality_batch(arr, "l1", workers=1, **k))
+        print(f"l1, {count} grasps of 4x8, {name}, workers=1: {1e6 * dt / count:.1f} us a grasp")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--count", type=int, default=100_000)
     ap.add_argument("--memory", action="store_true")
     ap.add_argument("--closure", action="store_true")
     ap.add_argument("--systems", action="store_true")
+    ap.add_argument("--targets", action="store_true")
     ap.add_argument("--repeat", type=int, default=3, help="runs per worker count; best shown")
     args = ap.parse_args()
     if args.closure:
@@ -111,6 +134,9 @@ def main() -> None:
         return
     if args.systems:
         systems_throughput(args.count, args.repeat)
+        return
+    if args.targets:
+        targets_throughput(args.count, args.repeat)
         return
     if args.memory:
         base = random_grasps(10_000)

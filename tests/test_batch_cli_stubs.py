@@ -116,6 +116,58 @@ def test_batch_equals_single_and_ignores_workers(rng):
         gc.quality_batch(arr, offset=[1.0, 2.0])
 
 
+def test_batch_targets_and_balls_equal_single_calls(rng):
+    """A task set, an offset, an ellipsoid, a force or torque section, another norm's ball:
+    each serves every grasp of both batch forms, which score as quality() does grasp by
+    grasp, whatever the workers."""
+    systems = [sphere_grasp(rng, 4, 4) for _ in range(24)]
+    arr = np.stack([s.unisense for s in systems])
+    contacts = np.repeat(np.arange(4), 4)
+    m = rng.normal(size=(6, 6))
+    ellipsoid = m @ m.T / 6 + 0.1 * np.eye(6)
+    task = 0.02 * rng.normal(size=(2, 6))
+    targets = [
+        dict(ball=ellipsoid),
+        dict(ball="force"),
+        dict(ball="torque"),
+        dict(ball="box"),
+        dict(ball=3.0),
+        dict(task=task),
+        dict(task=task, ball="cross"),
+        dict(offset=task[0], ball=ellipsoid),
+    ]
+    for metric in ("l1", "linf", "hybrid", "l2"):
+        for kw in targets:
+            if metric == "l2" and "task" in kw:
+                continue  # l2 about a task set expands once per task wrench: slow, not new
+            groups = contacts if metric == "hybrid" else None
+            alone = [gc.quality(s, metric, groups=groups, **kw).value for s in systems]
+            assert sum(v > 0 for v in alone) >= 6, (metric, kw, alone)
+            for workers in (1, 2):
+                dense = gc.quality_batch(arr, metric, groups=groups, workers=workers, **kw)
+                np.testing.assert_array_equal(dense, alone, err_msg=f"{metric} {list(kw)}")
+            labelled = [gc.WrenchSystem(s.unisense, contact=contacts) for s in systems]
+            ragged = gc.quality_batch(labelled if groups is not None else systems, metric, **kw)
+            np.testing.assert_array_equal(ragged, alone, err_msg=f"{metric} {list(kw)}")
+    # The target is checked once for the whole batch, so an empty batch reports it too.
+    empty = np.zeros((0, 16, 6))
+    for metric, kw, name in [
+        ("l1", dict(ball=np.arange(36.0).reshape(6, 6)), "ball: must be symmetric"),
+        ("l1", dict(ball=-np.eye(6)), "ball: must be positive semi-definite"),
+        ("sigma_min", dict(ball="box"), "ball: is not defined"),
+        ("null", dict(ball=np.eye(6)), "ball: is not defined"),
+        ("l1", dict(task=[[np.nan] * 6]), "task: contains NaN"),
+        ("l1", dict(task=np.zeros((1, 5))), "task: must have 6 columns"),
+        ("l1", dict(task=task, offset=task[0]), "offset: give either"),
+    ]:
+        for batch in (empty, arr[:2]):
+            with pytest.raises(ValueError, match=f"^{name}"):
+                gc.quality_batch(batch, metric, **kw)
+    mixed = [systems[0], gc.WrenchSystem(rng.normal(size=(8, 3)))]
+    with pytest.raises(ValueError, match="^ball: the wrench systems have different dimensions"):
+        gc.quality_batch(mixed, ball="box")
+
+
 def test_ragged_systems_of_mixed_sizes_score_each_as_alone(rng):
     """Systems of 3 and 6 dimensions, with and without bisense wrenches, each with its own
     contact labels: a batch of them (in chunks of 16 and 29) scores each as alone."""

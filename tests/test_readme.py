@@ -7,6 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
+import graspcore as gc
+
 README = Path(__file__).resolve().parent.parent / "README.md"
 
 
@@ -23,3 +25,9 @@ def test_the_usage_example_runs_and_its_comments_hold():
     assert values.shape == (1000,)
     closed = scope["closed"]
     assert closed.dtype == bool and np.array_equal(values > 0, closed)  # r_hyb > 0 iff closure
+    held, wrenches = scope["held"], scope["wrenches"]  # lifting, in the force section
+    gravity = [0, 0, -0.1, 0, 0, 0]
+    alone = [
+        gc.quality(gc.WrenchSystem(w), offset=gravity, ball="force").value for w in wrenches[:50]
+    ]
+    assert held.shape == (1000,) and np.array_equal(held[:50], alone) and held[closed].max() > 0

@@ -66,7 +66,9 @@ def quality_batch_dense(
     method: str,
     workers: int | None = None,
     groups: Sequence[int] | None = None,
-    task: Sequence[float] | None = None,
+    task: Array | None = None,
+    ball: Array | None = None,
+    p: float = 2.0,
 ) -> tuple[Array, list[int]]: ...
 def closure_batch_dense(
     wrenches: Array, bisense: Array, workers: int | None = None
@@ -81,7 +83,9 @@ def quality_batch_ragged(
     metric: str,
     method: str,
     workers: int | None = None,
-    task: Sequence[float] | None = None,
+    task: Array | None = None,
+    ball: Array | None = None,
+    p: float = 2.0,
 ) -> tuple[Array, list[int]]: ...
 def screw_pitch(s: Array) -> Array: ...
 def screw_magnitude(s: Array) -> Array: ...

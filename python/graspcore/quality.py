@@ -151,7 +151,15 @@ def quality(
     metric = as_choice(metric, "metric", METRICS)
     method = as_choice(method, "method", METHODS)
     g = _groups(groups, metric, ws)
-    d = ws.dim
+    t, a, p = _target(metric, ws.dim, offset, task, ball)
+    return _as_quality(_native.quality(ws.unisense, ws.bisense, metric, method, t, g, a, p), metric)
+
+
+def _target(
+    metric: str, d: int, offset: Any, task: Any, ball: Any
+) -> tuple[np.ndarray | None, np.ndarray | None, float]:
+    """What a quality call measures beside the wrenches, as the native calls take it: the task
+    rows (``offset`` is the task ``{-offset}``), the ellipsoid, and the p of a p-norm ball."""
     if offset is not None and task is not None:
         raise GraspError("offset: give either offset or task, not both")
     t = None
@@ -163,10 +171,7 @@ def quality(
         t = as_matrix(task, "task", cols=d, allow_empty=False)
     p = _p_norm(ball)
     a = None if p is not None else _ball(ball, d)
-    return _as_quality(
-        _native.quality(ws.unisense, ws.bisense, metric, method, t, g, a, 2.0 if p is None else p),
-        metric,
-    )
+    return t, a, 2.0 if p is None else p
 
 
 def _as_quality(native: tuple, metric: str) -> Quality:
@@ -266,6 +271,8 @@ def quality_batch(
     workers: Any = None,
     progress: bool = False,
     offset: Any = None,
+    task: Any = None,
+    ball: Any = None,
 ) -> np.ndarray:
     """Quality values of many grasps, in parallel with the GIL released.
 
@@ -280,9 +287,13 @@ def quality_batch(
     (``multiprocessing``) builds its own.
     The batch is scored in chunks of about 0.1 s (or one grasp, when a grasp takes longer),
     the steps of ``progress=True``'s tqdm bar; Ctrl-C stops it (``KeyboardInterrupt``), as it
-    stops every long call of the package. ``offset``:
-    one wrench every grasp must also hold (gravity, a constant load), as in :func:`quality`;
-    the values are then the offset radii (0.0 when the offset is not held). One
+    stops every long call of the package. ``offset``, ``task`` and ``ball`` serve every
+    grasp, as in :func:`quality`: ``offset`` one wrench every grasp must also hold (gravity, a
+    constant load), ``task`` ``(t, d)`` task wrenches, ``ball`` an ellipsoid ``(d, d)``,
+    ``"force"``, ``"torque"``, ``"box"``, ``"cross"`` or a p; each value is then the largest
+    ``r`` with ``conv(task) ⊕ r·Ball ⊆ G`` (0.0 when G does not hold the task or offset; it
+    can hold one without being closure), and a sequence of systems must share one dimension.
+    One
     :class:`~graspcore.InexactWarning` lists the grasps whose values are not exact (see
     :func:`quality`). Memory: an
     array input is read in place, a sequence of systems copied a chunk at a time into flat
@@ -300,24 +311,29 @@ def quality_batch(
         if groups is not None:
             raise GraspError("groups: a sequence of WrenchSystem uses each system's contact")
         dims = {x.dim for x in wrenches}
-        if offset is not None and len(dims) > 1:
-            raise GraspError("offset: the wrench systems have different dimensions")
-        task = _batch_task(offset, dims.pop() if dims else 0, metric)
+        for name, given in (("offset", offset), ("task", task), ("ball", ball)):
+            if given is not None and len(dims) > 1:
+                raise GraspError(f"{name}: the wrench systems have different dimensions")
+        if not dims:  # no system, no dimension to check a target against
+            return np.zeros(0)
+        target = _target(metric, dims.pop(), offset, task, ball)
         chunk = ragged_systems(list(wrenches), groups=metric == "hybrid")
         return _warned(
             chunked(
                 len(wrenches),
-                lambda a, b: _native.quality_batch_ragged(*chunk(a, b), metric, "auto", w, task),
+                lambda a, b: _native.quality_batch_ragged(*chunk(a, b), metric, "auto", w, *target),
                 progress,
             )
         )
     arr, bi = dense_arrays(wrenches, bisense)
     g = _groups(groups, metric, None, arr.shape[1] + bi.shape[1])
-    task = _batch_task(offset, arr.shape[2], metric)
+    target = _target(metric, arr.shape[2], offset, task, ball)
     return _warned(
         chunked(
             arr.shape[0],
-            lambda a, b: _native.quality_batch_dense(arr[a:b], bi[a:b], metric, "auto", w, g, task),
+            lambda a, b: _native.quality_batch_dense(
+                arr[a:b], bi[a:b], metric, "auto", w, g, *target
+            ),
             progress,
         )
     )
@@ -334,14 +350,6 @@ def _warned(scored: tuple[np.ndarray, list[int]], single: str = "quality()") -> 
             f"{single} gives each one's bounds"
         )
     return values
-
-
-def _batch_task(offset: Any, d: int, metric: str) -> list[float] | None:
-    """The task {-offset} of a batch, as the native call takes it."""
-    if offset is None:
-        return None
-    _takes_a_task(metric, "offset")
-    return (-as_vector(offset, "offset", length=d)).tolist()
 
 
 def _takes_a_task(metric: str, name: str) -> None:

@@ -252,26 +252,55 @@ fn quality<'py>(
     ball: Option<PyReadonlyArray2<'py, f64>>,
     p: f64,
 ) -> PyResult<QualityOut<'py>> {
-    let ball = ball.map(|b| rows_of(&b).2);
-    let norm = core::expand::BallNorm::p_norm(p).map_err(to_py)?;
     let ws = system(&unisense, &bisense)?;
     let (metric, method) = metric_and_method(metric, method)?;
-    let task = task.map(|t| rows_of(&t).2);
+    let target = Target::of(task, ball, p)?;
     let q = detached(py, || {
-        let mut req = core::Request::new(metric).method(method).ball(norm);
-        if let Some(t) = task.as_deref() {
-            req = req.task(t);
-        }
-        if let Some(g) = groups.as_deref() {
-            req = req.groups(g);
-        }
-        if let Some(a) = ball.as_deref() {
-            req = req.shape(a);
-        }
-        core::quality(&ws, &req)
+        core::quality(&ws, &target.request(metric, method, groups.as_deref()))
     })?;
     let short = q.stopped_short();
     Ok(quality_out(py, q, short))
+}
+
+/// What a quality call measures beside the wrenches, as the Python layer passes it: the task
+/// rows, the ellipsoid `(d, d)` and the p of a p-norm ball (2 without one).
+struct Target {
+    task: Option<Vec<f64>>,
+    shape: Option<Vec<f64>>,
+    norm: core::expand::BallNorm<'static>,
+}
+
+impl Target {
+    fn of(
+        task: Option<PyReadonlyArray2<'_, f64>>,
+        shape: Option<PyReadonlyArray2<'_, f64>>,
+        p: f64,
+    ) -> PyResult<Self> {
+        Ok(Target {
+            task: task.map(|t| rows_of(&t).2),
+            shape: shape.map(|a| rows_of(&a).2),
+            norm: core::expand::BallNorm::p_norm(p).map_err(to_py)?,
+        })
+    }
+
+    fn request<'a>(
+        &'a self,
+        metric: core::Metric,
+        method: core::Method,
+        groups: Option<&'a [usize]>,
+    ) -> core::Request<'a> {
+        let mut req = core::Request::new(metric).method(method).ball(self.norm);
+        if let Some(t) = self.task.as_deref() {
+            req = req.task(t);
+        }
+        if let Some(g) = groups {
+            req = req.groups(g);
+        }
+        if let Some(a) = self.shape.as_deref() {
+            req = req.shape(a);
+        }
+        req
+    }
 }
 
 /// The residual radius of conv(points), as `quality`'s output.
@@ -403,7 +432,9 @@ fn scores_out(py: Python<'_>, scores: core::batch::Scores) -> ScoresOut<'_> {
 /// (values, positions of the grasps whose engine stopped short) of a dense batch `(B, n, d)`
 /// with optional bisense `(B, k, d)`.
 #[pyfunction]
-#[pyo3(signature = (wrenches, bisense, metric, method, workers=None, groups=None, task=None))]
+#[pyo3(signature = (
+    wrenches, bisense, metric, method, workers=None, groups=None, task=None, ball=None, p=2.0
+))]
 #[allow(clippy::too_many_arguments)]
 fn quality_batch_dense<'py>(
     py: Python<'py>,
@@ -413,20 +444,15 @@ fn quality_batch_dense<'py>(
     method: &str,
     workers: Option<usize>,
     groups: Option<Vec<usize>>,
-    task: Option<Vec<f64>>,
+    task: Option<PyReadonlyArray2<'py, f64>>,
+    ball: Option<PyReadonlyArray2<'py, f64>>,
+    p: f64,
 ) -> PyResult<ScoresOut<'py>> {
     let (metric, method) = metric_and_method(metric, method)?;
     let batch = dense_batch(&wrenches, &bisense)?;
+    let target = Target::of(task, ball, p)?;
     let scores = detached(py, || {
-        let req = core::Request::new(metric).method(method);
-        let req = match groups.as_deref() {
-            Some(g) => req.groups(g),
-            None => req,
-        };
-        let req = match task.as_deref() {
-            Some(t) => req.task(t),
-            None => req,
-        };
+        let req = target.request(metric, method, groups.as_deref());
         core::batch::quality_dense(&batch, &req, workers)
     })?;
     Ok(scores_out(py, scores))
@@ -479,7 +505,7 @@ fn dense_batch<'a>(
 #[pyfunction]
 #[pyo3(signature = (
     unisense, unisense_ends, bisense, bisense_ends, dims, groups, metric, method,
-    workers=None, task=None
+    workers=None, task=None, ball=None, p=2.0
 ))]
 #[allow(clippy::too_many_arguments)]
 fn quality_batch_ragged<'py>(
@@ -493,9 +519,12 @@ fn quality_batch_ragged<'py>(
     metric: &str,
     method: &str,
     workers: Option<usize>,
-    task: Option<Vec<f64>>,
+    task: Option<PyReadonlyArray2<'py, f64>>,
+    ball: Option<PyReadonlyArray2<'py, f64>>,
+    p: f64,
 ) -> PyResult<ScoresOut<'py>> {
     let (metric, method) = metric_and_method(metric, method)?;
+    let target = Target::of(task, ball, p)?;
     let batch = core::batch::RaggedBatch {
         unisense: contiguous(&unisense, "wrenches")?,
         unisense_ends: &unisense_ends,
@@ -505,11 +534,7 @@ fn quality_batch_ragged<'py>(
         groups: groups.as_deref(),
     };
     let scores = detached(py, || {
-        let req = core::Request::new(metric).method(method);
-        let req = match task.as_deref() {
-            Some(t) => req.task(t),
-            None => req,
-        };
+        let req = target.request(metric, method, None);
         core::batch::quality_ragged(&batch, &req, workers)
     })?;
     Ok(scores_out(py, scores))

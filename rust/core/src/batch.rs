@@ -190,13 +190,14 @@ pub fn closure_dense(batch: &DenseBatch<'_>, workers: Option<usize>) -> Result<V
 }
 
 /// Quality values of every grasp of a dense batch. `req.groups`, when given, holds one group
-/// per wrench of a grasp and serves every grasp.
+/// per wrench of a grasp and serves every grasp, as `req`'s task and ball do.
 pub fn quality_dense(
     batch: &DenseBatch<'_>,
     req: &Request<'_>,
     workers: Option<usize>,
 ) -> Result<Scores> {
     batch.check_lengths()?;
+    req.check(batch.dim)?;
     // Each grasp's system checks its own entries (a NaN fails as `wrenches` or `bisense`), in
     // the workers: a first pass over the whole input would be serial (20 ms for 10⁵ 4 × 8
     // grasps), and a numpy-side isfinite would allocate a byte per input element.
@@ -287,7 +288,8 @@ fn item(ends: &[usize], i: usize) -> std::ops::Range<usize> {
 }
 
 /// Quality values of wrench systems of any sizes, each with its own groups (the hybrid
-/// metric) when the batch holds them. Each system is built from its view inside the workers,
+/// metric) when the batch holds them; `req`'s task and ball serve every system (and must
+/// fit each one's dimension). Each system is built from its view inside the workers,
 /// as in [`quality_dense`].
 pub fn quality_ragged(
     batch: &RaggedBatch<'_>,
@@ -295,6 +297,10 @@ pub fn quality_ragged(
     workers: Option<usize>,
 ) -> Result<Scores> {
     let starts = batch.wrench_starts()?;
+    let dims: std::collections::BTreeSet<usize> = batch.dims.iter().copied().collect();
+    for &d in &dims {
+        req.check(d)?;
+    }
     let req = req.value_only();
     let scored = map_indexed(batch.dims.len(), workers, |i| {
         let ws = batch.system(i).map_err(in_batch_terms)?;
@@ -347,6 +353,60 @@ mod tests {
                 name: "wrenches",
                 ..
             })
+        ));
+    }
+
+    /// A request's task and ellipsoid are checked once for the whole batch, before any grasp:
+    /// an empty batch reports them, under their own names.
+    #[test]
+    fn a_batch_checks_its_target_once() {
+        use crate::metrics::Metric;
+        let empty = DenseBatch {
+            unisense: &[],
+            bisense: &[],
+            count: 0,
+            n: 4,
+            k: 0,
+            dim: 3,
+        };
+        let skew = [0.0, 1.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+        let nan_task = [f64::NAN, 0.0, 0.0];
+        let l1 = Request::new(Metric::L1);
+        for (req, name) in [
+            (l1.shape(&skew), "ball"),
+            (l1.task(&nan_task), "task"),
+            (l1.task(&[0.0, 0.0]), "task"),
+            (Request::new(Metric::SigmaMin).task(&[0.0; 3]), "task"),
+        ] {
+            match quality_dense(&empty, &req, None) {
+                Err(Error::InvalidInput { name: got, .. }) => assert_eq!(got, name),
+                other => panic!("{other:?}"),
+            }
+        }
+        let no_systems = RaggedBatch {
+            unisense: &[],
+            unisense_ends: &[],
+            bisense: &[],
+            bisense_ends: &[],
+            dims: &[],
+            groups: None,
+        };
+        assert_eq!(
+            quality_ragged(&no_systems, &l1.shape(&skew), None)
+                .unwrap()
+                .values,
+            []
+        );
+        let one = RaggedBatch {
+            unisense: &[1.0, 0.0, 0.0],
+            unisense_ends: &[3],
+            bisense_ends: &[0],
+            dims: &[3],
+            ..no_systems
+        };
+        assert!(matches!(
+            quality_ragged(&one, &l1.shape(&skew), None),
+            Err(Error::InvalidInput { name: "ball", .. })
         ));
     }
 

@@ -129,7 +129,9 @@ pub struct Request<'a> {
     /// ball (the residual radius), the cube `[-1, 1]^d` or the cross-polytope `conv{±e_i}`.
     pub ball: BallNorm<'a>,
     /// Compute the value, `signed`, `closed` and the bounds only: `direction` and `support`
-    /// come back empty for the support-function metrics (a batch reads the value alone).
+    /// come back empty for the support-function metrics, and with a task the closure test
+    /// is skipped, so `closed` is the engine's own flag, not force closure: a batch reads the
+    /// value alone.
     pub value_only: bool,
 }
 
@@ -179,6 +181,79 @@ impl<'a> Request<'a> {
             ..self
         }
     }
+
+    /// Checks what the request holds beside the wrenches, for wrench dimension `d`: the task
+    /// rows, the ellipsoid, and whether the metric takes them. [`quality`] checks them for
+    /// every system; a batch checks them once, so that even an empty batch reports them.
+    pub fn check(&self, d: usize) -> Result<()> {
+        self.check_task(d)?;
+        if !supports_a_target(self.metric) && self.ball != BallNorm::Euclidean {
+            return Err(not_defined_for("ball", self.metric));
+        }
+        if let Some(a) = self.shape {
+            shape_spectrum(a, d, self.metric)?;
+        }
+        Ok(())
+    }
+
+    fn check_task(&self, d: usize) -> Result<()> {
+        let Some(t) = self.task else { return Ok(()) };
+        if t.is_empty() || t.len() % d != 0 {
+            return Err(invalid("task", "must be a non-empty (t, d) array"));
+        }
+        if t.iter().any(|x| !x.is_finite()) {
+            return Err(invalid("task", "contains NaN or inf"));
+        }
+        if !supports_a_target(self.metric) {
+            return Err(not_defined_for("task", self.metric));
+        }
+        Ok(())
+    }
+}
+
+/// Whether a metric is a support function's radius, which a task set, an offset, another
+/// norm's ball or an ellipsoid applies to (σ_min and r_null are not).
+fn supports_a_target(metric: Metric) -> bool {
+    matches!(
+        metric,
+        Metric::L1 | Metric::Linf | Metric::Hybrid | Metric::L2
+    )
+}
+
+fn not_defined_for(name: &'static str, metric: Metric) -> crate::Error {
+    invalid(
+        name,
+        format!("is not defined for metric '{}'", metric.name()),
+    )
+}
+
+/// The least and largest eigenvalues of a validated ellipsoid `A` (`(d, d)`, row-major):
+/// finite, symmetric, positive semi-definite and not zero, for a metric that takes it.
+fn shape_spectrum(a: &[f64], d: usize, metric: Metric) -> Result<(f64, f64)> {
+    if a.len() != d * d || a.iter().any(|x| !x.is_finite()) {
+        return Err(invalid(
+            "ball",
+            format!("must be a finite ({d}, {d}) matrix"),
+        ));
+    }
+    let sym = (0..d).all(|i| {
+        (0..d).all(|j| (a[i * d + j] - a[j * d + i]).abs() <= 1e-12 * (1.0 + a[i * d + j].abs()))
+    });
+    if !sym {
+        return Err(invalid("ball", "must be symmetric"));
+    }
+    let eig = nalgebra::DMatrix::from_row_slice(d, d, a).symmetric_eigenvalues();
+    let (lo, hi) = (eig.min(), eig.max());
+    if hi <= 0.0 || lo < -1e-12 * hi {
+        return Err(invalid(
+            "ball",
+            "must be positive semi-definite and not zero",
+        ));
+    }
+    if !supports_a_target(metric) {
+        return Err(not_defined_for("ball", metric));
+    }
+    Ok((lo, hi))
 }
 
 /// The quality of a grasp under one metric.
@@ -269,14 +344,7 @@ pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
         method: req.method.resolved(req.metric, d),
         ..*req
     };
-    if let Some(t) = req.task {
-        if t.is_empty() || t.len() % d != 0 {
-            return Err(invalid("task", "must be a non-empty (t, d) array"));
-        }
-        if t.iter().any(|x| !x.is_finite()) {
-            return Err(invalid("task", "contains NaN or inf"));
-        }
-    }
+    req.check_task(d)?;
     if let Some(g) = req.groups {
         if g.len() != ws.len() {
             return Err(invalid(
@@ -339,36 +407,7 @@ fn quality_at_unit_scale(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality
 /// `method="brute"`, facet by facet in the reference enumeration. An invertible A's small
 /// radius is measured that way too, where its refinement reaches it.
 fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Quality> {
-    let d = ws.dim();
-    if a.len() != d * d || a.iter().any(|x| !x.is_finite()) {
-        return Err(invalid(
-            "ball",
-            format!("must be a finite ({d}, {d}) matrix"),
-        ));
-    }
-    let sym = (0..d).all(|i| {
-        (0..d).all(|j| (a[i * d + j] - a[j * d + i]).abs() <= 1e-12 * (1.0 + a[i * d + j].abs()))
-    });
-    if !sym {
-        return Err(invalid("ball", "must be symmetric"));
-    }
-    let eig = nalgebra::DMatrix::from_row_slice(d, d, a).symmetric_eigenvalues();
-    let (lo, hi) = (eig.min(), eig.max());
-    if hi <= 0.0 || lo < -1e-12 * hi {
-        return Err(invalid(
-            "ball",
-            "must be positive semi-definite and not zero",
-        ));
-    }
-    if !matches!(
-        req.metric,
-        Metric::L1 | Metric::Linf | Metric::Hybrid | Metric::L2
-    ) {
-        return Err(invalid(
-            "ball",
-            format!("is not defined for metric '{}'", req.metric.name()),
-        ));
-    }
+    let (lo, hi) = shape_spectrum(a, ws.dim(), req.metric)?;
     // `r(c·A) = r(A) / c`: the engines' tolerances are relative to the wrenches' scale, so they
     // measure the ratio `c_f / |A n_f|` in the units of a facet's distance only for λ_max(A)
     // near 1. A power of two `c` scales every figure exactly.
@@ -403,7 +442,7 @@ fn quality_in_unit_shape(
     // expansion in the ball `Shape(a)` (which refines radii whose facets lie within 1e-6 of
     // the scale) or the enumeration, as a flat A is.
     if lo > 1e-9 * hi {
-        let q = quality_in_mapped_shape(ws, req, a)?;
+        let q = quality_in_mapped_shape(ws, req, a, lo)?;
         let summed = Zonotope::new(ws.unisense(), ws.bisense(), d).scale();
         let small = q.closed && q.value * lo <= refine::REFINED_BELOW * summed;
         if req.metric == Metric::L2 || !small {
@@ -422,7 +461,7 @@ fn quality_in_unit_shape(
         )?;
         // The expansion of a set that holds the origin has taken the closure test's verdict.
         if req.task.is_some() || !holds_origin(req.metric) {
-            q = with_closure_of(q, ws, req.task.is_some());
+            q = with_closure_of(q, ws, req);
         }
         return Ok(q);
     }
@@ -443,16 +482,17 @@ fn quality_in_unit_shape(
             ))
         }
     };
-    zonotope_below_its_tolerance(
-        with_closure_of(q, ws, req.task.is_some()),
-        ws,
-        req,
-        BallNorm::Shape(a),
-    )
+    zonotope_below_its_tolerance(with_closure_of(q, ws, req), ws, req, BallNorm::Shape(a))
 }
 
-/// [`quality_in_shape`] for an invertible A: the quality of `A⁻¹G` in the unit ball.
-fn quality_in_mapped_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Quality> {
+/// [`quality_in_shape`] for an invertible A (`lo`: its least eigenvalue): the quality of
+/// `A⁻¹G` in the unit ball.
+fn quality_in_mapped_shape(
+    ws: &WrenchSystem,
+    req: &Request<'_>,
+    a: &[f64],
+    lo: f64,
+) -> Result<Quality> {
     let d = ws.dim();
     let inv = nalgebra::DMatrix::from_row_slice(d, d, a)
         .try_inverse()
@@ -498,8 +538,19 @@ fn quality_in_mapped_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> R
         .min(0.0);
     }
     // Closure is invariant under A⁻¹, but near its boundary the test on the mapped
-    // wrenches can decide otherwise than on the given ones, which decide.
-    Ok(with_closure_of(q, ws, req.task.is_some()))
+    // wrenches can decide otherwise than on the given ones, which decide there. Away from it
+    // the verdict stands: `r·A·B ⊆ G` holds the Euclidean ball of radius `r·λ_min`, and a
+    // negative `signed` is the Euclidean distance.
+    let band = tol::CLOSURE_BAND * ws.scale();
+    let decided = req.task.is_none()
+        && match q.closed {
+            true => q.bounds.0 * lo > band,
+            false => q.signed < -band,
+        };
+    Ok(match decided {
+        true => q,
+        false => with_closure_of(q, ws, req),
+    })
 }
 
 /// [`quality`] of a validated request without an ellipsoid (the Euclidean or a p-norm ball).
@@ -519,17 +570,8 @@ fn quality_in_ball(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
         value_only: req.value_only,
     };
     let mut q = match (req.metric, req.method) {
-        (Metric::SigmaMin | Metric::Null, _) if req.task.is_some() => {
-            return Err(invalid(
-                "task",
-                format!("is not defined for metric '{}'", req.metric.name()),
-            ))
-        }
         (Metric::SigmaMin | Metric::Null, _) if req.ball != BallNorm::Euclidean => {
-            return Err(invalid(
-                "ball",
-                format!("is not defined for metric '{}'", req.metric.name()),
-            ))
+            return Err(not_defined_for("ball", req.metric))
         }
         (Metric::SigmaMin, _) => sigma_min(ws),
         (Metric::Null, _) => null_metric(ws)?,
@@ -545,7 +587,7 @@ fn quality_in_ball(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
         _ => by_expansion(ws, &engine, single_task)?,
     };
     if req.task.is_some() {
-        q = with_closure_of(q, ws, true);
+        q = with_closure_of(q, ws, req);
     } else if req.method == Method::Brute {
         q = decided_near_the_boundary_of_closure(q, ws, ws.scale());
         q = zonotope_below_its_tolerance(q, ws, req, req.ball)?;
@@ -893,12 +935,16 @@ fn radius_tolerance(metric: Metric) -> f64 {
 }
 
 /// `q` with the closure test's verdict on `ws`: for a task, `closed` alone (the value and
-/// `signed` measure the task set, closure or not), otherwise by [`Quality::with_closure`].
-fn with_closure_of(q: Quality, ws: &WrenchSystem, task: bool) -> Quality {
-    let closed = closure(ws).closed;
-    match task {
-        true => Quality { closed, ..q },
-        false => q.with_closure(closed),
+/// `signed` measure the task set, closure or not), and not at all for a request of the value
+/// alone; otherwise by [`Quality::with_closure`].
+fn with_closure_of(q: Quality, ws: &WrenchSystem, req: &Request<'_>) -> Quality {
+    match (req.task.is_some(), req.value_only) {
+        (true, true) => q,
+        (true, false) => Quality {
+            closed: closure(ws).closed,
+            ..q
+        },
+        (false, _) => q.with_closure(closure(ws).closed),
     }
 }
 

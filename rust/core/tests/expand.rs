@@ -624,7 +624,8 @@ proptest! {
     }
 
     /// `value_only` (what the batch asks) changes nothing but the direction and support, which
-    /// come back empty: the same value, signed value, closure and bounds, bit for bit, for the
+    /// come back empty, and a task's closure flag, which it does not test: the same value,
+    /// signed value and bounds, bit for bit (and closure without a task), for the
     /// support-function metrics, with and without an offset, a task set or an ellipsoid.
     #[test]
     fn value_only_keeps_the_value(seed in any::<u64>(), shift in -0.1f64..0.1) {
@@ -641,10 +642,11 @@ proptest! {
                 let full = quality(&ws, &req).unwrap();
                 let value = quality(&ws, &req.value_only()).unwrap();
                 prop_assert_eq!(
-                    (value.value, value.signed, value.closed, value.bounds),
-                    (full.value, full.signed, full.closed, full.bounds),
+                    (value.value, value.signed, value.bounds),
+                    (full.value, full.signed, full.bounds),
                     "{:?}", metric
                 );
+                prop_assert!(req.task.is_some() || value.closed == full.closed);
                 prop_assert!(value.direction.is_empty() && value.support.is_empty());
             }
         }
