@@ -434,6 +434,48 @@ def test_a_nearly_axisymmetric_pinch_that_stopped_is_completed():
     assert gc.quality(linearised).value <= hi and hi - lo <= 5e-4 * hi
 
 
+def test_exact_cones_about_an_offset_lie_between_their_polytopes(rng):
+    """With an offset w (gravity) the exact cones' radius about -w, and their signed distance
+    when G misses -w, lie between those of the inscribed and circumscribed polytopes (built
+    here, 48 edges); `closed` is still force closure, the offset-free call's."""
+    held = outside = 0
+    for i in range(30):
+        m = int(rng.integers(2, 5))
+        p = rng.normal(size=(m, 3))
+        p /= np.linalg.norm(p, axis=1, keepdims=True)
+        mu, torsion = float(rng.uniform(0.3, 0.9)), (0.0, float(rng.uniform(0.02, 0.3)))[i % 2]
+        center, scale = 0.1 * rng.normal(size=3), float(rng.uniform(0.5, 2.0))
+        kw = dict(mu=mu, torsion=torsion, center=center, torque_scale=scale)
+        w = rng.normal(size=6) * rng.uniform(0.02, 0.3)
+        exact = gc.exact_cone_quality(p, -p, offset=w, **kw)
+        lo, hi = exact.bounds
+        assert lo <= exact.value == hi
+        inner, outer = (
+            gc.quality(
+                gc.WrenchSystem(soft_finger_polytope(p, -p, mu, torsion, center, scale, 48, o)),
+                offset=w,
+            )
+            for o in (False, True)
+        )
+        assert inner.value <= hi * (1 + 1e-9) + 1e-12 and lo <= outer.value * (1 + 1e-9) + 1e-12
+        slack = 1e-9 * abs(exact.signed) + 1e-12
+        assert inner.signed - slack <= exact.signed <= outer.signed + slack
+        assert exact.closed == gc.exact_cone_quality(p, -p, **kw).closed
+        if hi > 0:  # the polygons are 1/cos(pi/48) - 1 = 0.2 % apart
+            assert outer.value - inner.value <= 0.003 * max(1.0, 1.0 / scale)
+            held += 1
+        outside += exact.signed < 0
+    assert held >= 5 and outside >= 5
+    # A zero offset is the origin: the same radius, within both brackets.
+    p = np.array([[1.0, 0, 0], [-1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]])
+    plain, zero = (gc.exact_cone_quality(p, -p, offset=o) for o in (None, np.zeros(6)))
+    assert max(plain.bounds[0], zero.bounds[0]) <= min(plain.bounds[1], zero.bounds[1])
+    with pytest.raises(ValueError, match="^offset: must have length 6"):
+        gc.exact_cone_quality(p, -p, offset=np.zeros(3))
+    with pytest.raises(ValueError, match="^offset"):
+        gc.exact_cone_quality(p[:3, :2], -p[:3, :2], offset=[0.0, np.nan, 0.0])
+
+
 @pytest.mark.parametrize(
     ("space", "kw"),
     [
@@ -454,6 +496,15 @@ def test_exact_cone_batches_score_each_grasp_as_alone(rng, space, kw):
     assert gc.exact_cone_quality_batch(np.zeros((0, 4, space)), np.zeros((0, 4, space))).shape == (
         0,
     )
+    # An offset (gravity) serves every grasp of both forms, as it does alone.
+    w = 0.1 * rng.normal(size=3 * space - 3)
+    alone = [gc.exact_cone_quality(g, -g, offset=w, **kw).value for g in p[:12]]
+    assert sum(v > 0 for v in alone) >= 2
+    dense = gc.exact_cone_quality_batch(p[:12], -p[:12], offset=w, workers=2, **kw)
+    ragged = gc.exact_cone_quality_batch(list(p[:12]), list(-p[:12]), offset=w, **kw)
+    assert dense.tolist() == alone == ragged.tolist()
+    with pytest.raises(ValueError, match="^offset"):
+        gc.exact_cone_quality_batch(p, -p, offset=np.zeros(4), **kw)
 
 
 @pytest.mark.parametrize("workers", [1, 2])

@@ -41,10 +41,19 @@ def residual_radius(
 ConeModel = tuple[float, float, Sequence[float], float, bool]
 
 def exact_cone_quality(
-    points: Array, normals: Array, model: ConeModel, tolerance: float
+    points: Array,
+    normals: Array,
+    model: ConeModel,
+    tolerance: float,
+    offset: Sequence[float] | None = None,
 ) -> tuple[float, float, bool, Array, IntArray, tuple[float, float], bool]: ...
 def exact_cone_quality_batch(
-    points: Array, normals: Array, model: ConeModel, tolerance: float, workers: int | None = None
+    points: Array,
+    normals: Array,
+    model: ConeModel,
+    tolerance: float,
+    workers: int | None = None,
+    offset: Sequence[float] | None = None,
 ) -> tuple[Array, list[int]]: ...
 def exact_cone_quality_ragged(
     points: Array,
@@ -53,6 +62,7 @@ def exact_cone_quality_ragged(
     model: ConeModel,
     tolerance: float,
     workers: int | None = None,
+    offset: Sequence[float] | None = None,
 ) -> tuple[Array, list[int]]: ...
 def null_bound(unisense: Array, bisense: Array) -> tuple[float, float]: ...
 def ray_shoot(points: Array, direction: Sequence[float]) -> tuple[float, IntArray, Array]: ...

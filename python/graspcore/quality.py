@@ -368,6 +368,7 @@ def exact_cone_quality(
     torque_scale: float = 1.0,
     forces: str = "disc",
     tolerance: float = 1e-9,
+    offset: Any = None,
 ) -> Quality:
     """The ``l1`` (chi_con) quality of Coulomb point contacts with exact, non-linearised cones.
 
@@ -392,13 +393,28 @@ def exact_cone_quality(
     (when it misses ``center``, up to the shear that moves the torque origin onto it); it is
     measured in a hyperplane that every orbit of those rotations crosses, and is exact (near
     one, that bracket widened by the contacts' deviation tightens the other).
+    ``offset``: a wrench ``w`` (6 numbers, 3 for planar contacts) the grasp must also hold, as
+    in :func:`quality`: the value is the radius of the largest ball about ``-w`` inside G (0.0
+    when G does not hold it; a grasp can hold one without being closure), ``signed`` minus
+    the distance from ``-w`` to G when it is outside, ``closed`` still force closure (decided
+    by inscribed and circumscribed linearisations of 64 edges, 16 for the cap, or the
+    expansion between them). An
+    offset breaks a pinch's symmetry, so a pinch is then measured in full.
     """
     from .wrench import _contacts
 
     pts, nrm, c = _contacts(points, normals, center)
     model = _cone_model(mu, torsion, c, torque_scale, forces)
     tolerance = as_scalar(tolerance, "tolerance", minimum=0.0, strict=True)
-    return _as_quality(_native.exact_cone_quality(pts, nrm, model, tolerance), "l1")
+    w = _cone_offset(offset, pts.shape[1])
+    return _as_quality(_native.exact_cone_quality(pts, nrm, model, tolerance, w), "l1")
+
+
+def _cone_offset(offset: Any, space_dim: int) -> list[float] | None:
+    """An offset wrench of contacts in ``space_dim`` dimensions (6 numbers in 3-D, 3 planar)."""
+    if offset is None:
+        return None
+    return as_vector(offset, "offset", length=6 if space_dim == 3 else 3).tolist()
 
 
 def exact_cone_quality_batch(
@@ -413,6 +429,7 @@ def exact_cone_quality_batch(
     tolerance: float = 1e-9,
     workers: Any = None,
     progress: bool = False,
+    offset: Any = None,
 ) -> np.ndarray:
     """:func:`exact_cone_quality` of many grasps, in parallel with the GIL released.
 
@@ -420,7 +437,8 @@ def exact_cone_quality_batch(
     sequences of ``B`` arrays ``(m_b, 3)`` (or ``(m_b, 2)``) for grasps of different sizes;
     the other arguments are :func:`exact_cone_quality`'s, shared by every grasp, and
     ``workers`` and ``progress`` are :func:`quality_batch`'s. Returns the ``(B,)`` values, 0.0
-    for non-closure: grasp ``b``'s is ``exact_cone_quality(points[b], normals[b], ...).value``,
+    for non-closure (with ``offset``, where G does not hold it): grasp ``b``'s is
+    ``exact_cone_quality(points[b], normals[b], ...).value``,
     the upper end of its bracket, whatever the workers. One
     :class:`~graspcore.InexactWarning` lists the grasps whose bracket is wider than promised.
     """
@@ -437,13 +455,16 @@ def exact_cone_quality_batch(
     model = _cone_model(mu, torsion, c, torque_scale, forces)
     tolerance = as_scalar(tolerance, "tolerance", minimum=0.0, strict=True)
     w = workers_argument(workers)
+    held = _cone_offset(offset, s)
 
     def score(a: int, b: int) -> tuple[np.ndarray, list[int]]:
         if ragged is None:
-            return _native.exact_cone_quality_batch(pts[a:b], nrm[a:b], model, tolerance, w)
+            return _native.exact_cone_quality_batch(pts[a:b], nrm[a:b], model, tolerance, w, held)
         rows, chunk = ragged_slice(pts, ends, a, b)
         normals_rows, _ = ragged_slice(nrm, ends, a, b)
-        return _native.exact_cone_quality_ragged(rows, normals_rows, chunk, model, tolerance, w)
+        return _native.exact_cone_quality_ragged(
+            rows, normals_rows, chunk, model, tolerance, w, held
+        )
 
     return _warned(
         chunked(count, score, progress),

@@ -336,20 +336,24 @@ fn cone_model((mu, torsion, center, torque_scale, cap): ConeModelArgs) -> core::
     }
 }
 
-/// χ_con radius of exact Coulomb cones (soft fingers when `torsion > 0`): as `quality`.
+/// χ_con radius of exact Coulomb cones (soft fingers when `torsion > 0`), about `-offset`
+/// when given: as `quality`.
 #[pyfunction]
+#[pyo3(signature = (points, normals, model, tolerance, offset=None))]
 fn exact_cone_quality<'py>(
     py: Python<'py>,
     points: PyReadonlyArray2<'py, f64>,
     normals: PyReadonlyArray2<'py, f64>,
     model: ConeModelArgs,
     tolerance: f64,
+    offset: Option<Vec<f64>>,
 ) -> PyResult<QualityOut<'py>> {
     let (_, s, p) = rows_of(&points);
     let (_, _, n) = rows_of(&normals);
     let model = cone_model(model);
     let (q, short) = detached(py, || {
-        core::metrics::exact_cone_quality(&model.cones(&p, &n, s)?, tolerance)
+        let cones = model.cones(&p, &n, s)?;
+        core::metrics::exact_cone_quality(&cones, tolerance, offset.as_deref())
     })?;
     Ok(quality_out(py, q, short))
 }
@@ -357,7 +361,7 @@ fn exact_cone_quality<'py>(
 /// (values, positions stopped short) of the exact cones of `(B, m, s)` contacts, one model for
 /// every grasp: as `exact_cone_quality`, grasp by grasp.
 #[pyfunction]
-#[pyo3(signature = (points, normals, model, tolerance, workers=None))]
+#[pyo3(signature = (points, normals, model, tolerance, workers=None, offset=None))]
 fn exact_cone_quality_batch<'py>(
     py: Python<'py>,
     points: PyReadonlyArray3<'py, f64>,
@@ -365,6 +369,7 @@ fn exact_cone_quality_batch<'py>(
     model: ConeModelArgs,
     tolerance: f64,
     workers: Option<usize>,
+    offset: Option<Vec<f64>>,
 ) -> PyResult<ScoresOut<'py>> {
     let (count, m, space_dim) = points.as_array().dim();
     let (points, normals) = (
@@ -380,7 +385,7 @@ fn exact_cone_quality_batch<'py>(
     };
     let model = cone_model(model);
     let scores = detached(py, || {
-        core::batch::exact_cones_dense(&batch, &model, tolerance, workers)
+        core::batch::exact_cones_dense(&batch, &model, tolerance, offset.as_deref(), workers)
     })?;
     Ok(scores_out(py, scores))
 }
@@ -388,7 +393,8 @@ fn exact_cone_quality_batch<'py>(
 /// The same of grasps of any sizes: `(n, s)` points and normals, grasp i holding the rows up
 /// to `ends[i]` from the previous grasp's end.
 #[pyfunction]
-#[pyo3(signature = (points, normals, ends, model, tolerance, workers=None))]
+#[pyo3(signature = (points, normals, ends, model, tolerance, workers=None, offset=None))]
+#[allow(clippy::too_many_arguments)]
 fn exact_cone_quality_ragged<'py>(
     py: Python<'py>,
     points: PyReadonlyArray2<'py, f64>,
@@ -397,6 +403,7 @@ fn exact_cone_quality_ragged<'py>(
     model: ConeModelArgs,
     tolerance: f64,
     workers: Option<usize>,
+    offset: Option<Vec<f64>>,
 ) -> PyResult<ScoresOut<'py>> {
     let space_dim = points.as_array().ncols();
     let batch = core::batch::RaggedContacts {
@@ -407,7 +414,7 @@ fn exact_cone_quality_ragged<'py>(
     };
     let model = cone_model(model);
     let scores = detached(py, || {
-        core::batch::exact_cones_ragged(&batch, &model, tolerance, workers)
+        core::batch::exact_cones_ragged(&batch, &model, tolerance, offset.as_deref(), workers)
     })?;
     Ok(scores_out(py, scores))
 }

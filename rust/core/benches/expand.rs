@@ -80,7 +80,7 @@ fn exact_cones(c: &mut Criterion) {
     };
     let jaws = model.cones(&points, &normals, 3).expect("valid contacts");
     c.bench_function("exact cones, parallel-jaw pinch off the centre", |b| {
-        b.iter(|| exact_cone_quality(black_box(&jaws), 1e-9).expect("ok"))
+        b.iter(|| exact_cone_quality(black_box(&jaws), 1e-9, None).expect("ok"))
     });
 }
 

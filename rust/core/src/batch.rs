@@ -5,7 +5,9 @@
 
 use crate::closure::closure;
 use crate::error::{invalid, Error, Result};
-use crate::metrics::{exact_cone_quality, quality, Request};
+#[cfg(test)]
+use crate::metrics::exact_cone_quality;
+use crate::metrics::{exact_cone_bracket, quality, Request};
 use crate::parallel::map_indexed;
 use crate::support_sets::ConeModel;
 use crate::wrench::WrenchSystem;
@@ -124,13 +126,14 @@ impl Contacts for RaggedContacts<'_> {
 }
 
 /// The exact-cone χ_con values of a batch of grasps, in order: every grasp's contacts under
-/// `model`, scored by [`crate::metrics::exact_cone_quality`] to the relative `tolerance`; a
-/// value is its bracket's upper end, and the grasps whose bracket is wider than promised are
-/// listed.
+/// `model`, scored by [`crate::metrics::exact_cone_quality`] to the relative `tolerance` (about
+/// `-offset` when given); a value is its bracket's upper end, and the grasps whose bracket is
+/// wider than promised are listed.
 pub fn exact_cones_dense(
     batch: &ContactBatch<'_>,
     model: &ConeModel,
     tolerance: f64,
+    offset: Option<&[f64]>,
     workers: Option<usize>,
 ) -> Result<Scores> {
     let per_grasp = batch.m * batch.space_dim;
@@ -138,7 +141,7 @@ pub fn exact_cones_dense(
     if expected != Some(batch.points.len()) || batch.normals.len() != batch.points.len() {
         return Err(invalid("points", "length does not match (B, m, s)"));
     }
-    exact_cones(batch, model, tolerance, workers)
+    exact_cones(batch, model, tolerance, offset, workers)
 }
 
 /// [`exact_cones_dense`] of grasps of any sizes; a grasp without contacts is an error.
@@ -146,6 +149,7 @@ pub fn exact_cones_ragged(
     batch: &RaggedContacts<'_>,
     model: &ConeModel,
     tolerance: f64,
+    offset: Option<&[f64]>,
     workers: Option<usize>,
 ) -> Result<Scores> {
     let rows = batch.points.len() / batch.space_dim.max(1);
@@ -161,19 +165,27 @@ pub fn exact_cones_ragged(
             "grasps must hold at least one contact each, and the rows every grasp's",
         ));
     }
-    exact_cones(batch, model, tolerance, workers)
+    exact_cones(batch, model, tolerance, offset, workers)
 }
 
 fn exact_cones(
     batch: &impl Contacts,
     model: &ConeModel,
     tolerance: f64,
+    offset: Option<&[f64]>,
     workers: Option<usize>,
 ) -> Result<Scores> {
+    let wrench_dim = if batch.space_dim() == 2 { 3 } else { 6 };
+    if offset.is_some_and(|w| w.len() != wrench_dim || w.iter().any(|x| !x.is_finite())) {
+        return Err(invalid(
+            "offset",
+            format!("must be {wrench_dim} finite numbers"),
+        ));
+    }
     let scored = map_indexed(batch.count(), workers, |i| {
         let (points, normals) = batch.grasp(i);
         let set = model.cones(points, normals, batch.space_dim())?;
-        let (q, short) = exact_cone_quality(&set, tolerance)?;
+        let (q, short) = exact_cone_bracket(&set, tolerance, offset)?;
         Ok((q.value, short))
     })?;
     Ok(Scores::of(scored))
@@ -443,7 +455,7 @@ mod tests {
             .iter()
             .map(|p| {
                 let n: Vec<f64> = p.iter().map(|x| -x).collect();
-                exact_cone_quality(&model.cones(p, &n, 3).unwrap(), 1e-9)
+                exact_cone_quality(&model.cones(p, &n, 3).unwrap(), 1e-9, None)
                     .unwrap()
                     .0
                     .value
@@ -454,23 +466,27 @@ mod tests {
             "{alone:?}"
         );
         for workers in [Some(1), Some(2), None] {
-            let scores = exact_cones_dense(&batch, &model, 1e-9, workers).unwrap();
+            let scores = exact_cones_dense(&batch, &model, 1e-9, None, workers).unwrap();
             assert_eq!(scores.values, alone);
             assert!(scores.stopped_short.is_empty());
         }
         let short = ContactBatch { count: 4, ..batch };
         assert!(matches!(
-            exact_cones_dense(&short, &model, 1e-9, None),
+            exact_cones_dense(&short, &model, 1e-9, None, None),
             Err(Error::InvalidInput { name: "points", .. })
         ));
         // Grasps of 4, 2 and 4 contacts (the second the first's first two), ragged: each
         // scores as alone.
         let ragged_points = [&grasps[0][..], &grasps[0][..6], &grasps[2][..]].concat();
         let ragged_normals: Vec<f64> = ragged_points.iter().map(|x| -x).collect();
-        let pair = exact_cone_quality(&model.cones(&points[..6], &normals[..6], 3).unwrap(), 1e-9)
-            .unwrap()
-            .0
-            .value;
+        let pair = exact_cone_quality(
+            &model.cones(&points[..6], &normals[..6], 3).unwrap(),
+            1e-9,
+            None,
+        )
+        .unwrap()
+        .0
+        .value;
         let ragged = RaggedContacts {
             points: &ragged_points,
             normals: &ragged_normals,
@@ -478,13 +494,13 @@ mod tests {
             space_dim: 3,
         };
         for workers in [Some(1), Some(2)] {
-            let scores = exact_cones_ragged(&ragged, &model, 1e-9, workers).unwrap();
+            let scores = exact_cones_ragged(&ragged, &model, 1e-9, None, workers).unwrap();
             assert_eq!(scores.values, [alone[0], pair, alone[2]]);
         }
         for ends in [&[4, 6, 9][..], &[4, 4, 10], &[0, 6, 10], &[6, 4, 10], &[]] {
             let bad = RaggedContacts { ends, ..ragged };
             assert!(matches!(
-                exact_cones_ragged(&bad, &model, 1e-9, None),
+                exact_cones_ragged(&bad, &model, 1e-9, None, None),
                 Err(Error::InvalidInput { name: "points", .. })
             ));
         }

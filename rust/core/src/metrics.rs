@@ -497,6 +497,7 @@ fn quality_in_mapped_shape(
     let inv = nalgebra::DMatrix::from_row_slice(d, d, a)
         .try_inverse()
         .ok_or_else(|| invalid("ball", "is singular"))?;
+    // Rows of length d, each multiplied by A⁻¹.
     let map = |v: &[f64]| -> Vec<f64> {
         rows(v, d)
             .flat_map(|x| {
@@ -516,9 +517,7 @@ fn quality_in_mapped_shape(
     let mut q = quality(&mapped, &inner)?;
     if q.direction.len() == d {
         // A facet u·y <= c of A⁻¹G is (A⁻¹u)·x <= c in wrench coordinates (A symmetric).
-        let back: Vec<f64> = (0..d)
-            .map(|i| (0..d).map(|j| inv[(i, j)] * q.direction[j]).sum())
-            .collect();
+        let back = map(&q.direction);
         let n = crate::linalg::norm(&back);
         if n > 0.0 {
             q.direction = back.iter().map(|x| x / n).collect();
@@ -1255,9 +1254,29 @@ pub fn sigma_min(ws: &WrenchSystem) -> Quality {
 /// circumscribed one decides an open grasp. The flag says whether the bracket is wider than
 /// the tolerance or, where linearisations completed it, than their finest gap (which the test
 /// of [`Quality::stopped_short`] does not know).
+///
+/// With an `offset` w (a wrench the grasp must also hold: gravity, paper 2.4 (4)) the value is
+/// the radius of the largest ball about `-w` in G, `signed` minus the distance from `-w` to G
+/// when G does not hold it, and `closed` still force closure (the closure tests of inscribed
+/// and circumscribed linearisations decide it, the expansion about the origin between them).
 pub fn exact_cone_quality(
     cones: &crate::support_sets::CoulombCones,
     tolerance: f64,
+    offset: Option<&[f64]>,
+) -> Result<(Quality, bool)> {
+    let (mut q, short) = exact_cone_bracket(cones, tolerance, offset)?;
+    if offset.is_some() {
+        q.closed = exact_cone_closure(cones, tolerance)?;
+    }
+    Ok((q, short))
+}
+
+/// [`exact_cone_quality`] without the closure test an `offset` needs for `closed`, which is
+/// then whether G holds the offset (a batch reads the value alone).
+pub(crate) fn exact_cone_bracket(
+    cones: &crate::support_sets::CoulombCones,
+    tolerance: f64,
+    offset: Option<&[f64]>,
 ) -> Result<(Quality, bool)> {
     if !(tolerance.is_finite() && tolerance > 0.0) {
         return Err(invalid("tolerance", "must be finite and > 0"));
@@ -1266,35 +1285,92 @@ pub fn exact_cone_quality(
         tolerance,
         ..ExpandOptions::default()
     };
-    // A pinch's bracket is its slice's widened by twice the contacts' deviation from one: it
-    // is the answer when that is within the tolerance, else it tightens the bracket in R⁶.
-    let e = match crate::pinch::expansion(cones, &opts)? {
-        Some((p, deviation)) if 2.0 * deviation <= tolerance * p.upper.max(-p.signed) => p,
-        pinch => {
-            let e = expansion_in_full(cones, &opts)?;
-            match pinch.filter(|(p, _)| p.closed() && e.closed()) {
-                Some((p, _)) => expand::narrowed(e, p, opts.side * cones.scale(), opts.ball),
-                None => e,
+    let e = match offset {
+        Some(w) => {
+            if w.len() != cones.dim() || w.iter().any(|x| !x.is_finite()) {
+                return Err(invalid(
+                    "offset",
+                    format!("must be {} finite numbers", cones.dim()),
+                ));
             }
+            // An offset breaks a pinch's symmetry: the expansion in full, which a shifted set
+            // needs to probe (the origin can be outside it).
+            let opts = ExpandOptions {
+                probe_outside: true,
+                ..opts
+            };
+            expansion_in_full(cones, Some(w), &opts)?
         }
+        None => exact_cone_expansion(cones, &opts)?,
     };
     let q = exact_cone_result(e);
     let short = exact_cone_stopped_short(cones, tolerance, &q);
     Ok((q, short))
 }
 
-/// The exact cones' expansion in R⁶, completed by linearisations where it stopped short.
-fn expansion_in_full(
+/// The exact cones' expansion about the origin: a pinch's in its slice when that is within the
+/// tolerance, else in full (a near pinch's bracket narrowing it).
+fn exact_cone_expansion(
     cones: &crate::support_sets::CoulombCones,
     opts: &ExpandOptions,
 ) -> Result<expand::Expansion> {
-    let mut e = expand::residual_radius(cones, opts)?;
+    // A pinch's bracket is its slice's widened by twice the contacts' deviation from one: it
+    // is the answer when that is within the tolerance, else it tightens the bracket in R⁶.
+    Ok(match crate::pinch::expansion(cones, opts)? {
+        Some((p, deviation)) if 2.0 * deviation <= opts.tolerance * p.upper.max(-p.signed) => p,
+        pinch => {
+            let e = expansion_in_full(cones, None, opts)?;
+            match pinch.filter(|(p, _)| p.closed() && e.closed()) {
+                Some((p, _)) => expand::narrowed(e, p, opts.side * cones.scale(), opts.ball),
+                None => e,
+            }
+        }
+    })
+}
+
+/// Force closure of exact cones: an inscribed linearisation that is closure proves it, a
+/// circumscribed one that is not disproves it (closure tests of a few hundred wrenches); a grasp
+/// between the two, within their gap of the boundary of closure, is decided by the expansion.
+fn exact_cone_closure(cones: &crate::support_sets::CoulombCones, tolerance: f64) -> Result<bool> {
+    let (edges, _, _) = linearisation_steps(cones.slice);
+    let closed = |outer: bool| -> Result<bool> {
+        let points = cones.linearisation(edges, outer);
+        Ok(closure(&WrenchSystem::unisense_only(cones.dim(), points)?).closed)
+    };
+    if closed(false)? {
+        return Ok(true);
+    }
+    if !closed(true)? {
+        return Ok(false);
+    }
+    Ok(exact_cone_bracket(cones, tolerance, None)?.0.closed)
+}
+
+/// The exact cones' expansion in R^d, shifted by `shift` when given, completed by
+/// linearisations where it stopped short.
+fn expansion_in_full(
+    cones: &crate::support_sets::CoulombCones,
+    shift: Option<&[f64]>,
+    opts: &ExpandOptions,
+) -> Result<expand::Expansion> {
+    let shifted;
+    let set: &dyn SupportSet = match shift {
+        Some(w) => {
+            shifted = Shifted {
+                inner: cones,
+                shift: w,
+            };
+            &shifted
+        }
+        None => cones,
+    };
+    let mut e = expand::residual_radius(set, opts)?;
     // Wider than the first linearisation's gap, or stopped by a rounding failure short of what
     // the finest can reach (a nearly axisymmetric pinch of soft fingers stopped at 1e-2).
     let gap = e.upper - e.lower;
     let wide = gap > LINEARISATION_GAP * cones.scale() || (e.stuck && gap > finest_gap(cones));
     if (e.undecided() || wide) && e.iterations < opts.max_iterations {
-        e = bracket_by_linearisations(cones, e, opts.tolerance)?;
+        e = bracket_by_linearisations(cones, set, shift, e, opts.tolerance)?;
     }
     Ok(e)
 }
@@ -1363,6 +1439,8 @@ const LINEARISATION_GAP: f64 = 2e-3;
 /// (`r_inner <= 0 < r_outer`) is an error, not a guess.
 fn bracket_by_linearisations(
     cones: &crate::support_sets::CoulombCones,
+    set: &dyn SupportSet,
+    shift: Option<&[f64]>,
     mut e: expand::Expansion,
     tolerance: f64,
 ) -> Result<expand::Expansion> {
@@ -1371,12 +1449,20 @@ fn bracket_by_linearisations(
         probe_outside: true,
         ..ExpandOptions::default()
     };
-    let radius = |points: &[f64]| expand::residual_radius(&PointHull::new(points, d), &opts);
+    // conv(P) + w = conv(P + w): a linearisation of the shifted set is the shifted points'.
+    let radius = |mut points: Vec<f64>| {
+        if let Some(w) = shift {
+            points
+                .chunks_exact_mut(d)
+                .for_each(|p| p.iter_mut().zip(w).for_each(|(x, s)| *x += s));
+        }
+        expand::residual_radius(&PointHull::new(&points, d), &opts)
+    };
     let (mut edges, finest, factor) = linearisation_steps(cones.slice);
     loop {
-        let inner = radius(&cones.linearisation(edges, false))?;
+        let inner = radius(cones.linearisation(edges, false))?;
         if inner.closed() {
-            let h = cones.support_value(&inner.direction);
+            let h = set.support_value(&inner.direction);
             if h < e.upper {
                 e.upper = h;
                 e.signed = h;
@@ -1384,8 +1470,8 @@ fn bracket_by_linearisations(
             }
             e.lower = e.lower.max(inner.lower).min(e.upper);
             e.exact = false;
-        } else if e.lower <= 0.0 && !radius(&cones.linearisation(edges, true))?.closed() {
-            return expand::outside(cones, e.iterations);
+        } else if e.lower <= 0.0 && !radius(cones.linearisation(edges, true))?.closed() {
+            return expand::outside(set, e.iterations);
         }
         let met = e.lower > 0.0 && e.upper - e.lower <= tolerance * e.upper;
         if met || edges >= finest {
@@ -2100,7 +2186,7 @@ mod tests {
     }
 
     /// What a stopped expansion reports: an upper bound from one support query, no lower one.
-    fn stopped(set: &CoulombCones, u: &[f64]) -> expand::Expansion {
+    fn stopped(set: &dyn SupportSet, u: &[f64]) -> expand::Expansion {
         let h = set.support_value(u);
         expand::Expansion {
             lower: 0.0,
@@ -2164,7 +2250,7 @@ mod tests {
                 deviation <= 1e-15 && (axis[0] + s).abs() < 1e-15,
                 "{axis:?} {deviation}"
             );
-            let (q, short) = exact_cone_quality(&cones, 1e-9).unwrap();
+            let (q, short) = exact_cone_quality(&cones, 1e-9, None).unwrap();
             let (lo, hi) = q.bounds;
             assert!(
                 q.closed && !short && hi - lo <= 1e-9 * cones.scale(),
@@ -2189,8 +2275,8 @@ mod tests {
         let cones = CoulombCones::new(&off, &normals, 3, 0.5, &[0.0; 3], 1.0, ConeSlice::Disc);
         assert!(cones.unwrap().axial_symmetry().is_none());
         // Near a pinch, the slice's bracket widened by the deviation tightens R^6's.
-        let (q, _) = exact_cone_quality(&pinch(&tilted, ConeSlice::Disc), 1e-9).unwrap();
-        let exact = exact_cone_quality(&pinch(&normals, ConeSlice::Disc), 1e-9)
+        let (q, _) = exact_cone_quality(&pinch(&tilted, ConeSlice::Disc), 1e-9, None).unwrap();
+        let exact = exact_cone_quality(&pinch(&normals, ConeSlice::Disc), 1e-9, None)
             .unwrap()
             .0;
         let (lo, hi) = q.bounds;
@@ -2222,7 +2308,7 @@ mod tests {
             retried.exact && !retried.stuck && gap <= 1e-9 * retried.upper,
             "{retried:?}"
         );
-        let (q, short) = exact_cone_quality(&set, 1e-9).unwrap();
+        let (q, short) = exact_cone_quality(&set, 1e-9, None).unwrap();
         assert!(!short, "{q:?}");
         assert!(q.bounds.1 - q.bounds.0 <= 1e-9 * q.value, "{q:?}");
         let inner = expand::residual_radius(
@@ -2246,12 +2332,46 @@ mod tests {
     fn linearisations_lower_a_stopped_upper_bound() {
         let set = cones(&STOPS, STOPS_MU);
         let u = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-        let e = bracket_by_linearisations(&set, stopped(&set, &u), 1e-9).unwrap();
+        let e = bracket_by_linearisations(&set, &set, None, stopped(&set, &u), 1e-9).unwrap();
         assert!(e.closed() && !e.exact);
         assert!(e.upper < set.support_value(&u));
         assert_eq!(e.upper, set.support_value(&e.direction));
         // The finest linearisation's gap, (π / 1024)² / 2 of the scale.
         assert!(e.upper - e.lower <= 5e-6 * set.scale(), "{e:?}");
+    }
+
+    /// About an offset the linearisations are shifted with the set: they complete a stopped
+    /// bracket to the finest gap about the shifted set's radius, which the full expansion
+    /// measures to 1e-9, and a set that misses the offset is proved to miss it.
+    #[test]
+    fn linearisations_complete_a_stopped_bracket_about_an_offset() {
+        let set = cones(&STOPS, STOPS_MU);
+        let u = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let shifted = |w: &[f64]| -> (expand::Expansion, f64, f64) {
+            let shifted = Shifted {
+                inner: &set,
+                shift: w,
+            };
+            let e = bracket_by_linearisations(&set, &shifted, Some(w), stopped(&shifted, &u), 1e-9)
+                .unwrap();
+            let h = shifted.support_value(&e.direction);
+            (e, h, expand::outside(&shifted, 0).unwrap().signed)
+        };
+        let w = [0.0, 0.0, 0.05, 0.01, 0.0, 0.0];
+        let (e, h, _) = shifted(&w);
+        assert!(e.closed() && !e.exact, "{e:?}");
+        assert_eq!(e.upper, h);
+        assert!(e.upper - e.lower <= 5e-6 * set.scale(), "{e:?}");
+        let (q, short) = exact_cone_quality(&set, 1e-9, Some(&w)).unwrap();
+        assert!(!short && q.closed, "{q:?}");
+        assert!(e.lower <= q.value * (1.0 + 1e-9) && q.bounds.0 <= e.upper * (1.0 + 1e-9));
+        // An offset beyond what the fingers can push against: -w outside G.
+        let far = [0.0, 0.0, 5.0, 0.0, 0.0, 0.0];
+        let (e, _, outside) = shifted(&far);
+        assert!(!e.closed() && e.signed < 0.0, "{e:?}");
+        assert_eq!(e.signed, outside);
+        let (q, _) = exact_cone_quality(&set, 1e-9, Some(&far)).unwrap();
+        assert!(q.value == 0.0 && q.signed == e.signed && q.closed, "{q:?}");
     }
 
     /// The cap's linearisations have as many rings as edges: they stop at 64 (a few ms), and
@@ -2260,8 +2380,8 @@ mod tests {
     fn a_stopped_cap_is_completed_by_coarser_linearisations() {
         let set = cones_of(&STOPS, STOPS_MU, ConeSlice::Cap);
         let u = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-        let e = bracket_by_linearisations(&set, stopped(&set, &u), 1e-9).unwrap();
-        let (disc, _) = exact_cone_quality(&cones(&STOPS, STOPS_MU), 1e-9).unwrap();
+        let e = bracket_by_linearisations(&set, &set, None, stopped(&set, &u), 1e-9).unwrap();
+        let (disc, _) = exact_cone_quality(&cones(&STOPS, STOPS_MU), 1e-9, None).unwrap();
         assert!(e.closed() && disc.value <= e.upper * (1.0 + 1e-9));
         assert!(e.upper - e.lower <= 2e-3 * set.scale(), "{e:?}");
     }
@@ -2272,7 +2392,7 @@ mod tests {
         let s = 0.5f64.sqrt();
         let set = cones(&[s, 0.0, s, -s, 0.0, s], 0.3);
         let u = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
-        let e = bracket_by_linearisations(&set, stopped(&set, &u), 1e-9).unwrap();
+        let e = bracket_by_linearisations(&set, &set, None, stopped(&set, &u), 1e-9).unwrap();
         let outside = expand::outside(&set, 0).unwrap();
         assert!(!e.closed() && e.signed < 0.0);
         assert_eq!(e.signed, outside.signed);
