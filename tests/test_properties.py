@@ -128,6 +128,29 @@ def test_bisense_is_both_senses(w, b):
         assert gc.closure(gc.WrenchSystem(w, b)).closed == gc.closure(pairs).closed
 
 
+@settings(max_examples=100, deadline=None)
+@given(
+    wrench_sets(max_n=8),
+    arrays(np.float64, (3,), elements=st.floats(-3, 3)),
+    arrays(np.float64, (3,), elements=st.floats(-3, 3)),
+)
+def test_an_offsets_signed_value_is_lipschitz_in_the_offset(w, a, b):
+    """About an offset w, ``signed`` is min over unit u of h_G(u) + u·w: the signed distance
+    from -w to G's boundary (the radius of the largest ball about -w inside, minus the
+    distance outside), a 1-Lipschitz function of w for every support-function metric; its
+    positive part is the value, in one grasp or a batch."""
+    ws = gc.WrenchSystem(w)
+    gap = np.linalg.norm(a - b)
+    for metric in ("l1", "linf", "hybrid"):
+        qa, qb = (gc.quality(ws, metric, offset=o) for o in (a, b))
+        slack = 2 * engine_tolerance(np.vstack([w, a, b]), metric) + 1e-9 * (1 + gap)
+        assert abs(qa.signed - qb.signed) <= gap + slack, metric
+        for q in (qa, qb):
+            assert q.value == max(q.signed, 0.0) or abs(q.value - q.signed) <= slack
+        batch = gc.quality_batch(np.stack([w, w]), metric, offset=a)
+        assert batch.tolist() == [qa.value, qa.value]
+
+
 unit_points = arrays(np.float64, (3,), elements=st.floats(-1, 1, width=64)).filter(
     lambda p: np.linalg.norm(p) > 0.1
 )
@@ -156,6 +179,26 @@ def test_exact_cones_grow_with_friction_and_torsion(points, mu, torsion, more):
             slack = 1e-9 * (1 + torsion + more) * (1 + base.value)
             assert bigger.bounds[1] >= base.bounds[0] - slack
             assert bigger.closed or not base.closed or base.value <= slack
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    st.lists(unit_points, min_size=2, max_size=4),
+    st.floats(0.1, 1.2),
+    st.floats(0.0, 0.4),
+    arrays(np.float64, (6,), elements=st.floats(-0.5, 0.5)),
+    arrays(np.float64, (6,), elements=st.floats(-0.5, 0.5)),
+)
+def test_exact_cones_signed_value_is_lipschitz_in_the_offset(points, mu, torsion, a, b):
+    """The same for the exact cones: the signed distance from -offset to the exact set's
+    boundary moves by at most as much as the offset, up to the two brackets' widths."""
+    p = np.array(points) / np.linalg.norm(points, axis=1, keepdims=True)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", gc.InexactWarning)
+        qa, qb = (gc.exact_cone_quality(p, -p, mu=mu, torsion=torsion, offset=o) for o in (a, b))
+    widths = sum(q.bounds[1] - q.bounds[0] for q in (qa, qb))
+    assert abs(qa.signed - qb.signed) <= np.linalg.norm(a - b) + widths + 1e-9
+    assert qa.closed == qb.closed  # force closure does not depend on the offset
 
 
 def rotation(axis_angle):
