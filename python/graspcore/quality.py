@@ -293,11 +293,10 @@ def quality_batch(
     ``"force"``, ``"torque"``, ``"box"``, ``"cross"`` or a p; each value is then the largest
     ``r`` with ``conv(task) ⊕ r·Ball ⊆ G`` (0.0 when G does not hold the task or offset; it
     can hold one without being closure), and a sequence of systems must share one dimension.
-    One
-    :class:`~graspcore.InexactWarning` lists the grasps whose values are not exact (see
-    :func:`quality`). Memory: an
-    array input is read in place, a sequence of systems copied a chunk at a time into flat
-    arrays; beyond that, the batch needs the ``(B,)`` result and one wrench system per worker.
+    One :class:`~graspcore.InexactWarning` lists the grasps whose values are not exact (see
+    :func:`quality`). Memory: an array input is read in place, a sequence of systems copied a
+    chunk at a time into flat arrays; beyond that, the batch needs the ``(B,)`` result and one
+    wrench system per worker.
     """
     metric = as_choice(metric, "metric", METRICS)
     if groups is not None and metric != "hybrid":
@@ -398,8 +397,8 @@ def exact_cone_quality(
     when G does not hold it; a grasp can hold one without being closure), ``signed`` minus
     the distance from ``-w`` to G when it is outside, ``closed`` still force closure (decided
     by inscribed and circumscribed linearisations of 64 edges, 16 for the cap, or the
-    expansion between them). An
-    offset breaks a pinch's symmetry, so a pinch is then measured in full.
+    expansion between them). An offset breaks a pinch's symmetry, so a pinch is then measured
+    in full (more slowly, and to a few 1e-6 of the scale where linearisations complete it).
     """
     from .wrench import _contacts
 

@@ -7,7 +7,7 @@ use crate::closure::closure;
 use crate::error::{invalid, Error, Result};
 #[cfg(test)]
 use crate::metrics::exact_cone_quality;
-use crate::metrics::{exact_cone_bracket, quality, Request};
+use crate::metrics::{check_cone_offset, exact_cone_bracket, quality, Request};
 use crate::parallel::map_indexed;
 use crate::support_sets::ConeModel;
 use crate::wrench::WrenchSystem;
@@ -175,12 +175,8 @@ fn exact_cones(
     offset: Option<&[f64]>,
     workers: Option<usize>,
 ) -> Result<Scores> {
-    let wrench_dim = if batch.space_dim() == 2 { 3 } else { 6 };
-    if offset.is_some_and(|w| w.len() != wrench_dim || w.iter().any(|x| !x.is_finite())) {
-        return Err(invalid(
-            "offset",
-            format!("must be {wrench_dim} finite numbers"),
-        ));
+    if let Some(w) = offset {
+        check_cone_offset(w, if batch.space_dim() == 2 { 3 } else { 6 })?;
     }
     let scored = map_indexed(batch.count(), workers, |i| {
         let (points, normals) = batch.grasp(i);

@@ -1287,12 +1287,7 @@ pub(crate) fn exact_cone_bracket(
     };
     let e = match offset {
         Some(w) => {
-            if w.len() != cones.dim() || w.iter().any(|x| !x.is_finite()) {
-                return Err(invalid(
-                    "offset",
-                    format!("must be {} finite numbers", cones.dim()),
-                ));
-            }
+            check_cone_offset(w, cones.dim())?;
             // An offset breaks a pinch's symmetry: the expansion in full, which a shifted set
             // needs to probe (the origin can be outside it).
             let opts = ExpandOptions {
@@ -1306,6 +1301,14 @@ pub(crate) fn exact_cone_bracket(
     let q = exact_cone_result(e);
     let short = exact_cone_stopped_short(cones, tolerance, &q);
     Ok((q, short))
+}
+
+/// Checks an exact-cone offset for wrenches of dimension `d` (6, or 3 for planar contacts).
+pub(crate) fn check_cone_offset(w: &[f64], d: usize) -> Result<()> {
+    if w.len() != d || w.iter().any(|x| !x.is_finite()) {
+        return Err(invalid("offset", format!("must be {d} finite numbers")));
+    }
+    Ok(())
 }
 
 /// The exact cones' expansion about the origin: a pinch's in its slice when that is within the
@@ -1482,7 +1485,8 @@ fn bracket_by_linearisations(
     if e.lower <= 0.0 {
         return Err(crate::error::Error::Numerical(format!(
             "exact cones: the expansion stopped, and {edges}-edge linearisations leave closure \
-             undecided (the radius is below their gap, ~{:.0e} of the scale)",
+             (or whether an offset is held) undecided (the radius is below their gap, ~{:.0e} of \
+             the scale)",
             cones.scale() * (std::f64::consts::PI / edges as f64).powi(2)
         )));
     }
