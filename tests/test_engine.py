@@ -466,6 +466,29 @@ def test_exact_cones_about_an_offset_lie_between_their_polytopes(rng):
             held += 1
         outside += exact.signed < 0
     assert held >= 5 and outside >= 5
+    # A task set: the least of its wrenches' offset radii (G is convex), between the polytopes'.
+    for _ in range(6):
+        p = rng.normal(size=(4, 3))
+        p /= np.linalg.norm(p, axis=1, keepdims=True)
+        task = 0.05 * rng.normal(size=(3, 6))
+        exact = gc.exact_cone_quality(p, -p, mu=0.7, torsion=0.1, task=task)
+        each = [gc.exact_cone_quality(p, -p, mu=0.7, torsion=0.1, offset=-t) for t in task]
+        assert exact.value == min(q.value for q in each)
+        assert exact.signed == min(q.signed for q in each)
+        assert exact.closed == each[0].closed
+        inner, outer = (
+            gc.quality(
+                gc.WrenchSystem(soft_finger_polytope(p, -p, 0.7, 0.1, np.zeros(3), 1.0, 48, o)),
+                task=task,
+            )
+            for o in (False, True)
+        )
+        assert inner.value <= exact.value * (1 + 1e-9) + 1e-12
+        assert exact.bounds[0] <= outer.value * (1 + 1e-9) + 1e-12
+    with pytest.raises(ValueError, match="^offset: give either"):
+        gc.exact_cone_quality(p, -p, offset=task[0], task=task)
+    with pytest.raises(ValueError, match="^task: must have 6 columns"):
+        gc.exact_cone_quality(p, -p, task=np.zeros((2, 3)))
     # A zero offset is the origin: the same radius, within both brackets.
     p = np.array([[1.0, 0, 0], [-1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]])
     plain, zero = (gc.exact_cone_quality(p, -p, offset=o) for o in (None, np.zeros(6)))
@@ -503,6 +526,9 @@ def test_exact_cone_batches_score_each_grasp_as_alone(rng, space, kw):
     dense = gc.exact_cone_quality_batch(p[:12], -p[:12], offset=w, workers=2, **kw)
     ragged = gc.exact_cone_quality_batch(list(p[:12]), list(-p[:12]), offset=w, **kw)
     assert dense.tolist() == alone == ragged.tolist()
+    task = np.stack([-w, 0.5 * w])
+    alone = [gc.exact_cone_quality(g, -g, task=task, **kw).value for g in p[:6]]
+    assert gc.exact_cone_quality_batch(p[:6], -p[:6], task=task, **kw).tolist() == alone
     with pytest.raises(ValueError, match="^offset"):
         gc.exact_cone_quality_batch(p, -p, offset=np.zeros(4), **kw)
 

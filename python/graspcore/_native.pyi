@@ -45,7 +45,7 @@ def exact_cone_quality(
     normals: Array,
     model: ConeModel,
     tolerance: float,
-    offset: Sequence[float] | None = None,
+    task: Array | None = None,
 ) -> tuple[float, float, bool, Array, IntArray, tuple[float, float], bool]: ...
 def exact_cone_quality_batch(
     points: Array,
@@ -53,7 +53,7 @@ def exact_cone_quality_batch(
     model: ConeModel,
     tolerance: float,
     workers: int | None = None,
-    offset: Sequence[float] | None = None,
+    task: Array | None = None,
 ) -> tuple[Array, list[int]]: ...
 def exact_cone_quality_ragged(
     points: Array,
@@ -62,7 +62,7 @@ def exact_cone_quality_ragged(
     model: ConeModel,
     tolerance: float,
     workers: int | None = None,
-    offset: Sequence[float] | None = None,
+    task: Array | None = None,
 ) -> tuple[Array, list[int]]: ...
 def null_bound(unisense: Array, bisense: Array) -> tuple[float, float]: ...
 def ray_shoot(points: Array, direction: Sequence[float]) -> tuple[float, IntArray, Array]: ...

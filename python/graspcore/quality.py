@@ -368,6 +368,7 @@ def exact_cone_quality(
     forces: str = "disc",
     tolerance: float = 1e-9,
     offset: Any = None,
+    task: Any = None,
 ) -> Quality:
     """The ``l1`` (chi_con) quality of Coulomb point contacts with exact, non-linearised cones.
 
@@ -395,25 +396,32 @@ def exact_cone_quality(
     ``offset``: a wrench ``w`` (6 numbers, 3 for planar contacts) the grasp must also hold, as
     in :func:`quality`: the value is the radius of the largest ball about ``-w`` inside G (0.0
     when G does not hold it; a grasp can hold one without being closure), ``signed`` minus
-    the distance from ``-w`` to G when it is outside, ``closed`` still force closure (decided
-    by inscribed and circumscribed linearisations of 64 edges, 16 for the cap, or the
-    expansion between them). An offset breaks a pinch's symmetry, so a pinch is then measured
-    in full (more slowly, and to a few 1e-6 of the scale where linearisations complete it).
+    the distance from ``-w`` to G when it is outside. ``task``: ``(t, 6)`` (or ``(t, 3)``)
+    task wrenches, the largest ``r`` with ``conv(task) ⊕ r·B ⊆ G``: the least of the radii
+    about the task wrenches, one expansion each (an offset ``w`` is the task ``[-w]``). With
+    either, ``closed`` is still force closure (decided by inscribed and circumscribed
+    linearisations of 64 edges, 16 for the cap, or the expansion between them), and a pinch,
+    whose symmetry they break, is measured in full (more slowly, and to a few 1e-6 of the
+    scale where linearisations complete it).
     """
     from .wrench import _contacts
 
     pts, nrm, c = _contacts(points, normals, center)
     model = _cone_model(mu, torsion, c, torque_scale, forces)
     tolerance = as_scalar(tolerance, "tolerance", minimum=0.0, strict=True)
-    w = _cone_offset(offset, pts.shape[1])
-    return _as_quality(_native.exact_cone_quality(pts, nrm, model, tolerance, w), "l1")
+    t = _cone_task(offset, task, pts.shape[1])
+    return _as_quality(_native.exact_cone_quality(pts, nrm, model, tolerance, t), "l1")
 
 
-def _cone_offset(offset: Any, space_dim: int) -> list[float] | None:
-    """An offset wrench of contacts in ``space_dim`` dimensions (6 numbers in 3-D, 3 planar)."""
-    if offset is None:
-        return None
-    return as_vector(offset, "offset", length=6 if space_dim == 3 else 3).tolist()
+def _cone_task(offset: Any, task: Any, space_dim: int) -> np.ndarray | None:
+    """The task rows of contacts in ``space_dim`` dimensions (wrenches of 6 numbers in 3-D, 3
+    planar): ``task``, or ``[-offset]``."""
+    d = 6 if space_dim == 3 else 3
+    if offset is not None and task is not None:
+        raise GraspError("offset: give either offset or task, not both")
+    if offset is not None:
+        return -as_vector(offset, "offset", length=d).reshape(1, d)
+    return None if task is None else as_matrix(task, "task", cols=d, allow_empty=False)
 
 
 def exact_cone_quality_batch(
@@ -429,6 +437,7 @@ def exact_cone_quality_batch(
     workers: Any = None,
     progress: bool = False,
     offset: Any = None,
+    task: Any = None,
 ) -> np.ndarray:
     """:func:`exact_cone_quality` of many grasps, in parallel with the GIL released.
 
@@ -436,7 +445,7 @@ def exact_cone_quality_batch(
     sequences of ``B`` arrays ``(m_b, 3)`` (or ``(m_b, 2)``) for grasps of different sizes;
     the other arguments are :func:`exact_cone_quality`'s, shared by every grasp, and
     ``workers`` and ``progress`` are :func:`quality_batch`'s. Returns the ``(B,)`` values, 0.0
-    for non-closure (with ``offset``, where G does not hold it): grasp ``b``'s is
+    for non-closure (with ``offset`` or ``task``, where G does not hold it): grasp ``b``'s is
     ``exact_cone_quality(points[b], normals[b], ...).value``,
     the upper end of its bracket, whatever the workers. One
     :class:`~graspcore.InexactWarning` lists the grasps whose bracket is wider than promised.
@@ -454,7 +463,7 @@ def exact_cone_quality_batch(
     model = _cone_model(mu, torsion, c, torque_scale, forces)
     tolerance = as_scalar(tolerance, "tolerance", minimum=0.0, strict=True)
     w = workers_argument(workers)
-    held = _cone_offset(offset, s)
+    held = _cone_task(offset, task, s)
 
     def score(a: int, b: int) -> tuple[np.ndarray, list[int]]:
         if ragged is None:

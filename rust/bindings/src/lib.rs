@@ -336,24 +336,25 @@ fn cone_model((mu, torsion, center, torque_scale, cap): ConeModelArgs) -> core::
     }
 }
 
-/// χ_con radius of exact Coulomb cones (soft fingers when `torsion > 0`), about `-offset`
-/// when given: as `quality`.
+/// χ_con radius of exact Coulomb cones (soft fingers when `torsion > 0`), about the `task`
+/// wrenches when given: as `quality`.
 #[pyfunction]
-#[pyo3(signature = (points, normals, model, tolerance, offset=None))]
+#[pyo3(signature = (points, normals, model, tolerance, task=None))]
 fn exact_cone_quality<'py>(
     py: Python<'py>,
     points: PyReadonlyArray2<'py, f64>,
     normals: PyReadonlyArray2<'py, f64>,
     model: ConeModelArgs,
     tolerance: f64,
-    offset: Option<Vec<f64>>,
+    task: Option<PyReadonlyArray2<'py, f64>>,
 ) -> PyResult<QualityOut<'py>> {
+    let task = task.map(|t| rows_of(&t).2);
     let (_, s, p) = rows_of(&points);
     let (_, _, n) = rows_of(&normals);
     let model = cone_model(model);
     let (q, short) = detached(py, || {
         let cones = model.cones(&p, &n, s)?;
-        core::metrics::exact_cone_quality(&cones, tolerance, offset.as_deref())
+        core::metrics::exact_cone_quality(&cones, tolerance, task.as_deref())
     })?;
     Ok(quality_out(py, q, short))
 }
@@ -361,7 +362,7 @@ fn exact_cone_quality<'py>(
 /// (values, positions stopped short) of the exact cones of `(B, m, s)` contacts, one model for
 /// every grasp: as `exact_cone_quality`, grasp by grasp.
 #[pyfunction]
-#[pyo3(signature = (points, normals, model, tolerance, workers=None, offset=None))]
+#[pyo3(signature = (points, normals, model, tolerance, workers=None, task=None))]
 fn exact_cone_quality_batch<'py>(
     py: Python<'py>,
     points: PyReadonlyArray3<'py, f64>,
@@ -369,8 +370,9 @@ fn exact_cone_quality_batch<'py>(
     model: ConeModelArgs,
     tolerance: f64,
     workers: Option<usize>,
-    offset: Option<Vec<f64>>,
+    task: Option<PyReadonlyArray2<'py, f64>>,
 ) -> PyResult<ScoresOut<'py>> {
+    let task = task.map(|t| rows_of(&t).2);
     let (count, m, space_dim) = points.as_array().dim();
     let (points, normals) = (
         contiguous(&points, "points")?,
@@ -385,7 +387,7 @@ fn exact_cone_quality_batch<'py>(
     };
     let model = cone_model(model);
     let scores = detached(py, || {
-        core::batch::exact_cones_dense(&batch, &model, tolerance, offset.as_deref(), workers)
+        core::batch::exact_cones_dense(&batch, &model, tolerance, task.as_deref(), workers)
     })?;
     Ok(scores_out(py, scores))
 }
@@ -393,7 +395,7 @@ fn exact_cone_quality_batch<'py>(
 /// The same of grasps of any sizes: `(n, s)` points and normals, grasp i holding the rows up
 /// to `ends[i]` from the previous grasp's end.
 #[pyfunction]
-#[pyo3(signature = (points, normals, ends, model, tolerance, workers=None, offset=None))]
+#[pyo3(signature = (points, normals, ends, model, tolerance, workers=None, task=None))]
 #[allow(clippy::too_many_arguments)]
 fn exact_cone_quality_ragged<'py>(
     py: Python<'py>,
@@ -403,8 +405,9 @@ fn exact_cone_quality_ragged<'py>(
     model: ConeModelArgs,
     tolerance: f64,
     workers: Option<usize>,
-    offset: Option<Vec<f64>>,
+    task: Option<PyReadonlyArray2<'py, f64>>,
 ) -> PyResult<ScoresOut<'py>> {
+    let task = task.map(|t| rows_of(&t).2);
     let space_dim = points.as_array().ncols();
     let batch = core::batch::RaggedContacts {
         points: contiguous(&points, "points")?,
@@ -414,7 +417,7 @@ fn exact_cone_quality_ragged<'py>(
     };
     let model = cone_model(model);
     let scores = detached(py, || {
-        core::batch::exact_cones_ragged(&batch, &model, tolerance, offset.as_deref(), workers)
+        core::batch::exact_cones_ragged(&batch, &model, tolerance, task.as_deref(), workers)
     })?;
     Ok(scores_out(py, scores))
 }

@@ -7,7 +7,7 @@ use crate::closure::closure;
 use crate::error::{invalid, Error, Result};
 #[cfg(test)]
 use crate::metrics::exact_cone_quality;
-use crate::metrics::{check_cone_offset, exact_cone_bracket, quality, Request};
+use crate::metrics::{check_cone_task, exact_cone_bracket, quality, Request};
 use crate::parallel::map_indexed;
 use crate::support_sets::ConeModel;
 use crate::wrench::WrenchSystem;
@@ -127,13 +127,13 @@ impl Contacts for RaggedContacts<'_> {
 
 /// The exact-cone χ_con values of a batch of grasps, in order: every grasp's contacts under
 /// `model`, scored by [`crate::metrics::exact_cone_quality`] to the relative `tolerance` (about
-/// `-offset` when given); a value is its bracket's upper end, and the grasps whose bracket is
-/// wider than promised are listed.
+/// the `task` wrenches when given); a value is its bracket's upper end, and the grasps whose
+/// bracket is wider than promised are listed.
 pub fn exact_cones_dense(
     batch: &ContactBatch<'_>,
     model: &ConeModel,
     tolerance: f64,
-    offset: Option<&[f64]>,
+    task: Option<&[f64]>,
     workers: Option<usize>,
 ) -> Result<Scores> {
     let per_grasp = batch.m * batch.space_dim;
@@ -141,7 +141,7 @@ pub fn exact_cones_dense(
     if expected != Some(batch.points.len()) || batch.normals.len() != batch.points.len() {
         return Err(invalid("points", "length does not match (B, m, s)"));
     }
-    exact_cones(batch, model, tolerance, offset, workers)
+    exact_cones(batch, model, tolerance, task, workers)
 }
 
 /// [`exact_cones_dense`] of grasps of any sizes; a grasp without contacts is an error.
@@ -149,7 +149,7 @@ pub fn exact_cones_ragged(
     batch: &RaggedContacts<'_>,
     model: &ConeModel,
     tolerance: f64,
-    offset: Option<&[f64]>,
+    task: Option<&[f64]>,
     workers: Option<usize>,
 ) -> Result<Scores> {
     let rows = batch.points.len() / batch.space_dim.max(1);
@@ -165,23 +165,23 @@ pub fn exact_cones_ragged(
             "grasps must hold at least one contact each, and the rows every grasp's",
         ));
     }
-    exact_cones(batch, model, tolerance, offset, workers)
+    exact_cones(batch, model, tolerance, task, workers)
 }
 
 fn exact_cones(
     batch: &impl Contacts,
     model: &ConeModel,
     tolerance: f64,
-    offset: Option<&[f64]>,
+    task: Option<&[f64]>,
     workers: Option<usize>,
 ) -> Result<Scores> {
-    if let Some(w) = offset {
-        check_cone_offset(w, if batch.space_dim() == 2 { 3 } else { 6 })?;
+    if let Some(t) = task {
+        check_cone_task(t, if batch.space_dim() == 2 { 3 } else { 6 })?;
     }
     let scored = map_indexed(batch.count(), workers, |i| {
         let (points, normals) = batch.grasp(i);
         let set = model.cones(points, normals, batch.space_dim())?;
-        let (q, short) = exact_cone_bracket(&set, tolerance, offset)?;
+        let (q, short) = exact_cone_bracket(&set, tolerance, task)?;
         Ok((q.value, short))
     })?;
     Ok(Scores::of(scored))

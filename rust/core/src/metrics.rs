@@ -1255,28 +1255,30 @@ pub fn sigma_min(ws: &WrenchSystem) -> Quality {
 /// the tolerance or, where linearisations completed it, than their finest gap (which the test
 /// of [`Quality::stopped_short`] does not know).
 ///
-/// With an `offset` w (a wrench the grasp must also hold: gravity, paper 2.4 (4)) the value is
-/// the radius of the largest ball about `-w` in G, `signed` minus the distance from `-w` to G
-/// when G does not hold it, and `closed` still force closure (the closure tests of inscribed
-/// and circumscribed linearisations decide it, the expansion about the origin between them).
+/// With a `task` (rows of length d, paper 2.4 (4); an offset w, a wrench the grasp must also
+/// hold such as gravity, is the task `{-w}`) the value is the largest r with `task ⊕ r·B ⊆ G`,
+/// the least of the radii of the balls about the task wrenches in G (G is convex), `signed`
+/// minus the largest distance from a task wrench to G when G does not hold them all, and
+/// `closed` still force closure (the closure tests of inscribed and circumscribed
+/// linearisations decide it, the expansion about the origin between them).
 pub fn exact_cone_quality(
     cones: &crate::support_sets::CoulombCones,
     tolerance: f64,
-    offset: Option<&[f64]>,
+    task: Option<&[f64]>,
 ) -> Result<(Quality, bool)> {
-    let (mut q, short) = exact_cone_bracket(cones, tolerance, offset)?;
-    if offset.is_some() {
+    let (mut q, short) = exact_cone_bracket(cones, tolerance, task)?;
+    if task.is_some() {
         q.closed = exact_cone_closure(cones, tolerance)?;
     }
     Ok((q, short))
 }
 
-/// [`exact_cone_quality`] without the closure test an `offset` needs for `closed`, which is
-/// then whether G holds the offset (a batch reads the value alone).
+/// [`exact_cone_quality`] without the closure test a `task` needs for `closed`, which is then
+/// whether G holds the task (a batch reads the value alone).
 pub(crate) fn exact_cone_bracket(
     cones: &crate::support_sets::CoulombCones,
     tolerance: f64,
-    offset: Option<&[f64]>,
+    task: Option<&[f64]>,
 ) -> Result<(Quality, bool)> {
     if !(tolerance.is_finite() && tolerance > 0.0) {
         return Err(invalid("tolerance", "must be finite and > 0"));
@@ -1285,28 +1287,46 @@ pub(crate) fn exact_cone_bracket(
         tolerance,
         ..ExpandOptions::default()
     };
-    let e = match offset {
-        Some(w) => {
-            check_cone_offset(w, cones.dim())?;
-            // An offset breaks a pinch's symmetry: the expansion in full, which a shifted set
-            // needs to probe (the origin can be outside it).
-            let opts = ExpandOptions {
-                probe_outside: true,
-                ..opts
-            };
-            expansion_in_full(cones, Some(w), &opts)?
-        }
-        None => exact_cone_expansion(cones, &opts)?,
+    let Some(task) = task else {
+        let q = exact_cone_result(exact_cone_expansion(cones, &opts)?);
+        let short = exact_cone_stopped_short(cones, tolerance, &q);
+        return Ok((q, short));
     };
-    let q = exact_cone_result(e);
-    let short = exact_cone_stopped_short(cones, tolerance, &q);
+    let d = cones.dim();
+    check_cone_task(task, d)?;
+    // A task breaks a pinch's symmetry: each wrench's expansion in full, of G shifted to put the
+    // wrench at the origin, which it needs to probe (the origin can be outside that set).
+    let opts = ExpandOptions {
+        probe_outside: true,
+        ..opts
+    };
+    let mut weakest: Option<(Quality, bool)> = None;
+    let (mut lower, mut upper, mut short) = (f64::INFINITY, f64::INFINITY, false);
+    for t in rows(task, d) {
+        let shift: Vec<f64> = t.iter().map(|x| -x).collect();
+        let q = exact_cone_result(expansion_in_full(cones, Some(&shift), &opts)?);
+        let wide = exact_cone_stopped_short(cones, tolerance, &q);
+        (lower, upper, short) = (lower.min(q.bounds.0), upper.min(q.bounds.1), short | wide);
+        if weakest.as_ref().is_none_or(|(w, _)| q.signed < w.signed) {
+            weakest = Some((q, wide));
+        }
+    }
+    let (mut q, _) = weakest.expect("a checked task has a row");
+    q.value = upper;
+    q.bounds = (lower, upper);
     Ok((q, short))
 }
 
-/// Checks an exact-cone offset for wrenches of dimension `d` (6, or 3 for planar contacts).
-pub(crate) fn check_cone_offset(w: &[f64], d: usize) -> Result<()> {
-    if w.len() != d || w.iter().any(|x| !x.is_finite()) {
-        return Err(invalid("offset", format!("must be {d} finite numbers")));
+/// Checks an exact-cone task for wrenches of dimension `d` (6, or 3 for planar contacts).
+pub(crate) fn check_cone_task(task: &[f64], d: usize) -> Result<()> {
+    if task.is_empty() || !task.len().is_multiple_of(d) {
+        return Err(invalid(
+            "task",
+            format!("must be a non-empty (t, {d}) array"),
+        ));
+    }
+    if task.iter().any(|x| !x.is_finite()) {
+        return Err(invalid("task", "contains NaN or inf"));
     }
     Ok(())
 }
@@ -2366,7 +2386,8 @@ mod tests {
         assert!(e.closed() && !e.exact, "{e:?}");
         assert_eq!(e.upper, h);
         assert!(e.upper - e.lower <= 5e-6 * set.scale(), "{e:?}");
-        let (q, short) = exact_cone_quality(&set, 1e-9, Some(&w)).unwrap();
+        let task: Vec<f64> = w.iter().map(|x| -x).collect(); // the offset w is the task {-w}
+        let (q, short) = exact_cone_quality(&set, 1e-9, Some(&task)).unwrap();
         assert!(!short && q.closed, "{q:?}");
         assert!(e.lower <= q.value * (1.0 + 1e-9) && q.bounds.0 <= e.upper * (1.0 + 1e-9));
         // An offset beyond what the fingers can push against: -w outside G.
@@ -2374,7 +2395,8 @@ mod tests {
         let (e, _, outside) = shifted(&far);
         assert!(!e.closed() && e.signed < 0.0, "{e:?}");
         assert_eq!(e.signed, outside);
-        let (q, _) = exact_cone_quality(&set, 1e-9, Some(&far)).unwrap();
+        let task: Vec<f64> = far.iter().map(|x| -x).collect();
+        let (q, _) = exact_cone_quality(&set, 1e-9, Some(&task)).unwrap();
         assert!(q.value == 0.0 && q.signed == e.signed && q.closed, "{q:?}");
     }
 
