@@ -499,6 +499,29 @@ def test_exact_cones_about_an_offset_lie_between_their_polytopes(rng):
         gc.exact_cone_quality(p[:3, :2], -p[:3, :2], offset=[0.0, np.nan, 0.0])
 
 
+def test_planar_exact_cones_about_an_offset_are_their_two_edge_polytopes(rng):
+    """A planar friction cone is its two edges, so the exact set is the linearised one: about
+    an offset (and a task) both score the same, repeated contacts included."""
+    held = 0
+    for i in range(40):
+        m = int(rng.integers(2, 6))
+        p = rng.normal(size=(m, 2))
+        p /= np.linalg.norm(p, axis=1, keepdims=True)
+        if i % 4 == 0:
+            p[-1] = p[0]
+        kw = dict(mu=float(rng.uniform(0.1, 1.5)), center=0.2 * rng.normal(size=2))
+        ws = gc.contact_wrenches(p, -p, model="friction", **kw)
+        scale = np.linalg.norm(ws.unisense, axis=1).max()
+        w = rng.normal(size=3) * 10 ** rng.uniform(-3, 0)
+        for target in (dict(offset=w), dict(task=[-w, 0.5 * w])):
+            exact, linear = gc.exact_cone_quality(p, -p, **kw, **target), gc.quality(ws, **target)
+            assert abs(exact.value - linear.value) <= 1e-12 * scale
+            assert abs(exact.signed - linear.signed) <= 1e-12 * scale
+            assert exact.closed == linear.closed
+        held += exact.value > 0
+    assert held >= 5
+
+
 @pytest.mark.parametrize(
     ("space", "kw"),
     [
