@@ -499,6 +499,50 @@ def test_exact_cones_about_an_offset_lie_between_their_polytopes(rng):
         gc.exact_cone_quality(p[:3, :2], -p[:3, :2], offset=[0.0, np.nan, 0.0])
 
 
+def test_exact_cones_in_other_balls_lie_between_their_polytopes(rng):
+    """In an ellipsoid, a force or torque section, the box, the cross-polytope and a p-norm
+    ball, with and without an offset, the exact cones' radius lies between those of their
+    inscribed and circumscribed 48-edge polytopes in the same ball; without a task a section's
+    radius is 0 unless the grasp is closure, and the batch scores each grasp as alone."""
+    m = rng.normal(size=(6, 6))
+    balls = [m @ m.T / 6 + 0.05 * np.eye(6), "force", "torque", "box", "cross", 3.0]
+    held = 0
+    for i in range(36):
+        p = rng.normal(size=(int(rng.integers(2, 5)), 3))
+        p /= np.linalg.norm(p, axis=1, keepdims=True)
+        mu, torsion = float(rng.uniform(0.3, 0.9)), (0.0, 0.15)[i % 2]
+        kw = dict(mu=mu, torsion=torsion)
+        ball = balls[i % len(balls)]
+        target = {} if i % 3 else dict(offset=0.05 * rng.normal(size=6))
+        exact = gc.exact_cone_quality(p, -p, ball=ball, **target, **kw)
+        lo, hi = exact.bounds
+        inner, outer = (
+            gc.quality(
+                gc.WrenchSystem(soft_finger_polytope(p, -p, mu, torsion, np.zeros(3), 1.0, 48, o)),
+                ball=ball,
+                **target,
+            ).value
+            for o in (False, True)
+        )
+        assert inner <= hi * (1 + 1e-9) + 1e-12 and lo <= outer * (1 + 1e-9) + 1e-12, (i, ball)
+        closed = gc.exact_cone_quality(p, -p, **kw).closed
+        assert exact.closed == closed
+        if not target:
+            assert closed or exact.value == 0.0
+        held += hi > 0
+    assert held >= 10
+    grasps = rng.normal(size=(10, 4, 3))
+    grasps /= np.linalg.norm(grasps, axis=2, keepdims=True)
+    for ball in ("force", balls[0]):
+        alone = [gc.exact_cone_quality(g, -g, ball=ball).value for g in grasps]
+        assert gc.exact_cone_quality_batch(grasps, -grasps, ball=ball, workers=2).tolist() == alone
+        assert gc.exact_cone_quality_batch(list(grasps), list(-grasps), ball=ball).tolist() == alone
+    with pytest.raises(ValueError, match="^ball: must be symmetric"):
+        gc.exact_cone_quality_batch(grasps[:0], -grasps[:0], ball=np.triu(np.ones((6, 6))))
+    with pytest.raises(ValueError, match="^ball"):
+        gc.exact_cone_quality(grasps[0], -grasps[0], ball=np.eye(3))
+
+
 def test_planar_exact_cones_about_an_offset_are_their_two_edge_polytopes(rng):
     """A planar friction cone is its two edges, so the exact set is the linearised one: about
     an offset (and a task) both score the same, repeated contacts included."""

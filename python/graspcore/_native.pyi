@@ -46,6 +46,8 @@ def exact_cone_quality(
     model: ConeModel,
     tolerance: float,
     task: Array | None = None,
+    ball: Array | None = None,
+    p: float = 2.0,
 ) -> tuple[float, float, bool, Array, IntArray, tuple[float, float], bool]: ...
 def exact_cone_quality_batch(
     points: Array,
@@ -54,6 +56,8 @@ def exact_cone_quality_batch(
     tolerance: float,
     workers: int | None = None,
     task: Array | None = None,
+    ball: Array | None = None,
+    p: float = 2.0,
 ) -> tuple[Array, list[int]]: ...
 def exact_cone_quality_ragged(
     points: Array,
@@ -63,6 +67,8 @@ def exact_cone_quality_ragged(
     tolerance: float,
     workers: int | None = None,
     task: Array | None = None,
+    ball: Array | None = None,
+    p: float = 2.0,
 ) -> tuple[Array, list[int]]: ...
 def null_bound(unisense: Array, bisense: Array) -> tuple[float, float]: ...
 def ray_shoot(points: Array, direction: Sequence[float]) -> tuple[float, IntArray, Array]: ...

@@ -369,6 +369,7 @@ def exact_cone_quality(
     tolerance: float = 1e-9,
     offset: Any = None,
     task: Any = None,
+    ball: Any = None,
 ) -> Quality:
     """The ``l1`` (chi_con) quality of Coulomb point contacts with exact, non-linearised cones.
 
@@ -402,26 +403,17 @@ def exact_cone_quality(
     either, ``closed`` is still force closure (decided by inscribed and circumscribed
     linearisations of 64 edges, 16 for the cap, or the expansion between them), and a pinch,
     whose symmetry they break, is measured in full (more slowly, and to a few 1e-6 of the
-    scale where linearisations complete it).
+    scale where linearisations complete it). ``ball``: as in :func:`quality` (an ellipsoid,
+    ``"force"``, ``"torque"``, ``"box"``, ``"cross"`` or a p), the largest ``r·Ball`` instead
+    of ``r`` times the Euclidean ball, bracketed alike; a pinch is then measured in full too.
     """
     from .wrench import _contacts
 
     pts, nrm, c = _contacts(points, normals, center)
     model = _cone_model(mu, torsion, c, torque_scale, forces)
     tolerance = as_scalar(tolerance, "tolerance", minimum=0.0, strict=True)
-    t = _cone_task(offset, task, pts.shape[1])
-    return _as_quality(_native.exact_cone_quality(pts, nrm, model, tolerance, t), "l1")
-
-
-def _cone_task(offset: Any, task: Any, space_dim: int) -> np.ndarray | None:
-    """The task rows of contacts in ``space_dim`` dimensions (wrenches of 6 numbers in 3-D, 3
-    planar): ``task``, or ``[-offset]``."""
-    d = 6 if space_dim == 3 else 3
-    if offset is not None and task is not None:
-        raise GraspError("offset: give either offset or task, not both")
-    if offset is not None:
-        return -as_vector(offset, "offset", length=d).reshape(1, d)
-    return None if task is None else as_matrix(task, "task", cols=d, allow_empty=False)
+    target = _target("l1", 6 if pts.shape[1] == 3 else 3, offset, task, ball)
+    return _as_quality(_native.exact_cone_quality(pts, nrm, model, tolerance, *target), "l1")
 
 
 def exact_cone_quality_batch(
@@ -438,6 +430,7 @@ def exact_cone_quality_batch(
     progress: bool = False,
     offset: Any = None,
     task: Any = None,
+    ball: Any = None,
 ) -> np.ndarray:
     """:func:`exact_cone_quality` of many grasps, in parallel with the GIL released.
 
@@ -463,15 +456,17 @@ def exact_cone_quality_batch(
     model = _cone_model(mu, torsion, c, torque_scale, forces)
     tolerance = as_scalar(tolerance, "tolerance", minimum=0.0, strict=True)
     w = workers_argument(workers)
-    held = _cone_task(offset, task, s)
+    target = _target("l1", 6 if s == 3 else 3, offset, task, ball)
 
     def score(a: int, b: int) -> tuple[np.ndarray, list[int]]:
         if ragged is None:
-            return _native.exact_cone_quality_batch(pts[a:b], nrm[a:b], model, tolerance, w, held)
+            return _native.exact_cone_quality_batch(
+                pts[a:b], nrm[a:b], model, tolerance, w, *target
+            )
         rows, chunk = ragged_slice(pts, ends, a, b)
         normals_rows, _ = ragged_slice(nrm, ends, a, b)
         return _native.exact_cone_quality_ragged(
-            rows, normals_rows, chunk, model, tolerance, w, held
+            rows, normals_rows, chunk, model, tolerance, w, *target
         )
 
     return _warned(

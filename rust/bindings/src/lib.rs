@@ -283,6 +283,19 @@ impl Target {
         })
     }
 
+    /// The task and the ball, as the exact cones' batches take them.
+    fn of_cones(&self) -> (Option<&[f64]>, core::expand::BallNorm<'_>) {
+        (self.task.as_deref(), self.ball())
+    }
+
+    /// The ball measured: the ellipsoid when given, else the p-norm ball.
+    fn ball(&self) -> core::expand::BallNorm<'_> {
+        match self.shape.as_deref() {
+            Some(a) => core::expand::BallNorm::Shape(a),
+            None => self.norm,
+        }
+    }
+
     fn request<'a>(
         &'a self,
         metric: core::Metric,
@@ -339,7 +352,8 @@ fn cone_model((mu, torsion, center, torque_scale, cap): ConeModelArgs) -> core::
 /// χ_con radius of exact Coulomb cones (soft fingers when `torsion > 0`), about the `task`
 /// wrenches when given: as `quality`.
 #[pyfunction]
-#[pyo3(signature = (points, normals, model, tolerance, task=None))]
+#[pyo3(signature = (points, normals, model, tolerance, task=None, ball=None, p=2.0))]
+#[allow(clippy::too_many_arguments)]
 fn exact_cone_quality<'py>(
     py: Python<'py>,
     points: PyReadonlyArray2<'py, f64>,
@@ -347,14 +361,16 @@ fn exact_cone_quality<'py>(
     model: ConeModelArgs,
     tolerance: f64,
     task: Option<PyReadonlyArray2<'py, f64>>,
+    ball: Option<PyReadonlyArray2<'py, f64>>,
+    p: f64,
 ) -> PyResult<QualityOut<'py>> {
-    let task = task.map(|t| rows_of(&t).2);
-    let (_, s, p) = rows_of(&points);
+    let target = Target::of(task, ball, p)?;
+    let (_, s, points) = rows_of(&points);
     let (_, _, n) = rows_of(&normals);
     let model = cone_model(model);
     let (q, short) = detached(py, || {
-        let cones = model.cones(&p, &n, s)?;
-        core::metrics::exact_cone_quality(&cones, tolerance, task.as_deref())
+        let cones = model.cones(&points, &n, s)?;
+        core::metrics::exact_cone_quality(&cones, tolerance, target.task.as_deref(), target.ball())
     })?;
     Ok(quality_out(py, q, short))
 }
@@ -362,7 +378,8 @@ fn exact_cone_quality<'py>(
 /// (values, positions stopped short) of the exact cones of `(B, m, s)` contacts, one model for
 /// every grasp: as `exact_cone_quality`, grasp by grasp.
 #[pyfunction]
-#[pyo3(signature = (points, normals, model, tolerance, workers=None, task=None))]
+#[pyo3(signature = (points, normals, model, tolerance, workers=None, task=None, ball=None, p=2.0))]
+#[allow(clippy::too_many_arguments)]
 fn exact_cone_quality_batch<'py>(
     py: Python<'py>,
     points: PyReadonlyArray3<'py, f64>,
@@ -371,8 +388,10 @@ fn exact_cone_quality_batch<'py>(
     tolerance: f64,
     workers: Option<usize>,
     task: Option<PyReadonlyArray2<'py, f64>>,
+    ball: Option<PyReadonlyArray2<'py, f64>>,
+    p: f64,
 ) -> PyResult<ScoresOut<'py>> {
-    let task = task.map(|t| rows_of(&t).2);
+    let target = Target::of(task, ball, p)?;
     let (count, m, space_dim) = points.as_array().dim();
     let (points, normals) = (
         contiguous(&points, "points")?,
@@ -387,7 +406,7 @@ fn exact_cone_quality_batch<'py>(
     };
     let model = cone_model(model);
     let scores = detached(py, || {
-        core::batch::exact_cones_dense(&batch, &model, tolerance, task.as_deref(), workers)
+        core::batch::exact_cones_dense(&batch, &model, tolerance, target.of_cones(), workers)
     })?;
     Ok(scores_out(py, scores))
 }
@@ -395,7 +414,9 @@ fn exact_cone_quality_batch<'py>(
 /// The same of grasps of any sizes: `(n, s)` points and normals, grasp i holding the rows up
 /// to `ends[i]` from the previous grasp's end.
 #[pyfunction]
-#[pyo3(signature = (points, normals, ends, model, tolerance, workers=None, task=None))]
+#[pyo3(signature = (
+    points, normals, ends, model, tolerance, workers=None, task=None, ball=None, p=2.0
+))]
 #[allow(clippy::too_many_arguments)]
 fn exact_cone_quality_ragged<'py>(
     py: Python<'py>,
@@ -406,8 +427,10 @@ fn exact_cone_quality_ragged<'py>(
     tolerance: f64,
     workers: Option<usize>,
     task: Option<PyReadonlyArray2<'py, f64>>,
+    ball: Option<PyReadonlyArray2<'py, f64>>,
+    p: f64,
 ) -> PyResult<ScoresOut<'py>> {
-    let task = task.map(|t| rows_of(&t).2);
+    let target = Target::of(task, ball, p)?;
     let space_dim = points.as_array().ncols();
     let batch = core::batch::RaggedContacts {
         points: contiguous(&points, "points")?,
@@ -417,7 +440,7 @@ fn exact_cone_quality_ragged<'py>(
     };
     let model = cone_model(model);
     let scores = detached(py, || {
-        core::batch::exact_cones_ragged(&batch, &model, tolerance, task.as_deref(), workers)
+        core::batch::exact_cones_ragged(&batch, &model, tolerance, target.of_cones(), workers)
     })?;
     Ok(scores_out(py, scores))
 }

@@ -1,7 +1,7 @@
 //! Criterion benches of the expansion engine on friction-cone grasps (issue 3's speed targets:
 //! scipy's Qhull takes about 4–5 ms for l1 on 4 × 8 and about 460 ms on 20 × 16).
 use criterion::{criterion_group, criterion_main, Criterion};
-use graspcore_core::expand::{residual_radius, ExpandOptions};
+use graspcore_core::expand::{residual_radius, BallNorm, ExpandOptions};
 use graspcore_core::metrics::exact_cone_quality;
 use graspcore_core::support::{PointHull, Zonotope};
 use graspcore_core::support_sets::{ConeModel, ConeSlice, CoulombCones, Hybrid};
@@ -80,7 +80,9 @@ fn exact_cones(c: &mut Criterion) {
     };
     let jaws = model.cones(&points, &normals, 3).expect("valid contacts");
     c.bench_function("exact cones, parallel-jaw pinch off the centre", |b| {
-        b.iter(|| exact_cone_quality(black_box(&jaws), 1e-9, None).expect("ok"))
+        b.iter(|| {
+            exact_cone_quality(black_box(&jaws), 1e-9, None, BallNorm::Euclidean).expect("ok")
+        })
     });
 }
 

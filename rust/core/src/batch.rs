@@ -5,9 +5,10 @@
 
 use crate::closure::closure;
 use crate::error::{invalid, Error, Result};
+use crate::expand::BallNorm;
 #[cfg(test)]
 use crate::metrics::exact_cone_quality;
-use crate::metrics::{check_cone_task, exact_cone_bracket, quality, Request};
+use crate::metrics::{check_cone_target, exact_cone_bracket, quality, Request};
 use crate::parallel::map_indexed;
 use crate::support_sets::ConeModel;
 use crate::wrench::WrenchSystem;
@@ -127,13 +128,13 @@ impl Contacts for RaggedContacts<'_> {
 
 /// The exact-cone χ_con values of a batch of grasps, in order: every grasp's contacts under
 /// `model`, scored by [`crate::metrics::exact_cone_quality`] to the relative `tolerance` (about
-/// the `task` wrenches when given); a value is its bracket's upper end, and the grasps whose
-/// bracket is wider than promised are listed.
+/// the `target`'s task wrenches when given, in its ball); a value is its bracket's upper end,
+/// and the grasps whose bracket is wider than promised are listed.
 pub fn exact_cones_dense(
     batch: &ContactBatch<'_>,
     model: &ConeModel,
     tolerance: f64,
-    task: Option<&[f64]>,
+    target: (Option<&[f64]>, BallNorm<'_>),
     workers: Option<usize>,
 ) -> Result<Scores> {
     let per_grasp = batch.m * batch.space_dim;
@@ -141,7 +142,7 @@ pub fn exact_cones_dense(
     if expected != Some(batch.points.len()) || batch.normals.len() != batch.points.len() {
         return Err(invalid("points", "length does not match (B, m, s)"));
     }
-    exact_cones(batch, model, tolerance, task, workers)
+    exact_cones(batch, model, tolerance, target, workers)
 }
 
 /// [`exact_cones_dense`] of grasps of any sizes; a grasp without contacts is an error.
@@ -149,7 +150,7 @@ pub fn exact_cones_ragged(
     batch: &RaggedContacts<'_>,
     model: &ConeModel,
     tolerance: f64,
-    task: Option<&[f64]>,
+    target: (Option<&[f64]>, BallNorm<'_>),
     workers: Option<usize>,
 ) -> Result<Scores> {
     let rows = batch.points.len() / batch.space_dim.max(1);
@@ -165,23 +166,21 @@ pub fn exact_cones_ragged(
             "grasps must hold at least one contact each, and the rows every grasp's",
         ));
     }
-    exact_cones(batch, model, tolerance, task, workers)
+    exact_cones(batch, model, tolerance, target, workers)
 }
 
 fn exact_cones(
     batch: &impl Contacts,
     model: &ConeModel,
     tolerance: f64,
-    task: Option<&[f64]>,
+    (task, ball): (Option<&[f64]>, BallNorm<'_>),
     workers: Option<usize>,
 ) -> Result<Scores> {
-    if let Some(t) = task {
-        check_cone_task(t, if batch.space_dim() == 2 { 3 } else { 6 })?;
-    }
+    check_cone_target(task, ball, if batch.space_dim() == 2 { 3 } else { 6 })?;
     let scored = map_indexed(batch.count(), workers, |i| {
         let (points, normals) = batch.grasp(i);
         let set = model.cones(points, normals, batch.space_dim())?;
-        let (q, short) = exact_cone_bracket(&set, tolerance, task)?;
+        let (q, short) = exact_cone_bracket(&set, tolerance, task, ball)?;
         Ok((q.value, short))
     })?;
     Ok(Scores::of(scored))
@@ -451,10 +450,15 @@ mod tests {
             .iter()
             .map(|p| {
                 let n: Vec<f64> = p.iter().map(|x| -x).collect();
-                exact_cone_quality(&model.cones(p, &n, 3).unwrap(), 1e-9, None)
-                    .unwrap()
-                    .0
-                    .value
+                exact_cone_quality(
+                    &model.cones(p, &n, 3).unwrap(),
+                    1e-9,
+                    None,
+                    BallNorm::Euclidean,
+                )
+                .unwrap()
+                .0
+                .value
             })
             .collect();
         assert!(
@@ -462,13 +466,15 @@ mod tests {
             "{alone:?}"
         );
         for workers in [Some(1), Some(2), None] {
-            let scores = exact_cones_dense(&batch, &model, 1e-9, None, workers).unwrap();
+            let scores =
+                exact_cones_dense(&batch, &model, 1e-9, (None, BallNorm::Euclidean), workers)
+                    .unwrap();
             assert_eq!(scores.values, alone);
             assert!(scores.stopped_short.is_empty());
         }
         let short = ContactBatch { count: 4, ..batch };
         assert!(matches!(
-            exact_cones_dense(&short, &model, 1e-9, None, None),
+            exact_cones_dense(&short, &model, 1e-9, (None, BallNorm::Euclidean), None),
             Err(Error::InvalidInput { name: "points", .. })
         ));
         // Grasps of 4, 2 and 4 contacts (the second the first's first two), ragged: each
@@ -479,6 +485,7 @@ mod tests {
             &model.cones(&points[..6], &normals[..6], 3).unwrap(),
             1e-9,
             None,
+            BallNorm::Euclidean,
         )
         .unwrap()
         .0
@@ -490,13 +497,15 @@ mod tests {
             space_dim: 3,
         };
         for workers in [Some(1), Some(2)] {
-            let scores = exact_cones_ragged(&ragged, &model, 1e-9, None, workers).unwrap();
+            let scores =
+                exact_cones_ragged(&ragged, &model, 1e-9, (None, BallNorm::Euclidean), workers)
+                    .unwrap();
             assert_eq!(scores.values, [alone[0], pair, alone[2]]);
         }
         for ends in [&[4, 6, 9][..], &[4, 4, 10], &[0, 6, 10], &[6, 4, 10], &[]] {
             let bad = RaggedContacts { ends, ..ragged };
             assert!(matches!(
-                exact_cones_ragged(&bad, &model, 1e-9, None, None),
+                exact_cones_ragged(&bad, &model, 1e-9, (None, BallNorm::Euclidean), None),
                 Err(Error::InvalidInput { name: "points", .. })
             ));
         }

@@ -1260,13 +1260,18 @@ pub fn sigma_min(ws: &WrenchSystem) -> Quality {
 /// the least of the radii of the balls about the task wrenches in G (G is convex), `signed`
 /// minus the largest distance from a task wrench to G when G does not hold them all, and
 /// `closed` still force closure (the closure tests of inscribed and circumscribed
-/// linearisations decide it, the expansion about the origin between them).
+/// linearisations decide it, the expansion about the origin between them). `ball` is the ball
+/// B (paper 2.4 (3)): the Euclidean one, another norm's, or an ellipsoid `A·B` (a flat one, a
+/// force or torque section, holds a ball in a grasp that is not closure: without a task its
+/// radius is then 0, as [`quality`]'s). A pinch is measured in its slice only in the
+/// Euclidean ball about the origin, whose symmetry the others break.
 pub fn exact_cone_quality(
     cones: &crate::support_sets::CoulombCones,
     tolerance: f64,
     task: Option<&[f64]>,
+    ball: BallNorm<'_>,
 ) -> Result<(Quality, bool)> {
-    let (mut q, short) = exact_cone_bracket(cones, tolerance, task)?;
+    let (mut q, short) = exact_cone_bracket(cones, tolerance, task, ball)?;
     if task.is_some() {
         q.closed = exact_cone_closure(cones, tolerance)?;
     }
@@ -1279,46 +1284,95 @@ pub(crate) fn exact_cone_bracket(
     cones: &crate::support_sets::CoulombCones,
     tolerance: f64,
     task: Option<&[f64]>,
+    ball: BallNorm<'_>,
 ) -> Result<(Quality, bool)> {
     if !(tolerance.is_finite() && tolerance > 0.0) {
         return Err(invalid("tolerance", "must be finite and > 0"));
     }
+    if let Some(t) = task {
+        check_cone_task(t, cones.dim())?;
+    }
+    let BallNorm::Shape(a) = ball else {
+        return exact_cone_bracket_in(cones, tolerance, task, ball, false);
+    };
+    // As in `quality_in_shape`: the tolerances are relative to the set's scale, which measures
+    // the ratio `c / |A n|` as a distance for λ_max(A) near 1; a power of two scales exactly.
+    let (lo, hi) = shape_spectrum(a, cones.dim(), Metric::L1)?;
+    let unit = 2f64.powi(hi.log2().floor() as i32);
+    let scaled: Vec<f64> = a.iter().map(|x| x / unit).collect();
+    let flat = lo <= 1e-12 * hi;
+    let (mut q, short) =
+        exact_cone_bracket_in(cones, tolerance, task, BallNorm::Shape(&scaled), flat)?;
+    q.value /= unit;
+    q.bounds = (q.bounds.0 / unit, q.bounds.1 / unit);
+    if q.signed > 0.0 {
+        q.signed /= unit; // a negative `signed` is a Euclidean distance
+    }
+    Ok((q, short))
+}
+
+/// [`exact_cone_bracket`] of a checked request in a ball whose scale suits the tolerances;
+/// `flat`: the ball is flat, so that without a task the closure test decides.
+fn exact_cone_bracket_in(
+    cones: &crate::support_sets::CoulombCones,
+    tolerance: f64,
+    task: Option<&[f64]>,
+    ball: BallNorm<'_>,
+    flat: bool,
+) -> Result<(Quality, bool)> {
     let opts = ExpandOptions {
         tolerance,
+        ball,
         ..ExpandOptions::default()
     };
     let Some(task) = task else {
-        let q = exact_cone_result(exact_cone_expansion(cones, &opts)?);
+        let e = match ball {
+            BallNorm::Euclidean => exact_cone_expansion(cones, &opts)?,
+            _ => expansion_in_full(cones, None, &opts)?,
+        };
+        let mut q = exact_cone_result(e);
+        if flat {
+            q = q.with_closure(exact_cone_closure(cones, tolerance)?);
+        }
         let short = exact_cone_stopped_short(cones, tolerance, &q);
         return Ok((q, short));
     };
-    let d = cones.dim();
-    check_cone_task(task, d)?;
     // A task breaks a pinch's symmetry: each wrench's expansion in full, of G shifted to put the
     // wrench at the origin, which it needs to probe (the origin can be outside that set).
     let opts = ExpandOptions {
         probe_outside: true,
         ..opts
     };
-    let mut weakest: Option<(Quality, bool)> = None;
+    let mut weakest: Option<Quality> = None;
     let (mut lower, mut upper, mut short) = (f64::INFINITY, f64::INFINITY, false);
-    for t in rows(task, d) {
+    for t in rows(task, cones.dim()) {
         let shift: Vec<f64> = t.iter().map(|x| -x).collect();
         let q = exact_cone_result(expansion_in_full(cones, Some(&shift), &opts)?);
-        let wide = exact_cone_stopped_short(cones, tolerance, &q);
-        (lower, upper, short) = (lower.min(q.bounds.0), upper.min(q.bounds.1), short | wide);
-        if weakest.as_ref().is_none_or(|(w, _)| q.signed < w.signed) {
-            weakest = Some((q, wide));
+        short |= exact_cone_stopped_short(cones, tolerance, &q);
+        (lower, upper) = (lower.min(q.bounds.0), upper.min(q.bounds.1));
+        if weakest.as_ref().is_none_or(|w| q.signed < w.signed) {
+            weakest = Some(q);
         }
     }
-    let (mut q, _) = weakest.expect("a checked task has a row");
+    let mut q = weakest.expect("a checked task has a row");
     q.value = upper;
     q.bounds = (lower, upper);
     Ok((q, short))
 }
 
-/// Checks an exact-cone task for wrenches of dimension `d` (6, or 3 for planar contacts).
-pub(crate) fn check_cone_task(task: &[f64], d: usize) -> Result<()> {
+/// Checks an exact-cone target for wrenches of dimension `d` (6, or 3 for planar contacts):
+/// the task rows and the ellipsoid, once for a batch.
+pub(crate) fn check_cone_target(task: Option<&[f64]>, ball: BallNorm<'_>, d: usize) -> Result<()> {
+    if let Some(t) = task {
+        check_cone_task(t, d)?;
+    }
+    if let BallNorm::Shape(a) = ball {
+        shape_spectrum(a, d, Metric::L1)?;
+    }
+    Ok(())
+}
+
+fn check_cone_task(task: &[f64], d: usize) -> Result<()> {
     if task.is_empty() || !task.len().is_multiple_of(d) {
         return Err(invalid(
             "task",
@@ -1366,7 +1420,11 @@ fn exact_cone_closure(cones: &crate::support_sets::CoulombCones, tolerance: f64)
     if !closed(true)? {
         return Ok(false);
     }
-    Ok(exact_cone_bracket(cones, tolerance, None)?.0.closed)
+    Ok(
+        exact_cone_bracket(cones, tolerance, None, BallNorm::Euclidean)?
+            .0
+            .closed,
+    )
 }
 
 /// The exact cones' expansion in R^d, shifted by `shift` when given, completed by
@@ -1393,7 +1451,7 @@ fn expansion_in_full(
     let gap = e.upper - e.lower;
     let wide = gap > LINEARISATION_GAP * cones.scale() || (e.stuck && gap > finest_gap(cones));
     if (e.undecided() || wide) && e.iterations < opts.max_iterations {
-        e = bracket_by_linearisations(cones, set, shift, e, opts.tolerance)?;
+        e = bracket_by_linearisations(cones, set, shift, e, opts)?;
     }
     Ok(e)
 }
@@ -1465,11 +1523,13 @@ fn bracket_by_linearisations(
     set: &dyn SupportSet,
     shift: Option<&[f64]>,
     mut e: expand::Expansion,
-    tolerance: f64,
+    run: &ExpandOptions,
 ) -> Result<expand::Expansion> {
     let d = cones.dim();
+    let (tolerance, ball) = (run.tolerance, run.ball);
     let opts = ExpandOptions {
         probe_outside: true,
+        ball,
         ..ExpandOptions::default()
     };
     // conv(P) + w = conv(P + w): a linearisation of the shifted set is the shifted points'.
@@ -1485,7 +1545,7 @@ fn bracket_by_linearisations(
     loop {
         let inner = radius(cones.linearisation(edges, false))?;
         if inner.closed() {
-            let h = set.support_value(&inner.direction);
+            let h = ball.ratio(set.support_value(&inner.direction), &inner.direction);
             if h < e.upper {
                 e.upper = h;
                 e.signed = h;
@@ -2209,6 +2269,12 @@ mod tests {
         CoulombCones::new(points, &normals, 3, mu, &[0.0; 3], 1.0, slice).unwrap()
     }
 
+    /// A stopped expansion along `u` completed by the linearisations.
+    fn linearised(set: &CoulombCones, u: &[f64]) -> expand::Expansion {
+        bracket_by_linearisations(set, set, None, stopped(set, u), &ExpandOptions::default())
+            .unwrap()
+    }
+
     /// What a stopped expansion reports: an upper bound from one support query, no lower one.
     fn stopped(set: &dyn SupportSet, u: &[f64]) -> expand::Expansion {
         let h = set.support_value(u);
@@ -2274,7 +2340,7 @@ mod tests {
                 deviation <= 1e-15 && (axis[0] + s).abs() < 1e-15,
                 "{axis:?} {deviation}"
             );
-            let (q, short) = exact_cone_quality(&cones, 1e-9, None).unwrap();
+            let (q, short) = exact_cone_quality(&cones, 1e-9, None, BallNorm::Euclidean).unwrap();
             let (lo, hi) = q.bounds;
             assert!(
                 q.closed && !short && hi - lo <= 1e-9 * cones.scale(),
@@ -2299,10 +2365,21 @@ mod tests {
         let cones = CoulombCones::new(&off, &normals, 3, 0.5, &[0.0; 3], 1.0, ConeSlice::Disc);
         assert!(cones.unwrap().axial_symmetry().is_none());
         // Near a pinch, the slice's bracket widened by the deviation tightens R^6's.
-        let (q, _) = exact_cone_quality(&pinch(&tilted, ConeSlice::Disc), 1e-9, None).unwrap();
-        let exact = exact_cone_quality(&pinch(&normals, ConeSlice::Disc), 1e-9, None)
-            .unwrap()
-            .0;
+        let (q, _) = exact_cone_quality(
+            &pinch(&tilted, ConeSlice::Disc),
+            1e-9,
+            None,
+            BallNorm::Euclidean,
+        )
+        .unwrap();
+        let exact = exact_cone_quality(
+            &pinch(&normals, ConeSlice::Disc),
+            1e-9,
+            None,
+            BallNorm::Euclidean,
+        )
+        .unwrap()
+        .0;
         let (lo, hi) = q.bounds;
         assert!(
             hi - lo < 1e-8 && lo <= exact.value + 1e-9 && exact.value <= hi + 1e-9,
@@ -2332,7 +2409,7 @@ mod tests {
             retried.exact && !retried.stuck && gap <= 1e-9 * retried.upper,
             "{retried:?}"
         );
-        let (q, short) = exact_cone_quality(&set, 1e-9, None).unwrap();
+        let (q, short) = exact_cone_quality(&set, 1e-9, None, BallNorm::Euclidean).unwrap();
         assert!(!short, "{q:?}");
         assert!(q.bounds.1 - q.bounds.0 <= 1e-9 * q.value, "{q:?}");
         let inner = expand::residual_radius(
@@ -2356,7 +2433,7 @@ mod tests {
     fn linearisations_lower_a_stopped_upper_bound() {
         let set = cones(&STOPS, STOPS_MU);
         let u = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-        let e = bracket_by_linearisations(&set, &set, None, stopped(&set, &u), 1e-9).unwrap();
+        let e = linearised(&set, &u);
         assert!(e.closed() && !e.exact);
         assert!(e.upper < set.support_value(&u));
         assert_eq!(e.upper, set.support_value(&e.direction));
@@ -2376,8 +2453,14 @@ mod tests {
                 inner: &set,
                 shift: w,
             };
-            let e = bracket_by_linearisations(&set, &shifted, Some(w), stopped(&shifted, &u), 1e-9)
-                .unwrap();
+            let e = bracket_by_linearisations(
+                &set,
+                &shifted,
+                Some(w),
+                stopped(&shifted, &u),
+                &ExpandOptions::default(),
+            )
+            .unwrap();
             let h = shifted.support_value(&e.direction);
             (e, h, expand::outside(&shifted, 0).unwrap().signed)
         };
@@ -2387,7 +2470,7 @@ mod tests {
         assert_eq!(e.upper, h);
         assert!(e.upper - e.lower <= 5e-6 * set.scale(), "{e:?}");
         let task: Vec<f64> = w.iter().map(|x| -x).collect(); // the offset w is the task {-w}
-        let (q, short) = exact_cone_quality(&set, 1e-9, Some(&task)).unwrap();
+        let (q, short) = exact_cone_quality(&set, 1e-9, Some(&task), BallNorm::Euclidean).unwrap();
         assert!(!short && q.closed, "{q:?}");
         assert!(e.lower <= q.value * (1.0 + 1e-9) && q.bounds.0 <= e.upper * (1.0 + 1e-9));
         // An offset beyond what the fingers can push against: -w outside G.
@@ -2396,7 +2479,7 @@ mod tests {
         assert!(!e.closed() && e.signed < 0.0, "{e:?}");
         assert_eq!(e.signed, outside);
         let task: Vec<f64> = far.iter().map(|x| -x).collect();
-        let (q, _) = exact_cone_quality(&set, 1e-9, Some(&task)).unwrap();
+        let (q, _) = exact_cone_quality(&set, 1e-9, Some(&task), BallNorm::Euclidean).unwrap();
         assert!(q.value == 0.0 && q.signed == e.signed && q.closed, "{q:?}");
     }
 
@@ -2406,8 +2489,9 @@ mod tests {
     fn a_stopped_cap_is_completed_by_coarser_linearisations() {
         let set = cones_of(&STOPS, STOPS_MU, ConeSlice::Cap);
         let u = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-        let e = bracket_by_linearisations(&set, &set, None, stopped(&set, &u), 1e-9).unwrap();
-        let (disc, _) = exact_cone_quality(&cones(&STOPS, STOPS_MU), 1e-9, None).unwrap();
+        let e = linearised(&set, &u);
+        let (disc, _) =
+            exact_cone_quality(&cones(&STOPS, STOPS_MU), 1e-9, None, BallNorm::Euclidean).unwrap();
         assert!(e.closed() && disc.value <= e.upper * (1.0 + 1e-9));
         assert!(e.upper - e.lower <= 2e-3 * set.scale(), "{e:?}");
     }
@@ -2418,7 +2502,7 @@ mod tests {
         let s = 0.5f64.sqrt();
         let set = cones(&[s, 0.0, s, -s, 0.0, s], 0.3);
         let u = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
-        let e = bracket_by_linearisations(&set, &set, None, stopped(&set, &u), 1e-9).unwrap();
+        let e = linearised(&set, &u);
         let outside = expand::outside(&set, 0).unwrap();
         assert!(!e.closed() && e.signed < 0.0);
         assert_eq!(e.signed, outside.signed);

@@ -268,7 +268,7 @@ mod tests {
                 dot(&pinch.shift, &pinch.shift) > 0.1 && pinch.deviation < 1e-13,
                 "{pinch:?}"
             );
-            let (q, short) = exact_cone_quality(&cones, 1e-9, None).unwrap();
+            let (q, short) = exact_cone_quality(&cones, 1e-9, None, BallNorm::Euclidean).unwrap();
             let (lo, hi) = q.bounds;
             let scale = cones.scale();
             assert!(q.closed && !short && hi - lo <= 1e-9 * scale, "{q:?}");
