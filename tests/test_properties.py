@@ -201,6 +201,34 @@ def test_exact_cones_signed_value_is_lipschitz_in_the_offset(points, mu, torsion
     assert qa.closed == qb.closed  # force closure does not depend on the offset
 
 
+@settings(max_examples=40, deadline=None)
+@given(
+    st.lists(unit_points, min_size=2, max_size=4),
+    st.floats(0.2, 1.2),
+    st.floats(0.0, 0.4),
+    st.booleans(),
+    arrays(np.float64, (6,), elements=st.floats(0.25, 4.0)),
+)
+def test_nested_balls_order_the_exact_cones_radii(points, mu, torsion, offset, axes):
+    """Nested balls give ordered radii (2.4 (3)): conv{±e_i} ⊆ the Euclidean ball ⊆ the 3-norm
+    ball ⊆ the cube, and the force section's disc is inside the Euclidean ball, so
+    r_box <= r_3 <= r_2 <= r_cross and r_2 <= r_force, brackets overlapping the order, about
+    the origin or an offset; and an ellipsoid twice as large has half the radius, to the bit."""
+    p = np.array(points) / np.linalg.norm(points, axis=1, keepdims=True)
+    kw = dict(mu=mu, torsion=torsion, offset=[0, 0, -0.05, 0.01, 0, 0] if offset else None)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", gc.InexactWarning)
+        r = {b: gc.exact_cone_quality(p, -p, ball=b, **kw) for b in ("box", None, 3.0, "cross")}
+        force = gc.exact_cone_quality(p, -p, ball="force", **kw)
+        a = np.diag(axes)
+        half, whole = (gc.exact_cone_quality(p, -p, ball=c * a, **kw) for c in (2.0, 1.0))
+    order = [r["box"], r[3.0], r[None], r["cross"]]
+    for small, large in zip(order, order[1:]):
+        assert small.bounds[0] <= large.bounds[1] * (1 + 1e-9) + 1e-12
+    assert r[None].bounds[0] <= force.bounds[1] * (1 + 1e-9) + 1e-12
+    assert half.value == whole.value / 2 and half.bounds == tuple(b / 2 for b in whole.bounds)
+
+
 def rotation(axis_angle):
     """The rotation about ``axis_angle`` by its length (Rodrigues)."""
     angle = np.linalg.norm(axis_angle)
