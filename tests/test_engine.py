@@ -543,6 +543,35 @@ def test_exact_cones_in_other_balls_lie_between_their_polytopes(rng):
         gc.exact_cone_quality(grasps[0], -grasps[0], ball=np.eye(3))
 
 
+def test_exact_cones_in_unbalanced_units_close_their_brackets(rng):
+    """Torque scales from 1e-6 to 1e6 make torques 1e6 times smaller or larger than forces: the
+    bracket of such a set closed only to a few 1e-10 of its larger part (1.7e-4 and 3.4e-4
+    relative here, before its torques were balanced by a power of two and the radius measured
+    in the matching ellipsoid). Now every bracket meets 1e-8 relative, between the polytopes."""
+    for i in range(24):
+        p = rng.normal(size=(4, 3))
+        p /= np.linalg.norm(p, axis=1, keepdims=True)
+        scale = 10.0 ** (6 if i % 2 else -6) * rng.uniform(0.5, 2)
+        kw = dict(mu=0.8, torsion=0.1 * min(scale, 1.0), torque_scale=scale)
+        target = [{}, dict(offset=[0, 0, -0.05, 0, 0, 0]), dict(ball="force"), dict(ball="torque")]
+        target = target[i % 4]
+        exact = gc.exact_cone_quality(p, -p, **kw, **target)
+        lo, hi = exact.bounds
+        polytopes = [
+            gc.quality(
+                gc.WrenchSystem(
+                    soft_finger_polytope(p, -p, 0.8, kw["torsion"], np.zeros(3), scale, 48, o)
+                ),
+                **target,
+            ).value
+            for o in (False, True)
+        ]
+        assert polytopes[0] <= hi * (1 + 1e-9) and lo <= polytopes[1] * (1 + 1e-9)
+        assert exact.closed == gc.exact_cone_quality(p, -p, **kw).closed
+        if exact.closed:
+            assert hi - lo <= 1e-8 * hi, (i, exact.bounds)
+
+
 def test_planar_exact_cones_about_an_offset_are_their_two_edge_polytopes(rng):
     """A planar friction cone is its two edges, so the exact set is the linearised one: about
     an offset (and a task) both score the same, repeated contacts included."""

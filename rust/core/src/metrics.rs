@@ -1292,12 +1292,18 @@ pub(crate) fn exact_cone_bracket(
     if let Some(t) = task {
         check_cone_task(t, cones.dim())?;
     }
-    let BallNorm::Shape(a) = ball else {
+    let spectrum = match ball {
+        BallNorm::Shape(a) => Some(shape_spectrum(a, cones.dim(), Metric::L1)?),
+        _ => None,
+    };
+    if let Some(balanced) = exact_cone_balanced(cones, tolerance, task, ball)? {
+        return Ok(balanced);
+    }
+    let (BallNorm::Shape(a), Some((lo, hi))) = (ball, spectrum) else {
         return exact_cone_bracket_in(cones, tolerance, task, ball, false);
     };
     // As in `quality_in_shape`: the tolerances are relative to the set's scale, which measures
     // the ratio `c / |A n|` as a distance for λ_max(A) near 1; a power of two scales exactly.
-    let (lo, hi) = shape_spectrum(a, cones.dim(), Metric::L1)?;
     let unit = 2f64.powi(hi.log2().floor() as i32);
     let scaled: Vec<f64> = a.iter().map(|x| x / unit).collect();
     let flat = lo <= 1e-12 * hi;
@@ -1309,6 +1315,78 @@ pub(crate) fn exact_cone_bracket(
         q.signed /= unit; // a negative `signed` is a Euclidean distance
     }
     Ok((q, short))
+}
+
+/// Torques more than this factor larger or smaller than the forces are balanced first
+/// ([`exact_cone_balanced`]).
+const UNBALANCED: f64 = 8.0;
+
+/// [`exact_cone_bracket`] of cones whose torques are far larger or smaller than their forces
+/// (a torque scale far from the contacts' distances): their bracket closes to a few 1e-10 of
+/// the larger, which is 1e-4 of the radius at a factor of 1e6. Scaled by a power of two D to
+/// the forces' size (exactly: the torque scale over it), the set DG holds `r·D·B` exactly when
+/// G holds `r·B`, so the radius is measured in the ellipsoid D·B (or D·A·B, for an ellipsoid A
+/// whose force and torque blocks D keeps apart), the task by D too. `None`: balanced already,
+/// a ball D would not keep an ellipsoid (the box, the cross, p-norm balls, an ellipsoid that
+/// mixes the blocks), a pinch about the origin (its slice, exact, needs the Euclidean ball),
+/// or a result outside G, whose `signed` (a Euclidean distance in G's coordinates) is
+/// measured on G itself.
+fn exact_cone_balanced(
+    cones: &crate::support_sets::CoulombCones,
+    tolerance: f64,
+    task: Option<&[f64]>,
+    ball: BallNorm<'_>,
+) -> Result<Option<(Quality, bool)>> {
+    let Some(factor) = balancing_factor(cones) else {
+        return Ok(None);
+    };
+    if task.is_none() && ball == BallNorm::Euclidean && cones.axial_symmetry().is_some() {
+        return Ok(None);
+    }
+    let d = cones.dim();
+    let forces = if d == 6 { 3 } else { 2 };
+    // D's entry for coordinate i, and `v` (rows of d) with each row multiplied by D.
+    let entry = |i: usize| if i >= forces { factor } else { 1.0 };
+    let by_d = |v: &[f64]| -> Vec<f64> {
+        v.iter()
+            .enumerate()
+            .map(|(k, x)| x * entry(k % d))
+            .collect()
+    };
+    let shape: Vec<f64> = match ball {
+        BallNorm::Euclidean => (0..d * d)
+            .map(|k| if k % (d + 1) == 0 { entry(k / d) } else { 0.0 })
+            .collect(),
+        // A's rows scaled by D: D·A, symmetric when A keeps the blocks apart.
+        BallNorm::Shape(a)
+            if (0..d * d).all(|k| (k / d < forces) == (k % d < forces) || a[k] == 0.0) =>
+        {
+            (0..d * d).map(|k| a[k] * entry(k / d)).collect()
+        }
+        _ => return Ok(None),
+    };
+    let task = task.map(by_d);
+    let balanced = cones.with_torques_scaled(factor);
+    let ball = BallNorm::Shape(&shape);
+    let (mut q, short) = exact_cone_bracket(&balanced, tolerance, task.as_deref(), ball)?;
+    if q.signed < 0.0 {
+        return Ok(None);
+    }
+    // A facet u·y <= c of DG is (D u)·x <= c in G's coordinates.
+    let back = by_d(&q.direction);
+    let length = crate::linalg::norm(&back);
+    if length > 0.0 {
+        q.direction = back.iter().map(|x| x / length).collect();
+    }
+    Ok(Some((q, short)))
+}
+
+/// The power of two that brings the cones' torques to their forces' size, when they are more
+/// than [`UNBALANCED`] times larger or smaller.
+fn balancing_factor(cones: &crate::support_sets::CoulombCones) -> Option<f64> {
+    let reach = cones.torque_reach();
+    let balanced = reach == 0.0 || (1.0 / UNBALANCED..=UNBALANCED).contains(&reach);
+    (!balanced).then(|| 2f64.powi(-(reach.log2().round() as i32)))
 }
 
 /// [`exact_cone_bracket`] of a checked request in a ball whose scale suits the tolerances;
@@ -1409,6 +1487,9 @@ fn exact_cone_expansion(
 /// circumscribed one that is not disproves it (closure tests of a few hundred wrenches); a grasp
 /// between the two, within their gap of the boundary of closure, is decided by the expansion.
 fn exact_cone_closure(cones: &crate::support_sets::CoulombCones, tolerance: f64) -> Result<bool> {
+    // Closure is invariant under the balancing, whose units its tests' band suits better.
+    let balanced = balancing_factor(cones).map(|f| cones.with_torques_scaled(f));
+    let cones = balanced.as_ref().unwrap_or(cones);
     let (edges, _, _) = linearisation_steps(cones.slice);
     let closed = |outer: bool| -> Result<bool> {
         let points = cones.linearisation(edges, outer);

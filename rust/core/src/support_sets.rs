@@ -343,6 +343,32 @@ impl CoulombCones {
         })
     }
 
+    /// The same contacts with every torque multiplied by `factor` (a power of two, so exactly:
+    /// the torque scale divided by it).
+    pub fn with_torques_scaled(&self, factor: f64) -> Self {
+        let arms: Vec<f64> = self.arms.iter().map(|a| a * factor).collect();
+        let reach = rows(&arms, self.space_dim)
+            .map(|arm| (1.0 + dot(arm, arm)).sqrt())
+            .fold(0.0, f64::max);
+        let torsion = self.torsion * factor;
+        Self {
+            arms,
+            torsion,
+            torque_scale: self.torque_scale / factor,
+            scale: reach + torsion,
+            ..self.clone()
+        }
+    }
+
+    /// How large the cones' torques are against their forces (at most 1): the longest arm
+    /// plus the torsion.
+    pub fn torque_reach(&self) -> f64 {
+        rows(&self.arms, self.space_dim)
+            .map(norm)
+            .fold(0.0, f64::max)
+            + self.torsion
+    }
+
     /// Soft fingers: each contact also resists torsion about its normal up to `torsion` times
     /// its normal force (the soft model of [`crate::contact`], there linearised), in the same
     /// units as the contact points (divided by the torque scale like every torque). 3-D only.
