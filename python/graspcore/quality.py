@@ -381,7 +381,10 @@ def exact_cone_quality(
     fingers (3-D only): each also resists a moment about its normal up to ``torsion`` times its
     normal force, the limit of ``contact_wrenches(model="soft", torsion=torsion, edges=k)``.
     ``bounds`` bracket the radius to ``tolerance`` (relative; no closer than a few 1e-10 of the
-    scale); ``value`` is the upper end, a support value the set attains. ``support`` is empty.
+    scale, which torques more than 8 times larger or smaller than the forces would dominate:
+    they are scaled by a power of two to the forces' size first, the radius measured in the
+    matching ellipsoid); ``value`` is the upper end, a support value the set attains.
+    ``support`` is empty.
     When the expansion stops on a rounding failure (dense, nearly coplanar support points; rare),
     it runs again at a hundredth of the geometric tolerance; when that stops too, inscribed
     linearisations of 64, 256 and 1024 edges complete the bracket, to about 5e-6 of the scale
