@@ -187,7 +187,7 @@ impl<'a> Request<'a> {
     /// every system; a batch checks them once, so that even an empty batch reports them.
     pub fn check(&self, d: usize) -> Result<()> {
         self.check_task(d)?;
-        if !supports_a_target(self.metric) && self.ball != BallNorm::Euclidean {
+        if !is_support_function(self.metric) && self.ball != BallNorm::Euclidean {
             return Err(not_defined_for("ball", self.metric));
         }
         if let Some(a) = self.shape {
@@ -198,22 +198,18 @@ impl<'a> Request<'a> {
 
     fn check_task(&self, d: usize) -> Result<()> {
         let Some(t) = self.task else { return Ok(()) };
-        if t.is_empty() || t.len() % d != 0 {
-            return Err(invalid("task", "must be a non-empty (t, d) array"));
-        }
-        if t.iter().any(|x| !x.is_finite()) {
-            return Err(invalid("task", "contains NaN or inf"));
-        }
-        if !supports_a_target(self.metric) {
+        check_task_rows(t, d)?;
+        if !is_support_function(self.metric) {
             return Err(not_defined_for("task", self.metric));
         }
         Ok(())
     }
 }
 
-/// Whether a metric is a support function's radius, which a task set, an offset, another
-/// norm's ball or an ellipsoid applies to (σ_min and r_null are not).
-fn supports_a_target(metric: Metric) -> bool {
+/// Whether a metric is a support function's radius: positively homogeneous, and measured
+/// about a task set or an offset, in another norm's ball or an ellipsoid (σ_min and r_null are
+/// not).
+fn is_support_function(metric: Metric) -> bool {
     matches!(
         metric,
         Metric::L1 | Metric::Linf | Metric::Hybrid | Metric::L2
@@ -250,7 +246,7 @@ fn shape_spectrum(a: &[f64], d: usize, metric: Metric) -> Result<(f64, f64)> {
             "must be positive semi-definite and not zero",
         ));
     }
-    if !supports_a_target(metric) {
+    if !is_support_function(metric) {
         return Err(not_defined_for("ball", metric));
     }
     Ok((lo, hi))
@@ -320,6 +316,18 @@ impl Quality {
         self
     }
 
+    /// The quality measured in `A / unit` as it is in A (see [`unit_shape`]): the radius and
+    /// its bounds divided by `unit`; a negative `signed` is a Euclidean distance, which A does
+    /// not scale.
+    fn in_a_shape_larger_by(mut self, unit: f64) -> Self {
+        self.value /= unit;
+        self.bounds = (self.bounds.0 / unit, self.bounds.1 / unit);
+        if self.signed > 0.0 {
+            self.signed /= unit;
+        }
+        self
+    }
+
     fn exact(value: f64, signed: f64, direction: Vec<f64>, support: Vec<usize>) -> Self {
         Quality {
             value,
@@ -356,10 +364,7 @@ pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
     // The support-function metrics are positively homogeneous (r(λW) = λ r(W), 2.2), for any
     // fixed ball: compute at unit scale, so that neither 1e-300 nor 1e300 wrenches underflow
     // or overflow when squared (exactly: the factor is a power of two).
-    let homogeneous = matches!(
-        req.metric,
-        Metric::L1 | Metric::Linf | Metric::Hybrid | Metric::L2
-    );
+    let homogeneous = is_support_function(req.metric);
     if let Some((unit, scale)) = homogeneous.then(|| ws.at_unit_scale()).flatten() {
         let task = req.task.map(|t| tol::divided_exactly(t, scale));
         let inner = Request {
@@ -408,19 +413,18 @@ fn quality_at_unit_scale(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality
 /// radius is measured that way too, where its refinement reaches it.
 fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Quality> {
     let (lo, hi) = shape_spectrum(a, ws.dim(), req.metric)?;
-    // `r(c·A) = r(A) / c`: the engines' tolerances are relative to the wrenches' scale, so they
-    // measure the ratio `c_f / |A n_f|` in the units of a facet's distance only for λ_max(A)
-    // near 1. A power of two `c` scales every figure exactly.
+    let (unit, scaled) = unit_shape(a, hi);
+    let q = quality_in_unit_shape(ws, req, &scaled, (lo / unit, hi / unit))?;
+    Ok(q.in_a_shape_larger_by(unit))
+}
+
+/// `r(c·A) = r(A) / c`: the engines' tolerances are relative to the wrenches' scale, so they
+/// measure the ratio `c_f / |A n_f|` in the units of a facet's distance only when λ_max(A) is
+/// near one. The power of two `c` with λ_max(A / c) in [1, 2) (`hi`: λ_max(A)), and `A / c`;
+/// a power of two scales every figure exactly ([`Quality::in_a_shape_larger_by`]).
+fn unit_shape(a: &[f64], hi: f64) -> (f64, Vec<f64>) {
     let unit = 2f64.powi(hi.log2().floor() as i32);
-    let scaled: Vec<f64> = a.iter().map(|x| x / unit).collect();
-    let mut q = quality_in_unit_shape(ws, req, &scaled, (lo / unit, hi / unit))?;
-    q.value /= unit;
-    q.bounds = (q.bounds.0 / unit, q.bounds.1 / unit);
-    // A negative `signed` is a Euclidean distance, which A does not scale.
-    if q.signed > 0.0 {
-        q.signed /= unit;
-    }
-    Ok(q)
+    (unit, a.iter().map(|x| x / unit).collect())
 }
 
 /// [`quality_in_shape`] for a validated A whose largest eigenvalue is in [1, 2) (`lo`, `hi`: its
@@ -992,25 +996,37 @@ fn by_expansion_of_task(
     engine: &Engine<'_>,
     task: Option<&[f64]>,
 ) -> Result<Quality> {
-    let d = ws.dim();
-    let mut weakest: Option<Quality> = None;
-    let (mut lower, mut upper) = (f64::INFINITY, f64::INFINITY);
-    // The minima's gap is at most the widest gap of one task's bounds, so they are finished
-    // when every task's are.
-    let mut finished = true;
-    for t in rows(task.unwrap_or_default(), d) {
+    let each = rows(task.unwrap_or_default(), ws.dim()).map(|t| {
         let q = by_expansion(ws, engine, Some(t))?;
-        lower = lower.min(q.bounds.0);
-        upper = upper.min(q.bounds.1);
-        finished &= !q.stopped_short();
+        let short = q.stopped_short();
+        Ok((q, short))
+    });
+    let (mut q, short) = weakest_of_task(each)?;
+    q.resolved = !short;
+    Ok(q)
+}
+
+/// The result about a task set from each task wrench's (its offset radius and whether it
+/// stopped short of its promise): the weakest by `signed` gives the value, the direction and
+/// the support, the bounds are the minima of the bounds (whose gap is at most the widest of one
+/// wrench's, so they are finished when every wrench's are), and whether any stopped short.
+fn weakest_of_task(each: impl Iterator<Item = Result<(Quality, bool)>>) -> Result<(Quality, bool)> {
+    let mut weakest: Option<Quality> = None;
+    let (mut lower, mut upper, mut short) = (f64::INFINITY, f64::INFINITY, false);
+    for result in each {
+        let (q, stopped) = result?;
+        (lower, upper, short) = (
+            lower.min(q.bounds.0),
+            upper.min(q.bounds.1),
+            short | stopped,
+        );
         if weakest.as_ref().is_none_or(|w| q.signed < w.signed) {
             weakest = Some(q);
         }
     }
     let mut q = weakest.ok_or_else(|| invalid("task", "must be a non-empty (t, d) array"))?;
     q.bounds = (lower, upper);
-    q.resolved = finished;
-    Ok(q)
+    Ok((q, short))
 }
 
 /// `max_i p_i·u` over the hull points, shifted by `shift·u` when given.
@@ -1290,7 +1306,7 @@ pub(crate) fn exact_cone_bracket(
         return Err(invalid("tolerance", "must be finite and > 0"));
     }
     if let Some(t) = task {
-        check_cone_task(t, cones.dim())?;
+        check_task_rows(t, cones.dim())?;
     }
     let spectrum = match ball {
         BallNorm::Shape(a) => Some(shape_spectrum(a, cones.dim(), Metric::L1)?),
@@ -1302,19 +1318,10 @@ pub(crate) fn exact_cone_bracket(
     let (BallNorm::Shape(a), Some((lo, hi))) = (ball, spectrum) else {
         return exact_cone_bracket_in(cones, tolerance, task, ball, false);
     };
-    // As in `quality_in_shape`: the tolerances are relative to the set's scale, which measures
-    // the ratio `c / |A n|` as a distance for λ_max(A) near 1; a power of two scales exactly.
-    let unit = 2f64.powi(hi.log2().floor() as i32);
-    let scaled: Vec<f64> = a.iter().map(|x| x / unit).collect();
+    let (unit, scaled) = unit_shape(a, hi);
     let flat = lo <= 1e-12 * hi;
-    let (mut q, short) =
-        exact_cone_bracket_in(cones, tolerance, task, BallNorm::Shape(&scaled), flat)?;
-    q.value /= unit;
-    q.bounds = (q.bounds.0 / unit, q.bounds.1 / unit);
-    if q.signed > 0.0 {
-        q.signed /= unit; // a negative `signed` is a Euclidean distance
-    }
-    Ok((q, short))
+    let (q, short) = exact_cone_bracket_in(cones, tolerance, task, BallNorm::Shape(&scaled), flat)?;
+    Ok((q.in_a_shape_larger_by(unit), short))
 }
 
 /// Torques more than this factor larger or smaller than the forces are balanced first
@@ -1421,28 +1428,20 @@ fn exact_cone_bracket_in(
         probe_outside: true,
         ..opts
     };
-    let mut weakest: Option<Quality> = None;
-    let (mut lower, mut upper, mut short) = (f64::INFINITY, f64::INFINITY, false);
-    for t in rows(task, cones.dim()) {
+    let each = rows(task, cones.dim()).map(|t| {
         let shift: Vec<f64> = t.iter().map(|x| -x).collect();
         let q = exact_cone_result(expansion_in_full(cones, Some(&shift), &opts)?);
-        short |= exact_cone_stopped_short(cones, tolerance, &q);
-        (lower, upper) = (lower.min(q.bounds.0), upper.min(q.bounds.1));
-        if weakest.as_ref().is_none_or(|w| q.signed < w.signed) {
-            weakest = Some(q);
-        }
-    }
-    let mut q = weakest.expect("a checked task has a row");
-    q.value = upper;
-    q.bounds = (lower, upper);
-    Ok((q, short))
+        let short = exact_cone_stopped_short(cones, tolerance, &q);
+        Ok((q, short))
+    });
+    weakest_of_task(each)
 }
 
 /// Checks an exact-cone target for wrenches of dimension `d` (6, or 3 for planar contacts):
 /// the task rows and the ellipsoid, once for a batch.
 pub(crate) fn check_cone_target(task: Option<&[f64]>, ball: BallNorm<'_>, d: usize) -> Result<()> {
     if let Some(t) = task {
-        check_cone_task(t, d)?;
+        check_task_rows(t, d)?;
     }
     if let BallNorm::Shape(a) = ball {
         shape_spectrum(a, d, Metric::L1)?;
@@ -1450,7 +1449,8 @@ pub(crate) fn check_cone_target(task: Option<&[f64]>, ball: BallNorm<'_>, d: usi
     Ok(())
 }
 
-fn check_cone_task(task: &[f64], d: usize) -> Result<()> {
+/// Checks task wrenches: a non-empty, finite `(t, d)` array, row-major.
+fn check_task_rows(task: &[f64], d: usize) -> Result<()> {
     if task.is_empty() || !task.len().is_multiple_of(d) {
         return Err(invalid(
             "task",
