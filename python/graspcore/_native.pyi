@@ -11,6 +11,8 @@ MAX_WORKERS: int
 
 Array = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
+# (task rows, ellipsoid, p of a p-norm ball): what a quality call measures beside the wrenches.
+Target = tuple[Array | None, Array | None, float]
 
 def contact_wrenches(
     points: Array,
@@ -28,10 +30,8 @@ def quality(
     bisense: Array,
     metric: str,
     method: str,
-    task: Array | None = None,
     groups: Sequence[int] | None = None,
-    ball: Array | None = None,
-    p: float = 2.0,
+    target: Target = (None, None, 2.0),
 ) -> tuple[float, float, bool, Array, IntArray, tuple[float, float], bool]: ...
 def residual_radius(
     points: Array, method: str
@@ -45,9 +45,7 @@ def exact_cone_quality(
     normals: Array,
     model: ConeModel,
     tolerance: float,
-    task: Array | None = None,
-    ball: Array | None = None,
-    p: float = 2.0,
+    target: Target = (None, None, 2.0),
 ) -> tuple[float, float, bool, Array, IntArray, tuple[float, float], bool]: ...
 def exact_cone_quality_batch(
     points: Array,
@@ -55,9 +53,7 @@ def exact_cone_quality_batch(
     model: ConeModel,
     tolerance: float,
     workers: int | None = None,
-    task: Array | None = None,
-    ball: Array | None = None,
-    p: float = 2.0,
+    target: Target = (None, None, 2.0),
 ) -> tuple[Array, list[int]]: ...
 def exact_cone_quality_ragged(
     points: Array,
@@ -66,9 +62,7 @@ def exact_cone_quality_ragged(
     model: ConeModel,
     tolerance: float,
     workers: int | None = None,
-    task: Array | None = None,
-    ball: Array | None = None,
-    p: float = 2.0,
+    target: Target = (None, None, 2.0),
 ) -> tuple[Array, list[int]]: ...
 def null_bound(unisense: Array, bisense: Array) -> tuple[float, float]: ...
 def ray_shoot(points: Array, direction: Sequence[float]) -> tuple[float, IntArray, Array]: ...
@@ -82,9 +76,7 @@ def quality_batch_dense(
     method: str,
     workers: int | None = None,
     groups: Sequence[int] | None = None,
-    task: Array | None = None,
-    ball: Array | None = None,
-    p: float = 2.0,
+    target: Target = (None, None, 2.0),
 ) -> tuple[Array, list[int]]: ...
 def closure_batch_dense(
     wrenches: Array, bisense: Array, workers: int | None = None
@@ -99,9 +91,7 @@ def quality_batch_ragged(
     metric: str,
     method: str,
     workers: int | None = None,
-    task: Array | None = None,
-    ball: Array | None = None,
-    p: float = 2.0,
+    target: Target = (None, None, 2.0),
 ) -> tuple[Array, list[int]]: ...
 def screw_pitch(s: Array) -> Array: ...
 def screw_magnitude(s: Array) -> Array: ...

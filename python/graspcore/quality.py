@@ -151,8 +151,8 @@ def quality(
     metric = as_choice(metric, "metric", METRICS)
     method = as_choice(method, "method", METHODS)
     g = _groups(groups, metric, ws)
-    t, a, p = _target(metric, ws.dim, offset, task, ball)
-    return _as_quality(_native.quality(ws.unisense, ws.bisense, metric, method, t, g, a, p), metric)
+    target = _target(metric, ws.dim, offset, task, ball)
+    return _as_quality(_native.quality(ws.unisense, ws.bisense, metric, method, g, target), metric)
 
 
 def _target(
@@ -320,7 +320,7 @@ def quality_batch(
         return _warned(
             chunked(
                 len(wrenches),
-                lambda a, b: _native.quality_batch_ragged(*chunk(a, b), metric, "auto", w, *target),
+                lambda a, b: _native.quality_batch_ragged(*chunk(a, b), metric, "auto", w, target),
                 progress,
             )
         )
@@ -331,7 +331,7 @@ def quality_batch(
         chunked(
             arr.shape[0],
             lambda a, b: _native.quality_batch_dense(
-                arr[a:b], bi[a:b], metric, "auto", w, g, *target
+                arr[a:b], bi[a:b], metric, "auto", w, g, target
             ),
             progress,
         )
@@ -416,7 +416,7 @@ def exact_cone_quality(
     model = _cone_model(mu, torsion, c, torque_scale, forces)
     tolerance = as_scalar(tolerance, "tolerance", minimum=0.0, strict=True)
     target = _target("l1", 6 if pts.shape[1] == 3 else 3, offset, task, ball)
-    return _as_quality(_native.exact_cone_quality(pts, nrm, model, tolerance, *target), "l1")
+    return _as_quality(_native.exact_cone_quality(pts, nrm, model, tolerance, target), "l1")
 
 
 def exact_cone_quality_batch(
@@ -463,13 +463,11 @@ def exact_cone_quality_batch(
 
     def score(a: int, b: int) -> tuple[np.ndarray, list[int]]:
         if ragged is None:
-            return _native.exact_cone_quality_batch(
-                pts[a:b], nrm[a:b], model, tolerance, w, *target
-            )
+            return _native.exact_cone_quality_batch(pts[a:b], nrm[a:b], model, tolerance, w, target)
         rows, chunk = ragged_slice(pts, ends, a, b)
         normals_rows, _ = ragged_slice(nrm, ends, a, b)
         return _native.exact_cone_quality_ragged(
-            rows, normals_rows, chunk, model, tolerance, w, *target
+            rows, normals_rows, chunk, model, tolerance, w, target
         )
 
     return _warned(

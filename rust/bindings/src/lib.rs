@@ -239,22 +239,19 @@ fn quality_out(py: Python<'_>, q: core::Quality, stopped_short: bool) -> Quality
 /// Quality of one wrench system: (value, signed, closed, direction, support, bounds,
 /// stopped_short).
 #[pyfunction]
-#[pyo3(signature = (unisense, bisense, metric, method, task=None, groups=None, ball=None, p=2.0))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (unisense, bisense, metric, method, groups=None, target=(None, None, 2.0)))]
 fn quality<'py>(
     py: Python<'py>,
     unisense: PyReadonlyArray2<'py, f64>,
     bisense: PyReadonlyArray2<'py, f64>,
     metric: &str,
     method: &str,
-    task: Option<PyReadonlyArray2<'py, f64>>,
     groups: Option<Vec<usize>>,
-    ball: Option<PyReadonlyArray2<'py, f64>>,
-    p: f64,
+    target: TargetArgs<'py>,
 ) -> PyResult<QualityOut<'py>> {
     let ws = system(&unisense, &bisense)?;
     let (metric, method) = metric_and_method(metric, method)?;
-    let target = Target::of(task, ball, p)?;
+    let target = Target::of(target)?;
     let q = detached(py, || {
         core::quality(&ws, &target.request(metric, method, groups.as_deref()))
     })?;
@@ -262,8 +259,15 @@ fn quality<'py>(
     Ok(quality_out(py, q, short))
 }
 
-/// What a quality call measures beside the wrenches, as the Python layer passes it: the task
-/// rows, the ellipsoid `(d, d)` and the p of a p-norm ball (2 without one).
+/// `(task, ball, p)`: what a quality call measures beside the wrenches, as the Python layer
+/// passes it: the task rows, the ellipsoid `(d, d)` and the p of a p-norm ball (2 without one).
+type TargetArgs<'py> = (
+    Option<PyReadonlyArray2<'py, f64>>,
+    Option<PyReadonlyArray2<'py, f64>>,
+    f64,
+);
+
+/// [`TargetArgs`] read into the core's terms.
 struct Target {
     task: Option<Vec<f64>>,
     shape: Option<Vec<f64>>,
@@ -271,11 +275,7 @@ struct Target {
 }
 
 impl Target {
-    fn of(
-        task: Option<PyReadonlyArray2<'_, f64>>,
-        shape: Option<PyReadonlyArray2<'_, f64>>,
-        p: f64,
-    ) -> PyResult<Self> {
+    fn of((task, shape, p): TargetArgs<'_>) -> PyResult<Self> {
         Ok(Target {
             task: task.map(|t| rows_of(&t).2),
             shape: shape.map(|a| rows_of(&a).2),
@@ -352,19 +352,16 @@ fn cone_model((mu, torsion, center, torque_scale, cap): ConeModelArgs) -> core::
 /// χ_con radius of exact Coulomb cones (soft fingers when `torsion > 0`), about the `task`
 /// wrenches when given: as `quality`.
 #[pyfunction]
-#[pyo3(signature = (points, normals, model, tolerance, task=None, ball=None, p=2.0))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (points, normals, model, tolerance, target=(None, None, 2.0)))]
 fn exact_cone_quality<'py>(
     py: Python<'py>,
     points: PyReadonlyArray2<'py, f64>,
     normals: PyReadonlyArray2<'py, f64>,
     model: ConeModelArgs,
     tolerance: f64,
-    task: Option<PyReadonlyArray2<'py, f64>>,
-    ball: Option<PyReadonlyArray2<'py, f64>>,
-    p: f64,
+    target: TargetArgs<'py>,
 ) -> PyResult<QualityOut<'py>> {
-    let target = Target::of(task, ball, p)?;
+    let target = Target::of(target)?;
     let (_, s, points) = rows_of(&points);
     let (_, _, n) = rows_of(&normals);
     let model = cone_model(model);
@@ -378,8 +375,7 @@ fn exact_cone_quality<'py>(
 /// (values, positions stopped short) of the exact cones of `(B, m, s)` contacts, one model for
 /// every grasp: as `exact_cone_quality`, grasp by grasp.
 #[pyfunction]
-#[pyo3(signature = (points, normals, model, tolerance, workers=None, task=None, ball=None, p=2.0))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (points, normals, model, tolerance, workers=None, target=(None, None, 2.0)))]
 fn exact_cone_quality_batch<'py>(
     py: Python<'py>,
     points: PyReadonlyArray3<'py, f64>,
@@ -387,11 +383,9 @@ fn exact_cone_quality_batch<'py>(
     model: ConeModelArgs,
     tolerance: f64,
     workers: Option<usize>,
-    task: Option<PyReadonlyArray2<'py, f64>>,
-    ball: Option<PyReadonlyArray2<'py, f64>>,
-    p: f64,
+    target: TargetArgs<'py>,
 ) -> PyResult<ScoresOut<'py>> {
-    let target = Target::of(task, ball, p)?;
+    let target = Target::of(target)?;
     let (count, m, space_dim) = points.as_array().dim();
     let (points, normals) = (
         contiguous(&points, "points")?,
@@ -415,7 +409,7 @@ fn exact_cone_quality_batch<'py>(
 /// to `ends[i]` from the previous grasp's end.
 #[pyfunction]
 #[pyo3(signature = (
-    points, normals, ends, model, tolerance, workers=None, task=None, ball=None, p=2.0
+    points, normals, ends, model, tolerance, workers=None, target=(None, None, 2.0)
 ))]
 #[allow(clippy::too_many_arguments)]
 fn exact_cone_quality_ragged<'py>(
@@ -426,11 +420,9 @@ fn exact_cone_quality_ragged<'py>(
     model: ConeModelArgs,
     tolerance: f64,
     workers: Option<usize>,
-    task: Option<PyReadonlyArray2<'py, f64>>,
-    ball: Option<PyReadonlyArray2<'py, f64>>,
-    p: f64,
+    target: TargetArgs<'py>,
 ) -> PyResult<ScoresOut<'py>> {
-    let target = Target::of(task, ball, p)?;
+    let target = Target::of(target)?;
     let space_dim = points.as_array().ncols();
     let batch = core::batch::RaggedContacts {
         points: contiguous(&points, "points")?,
@@ -466,7 +458,7 @@ fn scores_out(py: Python<'_>, scores: core::batch::Scores) -> ScoresOut<'_> {
 /// with optional bisense `(B, k, d)`.
 #[pyfunction]
 #[pyo3(signature = (
-    wrenches, bisense, metric, method, workers=None, groups=None, task=None, ball=None, p=2.0
+    wrenches, bisense, metric, method, workers=None, groups=None, target=(None, None, 2.0)
 ))]
 #[allow(clippy::too_many_arguments)]
 fn quality_batch_dense<'py>(
@@ -477,13 +469,11 @@ fn quality_batch_dense<'py>(
     method: &str,
     workers: Option<usize>,
     groups: Option<Vec<usize>>,
-    task: Option<PyReadonlyArray2<'py, f64>>,
-    ball: Option<PyReadonlyArray2<'py, f64>>,
-    p: f64,
+    target: TargetArgs<'py>,
 ) -> PyResult<ScoresOut<'py>> {
     let (metric, method) = metric_and_method(metric, method)?;
     let batch = dense_batch(&wrenches, &bisense)?;
-    let target = Target::of(task, ball, p)?;
+    let target = Target::of(target)?;
     let scores = detached(py, || {
         let req = target.request(metric, method, groups.as_deref());
         core::batch::quality_dense(&batch, &req, workers)
@@ -538,7 +528,7 @@ fn dense_batch<'a>(
 #[pyfunction]
 #[pyo3(signature = (
     unisense, unisense_ends, bisense, bisense_ends, dims, groups, metric, method,
-    workers=None, task=None, ball=None, p=2.0
+    workers=None, target=(None, None, 2.0)
 ))]
 #[allow(clippy::too_many_arguments)]
 fn quality_batch_ragged<'py>(
@@ -552,12 +542,10 @@ fn quality_batch_ragged<'py>(
     metric: &str,
     method: &str,
     workers: Option<usize>,
-    task: Option<PyReadonlyArray2<'py, f64>>,
-    ball: Option<PyReadonlyArray2<'py, f64>>,
-    p: f64,
+    target: TargetArgs<'py>,
 ) -> PyResult<ScoresOut<'py>> {
     let (metric, method) = metric_and_method(metric, method)?;
-    let target = Target::of(task, ball, p)?;
+    let target = Target::of(target)?;
     let batch = core::batch::RaggedBatch {
         unisense: contiguous(&unisense, "wrenches")?,
         unisense_ends: &unisense_ends,
