@@ -377,6 +377,17 @@ def library_radius(points):
     return gc.quality(gc.WrenchSystem(points), "l1").value
 
 
+def random_pinch(rng, nearest):
+    """Two or three contacts on a line of random direction, between ``nearest`` and 0.6 from
+    the origin, their normals along it: the line's direction, the points and the normals."""
+    axis = rng.normal(size=3)
+    axis /= np.linalg.norm(axis)
+    side = np.cross(axis, rng.normal(size=3))
+    side *= rng.uniform(nearest, 0.6) / np.linalg.norm(side)
+    t = np.array([0.8, -0.5, 0.3])[: int(rng.integers(2, 4))]
+    return axis, t[:, None] * axis + side, -np.sign(t)[:, None] * axis
+
+
 def test_a_pinch_off_the_torque_origin_is_exact(rng):
     """A parallel-jaw grasp whose jaw line misses the torque origin: the rotations about that
     line are a symmetry of G only up to the shear that moves the origin onto it, so the slice
@@ -385,13 +396,7 @@ def test_a_pinch_off_the_torque_origin_is_exact(rng):
     and circumscribed polytopes built here, and the library's of the 256-edge ones."""
     checked = 0
     for _ in range(8):
-        axis = rng.normal(size=3)
-        axis /= np.linalg.norm(axis)
-        side = np.cross(axis, rng.normal(size=3))
-        side *= rng.uniform(0.05, 0.6) / np.linalg.norm(side)
-        t = np.array([0.8, -0.5, 0.3])[: int(rng.integers(2, 4))]
-        p = t[:, None] * axis + side
-        n = -np.sign(t)[:, None] * axis
+        _, p, n = random_pinch(rng, 0.05)
         mu, torsion = float(rng.uniform(0.3, 0.9)), float(rng.uniform(0.1, 0.5))
         center, scale = 0.1 * rng.normal(size=3), float(rng.uniform(0.5, 2.0))
         exact = gc.exact_cone_quality(
@@ -419,6 +424,54 @@ def test_parallel_jaw_candidates_of_the_box_are_exact():
     for q in (gc.exact_cone_quality(*g, **kw) for g in zip(p, n)):
         lo, hi = q.bounds
         assert q.closed and hi - lo <= 1e-9 * hi
+
+
+def test_a_pinch_in_a_section_is_measured_in_its_slice(rng):
+    """In a force section (a flat ellipsoid) the rotations about the jaw line still carry the
+    ball's turns into G's, so a pinch is measured in the slice with the orbits' widest section
+    point: the box's parallel-jaw candidates are exact (up to 2.3e-5 relative in 13 ms a grasp
+    in R^6 before) and between their 48-edge polytopes in the same ball. Random pinches in a
+    flat random ellipsoid, and near pinches (normals 1e-9 off, whose bracket is widened by
+    2δ/ρ of it), lie between their polytopes too, exact or not."""
+    box = gc.examples.object("box")
+    p, n = box.antipodal_pairs(12, seed=3)
+    length, center = box.characteristic_length, box.center_of_mass
+    kw = dict(mu=0.5, torsion=0.2 * length, center=center, torque_scale=length)
+    for pk, nk in zip(p, n):
+        q = gc.exact_cone_quality(pk, nk, ball="force", **kw)
+        lo, hi = q.bounds
+        assert q.closed and hi - lo <= 1e-9 * hi
+        inner, outer = (
+            gc.quality(
+                gc.WrenchSystem(
+                    soft_finger_polytope(pk, nk, 0.5, 0.2 * length, center, length, 48, o)
+                ),
+                ball="force",
+            ).value
+            for o in (False, True)
+        )
+        assert inner <= hi * (1 + 1e-9) and lo <= outer * (1 + 1e-9)
+    for i in range(12):
+        axis, pk, nk = random_pinch(rng, 0.0)
+        if i % 2:
+            nk[0] += 1e-9 * np.cross(axis, [1.0, 0, 0])
+        m = rng.normal(size=(6, 4))
+        ball = ("force", m @ m.T)[i % 3 == 0]
+        mu, torsion = float(rng.uniform(0.3, 0.9)), float(rng.uniform(0.1, 0.5))
+        center, scale = 0.1 * rng.normal(size=3), float(rng.uniform(0.5, 2.0))
+        kw = dict(mu=mu, torsion=torsion, center=center, torque_scale=scale)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", gc.InexactWarning)
+            q = gc.exact_cone_quality(pk, nk, ball=ball, **kw)
+        lo, hi = q.bounds
+        inner, outer = (
+            gc.quality(
+                gc.WrenchSystem(soft_finger_polytope(pk, nk, mu, torsion, center, scale, 48, o)),
+                ball=ball,
+            ).value
+            for o in (False, True)
+        )
+        assert inner <= hi * (1 + 1e-9) + 1e-12 and lo <= outer * (1 + 1e-9) + 1e-12, i
 
 
 def test_a_nearly_axisymmetric_pinch_that_stopped_is_completed():

@@ -408,7 +408,11 @@ def exact_cone_quality(
     whose symmetry they break, is measured in full (more slowly, and to a few 1e-6 of the
     scale where linearisations complete it). ``ball``: as in :func:`quality` (an ellipsoid,
     ``"force"``, ``"torque"``, ``"box"``, ``"cross"`` or a p), the largest ``r·Ball`` instead
-    of ``r`` times the Euclidean ball, bracketed alike; a pinch is then measured in full too.
+    of ``r`` times the Euclidean ball, bracketed alike. A pinch keeps its slice in a section
+    (or another flat ellipsoid), whose turns about the line the slice's orbit norm follows;
+    one that does not close there within 64 support queries (a torque section, often), and a
+    pinch in an invertible ellipsoid or another ball, is measured in full (in a torque
+    section slowly, about 0.5 s, and to 1e-5–1e-4 relative).
     """
     from .wrench import _contacts
 

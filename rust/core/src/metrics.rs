@@ -1412,7 +1412,10 @@ fn exact_cone_bracket_in(
     };
     let Some(task) = task else {
         let e = match ball {
+            // A pinch's slice in a section (in an invertible ellipsoid the ratio varies
+            // along the orbits, and R⁶ closes in on their minima).
             BallNorm::Euclidean => exact_cone_expansion(cones, &opts)?,
+            BallNorm::Shape(_) if flat => exact_cone_expansion(cones, &opts)?,
             _ => expansion_in_full(cones, None, &opts)?,
         };
         let mut q = exact_cone_result(e);
@@ -1469,10 +1472,10 @@ fn exact_cone_expansion(
     cones: &crate::support_sets::CoulombCones,
     opts: &ExpandOptions,
 ) -> Result<expand::Expansion> {
-    // A pinch's bracket is its slice's widened by twice the contacts' deviation from one: it
-    // is the answer when that is within the tolerance, else it tightens the bracket in R⁶.
+    // A pinch's bracket is its slice's widened for the contacts' deviation from one: it is the
+    // answer when that is within the tolerance, else it tightens the bracket in R⁶.
     Ok(match crate::pinch::expansion(cones, opts)? {
-        Some((p, deviation)) if 2.0 * deviation <= opts.tolerance * p.upper.max(-p.signed) => p,
+        Some((p, allowance)) if allowance <= opts.tolerance * p.upper.max(-p.signed) => p,
         pinch => {
             let e = expansion_in_full(cones, None, opts)?;
             match pinch.filter(|(p, _)| p.closed() && e.closed()) {

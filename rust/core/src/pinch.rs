@@ -16,6 +16,12 @@
 //! over the hyperplane of `h_{G₀}(v) / N(v)` is r: the largest multiple of the convex body
 //! whose support function is N ([`OrbitNorm`], a norm) inside G₀'s projection, which the
 //! expansion ranks facets by ([`BallNorm::Orbit`]).
+//!
+//! In an ellipsoid `A·B` (paper 2.4 (3); with a projector A the force or torque section) the
+//! same holds with `N(v) = max_θ |A M R_θ v|`: the rotations carry the ball's turns, not the
+//! ball, into G's. It serves flat ellipsoids, whose turns about a line the R⁶ expansion meets
+//! as circles again; an invertible one's ratio varies along the orbits, and R⁶ closes in on
+//! its minima.
 
 use crate::error::Result;
 use crate::expand::{self, BallNorm, ExpandOptions, Expansion};
@@ -25,20 +31,36 @@ use crate::support::{lift_into, Subspace, SupportSet};
 use crate::support_sets::{CoulombCones, Pinch};
 
 /// The residual radius of a pinch's exact cones measured in a hyperplane every orbit crosses,
-/// and the contacts' deviation from exact symmetry ([`Pinch::deviation`]): the bracket's lower
-/// end is already widened by twice it, and the direction is G's. `None` when the contacts are
-/// not a pinch or no hyperplane closes the bracket, or when, about a line off the torque
-/// origin, the grasp is open: the slice's distances are then not G's.
+/// in the Euclidean ball or an ellipsoid (`opts.ball`), and how far the bracket's lower end was
+/// lowered for the contacts' deviation from exact symmetry ([`Pinch::deviation`], δ): by 2δ in
+/// the Euclidean ball; in an ellipsoid by `2δ/ρ` of it, ρ the Euclidean radius (below). The
+/// direction is G's. `None` when the contacts are not a pinch, the ball is another norm's, no
+/// hyperplane closes the bracket (in an ellipsoid: the first, within 64 queries), or when, about a line off the torque origin or in an ellipsoid, the grasp is open:
+/// the slice's distances are then not G's.
 ///
 /// Each orbit crosses `(u_f + c·u_τ)·e2 = 0` (e2 ⊥ the axis); an orbit lies wholly in it when
 /// `u_f + c·u_τ` is along the axis, so no two values of c fail that way (an orbit in two is
 /// one point: no circle). A few more are tried because the cap's flat faces can stop a run on
 /// rounding.
+///
+/// The ellipsoid's allowance: S, the exactly symmetric contacts' set, has `|h_G − h_S| <= δ` on
+/// unit vectors and G holds `ρ·B`, so `h_S >= (1 − δ/ρ)·h_G` and `h_G >= (1 − δ/ρ_S)·h_S` with
+/// `ρ_S >= ρ − δ`: the slice of G bounds S's radius, which is exact, and S's bounds G's, by the
+/// factor `(1 − δ/ρ)(1 − δ/(ρ − δ)) = 1 − 2δ/ρ` in all. Multiplicative, so that it holds for a
+/// flat A (a section) too, where no additive one does.
 pub fn expansion(cones: &CoulombCones, opts: &ExpandOptions) -> Result<Option<(Expansion, f64)>> {
+    let shape = match opts.ball {
+        BallNorm::Euclidean => None,
+        BallNorm::Shape(a) if a.len() == 36 => Some(a),
+        _ => return Ok(None),
+    };
     let Some(pinch) = cones.axial_symmetry() else {
         return Ok(None);
     };
     let centred = pinch.shift != [0.0; 3];
+    // The slice's ratio is G's only along a widest orbit point, which the ball's own symmetry
+    // makes every point of an orbit only for the Euclidean ball about the origin.
+    let orbital = centred || shape.is_some();
     let recentred;
     let symmetric = if centred {
         recentred = cones.recentred(pinch.shift);
@@ -50,33 +72,75 @@ pub fn expansion(cones: &CoulombCones, opts: &ExpandOptions) -> Result<Option<(E
         let basis = hyperplane(pinch.axis, c);
         let slice = Subspace::new(symmetric, basis.clone());
         let orbit = OrbitNorm::new(&pinch, basis);
-        let ball = if centred {
-            BallNorm::Orbit(&orbit)
-        } else {
-            BallNorm::Euclidean
+        let orbit = match shape {
+            Some(a) => orbit.in_shape(a),
+            None => orbit,
         };
-        let mut e = expand::residual_radius(&slice, &ExpandOptions { ball, ..*opts })?;
-        if centred && !e.closed() && !e.undecided() {
+        let ball = match orbital {
+            true => BallNorm::Orbit(&orbit),
+            false => BallNorm::Euclidean,
+        };
+        let budget = match shape {
+            Some(_) => opts.max_iterations.min(SECTION_BUDGET),
+            None => opts.max_iterations,
+        };
+        let slice_opts = ExpandOptions {
+            ball,
+            max_iterations: budget,
+            ..*opts
+        };
+        let mut e = expand::residual_radius(&slice, &slice_opts)?;
+        let closed_in =
+            |e: &Expansion| e.exact || e.upper - e.lower <= opts.tolerance * e.upper.abs();
+        if shape.is_some() && !closed_in(&e) {
             return Ok(None);
         }
-        if e.exact || e.upper - e.lower <= opts.tolerance * e.upper.abs() {
+        if orbital && !e.closed() && !e.undecided() {
+            return Ok(None);
+        }
+        if closed_in(&e) {
             let lifted = slice.lift(&e.direction);
-            if centred {
+            if orbital {
                 // The ratio is G's support only for exactly symmetric contacts: the value is
-                // the support along the direction it stands for, within the deviation of it.
+                // the ratio along the direction it stands for, within the deviation of it.
                 let (_, u) = orbit.widest(&lifted);
-                e.upper = cones.support_value(&u);
+                e.upper = opts.ball.ratio(cones.support_value(&u), &u);
+                if !e.upper.is_finite() {
+                    return Ok(None);
+                }
                 e.signed = e.upper;
                 e.direction = u.to_vec();
             } else {
                 e.direction = lifted;
             }
-            e.lower = (e.lower - 2.0 * pinch.deviation).min(e.upper);
-            return Ok(Some((e, pinch.deviation)));
+            let allowance = match shape {
+                None => 2.0 * pinch.deviation,
+                Some(_) if pinch.deviation == 0.0 => 0.0,
+                Some(_) => {
+                    let euclidean = ExpandOptions {
+                        ball: BallNorm::Euclidean,
+                        ..*opts
+                    };
+                    let rho = expansion(cones, &euclidean)?.map_or(0.0, |(r, _)| r.lower);
+                    if rho <= 2.0 * pinch.deviation {
+                        return Ok(None);
+                    }
+                    e.lower.max(0.0) * (2.0 * pinch.deviation / rho)
+                }
+            };
+            e.lower = (e.lower - allowance).min(e.upper);
+            return Ok(Some((e, allowance)));
         }
     }
     Ok(None)
 }
+
+/// The support queries a pinch's slice may take in an ellipsoid, in one hyperplane (the others
+/// serve rounding stops on the cap in the Euclidean ball). Its runs close in 15–30; in a torque
+/// section about half the box's parallel-jaw pairs took ~2000 queries (~1 s) to stop at 1e-5:
+/// there the ratio is nearly flat across the normals' force part (the section's ball ignores
+/// it), a valley of near-minima that the slice does not remove, and R⁶ measures them.
+const SECTION_BUDGET: usize = 64;
 
 /// Orthonormal rows of R⁶ spanning the hyperplane `(u_f + c·u_τ)·e2 = 0`.
 fn hyperplane(axis: [f64; 3], c: f64) -> Vec<f64> {
@@ -99,13 +163,17 @@ fn hyperplane(axis: [f64; 3], c: f64) -> Vec<f64> {
 /// `N(v) = max_θ |M R_θ v|` of the module docs, on the coordinates of a hyperplane of R⁶: the
 /// support function of the body whose largest multiple inside the symmetric contacts'
 /// projection is the pinch's residual radius. Through the torque origin (`shift` zero) it is
-/// `|v|`.
+/// `|v|`. In an ellipsoid `A·B` (paper 2.4 (3), a force or torque section when A is a
+/// projector) it is `max_θ |A M R_θ v|`: `r·A·B ⊆ G` holds exactly when every turn of
+/// `r·T⁻¹A·B` lies in G₀, the body of this support.
 #[derive(Debug, Clone, PartialEq)]
 pub struct OrbitNorm {
     /// The hyperplane's orthonormal rows.
     basis: Vec<f64>,
     axis: [f64; 3],
     shift: [f64; 3],
+    /// The ellipsoid's symmetric `(6, 6)` A, row-major; `None` for the Euclidean ball.
+    shape: Option<[f64; 36]>,
 }
 
 impl OrbitNorm {
@@ -114,6 +182,15 @@ impl OrbitNorm {
             basis,
             axis: pinch.axis,
             shift: pinch.shift,
+            shape: None,
+        }
+    }
+
+    /// The same in the ellipsoid `A·B` (`a`: a symmetric `(6, 6)` matrix, row-major).
+    pub fn in_shape(self, a: &[f64]) -> Self {
+        OrbitNorm {
+            shape: a.try_into().ok(),
+            ..self
         }
     }
 
@@ -126,7 +203,8 @@ impl OrbitNorm {
     }
 
     /// `N(v)` for v of R⁶ (the symmetric contacts' space), and the unit direction of G's
-    /// space it stands for, `M R_θ v / N(v)` at the widest θ.
+    /// space it stands for, `M R_θ v / |M R_θ v|` at the widest θ (`/ N(v)` in the Euclidean
+    /// ball).
     pub fn widest(&self, v: &[f64]) -> (f64, [f64; 6]) {
         let (n, [cos, sin]) = self.widest_turn(v);
         let turn = |y: [f64; 3]| {
@@ -138,7 +216,18 @@ impl OrbitNorm {
         let u = [
             force[0], force[1], force[2], torque[0], torque[1], torque[2],
         ];
-        (n, if n > 0.0 { u.map(|x| x / n) } else { u })
+        let length = match self.shape {
+            None => n,
+            Some(_) => crate::linalg::norm(&u),
+        };
+        (
+            n,
+            if length > 0.0 {
+                u.map(|x| x / length)
+            } else {
+                u
+            },
+        )
     }
 
     /// `N(v)` and the `(cos θ, sin θ)` of the widest θ. `R_θ y = y_along + cos θ y_across +
@@ -150,6 +239,20 @@ impl OrbitNorm {
         let x0 = self.sheared(f_along, t_along);
         let x1 = self.sheared(f_across, t_across);
         let x2 = self.sheared(f_turned, t_turned);
+        if let Some(a) = &self.shape {
+            // `A M R_θ v = y0 + cos θ y1 + sin θ y2`, torques turning too.
+            let image = |f: [f64; 3], t: [f64; 3]| -> [f64; 6] {
+                let x = [f[0], f[1], f[2], t[0], t[1], t[2]];
+                std::array::from_fn(|i| dot(&a[6 * i..6 * i + 6], &x))
+            };
+            let (y0, y1, y2) = (image(x0, t_along), image(x1, t_across), image(x2, t_turned));
+            let turn = circle_argmax(
+                [dot(&y1, &y1), dot(&y1, &y2), dot(&y2, &y2)],
+                [dot(&y0, &y1), dot(&y0, &y2)],
+            );
+            let y: [f64; 6] = std::array::from_fn(|i| y0[i] + turn[0] * y1[i] + turn[1] * y2[i]);
+            return (dot(&y, &y).sqrt(), turn);
+        }
         let turn = circle_argmax(
             [dot(&x1, &x1), dot(&x1, &x2), dot(&x2, &x2)],
             [dot(&x0, &x1), dot(&x0, &x2)],
@@ -334,9 +437,25 @@ mod tests {
     }
 
     /// `N(v)` against the norms of `M R_θ v` over a fine sweep of θ, and its direction's: a
-    /// unit vector of that length's orbit point, through the origin `|v|`.
+    /// unit vector of that length's orbit point, through the origin `|v|`. In an ellipsoid
+    /// (a random one, and the force and torque projectors) the norms of `A M R_θ v`.
     #[test]
     fn the_orbit_norm_is_the_widest_point_of_the_orbit() {
+        let mut uniform = crate::fixtures::uniform_stream(0x5851_F42D_4C95_7F2Du64);
+        let m: Vec<f64> = (0..36).map(|_| uniform()).collect();
+        let random: Vec<f64> = (0..36)
+            .map(|k| {
+                (0..6)
+                    .map(|j| m[6 * (k / 6) + j] * m[6 * (k % 6) + j])
+                    .sum::<f64>()
+            })
+            .collect();
+        let projector = |block: usize| -> Vec<f64> {
+            (0..36)
+                .map(|k| f64::from(u8::from(k / 6 == k % 6 && k / 18 == block)))
+                .collect()
+        };
+        let shapes = [None, Some(random), Some(projector(0)), Some(projector(1))];
         let axis = {
             let a = [0.3, -0.5, 0.8];
             let l = dot(&a, &a).sqrt();
@@ -349,51 +468,80 @@ mod tests {
                 shift,
                 deviation: 0.0,
             };
-            let orbit = OrbitNorm::new(&pinch, basis.clone());
-            for v in [
-                [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                [0.2, -0.7, 0.1, 0.5, 0.3, -0.2],
-                [0.0, 0.0, 0.0, 0.3, -0.1, 0.9],
-                axis.map(|x| x * 0.5)
-                    .into_iter()
-                    .chain([0.1, 0.2, 0.3])
-                    .collect::<Vec<_>>()[..]
-                    .try_into()
-                    .unwrap(),
-            ] {
-                let (n, u) = orbit.widest(&v);
-                assert!((dot(&u, &u) - 1.0).abs() < 1e-14);
-                let mut widest: f64 = 0.0;
-                for k in 0..20_000 {
-                    let a = std::f64::consts::TAU * k as f64 / 20_000.0;
-                    let (c, s) = (a.cos(), a.sin());
-                    let turn = |y: [f64; 3]| {
-                        let along = dot(&y, &axis);
-                        let across: [f64; 3] = std::array::from_fn(|i| y[i] - along * axis[i]);
-                        let turned = cross(&axis, &across);
-                        std::array::from_fn::<f64, 3, _>(|i| {
-                            along * axis[i] + c * across[i] + s * turned[i]
-                        })
-                    };
-                    let (f, t) = (turn([v[0], v[1], v[2]]), turn([v[3], v[4], v[5]]));
-                    let bt = cross(&shift, &t);
-                    let m: Vec<f64> = (0..3).map(|i| f[i] + bt[i]).chain(t).collect();
-                    widest = widest.max(dot(&m, &m).sqrt());
+            for shape in &shapes {
+                let orbit = OrbitNorm::new(&pinch, basis.clone());
+                let orbit = match shape {
+                    Some(a) => orbit.in_shape(a),
+                    None => orbit,
+                };
+                let measured = |m: &[f64]| -> f64 {
+                    match shape {
+                        Some(a) => {
+                            let am: Vec<f64> =
+                                (0..6).map(|i| dot(&a[6 * i..6 * i + 6], m)).collect();
+                            dot(&am, &am).sqrt()
+                        }
+                        None => dot(m, m).sqrt(),
+                    }
+                };
+                for v in [
+                    [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.2, -0.7, 0.1, 0.5, 0.3, -0.2],
+                    [0.0, 0.0, 0.0, 0.3, -0.1, 0.9],
+                    axis.map(|x| x * 0.5)
+                        .into_iter()
+                        .chain([0.1, 0.2, 0.3])
+                        .collect::<Vec<_>>()[..]
+                        .try_into()
+                        .unwrap(),
+                ] {
+                    let (n, u) = orbit.widest(&v);
+                    assert!((dot(&u, &u) - 1.0).abs() < 1e-14);
+                    let mut widest: f64 = 0.0;
+                    let mut lengths = (f64::INFINITY, 0.0_f64);
+                    for k in 0..20_000 {
+                        let a = std::f64::consts::TAU * k as f64 / 20_000.0;
+                        let (c, s) = (a.cos(), a.sin());
+                        let turn = |y: [f64; 3]| {
+                            let along = dot(&y, &axis);
+                            let across: [f64; 3] = std::array::from_fn(|i| y[i] - along * axis[i]);
+                            let turned = cross(&axis, &across);
+                            std::array::from_fn::<f64, 3, _>(|i| {
+                                along * axis[i] + c * across[i] + s * turned[i]
+                            })
+                        };
+                        let (f, t) = (turn([v[0], v[1], v[2]]), turn([v[3], v[4], v[5]]));
+                        let bt = cross(&shift, &t);
+                        let m: Vec<f64> = (0..3).map(|i| f[i] + bt[i]).chain(t).collect();
+                        widest = widest.max(measured(&m));
+                        let length = dot(&m, &m).sqrt();
+                        lengths = (lengths.0.min(length), lengths.1.max(length));
+                    }
+                    // The sweep's step of 3e-4 rad misses the top by up to ~1e-7 of it.
+                    assert!(
+                        n >= widest * (1.0 - 1e-15) && n <= widest * (1.0 + 1e-7),
+                        "{n} {widest}"
+                    );
+                    if shift == [0.0; 3] && shape.is_none() {
+                        assert!((n - dot(&v, &v).sqrt()).abs() < 1e-15);
+                    }
+                    // The direction is an orbit point's, at unit length: `n / |A u|` is the length
+                    // of `M R_θ v` at some θ.
+                    if n > 1e-12 {
+                        let length = n / measured(&u);
+                        assert!(
+                            length >= lengths.0 * (1.0 - 1e-9)
+                                && length <= lengths.1 * (1.0 + 1e-9),
+                            "{length} {lengths:?}"
+                        );
+                    }
                 }
-                // The sweep's step of 3e-4 rad misses the top by up to ~1e-7 of it.
-                assert!(
-                    n >= widest * (1.0 - 1e-15) && n <= widest * (1.0 + 1e-7),
-                    "{n} {widest}"
-                );
-                if shift == [0.0; 3] {
-                    assert!((n - dot(&v, &v).sqrt()).abs() < 1e-15);
-                }
+                // On the hyperplane's coordinates, the lifted vector's.
+                let v = [0.3, -0.2, 0.5, 0.1, 0.7];
+                let mut lifted = [0.0; 6];
+                lift_into(&basis, &v, &mut lifted);
+                assert_eq!(orbit.support(&v), orbit.widest(&lifted).0);
             }
-            // On the hyperplane's coordinates, the lifted vector's.
-            let v = [0.3, -0.2, 0.5, 0.1, 0.7];
-            let mut lifted = [0.0; 6];
-            lift_into(&basis, &v, &mut lifted);
-            assert_eq!(orbit.support(&v), orbit.widest(&lifted).0);
         }
     }
 }
