@@ -431,8 +431,8 @@ def test_a_pinch_in_a_section_is_measured_in_its_slice(rng):
     ball's turns into G's, so a pinch is measured in the slice with the orbits' widest section
     point: the box's parallel-jaw candidates are exact (up to 2.3e-5 relative in 13 ms a grasp
     in R^6 before) and between their 48-edge polytopes in the same ball. Random pinches in a
-    flat random ellipsoid, and near pinches (normals 1e-9 off, whose bracket is widened by
-    2δ/ρ of it), lie between their polytopes too, exact or not."""
+    flat random ellipsoid, and near pinches (normals 1e-12 and 1e-9 off, whose slice's bracket
+    is widened by 2δ/ρ of it), lie between their polytopes too, exact or not."""
     box = gc.examples.object("box")
     p, n = box.antipodal_pairs(12, seed=3)
     length, center = box.characteristic_length, box.center_of_mass
@@ -453,8 +453,8 @@ def test_a_pinch_in_a_section_is_measured_in_its_slice(rng):
         assert inner <= hi * (1 + 1e-9) and lo <= outer * (1 + 1e-9)
     for i in range(12):
         axis, pk, nk = random_pinch(rng, 0.0)
-        if i % 2:
-            nk[0] += 1e-9 * np.cross(axis, [1.0, 0, 0])
+        if i % 2:  # within the tolerance of a pinch (its slice answers), and beyond it
+            nk[0] += (1e-12, 1e-9)[i % 4 // 2] * np.cross(axis, [1.0, 0, 0])
         m = rng.normal(size=(6, 4))
         ball = ("force", m @ m.T)[i % 3 == 0]
         mu, torsion = float(rng.uniform(0.3, 0.9)), float(rng.uniform(0.1, 0.5))
