@@ -204,7 +204,7 @@ pub fn quality_dense(
     workers: Option<usize>,
 ) -> Result<Scores> {
     batch.check_lengths()?;
-    req.check(batch.dim)?;
+    let req = req.checked(batch.dim)?;
     // Each grasp's system checks its own entries (a NaN fails as `wrenches` or `bisense`), in
     // the workers: a first pass over the whole input would be serial (20 ms for 10⁵ 4 × 8
     // grasps), and a numpy-side isfinite would allocate a byte per input element.
@@ -308,6 +308,11 @@ pub fn quality_ragged(
     for &d in &dims {
         req.check(d)?;
     }
+    // With an ellipsoid every system has its dimension (a target holds one dimension).
+    let req = match (req.shape, dims.first()) {
+        (Some(_), Some(&d)) => req.checked(d)?,
+        _ => *req,
+    };
     let req = req.value_only();
     let scored = map_indexed(batch.dims.len(), workers, |i| {
         let ws = batch.system(i).map_err(in_batch_terms)?;

@@ -133,6 +133,10 @@ pub struct Request<'a> {
     /// is skipped, so `closed` is the engine's own flag, not force closure: a batch reads the
     /// value alone.
     pub value_only: bool,
+    /// The least and largest eigenvalues of `shape`, found by [`Request::checked`] for a batch
+    /// (once, not per grasp); `None`: found at each call. Set with the shape it belongs to
+    /// only: [`Request::shape`] clears it.
+    pub(crate) spectrum: Option<(f64, f64)>,
 }
 
 impl Request<'static> {
@@ -146,6 +150,7 @@ impl Request<'static> {
             shape: None,
             ball: BallNorm::Euclidean,
             value_only: false,
+            spectrum: None,
         }
     }
 }
@@ -178,8 +183,20 @@ impl<'a> Request<'a> {
     pub fn shape(self, shape: &'a [f64]) -> Request<'a> {
         Request {
             shape: Some(shape),
+            spectrum: None,
             ..self
         }
+    }
+
+    /// [`Request::check`]ed for wrench dimension `d`, with the ellipsoid's eigenvalues kept for
+    /// the calls that follow (a batch's grasps).
+    pub fn checked(self, d: usize) -> Result<Request<'a>> {
+        self.check(d)?;
+        let spectrum = match self.shape {
+            Some(a) => Some(shape_spectrum(a, d, self.metric)?),
+            None => None,
+        };
+        Ok(Request { spectrum, ..self })
     }
 
     /// Checks what the request holds beside the wrenches, for wrench dimension `d`: the task
@@ -412,7 +429,10 @@ fn quality_at_unit_scale(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality
 /// `method="brute"`, facet by facet in the reference enumeration. An invertible A's small
 /// radius is measured that way too, where its refinement reaches it.
 fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Quality> {
-    let (lo, hi) = shape_spectrum(a, ws.dim(), req.metric)?;
+    let (lo, hi) = match req.spectrum {
+        Some(spectrum) => spectrum,
+        None => shape_spectrum(a, ws.dim(), req.metric)?,
+    };
     let (unit, scaled) = unit_shape(a, hi);
     let q = quality_in_unit_shape(ws, req, &scaled, (lo / unit, hi / unit))?;
     Ok(q.in_a_shape_larger_by(unit))
