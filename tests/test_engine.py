@@ -195,6 +195,39 @@ def test_hybrid_groups_interpolate_between_l1_and_linf(rng):
         assert big == pairs
 
 
+def test_a_zonotope_of_few_generators_in_high_dimension_is_exact(rng):
+    """From d = 8 a zonotope of few generators has facets of 2^(d-1) vertices, which the
+    expansion triangulates: 12 generators [I; -1/sqrt(11)] in R^11 stopped at the facet limit
+    after 3 s with (0.28, 0.80) around 1/sqrt(11) (warned). `auto` enumerates such a
+    zonotope's hyperplanes instead (`hybrid` with a group per wrench too: the same set), also
+    in other balls and about an offset; a grasp of many wrenches keeps the expansion."""
+    for d in (11, 12):
+        simplex = gc.WrenchSystem(np.vstack([np.eye(d), -np.ones(d) / np.sqrt(d)]))
+        for metric in ("linf", "hybrid"):
+            with warnings.catch_warnings():
+                warnings.simplefilter("error", gc.InexactWarning)
+                q = gc.quality(simplex, metric)
+            assert q.bounds[0] == q.bounds[1] == pytest.approx(1 / np.sqrt(d), rel=1e-12)
+    closed = 0
+    for i in range(12):
+        d = int(rng.integers(8, 12))
+        ws = gc.WrenchSystem(rng.normal(size=(d + 6, d)), rng.normal(size=(1, d)))
+        kw = [{}, dict(ball="cross"), dict(offset=0.01 * rng.normal(size=d))][i % 3]
+        reference = gc.quality(ws, "linf", method="brute", **kw)
+        auto = gc.quality(ws, "linf", **kw)
+        # The enumeration's own result; an open grasp without an offset is 0 by the expansion.
+        assert (
+            auto == reference
+            if reference.closed or kw.get("offset") is not None
+            else (auto.value == reference.value == 0.0)
+        )
+        assert gc.quality(ws, "hybrid", **kw).value == reference.value
+        pairs = np.arange(len(ws)) // 2  # groups of two: not a zonotope, the expansion
+        assert gc.quality(ws, "hybrid", groups=pairs, **kw).value <= reference.value * (1 + 1e-9)
+        closed += reference.closed
+    assert closed >= 3
+
+
 def test_metric_chain_and_smooth_brackets(rng):
     """2.3: r_con <= r_hyb <= r_max <= n r_con; 2.4 (1): r_con <= r_chi2 <= sigma_min."""
     checked = 0

@@ -127,7 +127,7 @@ def test_batch_rejects():
     with pytest.raises(ValueError, match="^wrenches: wrench dimension must be at least 1"):
         gc.quality_batch(np.zeros((2, 4, 0)))
     with pytest.raises(ValueError, match="^wrenches: wrench dimension 13 is above"):
-        gc.quality_batch(np.ones((2, 20, 13)), "hybrid")
+        gc.quality_batch(np.ones((2, 20, 13)), "hybrid", groups=np.arange(20) // 2)
     systems = [gc.WrenchSystem(np.ones((20, 13)))]
     with pytest.raises(ValueError, match="^wrenches: wrench dimension 13 is above"):
         gc.quality_batch(systems, "l2")
@@ -144,7 +144,9 @@ def test_expansion_dimension_limit_names_the_argument():
     with pytest.raises(ValueError, match='^points: dimension 13 .*"auto" or "brute"'):
         gc.residual_radius(ws.unisense, method="expand")
     big = gc.WrenchSystem(np.random.default_rng(0).normal(size=(40, 13)))
-    with pytest.raises(ValueError, match="enumeration needs about .* only exact engine"):
+    with pytest.raises(
+        ValueError, match=r"enumeration \(method='brute'\) needs about .* only exact"
+    ):
         gc.quality(big, "l1")
     assert gc.quality(ws, "sigma_min").value > 0  # not an expansion metric
 

@@ -98,7 +98,10 @@ def quality(
     """The quality of the grasp ``ws`` under ``metric`` (see the module table).
 
     ``method``: ``"auto"`` (the fastest exact engine: the expansion up to dimension 12, the
-    enumeration above for ``l1``/``linf``), ``"expand"`` (the support-function expansion, for
+    enumeration above for ``l1``/``linf``, and for ``linf`` from dimension 8 where the zonotope
+    has few generators, its enumeration within 2e6 steps in d = 8–9 and 5e7 above (``hybrid``
+    with a group per wrench, the same set, too): the expansion triangulates such a zonotope's
+    facets, of 2^(d-1) vertices each), ``"expand"`` (the support-function expansion, for
     wrench dimensions up to 12: a ``ValueError`` above) or ``"brute"`` (the paper's
     enumeration, the reference; ``l1``/``linf``, small inputs only). The polytope metrics are
     exact, with equal ``bounds``: their expansion closes within 1e-10 of the largest wrench

@@ -97,8 +97,13 @@ pub fn binomial(n: usize, k: usize) -> f64 {
     (0..k).fold(1.0, |acc, i| acc * (n - i) as f64 / (i + 1) as f64)
 }
 
-fn check_work(subsets: f64, per_subset: usize, what: &str, dim: usize) -> Result<()> {
-    let work = subsets * per_subset as f64;
+/// The elementary steps of the zonotope's enumeration ([`min_zonotope_support_for`]) over
+/// `generators` generators in R^`dim`.
+pub fn zonotope_work(generators: usize, dim: usize) -> f64 {
+    binomial(generators, dim.saturating_sub(1)) * (2 * generators + dim * dim) as f64
+}
+
+fn check_work(work: f64, what: &str, dim: usize) -> Result<()> {
     if work > MAX_WORK {
         let advice = if dim <= crate::expand::MAX_DIM {
             "use method='auto'".to_string()
@@ -109,7 +114,7 @@ fn check_work(subsets: f64, per_subset: usize, what: &str, dim: usize) -> Result
             )
         };
         return Err(Error::TooLarge(format!(
-            "method='brute': the {what} enumeration needs about {work:.1e} steps (limit {MAX_WORK:.0e}); {advice}"
+            "the {what} enumeration (method='brute') needs about {work:.1e} steps (limit {MAX_WORK:.0e}); {advice}"
         )));
     }
     Ok(())
@@ -220,7 +225,7 @@ pub fn min_offset_facet_for(
     if thinner_than(points, dim, side) {
         return Ok(None); // flat: every hyperplane through d of the points holds them all
     }
-    check_work(binomial(n, dim), n + dim * dim, "hull", dim)?;
+    check_work(binomial(n, dim) * (n + dim * dim) as f64, "hull", dim)?;
     // A plane that misses a point by less than `side` passes for a facet. Its own offset would
     // then be below the set's support in its direction, which on a set thin against its scale
     // made the minimum low (by 1e-4 at a radius of 5e-8 of it, and by 35 eps of the scale at
@@ -395,7 +400,7 @@ pub fn min_zonotope_support_for(
         let (a, b) = (vec![1.0], vec![-1.0]);
         return Ok(Some(better_side(&zono, target, a, b).1));
     }
-    check_work(binomial(n, dim - 1), 2 * n + dim * dim, "zonotope", dim)?;
+    check_work(zonotope_work(n, dim), "zonotope", dim)?;
     let all: Vec<&[f64]> = rows(&gens, dim).collect();
     let best = min_over_subsets(n, dim - 1, |s| {
         zonotope_candidate(&all, s, dim, scale, &zono, target)

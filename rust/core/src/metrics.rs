@@ -87,6 +87,22 @@ pub enum Method {
     Expand,
 }
 
+/// The zonotope enumeration's steps that `auto` prefers to the expansion, by dimension: from
+/// d = 8 a zonotope of few generators (n near d) has facets that are (d − 1)-parallelotopes of
+/// 2^(d−1) vertices, which the expansion triangulates into ~(d − 1)! simplices each (12
+/// generators in R¹¹ reached the facet limit after 3 s, its value 2.7× the radius), while
+/// the enumeration's `C(n, d − 1)` hyperplanes are few. Measured (BENCHMARKS, "Zonotopes of
+/// few generators"): the enumeration is the faster below about 2e6 steps in d = 8–9 and 5e7
+/// from d = 10; with more generators the expansion is.
+fn enumerates_the_zonotope(d: usize, generators: usize) -> bool {
+    let budget = match d {
+        0..=7 => return false,
+        8 | 9 => 2e6,
+        _ => 5e7,
+    };
+    crate::brute::zonotope_work(generators, d) <= budget
+}
+
 impl Method {
     /// The engine this method stands for with `metric` in dimension `d`.
     fn resolved(self, metric: Metric, d: usize) -> Self {
@@ -365,10 +381,6 @@ impl Quality {
 /// ball (an open grasp's `signed` too); `closed` still reports force closure of the grasp.
 pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
     let d = ws.dim();
-    let req = &Request {
-        method: req.method.resolved(req.metric, d),
-        ..*req
-    };
     req.check_task(d)?;
     if let Some(g) = req.groups {
         if g.len() != ws.len() {
@@ -378,6 +390,29 @@ pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
             ));
         }
     }
+    // A zonotope of few generators in a high dimension, `linf`'s set and that of `hybrid` with
+    // a group per wrench (Σ conv{0, w_i} = Σ [0, w_i]), is enumerated where the expansion would
+    // triangulate it; an open grasp without a task is 0 at once by the expansion's probe.
+    let zonotope = match req.metric {
+        Metric::Linf => true,
+        Metric::Hybrid => req.groups.is_none_or(one_wrench_each),
+        _ => false,
+    };
+    let enumerated = zonotope
+        && req.method == Method::Auto
+        && enumerates_the_zonotope(d, ws.len())
+        && (req.task.is_some() || closure(ws).closed);
+    let req = &match enumerated {
+        true => Request {
+            metric: Metric::Linf,
+            method: Method::Brute,
+            ..*req
+        },
+        false => Request {
+            method: req.method.resolved(req.metric, d),
+            ..*req
+        },
+    };
     // The support-function metrics are positively homogeneous (r(λW) = λ r(W), 2.2), for any
     // fixed ball: compute at unit scale, so that neither 1e-300 nor 1e300 wrenches underflow
     // or overflow when squared (exactly: the factor is a power of two).
@@ -395,6 +430,13 @@ pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
         return Ok(q);
     }
     quality_at_unit_scale(ws, req)
+}
+
+/// Whether no two wrenches share a group.
+fn one_wrench_each(groups: &[usize]) -> bool {
+    let mut sorted = groups.to_vec();
+    sorted.sort_unstable();
+    sorted.windows(2).all(|w| w[0] != w[1])
 }
 
 /// The residual radius of conv(points) (row-major `(n, dim)`): [`quality`]'s `l1` of the
@@ -2330,8 +2372,12 @@ mod tests {
             quality(&ws, &expand),
             Err(crate::error::Error::InvalidInput { name: "ws", .. })
         ));
-        // No enumeration for hybrid: still an error under "auto".
-        assert!(quality(&ws, &Request::new(Metric::Hybrid)).is_err());
+        // No enumeration for hybrid: still an error under "auto", but with a group per wrench
+        // (linf's zonotope, of few generators here).
+        let pairs: Vec<usize> = (0..=d).map(|i| i / 2).collect();
+        assert!(quality(&ws, &Request::new(Metric::Hybrid).groups(&pairs)).is_err());
+        let zonotope = quality(&ws, &Request::new(Metric::Hybrid)).unwrap();
+        assert_eq!(zonotope, quality(&ws, &Request::new(Metric::Linf)).unwrap());
         // residual_radius: the same engines, its errors naming the points.
         let r = residual_radius(ws.unisense(), d, Method::Auto).unwrap();
         assert_eq!(r.value, q.value);
