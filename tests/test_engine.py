@@ -226,6 +226,12 @@ def test_a_zonotope_of_few_generators_in_high_dimension_is_exact(rng):
         assert gc.quality(ws, "hybrid", groups=pairs, **kw).value <= reference.value * (1 + 1e-9)
         closed += reference.closed
     assert closed >= 3
+    # Beyond the budget the expansion runs first; where it stops short (the 12-cube, at its
+    # facet limit after ~4 s, at (0.98, 1.0) before) the enumeration follows.
+    cube = gc.WrenchSystem(np.vstack([np.eye(12), -np.eye(12)]))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", gc.InexactWarning)
+        assert gc.quality(cube, "linf").bounds == (1.0, 1.0)
 
 
 def test_metric_chain_and_smooth_brackets(rng):

@@ -101,9 +101,11 @@ def quality(
     enumeration above for ``l1``/``linf``, and for ``linf`` from dimension 8 where the zonotope
     has few generators, its enumeration within 2e6 steps in d = 8–9 and 5e7 above (``hybrid``
     with a group per wrench, the same set, too): the expansion triangulates such a zonotope's
-    facets, of 2^(d-1) vertices each), ``"expand"`` (the support-function expansion, for
-    wrench dimensions up to 12: a ``ValueError`` above) or ``"brute"`` (the paper's
-    enumeration, the reference; ``l1``/``linf``, small inputs only). The polytope metrics are
+    facets, of 2^(d-1) vertices each; an expansion of a zonotope that stops short is followed
+    by the enumeration where that takes at most 1e9 steps), ``"expand"`` (the
+    support-function expansion, for wrench dimensions up to 12: a ``ValueError`` above) or
+    ``"brute"`` (the paper's enumeration, the reference; ``l1``/``linf``, small inputs
+    only). The polytope metrics are
     exact, with equal ``bounds``: their expansion closes within 1e-10 of the largest wrench
     norm (``l1``) or 1e-11 of the summed norms (``linf``, ``hybrid``), and runs again at a
     thousandth of that when the bracket is still wider than 1e-10 of the radius (thin sets).

@@ -413,6 +413,27 @@ pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
             ..*req
         },
     };
+    let q = quality_of_resolved(ws, req)?;
+    // An expansion of a zonotope that stopped short (its facet limit: a zonotope of few
+    // generators beyond the budget, as the 12-cube's 24) is enumerated where that is affordable.
+    let stopped = zonotope && req.method == Method::Auto && q.stopped_short();
+    if stopped && crate::brute::zonotope_work(ws.len(), d) <= ENUMERATION_AFTER_A_STOP {
+        let enumerate = Request {
+            metric: Metric::Linf,
+            method: Method::Brute,
+            ..*req
+        };
+        return quality_of_resolved(ws, &enumerate);
+    }
+    Ok(q)
+}
+
+/// The zonotope enumeration's steps `auto` spends where the expansion stopped short (about 2
+/// s on two cores for the 12-cube's 4.9e8).
+const ENUMERATION_AFTER_A_STOP: f64 = 1e9;
+
+/// [`quality`] of a request whose engine is chosen and whose groups are checked.
+fn quality_of_resolved(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
     // The support-function metrics are positively homogeneous (r(λW) = λ r(W), 2.2), for any
     // fixed ball: compute at unit scale, so that neither 1e-300 nor 1e300 wrenches underflow
     // or overflow when squared (exactly: the factor is a power of two).
