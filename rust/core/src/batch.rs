@@ -305,15 +305,13 @@ pub fn quality_ragged(
 ) -> Result<Scores> {
     let starts = batch.wrench_starts()?;
     let dims: std::collections::BTreeSet<usize> = batch.dims.iter().copied().collect();
+    // With an ellipsoid every system has its dimension (the others fail its check), whose
+    // checked request keeps its eigenvalues.
+    let mut checked = *req;
     for &d in &dims {
-        req.check(d)?;
+        checked = req.checked(d)?;
     }
-    // With an ellipsoid every system has its dimension (a target holds one dimension).
-    let req = match (req.shape, dims.first()) {
-        (Some(_), Some(&d)) => req.checked(d)?,
-        _ => *req,
-    };
-    let req = req.value_only();
+    let req = checked.value_only();
     let scored = map_indexed(batch.dims.len(), workers, |i| {
         let ws = batch.system(i).map_err(in_batch_terms)?;
         match batch.groups {

@@ -207,7 +207,10 @@ impl<'a> Request<'a> {
     /// [`Request::check`]ed for wrench dimension `d`, with the ellipsoid's eigenvalues kept for
     /// the calls that follow (a batch's grasps).
     pub fn checked(self, d: usize) -> Result<Request<'a>> {
-        self.check(d)?;
+        self.check_task(d)?;
+        if !is_support_function(self.metric) && self.ball != BallNorm::Euclidean {
+            return Err(not_defined_for("ball", self.metric));
+        }
         let spectrum = match self.shape {
             Some(a) => Some(shape_spectrum(a, d, self.metric)?),
             None => None,
@@ -219,14 +222,7 @@ impl<'a> Request<'a> {
     /// rows, the ellipsoid, and whether the metric takes them. [`quality`] checks them for
     /// every system; a batch checks them once, so that even an empty batch reports them.
     pub fn check(&self, d: usize) -> Result<()> {
-        self.check_task(d)?;
-        if !is_support_function(self.metric) && self.ball != BallNorm::Euclidean {
-            return Err(not_defined_for("ball", self.metric));
-        }
-        if let Some(a) = self.shape {
-            shape_spectrum(a, d, self.metric)?;
-        }
-        Ok(())
+        self.checked(d).map(drop)
     }
 
     fn check_task(&self, d: usize) -> Result<()> {
@@ -393,37 +389,38 @@ pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
     // A zonotope of few generators in a high dimension, `linf`'s set and that of `hybrid` with
     // a group per wrench (Σ conv{0, w_i} = Σ [0, w_i]), is enumerated where the expansion would
     // triangulate it; an open grasp without a task is 0 at once by the expansion's probe.
-    let zonotope = match req.metric {
+    let zonotope = || match req.metric {
         Metric::Linf => true,
         Metric::Hybrid => req.groups.is_none_or(one_wrench_each),
         _ => false,
     };
-    let enumerated = zonotope
-        && req.method == Method::Auto
-        && enumerates_the_zonotope(d, ws.len())
-        && (req.task.is_some() || closure(ws).closed);
-    let req = &match enumerated {
-        true => Request {
-            metric: Metric::Linf,
-            method: Method::Brute,
-            ..*req
-        },
-        false => Request {
-            method: req.method.resolved(req.metric, d),
-            ..*req
-        },
+    let enumerated = Request {
+        metric: Metric::Linf,
+        method: Method::Brute,
+        ..*req
     };
-    let q = quality_of_resolved(ws, req)?;
+    let auto = req.method == Method::Auto;
+    if auto
+        && enumerates_the_zonotope(d, ws.len())
+        && zonotope()
+        && (req.task.is_some() || closure(ws).closed)
+    {
+        return quality_of_resolved(ws, &enumerated);
+    }
+    let resolved = Request {
+        method: req.method.resolved(req.metric, d),
+        ..*req
+    };
+    let q = quality_of_resolved(ws, &resolved)?;
     // An expansion of a zonotope that stopped short (its facet limit: a zonotope of few
     // generators beyond the budget, as the 12-cube's 24) is enumerated where that is affordable.
-    let stopped = zonotope && req.method == Method::Auto && q.stopped_short();
-    if stopped && crate::brute::zonotope_work(ws.len(), d) <= ENUMERATION_AFTER_A_STOP {
-        let enumerate = Request {
-            metric: Metric::Linf,
-            method: Method::Brute,
-            ..*req
-        };
-        return quality_of_resolved(ws, &enumerate);
+    let expanded = resolved.method == Method::Auto;
+    if expanded
+        && q.stopped_short()
+        && zonotope()
+        && crate::brute::zonotope_work(ws.len(), d) <= ENUMERATION_AFTER_A_STOP
+    {
+        return quality_of_resolved(ws, &enumerated);
     }
     Ok(q)
 }
@@ -1362,8 +1359,8 @@ pub fn sigma_min(ws: &WrenchSystem) -> Quality {
 /// linearisations decide it, the expansion about the origin between them). `ball` is the ball
 /// B (paper 2.4 (3)): the Euclidean one, another norm's, or an ellipsoid `A·B` (a flat one, a
 /// force or torque section, holds a ball in a grasp that is not closure: without a task its
-/// radius is then 0, as [`quality`]'s). A pinch is measured in its slice only in the
-/// Euclidean ball about the origin, whose symmetry the others break.
+/// radius is then 0, as [`quality`]'s). A pinch is measured in its slice in the Euclidean
+/// ball and in a flat ellipsoid (a section); the other balls break its symmetry.
 pub fn exact_cone_quality(
     cones: &crate::support_sets::CoulombCones,
     tolerance: f64,
@@ -1418,7 +1415,7 @@ const UNBALANCED: f64 = 8.0;
 /// G holds `r·B`, so the radius is measured in the ellipsoid D·B (or D·A·B, for an ellipsoid A
 /// whose force and torque blocks D keeps apart), the task by D too. `None`: balanced already,
 /// a ball D would not keep an ellipsoid (the box, the cross, p-norm balls, an ellipsoid that
-/// mixes the blocks), a pinch about the origin (its slice, exact, needs the Euclidean ball),
+/// mixes the blocks), a pinch in the Euclidean ball (its slice closes without balancing),
 /// or a result outside G, whose `signed` (a Euclidean distance in G's coordinates) is
 /// measured on G itself.
 fn exact_cone_balanced(
@@ -1494,12 +1491,11 @@ fn exact_cone_bracket_in(
         ..ExpandOptions::default()
     };
     let Some(task) = task else {
-        let e = match ball {
-            // A pinch's slice in a section (in an invertible ellipsoid the ratio varies
-            // along the orbits, and R⁶ closes in on their minima).
-            BallNorm::Euclidean => exact_cone_expansion(cones, &opts)?,
-            BallNorm::Shape(_) if flat => exact_cone_expansion(cones, &opts)?,
-            _ => expansion_in_full(cones, None, &opts)?,
+        // A pinch's slice in the Euclidean ball or a section (in an invertible ellipsoid the
+        // ratio varies along the orbits, and R⁶ closes in on their minima).
+        let e = match ball == BallNorm::Euclidean || flat {
+            true => exact_cone_expansion(cones, &opts)?,
+            false => expansion_in_full(cones, None, &opts)?,
         };
         let mut q = exact_cone_result(e);
         if flat {

@@ -35,8 +35,9 @@ use crate::support_sets::{CoulombCones, Pinch};
 /// lowered for the contacts' deviation from exact symmetry ([`Pinch::deviation`], δ): by 2δ in
 /// the Euclidean ball; in an ellipsoid by `2δ/ρ` of it, ρ the Euclidean radius (below). The
 /// direction is G's. `None` when the contacts are not a pinch, the ball is another norm's, no
-/// hyperplane closes the bracket (in an ellipsoid: the first, within 64 queries), or when, about a line off the torque origin or in an ellipsoid, the grasp is open:
-/// the slice's distances are then not G's.
+/// hyperplane closes the bracket (in an ellipsoid: the first, within 64 queries), or when,
+/// about a line off the torque origin or in an ellipsoid, the grasp is open: the slice's
+/// distances are then not G's.
 ///
 /// Each orbit crosses `(u_f + c·u_τ)·e2 = 0` (e2 ⊥ the axis); an orbit lies wholly in it when
 /// `u_f + c·u_τ` is along the axis, so no two values of c fail that way (an orbit in two is
@@ -68,6 +69,11 @@ pub fn expansion(cones: &CoulombCones, opts: &ExpandOptions) -> Result<Option<(E
     } else {
         cones
     };
+    let budget = match shape {
+        Some(_) => opts.max_iterations.min(SECTION_BUDGET),
+        None => opts.max_iterations,
+    };
+    let closed_in = |e: &Expansion| e.exact || e.upper - e.lower <= opts.tolerance * e.upper.abs();
     for c in [0.0, std::f64::consts::FRAC_1_SQRT_2, -0.37, 1.9, -2.6, 0.13] {
         let basis = hyperplane(pinch.axis, c);
         let slice = Subspace::new(symmetric, basis.clone());
@@ -80,18 +86,12 @@ pub fn expansion(cones: &CoulombCones, opts: &ExpandOptions) -> Result<Option<(E
             true => BallNorm::Orbit(&orbit),
             false => BallNorm::Euclidean,
         };
-        let budget = match shape {
-            Some(_) => opts.max_iterations.min(SECTION_BUDGET),
-            None => opts.max_iterations,
-        };
         let slice_opts = ExpandOptions {
             ball,
             max_iterations: budget,
             ..*opts
         };
         let mut e = expand::residual_radius(&slice, &slice_opts)?;
-        let closed_in =
-            |e: &Expansion| e.exact || e.upper - e.lower <= opts.tolerance * e.upper.abs();
         if shape.is_some() && !closed_in(&e) {
             return Ok(None);
         }
