@@ -166,12 +166,48 @@ impl BallNorm<'_> {
     /// `offset / h_B(u)`: the largest r with `r·B` beneath the hyperplane; infinite when B is
     /// flat along u (`h_B(u)` below 1e-12).
     pub fn ratio(self, offset: f64, u: &[f64]) -> f64 {
-        let hb = self.support(u);
-        if hb > 1e-12 {
-            offset / hb
-        } else {
-            f64::INFINITY
+        ratio_to(offset, self.support(u))
+    }
+}
+
+/// `offset / hb`, infinite where the ball's support `hb` is below 1e-12 (a flat ball).
+#[inline]
+fn ratio_to(offset: f64, hb: f64) -> f64 {
+    if hb > 1e-12 {
+        offset / hb
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// An ellipsoid's non-zero rows at the polytope's fixed dimension, for the queue key of every
+/// facet it makes: `|A u|`, as [`BallNorm::support`] sums it (a zero row adds an exact 0), in
+/// a third of the time for a section, whose projector has d/2 zero rows.
+struct ShapeRows<const D: usize> {
+    rows: [[f64; D]; D],
+    count: usize,
+}
+
+impl<const D: usize> ShapeRows<D> {
+    fn of(ball: BallNorm<'_>) -> Option<Self> {
+        let BallNorm::Shape(a) = ball else {
+            return None;
+        };
+        let mut rows = [[0.0; D]; D];
+        let mut count = 0;
+        for row in a.chunks_exact(D).filter(|r| r.iter().any(|&x| x != 0.0)) {
+            rows[count].copy_from_slice(row);
+            count += 1;
         }
+        Some(ShapeRows { rows, count })
+    }
+
+    #[inline]
+    fn support(&self, u: &[f64; D]) -> f64 {
+        self.rows[..self.count]
+            .iter()
+            .fold(0.0, |sum, row| sum + dot_fixed(row, u).powi(2))
+            .sqrt()
     }
 }
 
@@ -874,6 +910,8 @@ struct Polytope<'b, const D: usize> {
     eps: f64,
     /// Facets are queued by `offset / h_B(normal)` (the offset itself for the Euclidean ball).
     ball: BallNorm<'b>,
+    /// The ball's rows when it is an ellipsoid, for those keys.
+    shape: Option<ShapeRows<D>>,
     /// How far a facet's vertices may lie off its hyperplane: 1e-3 eps, or the flatness the
     /// options ask for, but not below the rounding of the plane computation at the points' scale.
     flat: f64,
@@ -1024,6 +1062,7 @@ impl<'b, const D: usize> Polytope<'b, D> {
         let mut poly = Polytope {
             eps,
             ball,
+            shape: ShapeRows::of(ball),
             flat: (1e-3 * eps).max(flat).max(1e-14 * size),
             rounding: ROUNDING * size.max(scale),
             center,
@@ -1138,16 +1177,21 @@ impl<'b, const D: usize> Polytope<'b, D> {
     }
 
     fn push(&mut self, f: u32) {
-        self.heap.push(Entry::new(self.key(f), f));
+        self.push_keyed(self.key(f), f);
+    }
+
+    fn push_keyed(&mut self, key: f64, f: u32) {
+        self.heap.push(Entry::new(key, f));
     }
 
     /// The facet's queue key: the largest r with `r·B` beneath it.
     #[inline]
     fn key(&self, f: u32) -> f64 {
-        let f = f as usize;
-        match self.ball {
-            BallNorm::Euclidean => self.facets[f].offset,
-            ball => ball.ratio(self.facets[f].offset, &self.facets[f].normal),
+        let Facet { offset, normal, .. } = &self.facets[f as usize];
+        match (self.ball, &self.shape) {
+            (BallNorm::Euclidean, _) => *offset,
+            (_, Some(shape)) => ratio_to(*offset, shape.support(normal)),
+            (ball, None) => ball.ratio(*offset, normal),
         }
     }
 
@@ -1503,8 +1547,9 @@ impl<'b, const D: usize> Polytope<'b, D> {
                 self.facets[f as usize].alive = false;
             }
             for c in &created {
-                if self.key(c.id) <= upper + self.eps {
-                    self.push(c.id);
+                let key = self.key(c.id);
+                if key <= upper + self.eps {
+                    self.push_keyed(key, c.id);
                 }
             }
         }
@@ -1620,6 +1665,27 @@ mod tests {
             if let Some(k) = position(&ids, x) {
                 assert_eq!(ids[k], x);
             }
+        }
+    }
+
+    proptest::proptest! {
+        /// An ellipsoid's queue key, from its non-zero rows at a fixed dimension, is
+        /// [`BallNorm::support`]'s value to the bit, zero rows (a section's) or not.
+        #[test]
+        fn shape_rows_support_is_the_balls(
+            raw in proptest::collection::vec(-2.0f64..2.0, 36),
+            zero in proptest::collection::vec(proptest::bool::ANY, 6),
+            u in proptest::collection::vec(-1.0f64..1.0, 6),
+        ) {
+            let a: Vec<f64> = raw
+                .chunks_exact(6)
+                .zip(&zero)
+                .flat_map(|(row, &z)| row.iter().map(move |&x| if z { 0.0 } else { x }))
+                .collect();
+            let ball = BallNorm::Shape(&a);
+            let rows = ShapeRows::<6>::of(ball).unwrap();
+            let u: [f64; 6] = std::array::from_fn(|k| u[k]);
+            proptest::prop_assert_eq!(rows.support(&u).to_bits(), ball.support(&u).to_bits());
         }
     }
 
