@@ -98,6 +98,45 @@ def test_section_radii_around_an_offset_do_not_need_closure(rng):
             assert q.value == pytest.approx(ref, rel=1e-9)
 
 
+def test_closure_in_a_section_is_the_closure_tests_across_its_boundary(rng):
+    """In an ellipsoid the expansion decides closure itself where the origin lies beyond the
+    closure band from G's boundary (a Euclidean ball in its first inner polytope, or outside
+    G), not by the ellipsoid's radius: closure grasps moved until the origin is delta of the
+    scale from their nearest facet, inside and outside, keep the closure test's verdict; and
+    a flat G that holds a force disc is not closure and scores 0."""
+    flat_ellipsoid = np.diag([1.0, 1.0, 1.0, 0.5, 0.5, 0.0])
+    moved = 0
+    while moved < 12:
+        ws = sphere_grasp(rng, 4, 8)
+        q = gc.quality(ws, "l1")
+        if not q.closed:
+            continue
+        moved += 1
+        scale = np.abs(ws.unisense).max()
+        for delta in (1e-6, 3e-8, 1e-9, 1e-10, 0.0, -1e-9, -3e-8, -1e-6):
+            w = ws.unisense - (q.value - delta * scale) * np.asarray(q.direction)
+            shifted = gc.WrenchSystem(w)
+            closed = gc.closure(shifted).closed
+            assert closed == (delta > 1e-9) or abs(delta) <= 1e-9
+            for ball, shape in (
+                ("force", np.diag([1.0] * 3 + [0.0] * 3)),
+                ("torque", np.diag([0.0] * 3 + [1.0] * 3)),
+                (flat_ellipsoid, flat_ellipsoid),
+            ):
+                r = gc.quality(shifted, "l1", ball=ball)
+                assert r.closed == closed, (delta, r)
+                if closed:  # a radius within 1e-10 of the scale is 0
+                    ref = section_radius(w, shape)
+                    assert r.value == pytest.approx(ref, rel=1e-6, abs=1e-9 * scale)
+                else:
+                    assert r.value == 0.0 and r.signed <= 0.0
+    disc = gc.WrenchSystem(np.vstack([np.eye(6)[:5], -np.eye(6)[:5]]))
+    assert not gc.closure(disc).closed
+    for method in ("auto", "brute"):
+        r = gc.quality(disc, "l1", ball="force", method=method)
+        assert not r.closed and r.value == 0.0
+
+
 def test_a_section_outside_g_scores_zero_with_every_method():
     """The reference enumeration let a facet parallel to the section (|A n| = 0) put no limit
     on r even with the task beyond it, and took one side of a flat G for a facet: both scored

@@ -301,6 +301,11 @@ pub struct Expansion {
     /// The outer unit normals of the final facet and of the others within [`TIE`] of it
     /// ([`ExpandOptions::ties_below`]; otherwise empty).
     pub ties: Vec<Vec<f64>>,
+    /// The radius of a Euclidean ball about the origin inside the run's first inner polytope
+    /// (0 when that does not hold the origin), whatever the ball measured: where it exceeds
+    /// [`tol::CLOSURE_BAND`] of the scale, the origin is interior to G beyond the band, a
+    /// closure verdict a section's radius does not give.
+    pub interior: f64,
 }
 
 impl Expansion {
@@ -343,6 +348,7 @@ pub fn residual_radius(set: &dyn SupportSet, opts: &ExpandOptions<'_>) -> Result
             exact: true,
             stuck: false,
             ties: Vec::new(),
+            interior: 0.0,
         });
     }
     if !(opts.side > 0.0 && opts.side < 1e-3) {
@@ -463,11 +469,13 @@ pub fn narrowed(best: Expansion, next: Expansion, eps: f64, ball: BallNorm<'_>) 
         return best;
     }
     let lower = best.lower.max(next.lower);
+    let interior = best.interior.max(next.interior);
     let stuck = best.stuck && next.stuck;
     let mut e = if next.upper < best.upper { next } else { best };
     e.lower = lower.min(e.upper);
     e.exact = e.upper - e.lower <= closed_within(ball, eps, &e.direction);
     e.stuck = stuck;
+    e.interior = interior;
     e
 }
 
@@ -511,6 +519,11 @@ fn expand<const D: usize>(
                 .ok_or_else(|| Error::Numerical("degenerate initial simplex".into()))?
         }
     };
+    let interior = poly
+        .facets
+        .iter()
+        .fold(f64::INFINITY, |m, f| m.min(f.offset - f.residual))
+        .max(0.0);
     // (h(u) / h_B(u), u) of the best queried normal; an array, not a vector: no allocation
     // per step.
     let mut axis = [0.0; D];
@@ -583,6 +596,7 @@ fn expand<const D: usize>(
                 exact,
                 stuck,
                 ties,
+                interior,
             });
         }
     }
@@ -736,6 +750,7 @@ fn outside_at(set: &dyn SupportSet, np: NearestPoint, calls: usize) -> Result<Ex
         exact: true,
         stuck: false,
         ties: Vec::new(),
+        interior: 0.0,
     })
 }
 

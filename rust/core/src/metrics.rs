@@ -543,8 +543,12 @@ fn quality_in_unit_shape(
                 ..inner
             },
         )?;
-        // The expansion of a set that holds the origin has taken the closure test's verdict.
-        if req.task.is_some() || !holds_origin(req.metric) {
+        // The expansion of a set that holds the origin has taken the closure test's verdict,
+        // and that of `l1`'s hull decided closure too ([`closure_beyond_the_band`]), unless
+        // the enumeration took over above the expansion's dimensions.
+        let expanded_hull =
+            req.metric == Metric::L1 && req.method.resolved(req.metric, d) != Method::Brute;
+        if req.task.is_some() || !(holds_origin(req.metric) || expanded_hull) {
             q = with_closure_of(q, ws, req);
         }
         return Ok(q);
@@ -853,15 +857,35 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
                 .collect()
         }
     };
+    let interior = e.interior;
     let q = expansion_quality(e, metric, scale, direction, support);
     Ok(match verdict {
         Some(c) if c.closed && q.value == 0.0 => {
             bracketed_by_the_chain(q, ws, chain, opts.side * scale, engine.ball)?
         }
         Some(c) => q.with_closure(c.closed),
-        None if shift.is_none() => decided_near_the_boundary_of_closure(q, ws, scale),
+        None if shift.is_none() => match engine.ball {
+            BallNorm::Shape(_) => closure_beyond_the_band(q, ws, scale, interior),
+            _ => decided_near_the_boundary_of_closure(q, ws, scale),
+        },
         None => q,
     })
+}
+
+/// An unshifted `l1` quality in an ellipsoid with the closure verdict: an ellipsoid's radius
+/// does not tell it (a flat one, a section, fits a grasp that is not closure but holds a force
+/// disc), so closure is proven by the Euclidean ball about the origin in the expansion's first
+/// inner polytope (`interior`, beyond [`tol::CLOSURE_BAND`] of the scale), an open grasp by
+/// its `signed`, the Euclidean distance to G, below minus the band, and only a grasp within
+/// the band goes to the closure test.
+fn closure_beyond_the_band(q: Quality, ws: &WrenchSystem, scale: f64, interior: f64) -> Quality {
+    let band = tol::CLOSURE_BAND * scale;
+    let closed = match (interior > band, q.signed < -band) {
+        (true, _) => true,
+        (false, true) => false,
+        (false, false) => closure(ws).closed,
+    };
+    q.with_closure(closed)
 }
 
 /// A closure grasp whose χ_max, χ_hyb or χ_2 radius r in `ball` the expansion could not tell
@@ -1064,6 +1088,7 @@ fn on_the_boundary(y: &[f64]) -> expand::Expansion {
         exact: true,
         stuck: false,
         ties: Vec::new(),
+        interior: 0.0,
     }
 }
 
@@ -2454,6 +2479,7 @@ mod tests {
             exact: false,
             stuck: true,
             ties: Vec::new(),
+            interior: 0.0,
         }
     }
 
