@@ -100,11 +100,17 @@ def test_results_compare_by_value():
         synthesis.is_exceptional(box),
         synthesis.closure_grasp(box),
     ]
+    results.append(synthesis.optimal_grasp(box, 3, candidates=10))
     for r in results:
         copy = pickle.loads(pickle.dumps(r))
         assert copy == r and not (copy != r), r
         with pytest.raises(TypeError):
             hash(r)
+        # frozen through and through: no array field can be written in place (the planar
+        # grasp's contacts, a selection's and an optimal grasp's indices could)
+        for a in (v for v in vars(r).values() if isinstance(v, np.ndarray) and v.size):
+            with pytest.raises(ValueError, match="read-only"):
+                a.flat[0] = a.flat[0]
     assert gc.quality(ws, "l1") != gc.quality(gc.WrenchSystem(2 * octa), "l1")
     assert gc.quality(ws, "l1") != gc.quality(ws, "linf")
     assert gc.closure(ws) != gc.closure(gc.WrenchSystem(np.eye(3)))

@@ -143,11 +143,15 @@ def test_expansion_dimension_limit_names_the_argument():
             gc.quality(ws, metric, method="expand")
     with pytest.raises(ValueError, match='^points: dimension 13 .*"auto" or "brute"'):
         gc.residual_radius(ws.unisense, method="expand")
-    big = gc.WrenchSystem(np.random.default_rng(0).normal(size=(40, 13)))
-    with pytest.raises(
-        ValueError, match=r"enumeration \(method='brute'\) needs about .* only exact"
-    ):
-        gc.quality(big, "l1")
+    # 40 points, and 30 (2.4e10 steps: a 281 s run under the former limit of 4e10)
+    for n in (40, 30):
+        big = gc.WrenchSystem(np.random.default_rng(0).normal(size=(n, 13)))
+        with pytest.raises(
+            ValueError, match=r"enumeration \(method='brute'\) needs about .* only exact"
+        ):
+            gc.quality(big, "l1")
+        with pytest.raises(ValueError, match=r"needs about .* steps \(limit 5e9\)"):
+            gc.residual_radius(big.unisense)
     assert gc.quality(ws, "sigma_min").value > 0  # not an expansion metric
 
 

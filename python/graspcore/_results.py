@@ -8,9 +8,25 @@ import dataclasses
 import numpy as np
 
 
+def frozen(a: np.ndarray, copy: bool = True) -> np.ndarray:
+    """A read-only C-contiguous copy of ``a`` (the caller's array stays theirs), or with
+    ``copy=False`` ``a`` itself made read-only (an array nobody else holds)."""
+    if copy or not a.flags.c_contiguous:
+        a = np.array(a, copy=True, order="C")
+    a.setflags(write=False)
+    return a
+
+
 class ValueEquality:
     """Mixin for ``@dataclass(frozen=True, eq=False)`` results holding numpy arrays, which the
-    generated ``__eq__`` cannot compare. Unhashable, as the arrays are."""
+    generated ``__eq__`` cannot compare. Unhashable, as the arrays are. Their array fields are
+    made read-only, as the rest of a frozen result is."""
+
+    def __post_init__(self) -> None:
+        for f in dataclasses.fields(self):  # type: ignore[arg-type]
+            value = getattr(self, f.name)
+            if isinstance(value, np.ndarray) and value.flags.writeable:
+                object.__setattr__(self, f.name, frozen(value))
 
     def __eq__(self, other: object) -> bool:
         if type(other) is not type(self):

@@ -26,7 +26,7 @@ import numpy as np
 
 from . import _native
 from ._batch import chunked, dense_arrays, ragged_slice, ragged_systems, workers_argument
-from ._results import ValueEquality
+from ._results import ValueEquality, frozen
 from ._validate import GraspError, InexactWarning, as_choice, as_matrix, as_scalar, as_vector
 from .closure import _require_system
 from .wrench import WrenchSystem
@@ -78,11 +78,6 @@ class Quality(ValueEquality):
 
     def __repr__(self) -> str:
         return f"Quality({self.metric}={self.value:.6g}, closed={self.closed})"
-
-
-def _frozen(a: np.ndarray) -> np.ndarray:
-    a.setflags(write=False)
-    return a
 
 
 def quality(
@@ -190,8 +185,8 @@ def _as_quality(native: tuple, metric: str) -> Quality:
         float(signed),
         bool(closed),
         metric,
-        _frozen(direction),
-        _frozen(support),
+        frozen(direction, copy=False),
+        frozen(support, copy=False),
         bounds,
     )
 

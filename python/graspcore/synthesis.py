@@ -58,12 +58,6 @@ __all__ = [
 ]
 
 
-def _frozen(a: np.ndarray) -> np.ndarray:
-    a = np.ascontiguousarray(a)
-    a.setflags(write=False)
-    return a
-
-
 def _require_object(obj: Any) -> None:
     for attr in ("sample_surface", "center_of_mass", "characteristic_length"):
         if not hasattr(obj, attr):
@@ -145,7 +139,7 @@ def wrench_map(obj: Any, n: int = 2000, seed: int = 0) -> WrenchMap:
     center = np.asarray(obj.center_of_mass, dtype=float)
     scale = float(obj.characteristic_length)
     ws = contact_wrenches(pts, nrm, model="frictionless", center=center, torque_scale=scale)
-    return WrenchMap(_frozen(pts), _frozen(nrm), ws.unisense, _frozen(center), scale)
+    return WrenchMap(pts, nrm, ws.unisense, center, scale)
 
 
 def is_exceptional(obj: Any, *, samples: int = 2000, seed: int = 0) -> Exceptional:
@@ -224,7 +218,7 @@ def closure_grasp(
     full = closure(everything)
     empty = np.zeros((0, 3))
     if not full.closed:
-        return ClosureGrasp(_frozen(empty), _frozen(empty), None, False, full.escape_twist, model)
+        return ClosureGrasp(empty, empty, None, False, full.escape_twist, model)
     chosen = steinitz(everything.unisense, seed=seed)
     owner = everything.contact[everything.bisense.shape[0] :]
     keep = sorted({int(c) for c in owner[chosen]})
@@ -232,7 +226,7 @@ def closure_grasp(
         keep = _prune(keep, max_fingers, build)
     ws = build(keep)
     c = closure(ws)
-    return ClosureGrasp(_frozen(pts[keep]), _frozen(nrm[keep]), ws, c.closed, c.escape_twist, model)
+    return ClosureGrasp(pts[keep], nrm[keep], ws, c.closed, c.escape_twist, model)
 
 
 def nasty(ws: WrenchSystem, boundary_wrenches: Any) -> float:
@@ -335,7 +329,7 @@ def optimal_grasp(
     ws = contact_wrenches(
         pts[idx], nrm[idx], model=model, mu=mu, edges=edges, center=center, torque_scale=scale
     )
-    return OptimalGrasp(_frozen(pts[idx]), _frozen(nrm[idx]), ws, value, metric, method, idx)
+    return OptimalGrasp(pts[idx], nrm[idx], ws, value, metric, method, idx)
 
 
 def _exhaustive(score, n: int, m: int) -> list[int]:

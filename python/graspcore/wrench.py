@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 
 from . import _native
+from ._results import frozen
 from ._validate import (
     GraspError,
     as_choice,
@@ -25,12 +26,6 @@ from ._validate import (
 )
 
 __all__ = ["WrenchSystem", "contact_wrenches", "contact_wrenches_batch"]
-
-
-def _frozen(a: np.ndarray) -> np.ndarray:
-    a = np.array(a, dtype=a.dtype, copy=True)
-    a.setflags(write=False)
-    return a
 
 
 class WrenchSystem:
@@ -79,9 +74,9 @@ class WrenchSystem:
             con = con.astype(np.int64)
             if con.size and con.min() < 0:
                 raise GraspError("contact: indices must be >= 0")
-        object.__setattr__(self, "_unisense", _frozen(uni))
-        object.__setattr__(self, "_bisense", _frozen(bi))
-        object.__setattr__(self, "_contact", _frozen(con))
+        object.__setattr__(self, "_unisense", frozen(uni))
+        object.__setattr__(self, "_bisense", frozen(bi))
+        object.__setattr__(self, "_contact", frozen(con))
 
     @property
     def unisense(self) -> np.ndarray:

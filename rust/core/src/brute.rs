@@ -19,8 +19,11 @@ use crate::parallel::map_indexed;
 use crate::support::{SupportSet, Zonotope};
 use crate::tol;
 
-/// The most elementary steps (subsets × points) a reference enumeration may take.
-pub const MAX_WORK: f64 = 4e10;
+/// The most elementary steps (subsets × points) a reference enumeration may take: about 40 s
+/// on two cores where a step is dearest (8 ns for the hull in R¹³, whose subsets' eliminations
+/// dominate; 3–4 ns in R⁶), so that no input the engines accept runs for minutes (4e10 let
+/// 30 points in R¹³ run 281 s).
+pub const MAX_WORK: f64 = 5e9;
 
 /// A supporting hyperplane `{x : normal·x = offset}` with the set on the side `normal·x <= offset`,
 /// and its margin `offset - max_{t in T} normal·t` over a task set T (the offset itself when
