@@ -209,12 +209,20 @@ def test_cli_reports_bad_arguments(capsys):
         (["demo", "--edges", "x"], "--edges"),
         (["synth", "--example", "box", "--candidates", "0"], "--candidates"),
         (["synth", "--example", "box", "--fingers", "0"], "--fingers"),
+        (["demo", "--seed", "-1"], "--seed"),  # was numpy's "expected non-negative integer"
+        (["synth", "--example", "box", "--seed", "-1"], "--seed"),
         (["score", "--center", "a,b", "grasp.txt"], "--center"),  # was "could not convert"
     ):
         with pytest.raises(SystemExit) as exc:
             main(argv)
         assert exc.value.code == 2
         assert f"argument {option}: must be" in capsys.readouterr().err, argv
+
+
+def test_synth_names_its_finger_option(capsys):
+    """optimal_grasp's `m` is the command's --fingers (K.M.Y. needs 2304 candidates in R⁶)."""
+    assert main(["synth", "--example", "box", "--method", "kmy", "--fingers", "3"]) == 2
+    assert "graspcore: error: --fingers: the K.M.Y. grid needs" in capsys.readouterr().err
 
 
 def test_stubs_match_native_module():

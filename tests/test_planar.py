@@ -179,6 +179,9 @@ def test_invalid_options():
         optimal_three_finger(tri, feasible=[(0, 0.5, float("nan"))])
     with pytest.raises(ValueError, match="feasible"):
         optimal_three_finger(tri, feasible=[(0, -0.1, 0.5)])
+    for t in (0.0, 1.0):  # a point contact at a vertex (it returned the vertex as a contact)
+        with pytest.raises(ValueError, match="feasible: entry 0: a point contact must lie inside"):
+            optimal_three_finger(tri, feasible=[(0, t, t), (1, 0.0, 1.0), (2, 0.0, 1.0)])
     with pytest.raises(ValueError, match="center"):
         optimal_three_finger(tri, center=[1.0])
     with pytest.raises(ValueError, match="polygon: is not circular"):

@@ -41,6 +41,18 @@ def test_cli_example(capsys, tmp_path):
     assert len(json.loads(capsys.readouterr().out)) == 2
 
 
+def test_cli_plot_path_is_written_as_given_or_refused(capsys, tmp_path):
+    """An extension-less path is written as PNG under that name (matplotlib wrote name.png,
+    and the command reported the name); a path that cannot be written is an error naming
+    --plot (it was a FileNotFoundError traceback)."""
+    out = tmp_path / "noext"
+    assert _cli_planar.run(_parse(["--example", "triangle", "--plot", str(out)])) == 0
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and not (tmp_path / "noext.png").exists()
+    for bad in (tmp_path / "missing" / "x.png", tmp_path / "x.xyz"):
+        assert _cli_planar.run(_parse(["--example", "triangle", "--plot", str(bad)])) == 2
+        assert f"error: --plot: cannot write {bad}" in capsys.readouterr().err
+
+
 def test_cli_file(capsys, tmp_path):
     f = tmp_path / "poly.txt"
     f.write_text("# a triangle\n0 0\n4, 0   # comma separated\n\n1 3\n")

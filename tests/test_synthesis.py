@@ -297,6 +297,11 @@ def test_nasty_finger_equals_linprog():
     assert gc.nasty(open_ws, wm.wrenches) == 0.0
     with pytest.raises(ValueError, match="boundary_wrenches"):
         gc.nasty(g.wrench_system, np.zeros((3, 5)))
+    # a zero row pushes nothing; only zero rows: every λ fits (it scored 0.0)
+    with_zero = np.vstack([wm.wrenches, np.zeros((1, 6))])
+    assert gc.nasty(g.wrench_system, with_zero) == lam
+    with pytest.raises(ValueError, match="boundary_wrenches: every row is zero"):
+        gc.nasty(g.wrench_system, np.zeros((2, 6)))
     with pytest.raises(ValueError, match="ws"):
         gc.nasty(np.eye(6), wm.wrenches)
 

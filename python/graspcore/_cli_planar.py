@@ -86,6 +86,10 @@ def run(args: argparse.Namespace) -> int:
         from .plot import plot_planar_grasp
 
         best = grasps[0] if grasps else optimal_three_finger(poly, metric=args.metric)
-        plot_planar_grasp(poly, best, args.plot)
+        try:
+            plot_planar_grasp(poly, best, args.plot)
+        except (OSError, ValueError) as exc:  # a directory that is not there, a bad format
+            print(f"graspcore: error: --plot: cannot write {args.plot}: {exc}", file=sys.stderr)
+            return 2
         print(f"plot written to {args.plot}")
     return 0

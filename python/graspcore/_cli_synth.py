@@ -32,7 +32,7 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--model", default="frictionless", choices=("frictionless", "friction"))
     p.add_argument("--mu", type=float, default=0.5)
     p.add_argument("--candidates", type=cli_count(1), default=None)
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=cli_count(0), default=0)
     return p
 
 
@@ -61,16 +61,21 @@ def run(args: argparse.Namespace) -> int:
         print(f"closure grasp: {g.fingers} {args.model} contacts ({1e3 * took:.1f} ms)")
         contacts, normals = g.contacts, g.normals
     else:
-        g = synthesis.optimal_grasp(
-            obj,
-            args.fingers,
-            metric=args.metric,
-            method=args.method,
-            model=args.model,
-            mu=args.mu,
-            seed=args.seed,
-            candidates=args.candidates or 200,
-        )
+        try:
+            g = synthesis.optimal_grasp(
+                obj,
+                args.fingers,
+                metric=args.metric,
+                method=args.method,
+                model=args.model,
+                mu=args.mu,
+                seed=args.seed,
+                candidates=args.candidates or 200,
+            )
+        except ValueError as exc:  # the finger count is the option --fingers here
+            if str(exc).startswith("m: "):
+                raise GraspError(f"--fingers: {str(exc)[3:]}") from None
+            raise
         took = time.perf_counter() - start
         print(
             f"best {g.fingers}-finger grasp ({args.method}, {args.model}): "

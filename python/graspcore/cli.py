@@ -186,7 +186,7 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--mu", type=float, default=0.5, help="friction coefficient")
     demo.add_argument("--edges", type=cli_count(1), default=8, help="friction-cone edges")
     demo.add_argument("--top", type=cli_count(0), default=5, help="how many best grasps to print")
-    demo.add_argument("--seed", type=int, default=0)
+    demo.add_argument("--seed", type=cli_count(0), default=0)
     demo.add_argument("--workers", type=int, default=None)
     demo.set_defaults(run=_demo)
     score = sub.add_parser(

@@ -102,6 +102,13 @@ def _as_feasible(feasible: Any, n: int) -> list[tuple[int, float, float]] | None
             raise ValueError(f"feasible: entry {k}: t0 and t1 must be numbers") from None
         if not (np.isfinite(t0) and np.isfinite(t1) and 0.0 <= t0 <= t1 <= 1.0):
             raise ValueError(f"feasible: entry {k}: need 0 <= t0 <= t1 <= 1, got ({t0}, {t1})")
+        if t0 == t1 and t0 in (0.0, 1.0):
+            # A sub-segment's ends are open (contacts lie inside edges, section 6); a point
+            # contact at one would be a vertex, whose normal is undefined.
+            raise ValueError(
+                f"feasible: entry {k}: a point contact must lie inside its edge "
+                f"(0 < t < 1), got t = {t0}"
+            )
         out.append((int(e), t0, t1))
     return out
 
@@ -145,8 +152,8 @@ def optimal_three_finger(
         ``"circular"``: circular convex polygons, O(n).
     feasible : list of ``(edge, t0, t1)``, optional
         Fingers only on these sub-segments of edges (0 <= t0 <= t1 <= 1, from vertex
-        ``edge``). ``t0 == t1`` is a point contact: its normal line must pass through the
-        centre (within 1e-9 of the polygon's size).
+        ``edge``). ``t0 == t1`` is a point contact (inside the edge: ``0 < t0 < 1``): its
+        normal line must pass through the centre (within 1e-9 of the polygon's size).
     center : (2,) point, optional
         The three normal lines must meet at this point.
     all_optimal : bool

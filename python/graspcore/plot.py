@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from typing import Any
 
 import numpy as np
@@ -81,5 +82,8 @@ def plot_planar_grasp(polygon: Any, grasp: Any, path: str | None = None, *, titl
         ax.text(0.5, 0.02, "no three-finger closure", transform=ax.transAxes, ha="center")
     fig.tight_layout()
     if path is not None:
-        fig.savefig(path, dpi=100)
+        # A path without an extension is written as PNG under that very name (matplotlib
+        # would append ".png").
+        has_suffix = bool(os.path.splitext(os.fspath(path))[1])
+        fig.savefig(path, dpi=100, **({} if has_suffix else {"format": "png"}))
     return fig

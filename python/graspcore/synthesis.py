@@ -235,7 +235,8 @@ def nasty(ws: WrenchSystem, boundary_wrenches: Any) -> float:
     weakest ratio between what the grasp resists and what an adversarial frictionless finger
     anywhere on ∂B can push. ``boundary_wrenches`` ``(t, d)``: samples of Γ(∂B), e.g.
     :func:`wrench_map`'s ``wrenches`` (with the grasp built about the same centre and scale).
-    Each sample costs one ray-shooting LP; 0.0 when ``ws`` is not closure."""
+    Each sample costs one ray-shooting LP; 0.0 when ``ws`` is not closure. Zero rows push
+    nothing and are skipped; a ``ValueError`` when every row is zero (every λ fits)."""
     if not isinstance(ws, WrenchSystem):
         raise GraspError(f"ws: must be a WrenchSystem, got {type(ws).__name__}")
     given = boundary_wrenches is not None

@@ -28,7 +28,14 @@ pub fn nasty(points: &[f64], dim: usize, boundary: &[f64]) -> Result<f64> {
             None => return Ok(0.0),
         }
     }
-    Ok(if shortest.is_finite() { shortest } else { 0.0 })
+    if shortest.is_infinite() {
+        // Γ(∂B) = {0}: every λ fits, the metric is unbounded (as a zero ray is).
+        return Err(invalid(
+            "boundary_wrenches",
+            "every row is zero: no finger pushes, so every λ fits",
+        ));
+    }
+    Ok(shortest)
 }
 
 #[cfg(test)]
@@ -45,7 +52,9 @@ mod tests {
         ];
         let lambda = nasty(&g, d, &boundary).unwrap();
         assert!((lambda - 1.0 / 3.0).abs() <= 1e-14, "{lambda}");
-        assert_eq!(nasty(&g, d, &[0.0; 3]).unwrap(), 0.0); // no finger
+        assert!(nasty(&g, d, &[0.0; 3]).is_err()); // no finger: unbounded
+        let with_zero = [1.0, 1.0, 0.0, 0.0, 0.0, 0.0];
+        assert!((nasty(&g, d, &with_zero).unwrap() - 0.5).abs() <= 1e-14);
         assert!(nasty(&g, d, &[1.0, 2.0]).is_err());
     }
 }
