@@ -179,6 +179,10 @@ def test_invalid_options():
         optimal_three_finger(tri, feasible=[(0, 0.5, float("nan"))])
     with pytest.raises(ValueError, match="feasible"):
         optimal_three_finger(tri, feasible=[(0, -0.1, 0.5)])
+    hexagon = np.array([[np.cos(t), np.sin(t)] for t in np.arange(6) * np.pi / 3])
+    assert optimal_three_finger(1e307 * hexagon).rho == pytest.approx(0.5)
+    with pytest.raises(ValueError, match="polygon: its extent overflows"):  # "all coincide"
+        optimal_three_finger(1.7e308 * hexagon)
     for t in (0.0, 1.0):  # a point contact at a vertex (it returned the vertex as a contact)
         with pytest.raises(ValueError, match="feasible: entry 0: a point contact must lie inside"):
             optimal_three_finger(tri, feasible=[(0, t, t), (1, 0.0, 1.0), (2, 0.0, 1.0)])

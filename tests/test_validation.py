@@ -25,6 +25,15 @@ N = -P
         ({"points": P, "normals": N, "model": "sticky"}, "model"),
         ({"points": P, "normals": N, "model": "soft", "torsion": -1.0}, "torsion"),
         ({"points": P, "normals": N, "torque_scale": 0.0}, "torque_scale"),
+        # torques overflowing to inf were reported as "unisense: contains NaN or inf"
+        (
+            {"points": [[1.0, 2.0, 0]], "normals": [[1.0, 0, 0]], "torque_scale": 1e-308},
+            "^torque_scale",
+        ),
+        (
+            {"points": [[1e308, -1e308, 0]], "normals": [[1.0, 1.0, 0]], "center": [-1e308, 0, 0]},
+            "^torque_scale",
+        ),
         ({"points": P, "normals": N, "center": [0, 0]}, "center"),
         ({"points": [[1.0, 0.0]], "normals": [[-1.0, 0.0]], "model": "soft"}, "model"),
     ],
@@ -43,6 +52,11 @@ def test_wrench_system_rejects():
         gc.WrenchSystem(np.eye(3), np.ones((1, 2)))
     with pytest.raises(ValueError, match="contact"):
         gc.WrenchSystem(np.eye(3), contact=[0, 1])
+    # text and None were numpy's TypeError; 1e30 overflowed the cast to "must be >= 0"
+    for labels in (["a", "b", "c"], [None, 0, 1], [0.5, 0, 1], [1e30, 0, 1], [2**63, 0, 1]):
+        with pytest.raises(ValueError, match="^contact: "):
+            gc.WrenchSystem(np.eye(3), contact=labels)
+    assert gc.WrenchSystem(np.eye(3), contact=[2.0, 0, 2]).contact.tolist() == [2, 0, 2]
     with pytest.raises(ValueError, match="unisense"):
         gc.WrenchSystem("abc")
 

@@ -28,6 +28,26 @@ from ._validate import (
 __all__ = ["WrenchSystem", "contact_wrenches", "contact_wrenches_batch"]
 
 
+def _contact_labels(con: np.ndarray) -> np.ndarray:
+    """The contact labels as int64: integers (or integral floats) from 0 up to 2^63 - 1; any
+    other entry (text, None, a fraction, a float no int64 holds) is a ``ValueError``."""
+    if not con.size:
+        return con.astype(np.int64)
+    if np.issubdtype(con.dtype, np.integer):
+        if con.min() < 0 or (con.dtype == np.uint64 and con.max() > np.iinfo(np.int64).max):
+            raise GraspError("contact: indices must be integers in 0 .. 2^63 - 1")
+        return con.astype(np.int64)
+    try:
+        values = con.astype(np.float64)
+    except (TypeError, ValueError):
+        raise GraspError(f"contact: must hold integers, got {con.dtype} entries") from None
+    if not np.all(np.isfinite(values) & (np.mod(values, 1) == 0)):
+        raise GraspError("contact: must hold integers")
+    if values.min() < 0 or values.max() >= 2.0**63:
+        raise GraspError("contact: indices must be integers in 0 .. 2^63 - 1")
+    return values.astype(np.int64)
+
+
 class WrenchSystem:
     """A grasp's wrenches: ``unisense`` ``(n, d)``, ``bisense`` ``(k, d)`` and the ``contact``
     index of every wrench (bisense first, then unisense, as in the grip matrix).
@@ -68,12 +88,7 @@ class WrenchSystem:
                 raise GraspError(
                     f"contact: must be a 1-D array of length k + n = {total}, got shape {con.shape}"
                 )
-            if con.size and not np.issubdtype(con.dtype, np.integer):
-                if not np.all(np.equal(np.mod(con, 1), 0)):
-                    raise GraspError("contact: must hold integers")
-            con = con.astype(np.int64)
-            if con.size and con.min() < 0:
-                raise GraspError("contact: indices must be >= 0")
+            con = _contact_labels(con)
         object.__setattr__(self, "_unisense", frozen(uni))
         object.__setattr__(self, "_bisense", frozen(bi))
         object.__setattr__(self, "_contact", frozen(con))

@@ -148,6 +148,15 @@ pub fn contact_wrenches(
         } else {
             spatial_contact(&r, &unit, model, torque_scale, &mut unisense);
         }
+        if unisense[before..].iter().any(|x| !x.is_finite()) {
+            return Err(invalid(
+                "torque_scale",
+                format!(
+                    "contact {i}'s torques (point - center) x force / torque_scale overflow the \
+                     float range: the point is too far from the center for this torque_scale"
+                ),
+            ));
+        }
         let d = if planar { 3 } else { 6 };
         contact.extend(std::iter::repeat_n(i, (unisense.len() - before) / d));
     }

@@ -144,7 +144,14 @@ impl Polygon {
             }
         }
         let scale = (hi[0] - lo[0]).max(hi[1] - lo[1]);
-        if scale.is_nan() || scale <= 0.0 || !scale.is_finite() {
+        if scale.is_infinite() {
+            return Err(invalid(
+                "polygon",
+                "its extent overflows the float range (coordinates of both signs near 1e308): \
+                 scale it down",
+            ));
+        }
+        if scale.is_nan() || scale <= 0.0 {
             return Err(invalid("polygon", "all vertices coincide"));
         }
         let frame = Frame {
