@@ -145,6 +145,26 @@ def test_closure_batch_equals_closure_grasp_by_grasp(rng):
         gc.closure_batch(bad, workers=0)
 
 
+def test_closure_batch_of_wrench_systems_of_any_sizes(rng):
+    """A sequence of WrenchSystem, as quality_batch takes one (it was refused as an array that
+    would not convert): mixed dimensions, sizes and bisense wrenches, one by one."""
+    systems = []
+    for _ in range(120):
+        d = int(rng.choice([2, 3, 6]))
+        n, k = int(rng.integers(1, 2 * d + 3)), int(rng.integers(0, 2))
+        bi = rng.normal(size=(k, d)) if k else None
+        systems.append(gc.WrenchSystem(rng.normal(size=(n, d)), bi))
+    expected = [gc.closure(ws).closed for ws in systems]
+    assert 0 < sum(expected) < len(expected)
+    for workers in (1, 2):
+        assert gc.closure_batch(systems, workers=workers).tolist() == expected
+    assert gc.closure_batch([]).shape == (0,)
+    with pytest.raises(ValueError, match="^wrenches: pass a"):
+        gc.closure_batch(systems[0])
+    with pytest.raises(ValueError, match="^bisense: not used"):
+        gc.closure_batch(systems, bisense=np.zeros((120, 1, 3)))
+
+
 def test_closure_and_l1_agree_on_a_thin_set_just_inside():
     # Ten points within ~1e-9 of their size of a line, the origin 8.13e-10 of the scale inside
     # their hull (rational arithmetic on these doubles). Closure took an escape that ten

@@ -100,6 +100,20 @@ def ragged_slice(
     return flat[start:stop], (ends[a:b] - start).tolist()
 
 
+def system_sequence(wrenches: Any, bisense: Any) -> list | None:
+    """``wrenches`` as a list of :class:`~graspcore.WrenchSystem` when it is a sequence of them
+    (``None`` for an array); a lone system, or ``bisense`` beside systems, is an error."""
+    from .wrench import WrenchSystem
+
+    if isinstance(wrenches, WrenchSystem):
+        raise GraspError("wrenches: pass a (B, n, d) array or a sequence of WrenchSystem")
+    if not (isinstance(wrenches, Sequence) and all(isinstance(x, WrenchSystem) for x in wrenches)):
+        return None
+    if bisense is not None:
+        raise GraspError("bisense: not used with a sequence of WrenchSystem")
+    return list(wrenches)
+
+
 def ragged_systems(systems: Sequence[Any], groups: bool) -> Callable[[int, int], tuple]:
     """``chunk(a, b)``: systems ``a..b`` of a sequence of :class:`~graspcore.WrenchSystem` as
     the native ragged batch takes them, copied chunk by chunk: their unisense and bisense

@@ -81,6 +81,15 @@ def quality_batch_dense(
 def closure_batch_dense(
     wrenches: Array, bisense: Array, workers: int | None = None
 ) -> npt.NDArray[np.bool_]: ...
+def closure_batch_ragged(
+    unisense: Array,
+    unisense_ends: Sequence[int],
+    bisense: Array,
+    bisense_ends: Sequence[int],
+    dims: Sequence[int],
+    groups: Sequence[int] | None,
+    workers: int | None = None,
+) -> npt.NDArray[np.bool_]: ...
 def quality_batch_ragged(
     unisense: Array,
     unisense_ends: Sequence[int],

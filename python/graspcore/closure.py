@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from . import _native
-from ._batch import chunked, dense_arrays, workers_argument
+from ._batch import chunked, dense_arrays, ragged_systems, system_sequence, workers_argument
 from ._results import ValueEquality
 from .wrench import WrenchSystem
 
@@ -71,11 +71,23 @@ def closure_batch(
     """Force/torque closure of many grasps, in parallel with the GIL released: a ``(B,)`` bool
     array, entry ``b`` equal to ``closure(WrenchSystem(wrenches[b], bisense[b])).closed``.
 
-    ``wrenches``: ``(B, n, d)`` unisense wrenches (``bisense`` ``(B, k, d)``), as for
-    :func:`~graspcore.quality_batch`, whose ``workers`` and ``progress`` this shares; the
-    certificates are not returned (:func:`closure` gives them for one grasp).
+    ``wrenches``: ``(B, n, d)`` unisense wrenches (``bisense`` ``(B, k, d)``), or a sequence
+    of :class:`~graspcore.WrenchSystem` of any sizes and dimensions (entry ``b`` then
+    ``closure(wrenches[b]).closed``), as for :func:`~graspcore.quality_batch`, whose
+    ``workers`` and ``progress`` this shares; the certificates are not returned
+    (:func:`closure` gives them for one grasp).
     """
     w = workers_argument(workers)
+    systems = system_sequence(wrenches, bisense)
+    if systems is not None:
+        chunk = ragged_systems(systems, groups=False)
+        closed, _ = chunked(
+            len(systems),
+            lambda a, b: (_native.closure_batch_ragged(*chunk(a, b), w), []),
+            progress,
+            dtype=bool,
+        )
+        return closed
     arr, bi = dense_arrays(wrenches, bisense)
     closed, _ = chunked(
         arr.shape[0],

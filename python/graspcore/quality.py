@@ -18,14 +18,20 @@ from __future__ import annotations
 
 import math
 import warnings
-from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from . import _native
-from ._batch import chunked, dense_arrays, ragged_slice, ragged_systems, workers_argument
+from ._batch import (
+    chunked,
+    dense_arrays,
+    ragged_slice,
+    ragged_systems,
+    system_sequence,
+    workers_argument,
+)
 from ._results import ValueEquality, frozen
 from ._validate import GraspError, InexactWarning, as_choice, as_matrix, as_scalar, as_vector
 from .closure import _require_system
@@ -302,24 +308,21 @@ def quality_batch(
     if groups is not None and metric != "hybrid":
         raise GraspError("groups: only the 'hybrid' metric takes groups")
     w = workers_argument(workers)
-    if isinstance(wrenches, WrenchSystem):
-        raise GraspError("wrenches: pass a (B, n, d) array or a sequence of WrenchSystem")
-    if isinstance(wrenches, Sequence) and all(isinstance(x, WrenchSystem) for x in wrenches):
-        if bisense is not None:
-            raise GraspError("bisense: not used with a sequence of WrenchSystem")
+    systems = system_sequence(wrenches, bisense)
+    if systems is not None:
         if groups is not None:
             raise GraspError("groups: a sequence of WrenchSystem uses each system's contact")
-        dims = {x.dim for x in wrenches}
+        dims = {x.dim for x in systems}
         for name, given in (("offset", offset), ("task", task), ("ball", ball)):
             if given is not None and len(dims) > 1:
                 raise GraspError(f"{name}: the wrench systems have different dimensions")
         if not dims:  # no system, no dimension to check a target against
             return np.zeros(0)
         target = _target(metric, dims.pop(), offset, task, ball)
-        chunk = ragged_systems(list(wrenches), groups=metric == "hybrid")
+        chunk = ragged_systems(systems, groups=metric == "hybrid")
         return _warned(
             chunked(
-                len(wrenches),
+                len(systems),
                 lambda a, b: _native.quality_batch_ragged(*chunk(a, b), metric, "auto", w, target),
                 progress,
             )

@@ -495,6 +495,33 @@ fn closure_batch_dense<'py>(
     Ok(closed.into_pyarray(py))
 }
 
+/// Force closure of wrench systems of any sizes, laid out as for [`quality_batch_ragged`]
+/// (`groups` is not read).
+#[pyfunction]
+#[pyo3(signature = (unisense, unisense_ends, bisense, bisense_ends, dims, groups, workers=None))]
+#[allow(clippy::too_many_arguments)]
+fn closure_batch_ragged<'py>(
+    py: Python<'py>,
+    unisense: PyReadonlyArray1<'py, f64>,
+    unisense_ends: Vec<usize>,
+    bisense: PyReadonlyArray1<'py, f64>,
+    bisense_ends: Vec<usize>,
+    dims: Vec<usize>,
+    groups: Option<Vec<usize>>,
+    workers: Option<usize>,
+) -> PyResult<Bound<'py, PyArray1<bool>>> {
+    let batch = core::batch::RaggedBatch {
+        unisense: contiguous(&unisense, "wrenches")?,
+        unisense_ends: &unisense_ends,
+        bisense: contiguous(&bisense, "wrenches")?,
+        bisense_ends: &bisense_ends,
+        dims: &dims,
+        groups: groups.as_deref(),
+    };
+    let closed = detached(py, || core::batch::closure_ragged(&batch, workers))?;
+    Ok(closed.into_pyarray(py))
+}
+
 /// The data of a C-contiguous array; an error naming it otherwise.
 fn contiguous<'a, D: numpy::ndarray::Dimension>(
     array: &'a numpy::PyReadonlyArray<'_, f64, D>,
@@ -610,6 +637,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(residual_radius, m)?)?;
     m.add_function(wrap_pyfunction!(quality_batch_dense, m)?)?;
     m.add_function(wrap_pyfunction!(closure_batch_dense, m)?)?;
+    m.add_function(wrap_pyfunction!(closure_batch_ragged, m)?)?;
     m.add_function(wrap_pyfunction!(quality_batch_ragged, m)?)?;
     m.add_function(wrap_pyfunction!(exact_cone_quality, m)?)?;
     m.add_function(wrap_pyfunction!(exact_cone_quality_batch, m)?)?;

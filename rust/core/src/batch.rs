@@ -294,6 +294,16 @@ fn item(ends: &[usize], i: usize) -> std::ops::Range<usize> {
     (if i == 0 { 0 } else { ends[i - 1] })..ends[i]
 }
 
+/// Force closure of wrench systems of any sizes and dimensions ([`crate::closure()`] of each,
+/// without its certificates); the batch's groups, if any, are not read.
+pub fn closure_ragged(batch: &RaggedBatch<'_>, workers: Option<usize>) -> Result<Vec<bool>> {
+    batch.wrench_starts()?;
+    map_indexed(batch.dims.len(), workers, |i| {
+        crate::interrupt::poll()?;
+        Ok(closure(&batch.system(i).map_err(in_batch_terms)?).closed)
+    })
+}
+
 /// Quality values of wrench systems of any sizes, each with its own groups (the hybrid
 /// metric) when the batch holds them; `req`'s task and ball serve every system (and must
 /// fit each one's dimension). Each system is built from its view inside the workers,
@@ -516,6 +526,36 @@ mod tests {
 
     /// Wrench systems of different sizes and dimensions score as they do alone, with their
     /// own groups, whatever the workers; a layout that does not add up names its argument.
+    #[test]
+    fn ragged_closure_grasp_by_grasp() {
+        // A closure grasp in R³ (the octahedron), an open one in R², a closure one in R²
+        // with a bisense wrench.
+        let unisense = [
+            1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0,
+            -1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 1.0, -1.0, -1.0,
+        ];
+        let bisense = [1.0, 0.0];
+        let batch = RaggedBatch {
+            unisense: &unisense,
+            unisense_ends: &[18, 22, 26],
+            bisense: &bisense,
+            bisense_ends: &[0, 0, 2],
+            dims: &[3, 2, 2],
+            groups: None,
+        };
+        for workers in [Some(1), Some(2)] {
+            assert_eq!(
+                closure_ragged(&batch, workers).unwrap(),
+                [true, false, true]
+            );
+        }
+        let bad = RaggedBatch {
+            unisense_ends: &[18, 22, 25],
+            ..batch
+        };
+        assert!(closure_ragged(&bad, None).is_err());
+    }
+
     #[test]
     fn ragged_systems_grasp_by_grasp() {
         use crate::metrics::Metric;
