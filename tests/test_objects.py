@@ -206,6 +206,37 @@ def test_fixture_meshes_are_unions_of_convex_pieces(name):
     np.testing.assert_allclose(np.linalg.norm(nrm, axis=1), 1.0)
 
 
+def test_union_samples_cover_faces_that_pieces_share_in_one_plane():
+    """Two boxes overlapping along x, their side faces in the same four planes: the union's
+    boundary (the box [0, 1.5] x [0, 1]², area 8) is sampled uniformly by area, the strips
+    where both pieces' faces lie included (they got no samples: each piece's were "on" the
+    other); two identical cubes are sampled as one (it raised); two boxes touching face to
+    face get no samples on the shared, interior face."""
+    va, fa = box([0.5, 0.5, 0.5], [0.5, 0.5, 0.5])
+    vb, fb = box([0.5, 0.5, 0.5], [1.0, 0.5, 0.5])
+    overlapping = gc.Object(np.vstack([va, vb]), np.vstack([fa, fb + 8]), pieces="union")
+    pts, nrm = overlapping.sample_surface(16000, seed=3)
+    on_sides = (np.abs(pts[:, 1:] - 0.5) > 0.5 - 1e-9).any(axis=1)
+    strip = on_sides & (pts[:, 0] > 0.5) & (pts[:, 0] < 1.0)
+    expected = 16000 * 4 * 0.5 / 8  # four strips of 0.5 out of 8
+    assert abs(strip.sum() - expected) < 5 * np.sqrt(expected), strip.sum()
+    ends = np.abs(pts[:, 0] - 0.75) > 0.75 - 1e-9  # the faces x = 0 and x = 1.5, area 2
+    assert abs(ends.sum() - 4000) < 5 * np.sqrt(4000)
+    assert not ((np.abs(pts[:, 0] - 0.5) < 1e-9) | (np.abs(pts[:, 0] - 1.0) < 1e-9)).any()
+    np.testing.assert_allclose(np.linalg.norm(nrm, axis=1), 1.0)
+    twice = gc.Object(np.vstack([va, va]), np.vstack([fa, fa + 8]), pieces="union")
+    p2, n2 = twice.sample_surface(3000, seed=1)
+    assert np.allclose(np.abs(p2 - 0.5).max(axis=1), 0.5)  # on the cube's surface
+    single = gc.Object(va, fa).sample_surface(3000, seed=1)
+    assert np.histogram(np.argmax(np.abs(p2 - 0.5), axis=1), 3)[0] == pytest.approx(
+        np.histogram(np.argmax(np.abs(single[0] - 0.5), axis=1), 3)[0], rel=0.15
+    )
+    vc, fc = box([0.5, 0.5, 0.5], [1.5, 0.5, 0.5])
+    touching = gc.Object(np.vstack([va, vc]), np.vstack([fa, fc + 8]), pieces="union")
+    p3, _ = touching.sample_surface(4000, seed=2)
+    assert not (np.abs(p3[:, 0] - 1.0) < 1e-9).any()  # the face x = 1 is inside the union
+
+
 def test_hull_mode_and_pickle():
     obj = gc.Object.from_obj(DATA / "duck_vhacd.obj", pieces="hull")
     hull = ConvexHull(read_obj(DATA / "duck_vhacd.obj")[0])

@@ -10,7 +10,9 @@ Collision meshes are often convex decompositions (V-HACD): several closed convex
 overlap. Such a mesh is *not* one solid, and its summed volume would count each overlap twice, so
 it is rejected by default. With ``pieces="union"`` it is accepted as the union of its pieces:
 surface samples on one piece that lie inside or on another are discarded (so every sample lies
-on the true boundary of the union), and the mass properties are integrated numerically
+on the true boundary of the union; where faces of two pieces overlap in one plane facing the
+same way, which is the union's boundary, the first piece keeps its samples), and the mass
+properties are integrated numerically
 (columns along z, exact along each column; approximate, ``exact == False``).
 ``pieces="hull"`` replaces the mesh by its convex hull.
 """

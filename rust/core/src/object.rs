@@ -307,6 +307,15 @@ impl Mesh {
 /// The most surface samples one call may ask for (memory guard: 2.4 GB of output).
 pub const MAX_SAMPLES: usize = 50_000_000;
 
+/// Where a point of one piece's surface lies against another piece of a union.
+enum Against {
+    Outside,
+    /// On a face of the piece that faces the same way (their faces overlap in one plane).
+    OnAFaceAlike,
+    /// Inside, or on its boundary otherwise (pieces that touch face to face).
+    Within,
+}
+
 /// Grid cells along the longest side of the bounding box when integrating a union of pieces.
 const UNION_GRID: usize = 160;
 
@@ -315,7 +324,9 @@ const UNION_GRID: usize = 160;
 ///
 /// For a union, the boundary ∂B is the part of each piece's surface outside every other piece:
 /// samples on a piece that fall inside or on another piece are rejected (exact, since the
-/// pieces are convex: a half-space test). Its mass properties are integrated over columns along
+/// pieces are convex: a half-space test), except on a face of the other that faces the same
+/// way: such faces overlap in one plane on the union's boundary, and the first piece keeps
+/// their samples. Its mass properties are integrated over columns along
 /// z at the centres of an (x, y) grid (160 cells along the longer side): exact along
 /// each column (the union of the pieces' z-intervals), midpoint rule across columns, so they
 /// are approximate; a single mesh has exact ones.
@@ -465,15 +476,26 @@ impl Body {
         }
     }
 
-    /// Whether `p` is inside or on piece `j` (within the tolerance).
-    fn in_piece(&self, j: usize, p: &[f64; 3]) -> bool {
+    /// Where `p`, a point of another piece's surface with the outward normal `outward`, lies
+    /// against piece `j` (within the tolerance).
+    fn against(&self, j: usize, p: &[f64; 3], outward: &[f64; 3]) -> Against {
         let (lo, hi) = self.aabbs[j];
         if (0..3).any(|k| p[k] < lo[k] - self.tol || p[k] > hi[k] + self.tol) {
-            return false;
+            return Against::Outside;
         }
-        self.planes[j]
-            .iter()
-            .all(|(n, off)| n[0] * p[0] + n[1] * p[1] + n[2] * p[2] - off <= self.tol)
+        let mut on_a_face_alike = false;
+        for (n, off) in &self.planes[j] {
+            let side = n[0] * p[0] + n[1] * p[1] + n[2] * p[2] - off;
+            if side > self.tol {
+                return Against::Outside;
+            }
+            let alike = n[0] * outward[0] + n[1] * outward[1] + n[2] * outward[2] > 1.0 - 1e-9;
+            on_a_face_alike |= side >= -self.tol && alike;
+        }
+        match on_a_face_alike {
+            true => Against::OnAFaceAlike,
+            false => Against::Within,
+        }
     }
 
     fn integrate(&mut self, lo: [f64; 3], hi: [f64; 3]) {
@@ -770,7 +792,18 @@ impl Body {
                 .min(self.pieces.len() - 1);
             let (p, nr, _) = self.pieces[i].sample_surface(1, rng.next_u64());
             let q = [p[0], p[1], p[2]];
-            if (0..self.pieces.len()).any(|j| j != i && self.in_piece(j, &q)) {
+            let outward = [-nr[0], -nr[1], -nr[2]];
+            // A face that pieces share (coplanar, facing alike) is the union's boundary: it
+            // is sampled on the first of them only.
+            let hidden = (0..self.pieces.len()).any(|j| {
+                j != i
+                    && match self.against(j, &q, &outward) {
+                        Against::Outside => false,
+                        Against::OnAFaceAlike => j < i,
+                        Against::Within => true,
+                    }
+            });
+            if hidden {
                 continue;
             }
             pts.extend(p);
