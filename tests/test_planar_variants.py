@@ -138,6 +138,22 @@ def test_center_matches_brute():
             check_grasp(p, g, center=c)
 
 
+def test_point_contacts_just_off_concurrency_agree_across_methods():
+    """Three point contacts on a regular hexagon, one normal line moved off the others' common
+    point by a fraction of the documented tolerance (1e-9 of the polygon's size): every method
+    accepts the grasp below it and refuses it above (the arrangement refused from 0.15 of it)."""
+    hexagon = np.array([[np.cos(t), np.sin(t)] for t in np.arange(6) * np.pi / 3])
+    for scale in (1e-3, 1.0, 1e3):
+        p = scale * hexagon
+        side = np.linalg.norm(p[1] - p[0])
+        for fraction, rho in ((0.15, 0.5), (0.5, 0.5), (0.95, 0.5), (1.5, 0.0)):
+            t = 0.5 + fraction * 1e-9 * 2 * scale / side
+            feas = [(0, t, t), (2, 0.5, 0.5), (4, 0.5, 0.5)]
+            for method in ("sweep", "arrangement", "brute"):
+                got = optimal_three_finger(p, feasible=feas, method=method).rho
+                assert got == pytest.approx(rho), (scale, fraction, method)
+
+
 def test_feasible_matches_brute():
     rng = np.random.default_rng(5)
     closed = 0

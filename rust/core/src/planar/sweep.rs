@@ -22,8 +22,10 @@
 //! no part in the walks above (no open cell lies on a line); each gets its own walk along its
 //! line, where it is always active: the open intervals between crossings get the open slabs
 //! holding them, and a crossing with another point contact's line makes that one active at the
-//! crossing point alone (inserted, tested, removed, between the event's deletions and
-//! insertions). Lines that coincide with the walked one are active all along.
+//! crossing point alone, with every point contact whose line passes within [`LINE_TOL`] of it
+//! (inserted, tested, removed, between the event's deletions and insertions: concurrency with
+//! point contacts decided as by the other methods). Lines that coincide with the walked one are
+//! active all along.
 //!
 //! **Best radius so far.** The possible optimal values are the pair separations (sorted once,
 //! [`super::residual::candidates`]); the sweep keeps the index of the best one reached. On each
@@ -36,7 +38,7 @@
 //! candidate values (as in the paper's proof).
 
 use super::active::ActiveSet;
-use super::polygon::{dot, Segment};
+use super::polygon::{dot, Segment, LINE_TOL};
 use super::residual::{candidates, TEST_SLACK};
 use crate::error::Result;
 
@@ -147,12 +149,15 @@ enum Crossing {
     Enter,
     /// Out of one of them.
     Leave,
-    /// A point contact's normal line: active at the crossing point only.
+    /// A point contact's normal line, or one within [`LINE_TOL`] of another's crossing:
+    /// active at the crossing point only.
     Instant,
 }
 
 /// Reusable buffers of one walk along a line.
 struct Walk {
+    /// Per segment, the half-planes of its slab holding the walk (a point contact's: 1 while
+    /// it is active at a crossing).
     count: Vec<u8>,
     events: Vec<(f64, u32, Crossing)>,
     active: ActiveSet,
@@ -196,11 +201,19 @@ impl Walk {
         self.activate_counted(angles);
         let own = line.seg as usize;
         self.active.insert(angles[own], line.seg);
-        for q in point_lines.iter().filter(|q| q.seg != line.seg) {
+        let others = || point_lines.iter().filter(|q| q.seg != line.seg);
+        for q in others() {
             let ad = dot(q.a, d);
             let g0 = dot(q.a, p) - q.b;
             if ad.abs() > PARALLEL_TOL {
-                self.events.push((-g0 / ad, q.seg, Crossing::Instant));
+                // Where q's line crosses, with the point contacts whose lines pass within
+                // LINE_TOL of that crossing: concurrency with point contacts as the other
+                // methods decide it (c where two lines cross, the others within LINE_TOL).
+                let t = -g0 / ad;
+                let x = [p[0] + t * d[0], p[1] + t * d[1]];
+                for r in others().filter(|r| (dot(r.a, x) - r.b).abs() <= LINE_TOL) {
+                    self.events.push((t, r.seg, Crossing::Instant));
+                }
             } else if g0.abs() <= GROUP_TOL {
                 // The same normal line: active all along.
                 self.active.insert(angles[q.seg as usize], q.seg);
@@ -282,14 +295,18 @@ impl Walk {
                     self.count[s] -= 1;
                 }
             }
+            // A point contact can come with several crossings of one event: it is active
+            // once (its count marks it).
             for &(_, s, kind) in &self.events[i..j] {
-                if kind == Crossing::Instant {
+                if kind == Crossing::Instant && self.count[s as usize] == 0 {
+                    self.count[s as usize] = 1;
                     self.active.insert(angles[s as usize], s);
                     best.improve(&self.active, s, angles[s as usize]);
                 }
             }
             for &(_, s, kind) in &self.events[i..j] {
-                if kind == Crossing::Instant {
+                if kind == Crossing::Instant && self.count[s as usize] == 1 {
+                    self.count[s as usize] = 0;
                     self.active.remove(angles[s as usize], s);
                 }
             }
