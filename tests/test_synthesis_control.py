@@ -97,6 +97,19 @@ def test_minimal_force_distribution_equals_linprog(rng):
         np.testing.assert_array_equal(ft.minimal(np.zeros(ws.dim)), 0.0)
 
 
+def test_minimal_forces_of_targets_at_the_ends_of_the_float_range():
+    """Forces are homogeneous in the target: at 8e307 (finite entries, an overflowing norm)
+    `linf` returned zeros and `l1` an error naming `direction`; at 1e-310 `l1` failed."""
+    ws = gc.WrenchSystem(np.vstack([np.eye(6), -np.eye(6)]))
+    ft, grip = gc.ForceTargets(ws), ws.grip_matrix()
+    for size in (8e307, 1.7e308, 1e-310, 1.0):
+        w = size * np.array([1.0, -0.5, 1.0, 1.0, 0.25, -1.0])
+        for metric in ("l1", "linf"):
+            f = ft.minimal(w, metric=metric)
+            np.testing.assert_allclose(grip @ f, w, rtol=1e-12, atol=0.0)
+            assert np.abs(f).max() == pytest.approx(size, rel=1e-12)
+
+
 def _least_max_by_linprog(ws, w):
     """min max_i |f_i| with grip · f = w and unisense f >= 0 (bisense g = g⁺ - g⁻), by HiGHS."""
     from scipy.optimize import linprog

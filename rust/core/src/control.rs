@@ -167,8 +167,30 @@ impl ForceTargets {
 /// `Σ|f_i|` (at most d non-zero entries), by one ray-shooting LP on `±bisense ∪ unisense`. An
 /// error naming `w` when the grasp cannot generate it.
 pub fn min_sum_forces(ws: &WrenchSystem, w: &[f64]) -> Result<Vec<f64>> {
+    check_wrench(w, ws.dim())?;
+    let (unit, target) = unit_target(w);
+    Ok(scaled_by(least_sum_forces(ws, &target)?, unit))
+}
+
+/// Forces are homogeneous of degree 1 in the target: one beyond 2^±500 (whose norm, or the
+/// solvers' products, would overflow or underflow) is solved divided by the power of two
+/// `unit` nearest its size, exactly, and its forces multiplied back. Other targets as given.
+fn unit_target(w: &[f64]) -> (f64, Vec<f64>) {
+    let big = w.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if big == 0.0 || (2f64.powi(-500)..=2f64.powi(500)).contains(&big) {
+        return (1.0, w.to_vec());
+    }
+    let unit = big.log2().floor().exp2(); // (powi's 1/2^1030 would be 0)
+    (unit, w.iter().map(|x| x / unit).collect())
+}
+
+fn scaled_by(f: Vec<f64>, unit: f64) -> Vec<f64> {
+    f.into_iter().map(|x| x * unit).collect()
+}
+
+/// [`min_sum_forces`] of a target of moderate size.
+fn least_sum_forces(ws: &WrenchSystem, w: &[f64]) -> Result<Vec<f64>> {
     let d = ws.dim();
-    check_wrench(w, d)?;
     let k = ws.n_bisense();
     let mut f = vec![0.0; ws.len()];
     if w.iter().all(|&x| x == 0.0) {
@@ -190,8 +212,15 @@ pub fn min_sum_forces(ws: &WrenchSystem, w: &[f64]) -> Result<Vec<f64>> {
 /// Forces `f` (grip-matrix order, bisense first) generating `w` with the least largest
 /// magnitude, and that magnitude. An error when the grasp cannot generate `w`.
 pub fn min_max_forces(ws: &WrenchSystem, w: &[f64]) -> Result<(Vec<f64>, f64)> {
+    check_wrench(w, ws.dim())?;
+    let (unit, target) = unit_target(w);
+    let (f, largest) = least_max_forces(ws, &target)?;
+    Ok((scaled_by(f, unit), largest * unit))
+}
+
+/// [`min_max_forces`] of a target of moderate size.
+fn least_max_forces(ws: &WrenchSystem, w: &[f64]) -> Result<(Vec<f64>, f64)> {
     let d = ws.dim();
-    check_wrench(w, d)?;
     let k = ws.n_bisense();
     let n = ws.n_unisense();
     let total = k + n;
