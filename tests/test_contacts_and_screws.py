@@ -117,6 +117,18 @@ def test_results_compare_by_value():
     assert results[0] != results[1]
 
 
+def test_pitch_and_axis_of_screws_whose_halves_differ_by_hundreds_of_orders():
+    """The force and moment halves are scaled apart: the pitch of (1e-100 e1, 1e100 e1) was
+    inf (the scaled force's square underflowed) and its axis the line at infinity."""
+    for a, b in ((1e-80, 1e80), (1e-100, 1e100), (1e-300, 1.0), (1e150, 1e-150)):
+        s = np.array([a, 0, 0, b, 0, 0])
+        assert screw.pitch(s) == pytest.approx(b / a, rel=1e-15)
+        np.testing.assert_array_equal(screw.plucker(s), [a, 0, 0, 0, 0, 0])
+    s = np.array([1e-100, 2e-100, 0, 3e90, -1e90, 5e90])
+    assert screw.pitch(s) == pytest.approx(2e189, rel=1e-14)
+    np.testing.assert_allclose(screw.plucker(s), [1e-100, 2e-100, 0, 2.8e90, -1.4e90, 5e90])
+
+
 def test_screw_basics():
     w = np.array([0.0, 0.0, 1.0, 2.0, 0.0, 0.5])
     assert screw.pitch(w) == pytest.approx(0.5)

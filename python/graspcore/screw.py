@@ -35,7 +35,9 @@ def _out(v: np.ndarray, single: bool) -> Any:
 
 
 def pitch(s: Any) -> Any:
-    """Pitch ``(S1 S4 + S2 S5 + S3 S6) / (S1² + S2² + S3²)``; inf for a pure moment."""
+    """Pitch ``(S1 S4 + S2 S5 + S3 S6) / (S1² + S2² + S3²)``; inf for a pure moment, NaN for
+    the zero screw. Finite wherever the true pitch is a float (the two halves are scaled
+    separately)."""
     a, single = _rows(s, "s")
     return _out(_native.screw_pitch(a), single)
 

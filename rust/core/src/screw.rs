@@ -31,28 +31,44 @@ pub fn virtual_coefficient(a: &[f64; 6], b: &[f64; 6]) -> f64 {
 }
 
 /// Pitch of a screw: `(S1 S4 + S2 S5 + S3 S6) / (S1² + S2² + S3²)`; infinite when the first
-/// three coordinates vanish (a pure moment or translation), NaN for the zero screw. Of degree
-/// 0, so it is evaluated on the screw divided by the power of two below its largest coordinate
-/// (exactly), where no square overflows or underflows.
+/// three coordinates vanish (a pure moment or translation), NaN for the zero screw. Its two
+/// halves are each divided by the power of two below their largest coordinate (exactly), so
+/// no square overflows or underflows even when they differ by hundreds of orders of magnitude
+/// (the pitch of `(1e-100, 0, 0, 1e100, 0, 0)` is 1e200); the ratio of the two powers scales
+/// the result back.
 pub fn pitch(s: &[f64; 6]) -> f64 {
-    let largest = s.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    let s: [f64; 6] = if largest > 0.0 && largest.is_finite() {
-        let factor = crate::tol::power_of_two_below(largest);
-        s.map(|x| x / factor)
-    } else {
-        *s
-    };
-    let lin = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
-    let cross = s[0] * s[3] + s[1] * s[4] + s[2] * s[5];
+    let (a, f) = scaled_down(&s[..3]);
+    let (b, m) = scaled_down(&s[3..]);
+    let lin = dot3(&f, &f);
     if lin == 0.0 {
-        if s[3] == 0.0 && s[4] == 0.0 && s[5] == 0.0 {
+        return if m == [0.0; 3] {
             f64::NAN
         } else {
             f64::INFINITY
-        }
-    } else {
-        cross / lin
+        };
     }
+    let ratio = dot3(&f, &m) / lin;
+    if ratio == 0.0 {
+        0.0
+    } else {
+        ratio * (b / a)
+    }
+}
+
+/// `v` divided by the power of two at or below its largest entry, and that power (1 for a
+/// zero or non-finite `v`, which is kept as it is).
+fn scaled_down(v: &[f64]) -> (f64, [f64; 3]) {
+    let largest = v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let factor = if largest > 0.0 && largest.is_finite() {
+        crate::tol::power_of_two_below(largest)
+    } else {
+        1.0
+    };
+    (factor, [v[0] / factor, v[1] / factor, v[2] / factor])
+}
+
+fn dot3(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// Magnitude of a screw: the norm of its first three coordinates for finite pitch, of the
@@ -67,22 +83,27 @@ pub fn magnitude(s: &[f64; 6]) -> f64 {
 }
 
 /// Plücker coordinates `(L, M, N, P, Q, R)` of a screw's axis: `(S1, S2, S3, S4 - p S1,
-/// S5 - p S2, S6 - p S3)`. For infinite pitch the axis is the line at infinity
+/// S5 - p S2, S6 - p S3)`, the moment part being `m - (u·m) u` with `u` the unit direction of
+/// `(S1, S2, S3)` (so that a pitch beyond the float range, or an overflowing `p S1`, does not
+/// lose the axis). For the zero direction (infinite pitch) the axis is the line at infinity
 /// `(0, 0, 0, S4, S5, S6)`.
 pub fn plucker(s: &[f64; 6]) -> [f64; 6] {
-    let p = pitch(s);
-    if p.is_finite() {
-        [
-            s[0],
-            s[1],
-            s[2],
-            s[3] - p * s[0],
-            s[4] - p * s[1],
-            s[5] - p * s[2],
-        ]
-    } else {
-        [0.0, 0.0, 0.0, s[3], s[4], s[5]]
+    let (_, f) = scaled_down(&s[..3]);
+    let len = dot3(&f, &f).sqrt();
+    if len == 0.0 || !len.is_finite() {
+        return [0.0, 0.0, 0.0, s[3], s[4], s[5]];
     }
+    let u = [f[0] / len, f[1] / len, f[2] / len];
+    let m = [s[3], s[4], s[5]];
+    let along = dot3(&u, &m);
+    [
+        s[0],
+        s[1],
+        s[2],
+        m[0] - along * u[0],
+        m[1] - along * u[1],
+        m[2] - along * u[2],
+    ]
 }
 
 /// Classifies the virtual coefficient `vc` with an absolute tolerance `tol`.
