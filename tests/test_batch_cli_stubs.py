@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 import time
+import warnings
 
 import numpy as np
 import pytest
@@ -236,6 +237,25 @@ def test_stubs_match_native_module():
 def test_native_errors_are_value_errors():
     with pytest.raises(ValueError):
         _native.quality(np.zeros((3, 2)), np.zeros((1, 5)), "l1", "auto", None)
+
+
+def test_commands_report_warnings_in_one_line(tmp_path, capsys, monkeypatch):
+    """An InexactWarning reaches the user as `graspcore: warning: ...` (it was Python's
+    `file:line: InexactWarning: ...` and the source line)."""
+    f = tmp_path / "grasp.txt"
+    f.write_text("0 0 1 0 0 -1\n0 0 -1 0 0 1\n1 0 0 -1 0 0\n-1 0 0 1 0 0\n")
+    quality = gc.quality
+
+    def inexact(*args, **kwargs):
+        warnings.warn("a bracket wider than promised", gc.InexactWarning, stacklevel=2)
+        return quality(*args, **kwargs)
+
+    monkeypatch.setattr(gc, "quality", inexact)
+    with warnings.catch_warnings():
+        warnings.simplefilter("always")  # as outside pytest, which makes warnings errors
+        assert main(["score", str(f), "--metric", "l2"]) == 0
+    err = capsys.readouterr().err
+    assert "graspcore: warning: a bracket wider than promised" in err and ".py:" not in err
 
 
 def test_score_contacts_and_wrenches(tmp_path, capsys):

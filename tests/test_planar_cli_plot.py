@@ -60,6 +60,8 @@ def test_cli_file(capsys, tmp_path):
     assert _cli_planar.run(_parse([str(f), "--json", "--metric", "linf"])) == 0
     d = json.loads(capsys.readouterr().out)
     assert abs(d["rho"] - 2**-0.5) < 1e-12 and len(d["contacts"]) == 3
+    f.write_bytes(b"\xef\xbb\xbf0 0\n4 0\n1 3\n")  # a byte-order mark first (it was refused)
+    assert (read_polygon(str(f)) == example("triangle")).all()
     f.write_text("0 0\n1 x\n")
     assert _cli_planar.run(_parse([str(f)])) == 2
     assert "polygon" in capsys.readouterr().err

@@ -33,11 +33,12 @@ def as_path(path: Any, name: str) -> str:
 
 
 def text_lines(path: str, name: str) -> list[str]:
-    """The lines of a UTF-8 text file (:func:`as_path`); a file that cannot be read or decoded
-    is a :class:`GraspError` naming ``name``."""
+    """The lines of a UTF-8 text file (:func:`as_path`; a byte-order mark, as some editors
+    write, is skipped); a file that cannot be read or decoded is a :class:`GraspError`
+    naming ``name``."""
     path = as_path(path, name)
     try:
-        with open(path, encoding="utf-8") as handle:
+        with open(path, encoding="utf-8-sig") as handle:
             return handle.readlines()
     except OSError as exc:
         raise GraspError(f"{name}: cannot read {path!r} ({exc.strerror or exc})") from None

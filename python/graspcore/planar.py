@@ -152,8 +152,12 @@ def optimal_three_finger(
         ``"circular"``: circular convex polygons, O(n).
     feasible : list of ``(edge, t0, t1)``, optional
         Fingers only on these sub-segments of edges (0 <= t0 <= t1 <= 1, from vertex
-        ``edge``). ``t0 == t1`` is a point contact (inside the edge: ``0 < t0 < 1``): its
-        normal line must pass through the centre (within 1e-9 of the polygon's size).
+        ``edge``), open as the paper's slabs are (``t0 < t < t1``: a grasp that needs a
+        finger at an end of a sub-segment is not in it, though it is the limit of grasps in
+        it, so widening a point contact into a sub-segment that starts there can lose it).
+        ``t0 == t1`` is a point contact (inside the edge: ``0 < t0 < 1``), the one closed
+        case: its normal line must pass through the centre (within 1e-9 of the polygon's
+        size).
     center : (2,) point, optional
         The three normal lines must meet at this point.
     all_optimal : bool
