@@ -35,11 +35,11 @@ def _interrupted_after(seconds, call):
 
 
 def test_ctrl_c_stops_a_reference_enumeration():
-    # 72 wrenches in R⁶: about 1e10 steps on the worker pool, tens of seconds.
+    # 60 wrenches in R⁶: about 4.8e9 steps (just below the limit) on the worker pool, ~15 s.
     rng = np.random.default_rng(0)
     p = rng.normal(size=(6, 3))
     p /= np.linalg.norm(p, axis=1, keepdims=True)
-    ws = gc.contact_wrenches(p, -p, model="friction", mu=0.5, edges=12)
+    ws = gc.contact_wrenches(p, -p, model="friction", mu=0.5, edges=10)
     elapsed = _interrupted_after(0.3, lambda: gc.quality(ws, "l1", method="brute"))
     assert elapsed < 10.0
     # The next call runs normally.

@@ -193,7 +193,10 @@ def closure_grasp(
     exceptional) or ``"friction"`` (Coulomb cones with ``mu`` and ``edges``). ``prune``: drop
     contacts while closure holds (default: only with friction, or when the Steinitz selection
     exceeds ``max_fingers``). When the candidates admit no closure grasp, ``closed`` is False,
-    the contacts are empty and ``escape_twist`` certifies it.
+    the contacts are empty and ``escape_twist`` certifies it. When they do but pruning cannot
+    bring one down to ``max_fingers`` contacts (fewer than the object needs: a frictionless
+    grasp in 3-D needs 7 at least), ``closed`` is False and the contacts are the first
+    ``max_fingers`` of the pruned grasp, with their own ``escape_twist``.
     """
     _require_object(obj)
     model = as_choice(model, "model", ("frictionless", "friction"))
