@@ -211,7 +211,8 @@ fn circular_center(poly: &Polygon, segs: &[Segment]) -> Result<[f64; 2]> {
         crate::lp::LpOutcome::Optimal { x, .. } if x[2] > concurrency::FEAS_TOL => Ok([x[0], x[1]]),
         _ => Err(invalid(
             "polygon",
-            "is not circular (no point lies in every edge's slab); use method='sweep'",
+            "is not circular (no point within twice its size of its centre lies in every \
+             edge's slab); use method='sweep'",
         )),
     }
 }
