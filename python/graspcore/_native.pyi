@@ -13,6 +13,9 @@ Array = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
 # (task rows, ellipsoid, p of a p-norm ball): what a quality call measures beside the wrenches.
 Target = tuple[Array | None, Array | None, float]
+# Wrench systems of any sizes, flat: unisense entries and their ends per system, bisense
+# likewise, the dimensions, and every system's contact labels (the hybrid metric) or None.
+Ragged = tuple[Array, Sequence[int], Array, Sequence[int], Sequence[int], Sequence[int] | None]
 
 def contact_wrenches(
     points: Array,
@@ -81,22 +84,9 @@ def quality_batch_dense(
 def closure_batch_dense(
     wrenches: Array, bisense: Array, workers: int | None = None
 ) -> npt.NDArray[np.bool_]: ...
-def closure_batch_ragged(
-    unisense: Array,
-    unisense_ends: Sequence[int],
-    bisense: Array,
-    bisense_ends: Sequence[int],
-    dims: Sequence[int],
-    groups: Sequence[int] | None,
-    workers: int | None = None,
-) -> npt.NDArray[np.bool_]: ...
+def closure_batch_ragged(systems: Ragged, workers: int | None = None) -> npt.NDArray[np.bool_]: ...
 def quality_batch_ragged(
-    unisense: Array,
-    unisense_ends: Sequence[int],
-    bisense: Array,
-    bisense_ends: Sequence[int],
-    dims: Sequence[int],
-    groups: Sequence[int] | None,
+    systems: Ragged,
     metric: str,
     method: str,
     workers: int | None = None,

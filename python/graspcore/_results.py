@@ -4,6 +4,7 @@ arrays compared element by element (a pickled and reloaded result equals the ori
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import numpy as np
 
@@ -23,10 +24,10 @@ class ValueEquality:
     made read-only, as the rest of a frozen result is."""
 
     def __post_init__(self) -> None:
-        for f in dataclasses.fields(self):  # type: ignore[arg-type]
-            value = getattr(self, f.name)
-            if isinstance(value, np.ndarray) and value.flags.writeable:
-                object.__setattr__(self, f.name, frozen(value))
+        for name in _array_fields(type(self)):
+            value = getattr(self, name)
+            if value is not None and value.flags.writeable:
+                object.__setattr__(self, name, frozen(value))
 
     def __eq__(self, other: object) -> bool:
         if type(other) is not type(self):
@@ -37,6 +38,13 @@ class ValueEquality:
         )
 
     __hash__ = None  # type: ignore[assignment]
+
+
+@functools.cache
+def _array_fields(cls: type) -> tuple[str, ...]:
+    """The fields of a result class annotated as arrays (every quality() call builds a result:
+    scanning all its fields each time cost more than the rest of the construction)."""
+    return tuple(f.name for f in dataclasses.fields(cls) if "np.ndarray" in str(f.type))
 
 
 def _same(a: object, b: object) -> bool:

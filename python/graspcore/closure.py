@@ -9,7 +9,7 @@ import numpy as np
 
 from . import _native
 from ._batch import chunked, dense_arrays, ragged_systems, system_sequence, workers_argument
-from ._results import ValueEquality
+from ._results import ValueEquality, frozen
 from .wrench import WrenchSystem
 
 __all__ = ["Closure", "closure"]
@@ -59,9 +59,7 @@ def closure(ws: WrenchSystem) -> Closure:
     closure(ws).closed`` for every metric without a task."""
     ws = _require_system(ws)
     closed, force, twist = _native.closure(ws.unisense, ws.bisense)
-    for a in (force, twist):
-        if a is not None:
-            a.setflags(write=False)
+    force, twist = (None if a is None else frozen(a, copy=False) for a in (force, twist))
     return Closure(bool(closed), force, twist)
 
 
@@ -83,7 +81,7 @@ def closure_batch(
         chunk = ragged_systems(systems, groups=False)
         closed, _ = chunked(
             len(systems),
-            lambda a, b: (_native.closure_batch_ragged(*chunk(a, b), w), []),
+            lambda a, b: (_native.closure_batch_ragged(chunk(a, b), w), []),
             progress,
             dtype=bool,
         )

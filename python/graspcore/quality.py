@@ -79,6 +79,11 @@ class Quality(ValueEquality):
     support: np.ndarray
     bounds: tuple[float, float]
 
+    def __post_init__(self) -> None:
+        """Nothing to freeze: every quality() call builds one from arrays frozen in place
+        (``_as_quality``), and the mixin's check of the array fields would cost as much
+        again as the construction."""
+
     def __float__(self) -> float:
         return self.value
 
@@ -323,7 +328,7 @@ def quality_batch(
         return _warned(
             chunked(
                 len(systems),
-                lambda a, b: _native.quality_batch_ragged(*chunk(a, b), metric, "auto", w, target),
+                lambda a, b: _native.quality_batch_ragged(chunk(a, b), metric, "auto", w, target),
                 progress,
             )
         )
@@ -523,5 +528,4 @@ def ray_shoot(points: Any, direction: Any) -> tuple[float, np.ndarray]:
     if not np.any(b):
         raise GraspError("direction: must not be zero")
     lam, support, _weights = _native.ray_shoot(pts, [float(x) for x in b])
-    support.setflags(write=False)
-    return float(lam), support
+    return float(lam), frozen(support, copy=False)

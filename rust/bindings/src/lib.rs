@@ -498,28 +498,39 @@ fn closure_batch_dense<'py>(
 /// Force closure of wrench systems of any sizes, laid out as for [`quality_batch_ragged`]
 /// (`groups` is not read).
 #[pyfunction]
-#[pyo3(signature = (unisense, unisense_ends, bisense, bisense_ends, dims, groups, workers=None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (systems, workers=None))]
 fn closure_batch_ragged<'py>(
     py: Python<'py>,
-    unisense: PyReadonlyArray1<'py, f64>,
-    unisense_ends: Vec<usize>,
-    bisense: PyReadonlyArray1<'py, f64>,
-    bisense_ends: Vec<usize>,
-    dims: Vec<usize>,
-    groups: Option<Vec<usize>>,
+    systems: RaggedArgs<'py>,
     workers: Option<usize>,
 ) -> PyResult<Bound<'py, PyArray1<bool>>> {
-    let batch = core::batch::RaggedBatch {
-        unisense: contiguous(&unisense, "wrenches")?,
-        unisense_ends: &unisense_ends,
-        bisense: contiguous(&bisense, "wrenches")?,
-        bisense_ends: &bisense_ends,
-        dims: &dims,
-        groups: groups.as_deref(),
-    };
+    let batch = ragged_batch(&systems)?;
     let closed = detached(py, || core::batch::closure_ragged(&batch, workers))?;
     Ok(closed.into_pyarray(py))
+}
+
+/// Wrench systems of any sizes, flat: every system's unisense entries and where each ends,
+/// its bisense ones likewise, their dimensions, and (the hybrid metric) every system's labels.
+type RaggedArgs<'py> = (
+    PyReadonlyArray1<'py, f64>,
+    Vec<usize>,
+    PyReadonlyArray1<'py, f64>,
+    Vec<usize>,
+    Vec<usize>,
+    Option<Vec<usize>>,
+);
+
+/// The core's view of [`RaggedArgs`].
+fn ragged_batch<'a>(args: &'a RaggedArgs<'_>) -> PyResult<core::batch::RaggedBatch<'a>> {
+    let (unisense, unisense_ends, bisense, bisense_ends, dims, groups) = args;
+    Ok(core::batch::RaggedBatch {
+        unisense: contiguous(unisense, "wrenches")?,
+        unisense_ends,
+        bisense: contiguous(bisense, "wrenches")?,
+        bisense_ends,
+        dims,
+        groups: groups.as_deref(),
+    })
 }
 
 /// The data of a C-contiguous array; an error naming it otherwise.
@@ -549,23 +560,12 @@ fn dense_batch<'a>(
     })
 }
 
-/// (values, positions stopped short) of wrench systems of any sizes, flat: system i's
-/// unisense entries end at `unisense_ends[i]`, its bisense ones at `bisense_ends[i]`, its
-/// dimension is `dims[i]`, and `groups` (the hybrid metric) holds every system's labels.
+/// (values, positions stopped short) of wrench systems of any sizes ([`RaggedArgs`]).
 #[pyfunction]
-#[pyo3(signature = (
-    unisense, unisense_ends, bisense, bisense_ends, dims, groups, metric, method,
-    workers=None, target=(None, None, 2.0)
-))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (systems, metric, method, workers=None, target=(None, None, 2.0)))]
 fn quality_batch_ragged<'py>(
     py: Python<'py>,
-    unisense: PyReadonlyArray1<'py, f64>,
-    unisense_ends: Vec<usize>,
-    bisense: PyReadonlyArray1<'py, f64>,
-    bisense_ends: Vec<usize>,
-    dims: Vec<usize>,
-    groups: Option<Vec<usize>>,
+    systems: RaggedArgs<'py>,
     metric: &str,
     method: &str,
     workers: Option<usize>,
@@ -573,14 +573,7 @@ fn quality_batch_ragged<'py>(
 ) -> PyResult<ScoresOut<'py>> {
     let (metric, method) = metric_and_method(metric, method)?;
     let target = Target::of(target)?;
-    let batch = core::batch::RaggedBatch {
-        unisense: contiguous(&unisense, "wrenches")?,
-        unisense_ends: &unisense_ends,
-        bisense: contiguous(&bisense, "wrenches")?,
-        bisense_ends: &bisense_ends,
-        dims: &dims,
-        groups: groups.as_deref(),
-    };
+    let batch = ragged_batch(&systems)?;
     let scores = detached(py, || {
         let req = target.request(metric, method, None);
         core::batch::quality_ragged(&batch, &req, workers)
