@@ -176,12 +176,11 @@ pub fn min_sum_forces(ws: &WrenchSystem, w: &[f64]) -> Result<Vec<f64>> {
 /// solvers' products, would overflow or underflow) is solved divided by the power of two
 /// `unit` nearest its size, exactly, and its forces multiplied back. Other targets as given.
 fn unit_target(w: &[f64]) -> (f64, Vec<f64>) {
-    let big = w.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    if big == 0.0 || (2f64.powi(-500)..=2f64.powi(500)).contains(&big) {
+    let unit = crate::tol::unit_of(w);
+    if (2f64.powi(-500)..=2f64.powi(500)).contains(&unit) {
         return (1.0, w.to_vec());
     }
-    let unit = big.log2().floor().exp2(); // (powi's 1/2^1030 would be 0)
-    (unit, w.iter().map(|x| x / unit).collect())
+    (unit, crate::tol::divided_exactly(w, unit))
 }
 
 fn scaled_by(f: Vec<f64>, unit: f64) -> Vec<f64> {

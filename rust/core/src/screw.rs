@@ -55,16 +55,12 @@ pub fn pitch(s: &[f64; 6]) -> f64 {
     }
 }
 
-/// `v` divided by the power of two at or below its largest entry, and that power (1 for a
-/// zero or non-finite `v`, which is kept as it is).
+/// `v` (three entries) divided by the power of two at or below its largest entry, exactly,
+/// and that power ([`crate::tol::unit_of`]).
 fn scaled_down(v: &[f64]) -> (f64, [f64; 3]) {
-    let largest = v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    let factor = if largest > 0.0 && largest.is_finite() {
-        crate::tol::power_of_two_below(largest)
-    } else {
-        1.0
-    };
-    (factor, [v[0] / factor, v[1] / factor, v[2] / factor])
+    let factor = crate::tol::unit_of(v);
+    let u = crate::tol::divided_exactly(v, factor);
+    (factor, [u[0], u[1], u[2]])
 }
 
 fn dot3(a: &[f64; 3], b: &[f64; 3]) -> f64 {

@@ -68,12 +68,7 @@ pub fn right_svd(a: &[f64], rows: usize, cols: usize) -> RightSvd {
     debug_assert_eq!(a.len(), rows * cols);
     // The rotations square the entries, which underflow or overflow beyond about 1e±154: the
     // matrix is factored at unit scale, divided by a power of two (exactly).
-    let largest = a.iter().fold(0.0, |m: f64, x| m.max(x.abs()));
-    let unit = if largest > 0.0 && largest.is_finite() {
-        crate::tol::power_of_two_below(largest)
-    } else {
-        1.0
-    };
+    let unit = crate::tol::unit_of(a);
     let a = crate::tol::divided_exactly(a, unit);
     // A tall matrix has the right singular vectors of its triangular factor R (A = QR), which
     // the rotations orthogonalise at a cost of `cols` instead of `rows` per column pair; the

@@ -97,6 +97,17 @@ pub fn power_of_two_below(x: f64) -> f64 {
     }
 }
 
+/// The power of two at or below the largest magnitude in `v` (1 when that is 0 or not finite):
+/// the factor that brings `v` to unit scale exactly ([`divided_exactly`]).
+pub fn unit_of(v: &[f64]) -> f64 {
+    let largest = v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if largest > 0.0 && largest.is_finite() {
+        power_of_two_below(largest)
+    } else {
+        1.0
+    }
+}
+
 /// `v / factor` for a power of two `factor`, without rounding: a product by the inverse, or
 /// quotients where the inverse overflows (a subnormal factor).
 pub fn divided_exactly(v: &[f64], factor: f64) -> Vec<f64> {
