@@ -148,21 +148,23 @@ pub fn contact_wrenches(
         } else {
             spatial_contact(&r, &unit, model, torque_scale, &mut unisense);
         }
-        if unisense[before..].iter().any(|x| !x.is_finite()) {
-            return Err(invalid(
-                "torque_scale",
-                format!(
-                    "contact {i}'s torques (point - center) x force / torque_scale overflow the \
-                     float range: the point is too far from the center for this torque_scale"
-                ),
-            ));
-        }
         let d = if planar { 3 } else { 6 };
         contact.extend(std::iter::repeat_n(i, (unisense.len() - before) / d));
     }
     let dim = if planar { 3 } else { 6 };
     Ok(ContactWrenches {
-        system: WrenchSystem::unisense_only(dim, unisense)?,
+        system: WrenchSystem::unisense_only(dim, unisense).map_err(|e| match e {
+            // The points, normals and centre are finite: a wrench that is not (or too large
+            // to measure) is a torque that overflowed.
+            crate::Error::InvalidInput {
+                name: "unisense", ..
+            } => invalid(
+                "torque_scale",
+                "the torques (point - center) x force / torque_scale overflow the float range: \
+                 a point is too far from the center for this torque_scale",
+            ),
+            e => e,
+        })?,
         contact,
     })
 }
