@@ -220,7 +220,7 @@ pub struct ExpandOptions<'a> {
     pub tolerance: f64,
     /// The most support queries of the expansion.
     pub max_iterations: usize,
-    /// The most facets the inner polytope may allocate (bounds memory).
+    /// The most facets the inner polytope may make, alive or dead (bounds its time and memory).
     pub max_facets: usize,
     /// The ball measured (the Euclidean one: the residual radius).
     pub ball: BallNorm<'a>,
@@ -683,7 +683,7 @@ fn full_hull<const D: usize>(
             .copied()
             .ok_or_else(|| Error::Numerical("hull: a vertex is not an input point".into()))
     };
-    (0..poly.n_facets())
+    (0..poly.facets.len())
         .filter(|&f| poly.facets[f].alive)
         .map(|f| poly.facets[f].verts.iter().map(|&v| row_of(v)).collect())
         .collect()
@@ -840,14 +840,16 @@ fn push_orthonormal(basis: &mut Vec<f64>, mut v: Vec<f64>, d: usize) {
     }
 }
 
-/// A facet in the priority queue: smallest offset first, ties by id (deterministic). The key
-/// packs both into one integer whose order is `(f64::total_cmp(offset), id)` reversed, so that
-/// the max-heap's sifts compare integers.
+/// A facet in the priority queue: smallest offset first, ties by id (deterministic), with the
+/// generation of the facet's slot when it was queued (a slot is reused once its facet dies:
+/// [`Polytope::push_facet`]). The key packs the three into one integer whose order is
+/// `(f64::total_cmp(offset), id, generation)` reversed, so that the max-heap's sifts compare
+/// integers.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 struct Entry(u128);
 
 impl Entry {
-    fn new(offset: f64, id: u32) -> Self {
+    fn new(offset: f64, id: u32, generation: u32) -> Self {
         // The total order of f64 as unsigned bits: negative values reversed below the positive.
         let bits = offset.to_bits();
         let ordered = if bits >> 63 == 1 {
@@ -855,11 +857,11 @@ impl Entry {
         } else {
             bits | 1 << 63
         };
-        Entry(!((u128::from(ordered) << 32) | u128::from(id)))
+        Entry(!((u128::from(ordered) << 64) | (u128::from(id) << 32) | u128::from(generation)))
     }
 
     fn offset(self) -> f64 {
-        let ordered = (!self.0 >> 32) as u64;
+        let ordered = (!self.0 >> 64) as u64;
         f64::from_bits(if ordered >> 63 == 1 {
             ordered & !(1 << 63)
         } else {
@@ -868,6 +870,10 @@ impl Entry {
     }
 
     fn id(self) -> u32 {
+        (!self.0 >> 32) as u32
+    }
+
+    fn generation(self) -> u32 {
         !self.0 as u32
     }
 }
@@ -878,6 +884,10 @@ const NONE: u32 = u32::MAX;
 /// points' scale, with what a pencil combination adds: about `(2d + 6)` unit roundoffs, here
 /// with a margin for every d up to [`MAX_DIM`].
 const ROUNDING: f64 = 32.0 * f64::EPSILON;
+
+/// From this many facets the slots of dead ones are reused ([`Polytope::push_facet`]); a
+/// smaller complex stays in the first caches anyway.
+const REUSE_FROM: usize = 1024;
 
 /// How often one insertion may grow its visible region to restore local convexity.
 const MAX_REGROW: usize = 64;
@@ -915,6 +925,9 @@ struct Facet<const D: usize> {
     nbrs: [u32; D],
     /// For a visible facet's horizon slot: the new facet coned over that ridge.
     cone_of: [u32; D],
+    /// How many facets have held this slot before this one (queue entries of earlier ones
+    /// are stale).
+    generation: u32,
     alive: bool,
 }
 
@@ -937,8 +950,14 @@ struct Polytope<'b, const D: usize> {
     center: [f64; D],
     pts: Vec<[f64; D]>,
     facets: Vec<Facet<D>>,
+    /// [`Self::n_facets`].
+    made: usize,
     epoch: u32,
     heap: BinaryHeap<Entry>,
+    /// Slots of dead facets, the latest last: new facets take them.
+    free: Vec<u32>,
+    /// The slots of `free` the current insertion attempt has taken, for its rollback.
+    taken: Vec<u32>,
     // Scratch space, kept to avoid allocation per insertion.
     stack: Vec<u32>,
     visible_list: Vec<u32>,
@@ -952,6 +971,8 @@ struct Buffers<const D: usize> {
     pts: Vec<[f64; D]>,
     facets: Vec<Facet<D>>,
     heap: BinaryHeap<Entry>,
+    free: Vec<u32>,
+    taken: Vec<u32>,
     stack: Vec<u32>,
     visible_list: Vec<u32>,
     created: Vec<Cone>,
@@ -984,6 +1005,8 @@ impl<const D: usize> Buffers<D> {
                 pts: Vec::with_capacity(64),
                 facets: Vec::with_capacity(64 * D),
                 heap: BinaryHeap::with_capacity(64 * D),
+                free: Vec::with_capacity(64),
+                taken: Vec::with_capacity(64),
                 stack: Vec::with_capacity(64),
                 visible_list: Vec::with_capacity(64),
                 created: Vec::with_capacity(128),
@@ -999,6 +1022,8 @@ impl<const D: usize> Buffers<D> {
         self.pts.clear();
         self.facets.clear();
         self.heap.clear();
+        self.free.clear();
+        self.taken.clear();
         self.stack.clear();
         self.visible_list.clear();
         self.created.clear();
@@ -1018,6 +1043,8 @@ impl<const D: usize> Drop for Polytope<'_, D> {
             pts: std::mem::take(&mut self.pts),
             facets: std::mem::take(&mut self.facets),
             heap: std::mem::take(&mut self.heap),
+            free: std::mem::take(&mut self.free),
+            taken: std::mem::take(&mut self.taken),
             stack: std::mem::take(&mut self.stack),
             visible_list: std::mem::take(&mut self.visible_list),
             created: std::mem::take(&mut self.created),
@@ -1060,6 +1087,8 @@ impl<'b, const D: usize> Polytope<'b, D> {
             mut pts,
             facets,
             heap,
+            free,
+            taken,
             stack,
             visible_list,
             created,
@@ -1083,8 +1112,11 @@ impl<'b, const D: usize> Polytope<'b, D> {
             center,
             pts,
             facets,
+            made: D + 1,
             epoch: 0,
             heap,
+            free,
+            taken,
             stack,
             visible_list,
             created,
@@ -1178,8 +1210,11 @@ impl<'b, const D: usize> Polytope<'b, D> {
         Ok(ties)
     }
 
+    /// The facets made so far (the initial simplex's and every committed insertion's), alive or
+    /// dead: the work done, which [`ExpandOptions::max_facets`] bounds; the memory is less,
+    /// dead facets' slots being reused.
     fn n_facets(&self) -> usize {
-        self.facets.len()
+        self.made
     }
 
     fn normal(&self, f: u32) -> &[f64; D] {
@@ -1196,7 +1231,8 @@ impl<'b, const D: usize> Polytope<'b, D> {
     }
 
     fn push_keyed(&mut self, key: f64, f: u32) {
-        self.heap.push(Entry::new(key, f));
+        self.heap
+            .push(Entry::new(key, f, self.facets[f as usize].generation));
     }
 
     /// The facet's queue key: the largest r with `r·B` beneath it.
@@ -1217,7 +1253,8 @@ impl<'b, const D: usize> Polytope<'b, D> {
     /// The alive facet of smallest offset, removed from the queue.
     fn pop(&mut self) -> Option<(f64, u32)> {
         while let Some(e) = self.heap.pop() {
-            if self.facets[e.id() as usize].alive {
+            let f = &self.facets[e.id() as usize];
+            if f.alive && f.generation == e.generation() {
                 return Some((e.offset(), e.id()));
             }
         }
@@ -1320,10 +1357,13 @@ impl<'b, const D: usize> Polytope<'b, D> {
         Some(self.push_facet(vs, oriented, offset, residual))
     }
 
-    /// Appends the facet on `vs` with outer unit normal `normal`, offset and plane error.
+    /// Adds the facet on `vs` with outer unit normal `normal`, offset and plane error, in the
+    /// slot of the facet that died last if there is one (from [`REUSE_FROM`] facets): the
+    /// complex then takes about the memory of its alive facets (appended, the facets of
+    /// 20 × 16 spread over three times the alive ones' 4.5 MB).
+    #[inline(always)]
     fn push_facet(&mut self, vs: &[u32; D], normal: [f64; D], offset: f64, residual: f64) -> u32 {
-        let id = self.facets.len() as u32;
-        self.facets.push(Facet {
+        let facet = Facet {
             normal,
             offset,
             residual,
@@ -1333,9 +1373,24 @@ impl<'b, const D: usize> Polytope<'b, D> {
             verts: *vs,
             nbrs: [NONE; D],
             cone_of: [NONE; D],
+            generation: 0,
             alive: true,
-        });
-        id
+        };
+        match self.free.pop() {
+            Some(slot) => {
+                let generation = self.facets[slot as usize].generation.wrapping_add(1);
+                self.facets[slot as usize] = Facet {
+                    generation,
+                    ..facet
+                };
+                self.taken.push(slot);
+                slot
+            }
+            None => {
+                self.facets.push(facet);
+                (self.facets.len() - 1) as u32
+            }
+        }
     }
 
     /// Unit normal of the hyperplane through the points `vs`, by elimination with full pivoting
@@ -1418,8 +1473,14 @@ impl<'b, const D: usize> Polytope<'b, D> {
         ok
     }
 
+    /// Undoes an insertion attempt: the facets appended from `base` go, the dead slots it took
+    /// are dead again.
     fn rollback(&mut self, base: usize) {
         self.facets.truncate(base);
+        while let Some(slot) = self.taken.pop() {
+            self.facets[slot as usize].alive = false;
+            self.free.push(slot);
+        }
     }
 
     fn try_insert(&mut self, pi: u32, start: u32, base: usize, upper: f64) -> bool {
@@ -1558,8 +1619,14 @@ impl<'b, const D: usize> Polytope<'b, D> {
             for c in &created {
                 self.facets[c.kept as usize].nbrs[c.back] = c.id;
             }
+            self.taken.clear();
+            self.made += created.len();
+            let reuse = self.facets.len() >= REUSE_FROM;
             for &f in &visible {
                 self.facets[f as usize].alive = false;
+                if reuse {
+                    self.free.push(f);
+                }
             }
             for c in &created {
                 let key = self.key(c.id);
@@ -1724,7 +1791,7 @@ mod tests {
         for (a, &x) in offsets.iter().enumerate() {
             for (b, &y) in offsets.iter().enumerate() {
                 for (i, j) in [(0, 0), (1, 7), (7, 1), (NONE - 1, 3)] {
-                    let (e, f) = (Entry::new(x, i), Entry::new(y, j));
+                    let (e, f) = (Entry::new(x, i, 0), Entry::new(y, j, 0));
                     let expected = (a, i).cmp(&(b, j)).reverse();
                     assert_eq!(e.cmp(&f), expected, "({x}, {i}) vs ({y}, {j})");
                     assert_eq!((e.offset().to_bits(), e.id()), (x.to_bits(), i));
@@ -2047,6 +2114,73 @@ mod tests {
         let cross = crate::fixtures::cross_polytope(6);
         assert_eq!(hull_facets(&cross, 6, 1000).unwrap().unwrap().len(), 64);
         assert!(hull_facets(&[0.0, 1.0, 2.0], 3, 10).unwrap().is_none());
+    }
+
+    /// A hull of more than [`REUSE_FROM`] facets, whose new facets take dead ones' slots: a
+    /// closed complex (every ridge on two facets) with every point beneath every facet, the
+    /// hull's boundary, whose nearest facet is the expansion's radius.
+    #[test]
+    fn a_hull_that_reuses_dead_slots_is_the_hull() {
+        let mut next = crate::fixtures::uniform_stream(11);
+        let n = 400;
+        let pts: Vec<f64> = (0..n)
+            .flat_map(|_| {
+                let v: [f64; 4] = std::array::from_fn(|_| 2.0 * next() - 1.0);
+                let len = dot(&v, &v).sqrt();
+                v.map(|x| x / len)
+            })
+            .collect();
+        let facets = hull_facets(&pts, 4, 1_000_000).unwrap().unwrap();
+        assert!(facets.len() > 2 * REUSE_FROM, "{}", facets.len());
+        let mut ridges = std::collections::HashMap::new();
+        let mut nearest = f64::INFINITY;
+        for f in &facets {
+            for skip in 0..4 {
+                let mut ridge: Vec<usize> = (0..4).filter(|&k| k != skip).map(|k| f[k]).collect();
+                ridge.sort_unstable();
+                *ridges.entry(ridge).or_insert(0) += 1;
+            }
+            let at = |i: usize| &pts[4 * i..4 * i + 4];
+            let rows: Vec<f64> = (1..4)
+                .flat_map(|k| (0..4).map(move |j| at(f[k])[j] - at(f[0])[j]))
+                .collect();
+            // The generalised cross product of the three edges: signed 3 × 3 minors.
+            let m = nalgebra::DMatrix::from_row_slice(3, 4, &rows);
+            let mut normal: Vec<f64> = (0..4)
+                .map(|j| {
+                    let minor = m.clone().remove_column(j).determinant();
+                    if j % 2 == 0 {
+                        minor
+                    } else {
+                        -minor
+                    }
+                })
+                .collect();
+            let len = dot(&normal, &normal).sqrt();
+            normal.iter_mut().for_each(|x| *x /= len);
+            let mut offset = dot(&normal, at(f[0]));
+            if offset < 0.0 {
+                normal.iter_mut().for_each(|x| *x = -*x);
+                offset = -offset;
+            }
+            for i in 0..n {
+                assert!(
+                    dot(&normal, at(i)) <= offset + 1e-12,
+                    "a point beyond a facet"
+                );
+            }
+            nearest = nearest.min(offset);
+        }
+        assert!(
+            ridges.values().all(|&c| c == 2),
+            "a ridge not on two facets"
+        );
+        let e = residual_radius(&PointHull::new(&pts, 4), &ExpandOptions::default()).unwrap();
+        assert!(
+            e.exact && (e.upper - nearest).abs() <= 1e-12,
+            "{} {nearest}",
+            e.upper
+        );
     }
 
     #[test]
