@@ -270,3 +270,62 @@ def test_task_set_margin(rng):
         qi = gc.quality(ws, "linf", task=task)
         ref_inf = min(hull_radius(zonotope_vertices(pts, np.zeros((0, 3))) - t) for t in task)
         assert qi.value == pytest.approx(ref_inf, rel=1e-9, abs=1e-12)
+
+
+@pytest.mark.parametrize("method", ["auto", "expand", "brute"])
+def test_an_open_grasp_on_the_boundary_points_its_direction_off_the_set(method):
+    """An open grasp whose origin lies on G (signed 0): its direction is one along which G's
+    support is at most 0, and `support` the wrenches on that face. The expansion reported
+    e_1, whatever the set, where Wolfe's nearest point (the origin) tells no direction."""
+    edge = gc.WrenchSystem([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0]])
+    sticky = gc.WrenchSystem([[0.0, 1.0]], bisense=[[1.0, 0.0]])
+    for ws, face in ((edge, [0, 1]), (sticky, [0])):  # the sticky face: ±(1, 0), wrench 0
+        q = gc.quality(ws, "l1", method=method)
+        assert not q.closed and q.signed == 0.0
+        assert q.direction == pytest.approx([0.0, -1.0], abs=1e-12)
+        assert (ws.unisense @ q.direction).max() <= 1e-12
+        assert np.abs(ws.bisense @ q.direction).max(initial=0.0) <= 1e-12
+        assert list(q.support) == face
+    # A slab 1e-11 thin: its thin axis, whose support is ~1e-11, not a wide one.
+    w = np.random.default_rng(0).normal(size=(10, 3)) * [1.0, 1.0, 1e-11]
+    q = gc.quality(gc.WrenchSystem(w), "l1", method=method)
+    assert q.value == 0.0 and (w @ q.direction).max() <= 1e-10
+
+
+def test_a_hybrid_support_is_the_wrenches_on_each_groups_face():
+    """The face of the sum of the groups' conv({0} ∪ group) along the direction is the sum of
+    the groups' faces: in each group the wrenches at its support (or at 0 with the origin).
+    It listed the wrenches orthogonal to the direction, a zonotope's rule."""
+    u = np.array([[1, -1], [-1, -2], [-1, 2], [0, 2], [2, 1], [1, 2]], dtype=float)
+    contact = np.array([0, 1, 2, 1, 0, 0])
+    ws = gc.WrenchSystem(u, contact=contact)
+    q = gc.quality(ws, "hybrid")
+    assert q.value == pytest.approx(3 / 5**0.5, rel=1e-12)
+    assert list(q.support) == [0, 1, 4]
+    rng = np.random.default_rng(5)
+    for _ in range(60):
+        w = rng.integers(-3, 4, size=(7, 2)).astype(float)
+        groups = rng.integers(0, 3, size=7)
+        q = gc.quality(gc.WrenchSystem(w), "hybrid", groups=groups)
+        if not q.closed:
+            continue
+        reach = w @ q.direction
+        top = {g: max(0.0, reach[groups == g].max()) for g in set(groups)}
+        face = [i for i in range(7) if reach[i] >= top[groups[i]] - 1e-9]
+        assert list(q.support) == face
+        assert sum(top.values()) == pytest.approx(q.value, rel=1e-12)
+
+
+@pytest.mark.parametrize("t", [2.0e-10, 3.4e-10, 1e-9])
+def test_a_small_radius_about_an_offset_is_measured_as_the_enumeration_measures_it(t):
+    """A ball about a centre 3.4e-10 inside the octahedron's facet (radius t/√3, above the
+    tolerance of 1e-10 of the largest wrench norm): the expansion took its tolerance from
+    max|w| + |centre|, twice that, and zeroed radii the enumeration measures."""
+    ws = gc.WrenchSystem(np.vstack([np.eye(3), -np.eye(3)]))
+    centre = np.array([1 - t, 0.0, 0.0])
+    exact = gc.quality(ws, "l1", offset=-centre, method="brute").value
+    assert exact == pytest.approx(t / 3**0.5, rel=1e-5)
+    for method in ("auto", "expand"):
+        assert gc.quality(ws, "l1", offset=-centre, method=method).value == pytest.approx(
+            exact, rel=1e-6
+        )

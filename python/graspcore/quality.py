@@ -67,7 +67,9 @@ class Quality(ValueEquality):
     decides (a closed grasp's ``value`` can then be 0.0, a radius below the 1e-10 tolerance).
     ``direction``: unit wrench direction in which the grasp is weakest (the limiting facet's
     outer normal; for an open grasp, one along which the set's support is at most 0, such as
-    minus the escape direction). ``support``: indices (bisense first) of the wrenches on that facet.
+    minus the escape direction). ``support``: indices (bisense first) of the wrenches on that facet
+    (``hybrid``: the facet is the sum of the groups' faces, so in each group those at its
+    support, or at 0 where that is the origin's; ``linf``: the generators parallel to it).
     ``bounds``: ``(lower, upper)`` of ``value``, equal for exact results.
     """
 
@@ -385,9 +387,11 @@ def exact_cone_quality(
     their convex combinations — the limit of ``contact_wrenches(model="friction", edges=k)`` as
     ``k`` grows, so every linearised value is a lower bound of it; its normal component cos(atan
     mu) shrinks as ``mu`` grows, so it is not monotone in ``mu``. ``forces="cap"``: every cone
-    force of magnitude at most 1 (monotone in ``mu``). ``torsion > 0`` makes the contacts soft
-    fingers (3-D only): each also resists a moment about its normal up to ``torsion`` times its
-    normal force, the limit of ``contact_wrenches(model="soft", torsion=torsion, edges=k)``.
+    force of magnitude at most 1, the zero force included (monotone in ``mu``; an open grasp's
+    origin is on G, so its ``signed`` is 0, and G can hold a ball about a wrench near it).
+    ``torsion > 0`` makes the contacts soft fingers (3-D only): each also resists a moment
+    about its normal up to ``torsion`` times its normal force, the limit of
+    ``contact_wrenches(model="soft", torsion=torsion, edges=k)``.
     ``bounds`` bracket the radius to ``tolerance`` (relative; no closer than a few 1e-10 of the
     scale, which torques more than 8 times larger or smaller than the forces would dominate:
     they are scaled by a power of two to the forces' size first, the radius measured in the

@@ -554,7 +554,7 @@ fn expand<const D: usize>(
         }
         let h = oracle.support(&normal, &mut point)?;
         if h < -eps {
-            return outside(set, oracle.calls);
+            return on_or_outside(set, oracle.calls, &normal);
         }
         let ratio = opts.ball.ratio(h, &normal);
         if ratio < best.0 {
@@ -574,7 +574,7 @@ fn expand<const D: usize>(
         if final_facet || converged || capped || stuck {
             if upper <= eps {
                 // The origin is on the boundary (or outside by less than eps).
-                return outside(set, oracle.calls);
+                return on_or_outside(set, oracle.calls, &best.1);
             }
             let exact = upper - lower <= closed_within(opts.ball, eps, &normal);
             let mut ties = Vec::new();
@@ -721,6 +721,17 @@ impl Oracle<'_> {
 /// distance is within the radius tolerance).
 pub(crate) fn outside(set: &dyn SupportSet, calls: usize) -> Result<Expansion> {
     outside_at(set, nearest_point(set), calls)
+}
+
+/// [`outside`] where the expansion found the origin outside G or on its boundary, its
+/// support along the queried `normal` at most eps: on the boundary, where Wolfe's nearest
+/// point (0, or tiny) tells no direction, `normal` is the weakest.
+fn on_or_outside(set: &dyn SupportSet, calls: usize, normal: &[f64]) -> Result<Expansion> {
+    let mut e = outside(set, calls)?;
+    if e.signed == 0.0 {
+        e.direction = normal.to_vec();
+    }
+    Ok(e)
 }
 
 /// [`outside`] with the nearest point already computed.

@@ -736,6 +736,7 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     let mut chain = ws.len() as f64;
     let mut hull_points = None;
     let mut groups_hull = None;
+    let mut hybrid_groups: Option<&[usize]> = None;
     let set: &dyn SupportSet = match metric {
         Metric::L1 => {
             // With no bisense wrenches the hull's points are the unisense rows themselves.
@@ -762,6 +763,7 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
                 }
             };
             hybrid = Hybrid::from_system(ws, g)?;
+            hybrid_groups = Some(g);
             chain = hybrid.n_groups() as f64;
             groups_hull = Some(&hybrid);
             &hybrid
@@ -848,6 +850,10 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
                     .collect(),
             )
         }
+        Metric::Hybrid => match hybrid_groups {
+            Some(groups) => face_of_the_groups(ws, groups, &direction, side),
+            None => Vec::new(),
+        },
         _ => {
             let all = ws.all_rows();
             rows(&all, d)
@@ -870,6 +876,30 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         },
         None => q,
     })
+}
+
+/// The wrenches (grip-matrix order) on the face along `u` of χ_hyb's set, the sum of the
+/// groups' `conv({0} ∪ group)`: that face is the sum of theirs, so in each group those within
+/// `side` of its support `max(0, max u·w)` (bisense wrenches in either sense); a group whose
+/// support is the origin's 0 adds those orthogonal to u, which lie on the face with it.
+fn face_of_the_groups(ws: &WrenchSystem, groups: &[usize], u: &[f64], side: f64) -> Vec<usize> {
+    let k = ws.n_bisense();
+    let all = ws.all_rows();
+    let reach: Vec<f64> = rows(&all, ws.dim())
+        .enumerate()
+        .map(|(i, w)| match i < k {
+            true => dot(w, u).abs(),
+            false => dot(w, u),
+        })
+        .collect();
+    let mut top = rustc_hash::FxHashMap::<usize, f64>::default();
+    for (&g, &x) in groups.iter().zip(&reach) {
+        let best = top.entry(g).or_insert(0.0);
+        *best = best.max(x);
+    }
+    (0..reach.len())
+        .filter(|&i| reach[i] >= top[&groups[i]] - side)
+        .collect()
 }
 
 /// An unshifted `l1` quality in an ellipsoid with the closure verdict: an ellipsoid's radius
@@ -1157,8 +1187,11 @@ impl SupportSet for Shifted<'_> {
         point.iter_mut().zip(self.shift).for_each(|(p, w)| *p += w);
         h + dot(u, self.shift)
     }
+    /// The set's scale, or the shift's where that is larger: a centre inside G is within the
+    /// set's scale, so a radius about it is measured to the tolerance of the set's own, as the
+    /// enumeration measures it (their sum zeroed radii up to twice that tolerance).
     fn scale(&self) -> f64 {
-        self.inner.scale() + crate::linalg::norm(self.shift)
+        self.inner.scale().max(crate::linalg::norm(self.shift))
     }
     fn support_value(&self, u: &[f64]) -> f64 {
         self.inner.support_value(u) + dot(u, self.shift)
