@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pickle
+import warnings
 
 import numpy as np
 import pytest
@@ -107,10 +108,12 @@ def test_results_compare_by_value():
         with pytest.raises(TypeError):
             hash(r)
         # frozen through and through: no array field can be written in place (the planar
-        # grasp's contacts, a selection's and an optimal grasp's indices could)
-        for a in (v for v in vars(r).values() if isinstance(v, np.ndarray) and v.size):
-            with pytest.raises(ValueError, match="read-only"):
-                a.flat[0] = a.flat[0]
+        # grasp's contacts, a selection's and an optimal grasp's indices could), nor in the
+        # pickled copy (unpickling left its arrays writable)
+        for held in (r, copy):
+            for a in (v for v in vars(held).values() if isinstance(v, np.ndarray) and v.size):
+                with pytest.raises(ValueError, match="read-only"):
+                    a.flat[0] = a.flat[0]
     assert gc.quality(ws, "l1") != gc.quality(gc.WrenchSystem(2 * octa), "l1")
     assert gc.quality(ws, "l1") != gc.quality(ws, "linf")
     assert gc.closure(ws) != gc.closure(gc.WrenchSystem(np.eye(3)))
@@ -196,3 +199,34 @@ def test_contact_wrenches_batch_rejects_bad_input_by_name(rng):
         gc.contact_wrenches_batch(points, points)
     with pytest.raises(ValueError, match="^edges:"):
         gc.contact_wrenches_batch(normals, normals + 1, model="friction", edges=2)
+
+
+def test_normals_of_any_magnitude_build_the_same_grasps_alone_or_in_a_batch():
+    """Normals are directions: 1e-200 and subnormal ones build what unit ones build, in the
+    batch calls too (their check took a norm, which underflows below 1e-162, and called them
+    zero; a single grasp called subnormal ones zero)."""
+    p = np.array([[0, 0, 1.0], [0, 0, -1.0], [1.0, 0, 0], [-1.0, 0, 0]])
+    unit = gc.contact_wrenches(p, -p, model="friction")
+    value = gc.exact_cone_quality(p, -p).value
+    for size in (1e-200, 1e-310, 1e200):
+        n = -p * size
+        assert gc.contact_wrenches(p, n, model="friction") == unit
+        wrenches, _ = gc.contact_wrenches_batch(p[None], n[None], model="friction")
+        assert np.array_equal(wrenches[0], unit.unisense)
+        assert gc.exact_cone_quality(p, n).value == value
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # no numpy overflow from the check
+            assert gc.exact_cone_quality_batch(p[None], n[None])[0] == value
+    with pytest.raises(ValueError, match="normals: normal 1 of grasp 0 is zero"):
+        gc.contact_wrenches_batch(p[None], (-p * [[1], [0], [1], [1]])[None])
+
+
+@pytest.mark.parametrize("size", [1.0, 1e160, 1e-170, 1e300])
+def test_classify_tells_work_at_any_size(size):
+    """`w ⊙ t` and `|w|·|t|` overflowed (1e160) or underflowed (1e-170) and called every pair
+    reciprocal."""
+    w = size * np.array([1.0, 0, 0, 0, 0, 0])
+    t = size * np.array([0, 0, 0, 1.0, 0, 0])
+    assert screw.classify(w, t) == "repelling"
+    assert screw.classify(-w, t) == "contrary"
+    assert screw.classify(w, np.roll(t, 1)) == "reciprocal"

@@ -328,6 +328,35 @@ def test_exact_cones_bracket_their_linearisations(rng):
         assert cap.value >= exact.value * (1 - 1e-9)  # the cap holds the disc
 
 
+def test_the_cap_holds_the_zero_force_of_a_grasp_that_is_not_closure():
+    """`forces="cap"` is every cone force of length at most 1, 0 included: an open grasp's
+    origin is on G (signed 0), and G can hold a ball about a wrench near it. The cap's support
+    was the disc's where every cone points away (negative), as if 0 were not in G: such grasps
+    scored 0 about a wrench G holds, and `signed` was minus the disc's distance."""
+    p = np.array([[1.0, 0.0], [0.0, -1.0]])
+    n = np.array([[-1.0, 0.0], [0.0, 1.0]])
+    mu = 0.5
+    # An inscribed polytope of the cap: 0 and forces on each cone's arc (planar cones are
+    # two rays, so their unit forces are the arc), measured by Qhull about the wrench c.
+    c = np.array([-0.05, 0.05, 0.02])
+    rows = [np.zeros(3)]
+    for pk, nk in zip(p, n):
+        tk = np.array([-nk[1], nk[0]])
+        for a in np.linspace(-np.arctan(mu), np.arctan(mu), 129):
+            f = np.cos(a) * nk + np.sin(a) * tk
+            rows.append([f[0], f[1], pk[0] * f[1] - pk[1] * f[0]])
+    hull = ConvexHull(np.array(rows))
+    inscribed = (-(hull.equations[:, :-1] @ c + hull.equations[:, -1])).min()
+    assert inscribed > 0.01
+    q = gc.exact_cone_quality(p, n, mu=mu, forces="cap", offset=-c)
+    assert not q.closed and q.bounds[0] >= inscribed * (1 - 1e-9)
+    assert q.value <= inscribed * (1 + 1e-6)  # 129 points on each arc: within 1e-6 of it
+    assert gc.exact_cone_quality(p, n, mu=mu, forces="cap").signed == 0.0
+    assert gc.exact_cone_quality(p, n, mu=mu).signed < 0.0  # the disc does not hold 0
+    batch = gc.exact_cone_quality_batch(p[None], n[None], mu=mu, forces="cap", offset=-c)
+    assert batch[0] == q.value
+
+
 def soft_finger_polytope(p, n, mu, torsion, center, torque_scale, edges, outer):
     """Soft-finger contacts' wrench points built here, independently of the library: unit
     edge forces on each friction cone (``outer``: the polygon circumscribing the cone's disc at

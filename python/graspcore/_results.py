@@ -29,6 +29,13 @@ class ValueEquality:
             if value is not None and value.flags.writeable:
                 object.__setattr__(self, name, frozen(value))
 
+    def __setstate__(self, state: dict) -> None:
+        # Unpickling fills the fields without __post_init__: its arrays would be writable.
+        for name, value in state.items():
+            if isinstance(value, np.ndarray) and value.flags.writeable:
+                value = frozen(value, copy=False)
+            object.__setattr__(self, name, value)
+
     def __eq__(self, other: object) -> bool:
         if type(other) is not type(self):
             return NotImplemented

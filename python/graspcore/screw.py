@@ -80,6 +80,9 @@ def classify(wrench: Any, twist: Any, *, tol: float = 1e-12) -> str:
                 f"{name}: classify takes one screw, got shape {a.shape} "
                 "(wrench_on_twist takes many)"
             )
+    # Each screw at unit size first (a power of two, exactly): w ⊙ t and |w|·|t| overflowed
+    # or underflowed at sizes 1e160 and 1e-170, calling every pair reciprocal.
+    w, t = (np.ldexp(a, -np.frexp(np.abs(a).max(initial=0.0))[1]) for a in (w, t))
     vc = float(wrench_on_twist(w, t))
     scale = float(np.linalg.norm(w)) * float(np.linalg.norm(t))
     if vc > tol * scale:

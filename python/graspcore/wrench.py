@@ -240,7 +240,7 @@ def _grasp_contacts(points: Any, normals: Any) -> tuple[np.ndarray, np.ndarray]:
     nrm = _as_grasps(normals, "normals")
     if nrm.shape != pts.shape:
         raise GraspError(f"normals: must have the shape of points {pts.shape}, got {nrm.shape}")
-    zero = np.linalg.norm(nrm, axis=2) == 0.0
+    zero = ~nrm.any(axis=2)  # not the norm, which underflows below 1e-162
     if zero.any():
         b, i = np.argwhere(zero)[0]
         raise GraspError(f"normals: normal {int(i)} of grasp {int(b)} is zero")

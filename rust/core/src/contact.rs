@@ -136,11 +136,9 @@ pub fn contact_wrenches(
     for i in 0..m {
         let p = &points[i * space_dim..(i + 1) * space_dim];
         let n = &normals[i * space_dim..(i + 1) * space_dim];
-        let len = norm(n);
-        if len <= f64::MIN_POSITIVE {
+        let Some(unit) = crate::linalg::unit_vector(n) else {
             return Err(invalid("normals", format!("normal {i} is zero")));
-        }
-        let unit: Vec<f64> = n.iter().map(|x| x / len).collect();
+        };
         let r: Vec<f64> = p.iter().zip(center).map(|(a, c)| a - c).collect();
         let before = unisense.len();
         if planar {

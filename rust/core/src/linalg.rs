@@ -35,6 +35,17 @@ pub fn norm(a: &[f64]) -> f64 {
     }
 }
 
+/// `v / |v|` at any magnitude, subnormal to the largest (scaled to unit size first, exactly);
+/// `None` for the zero vector or one that is not finite.
+pub fn unit_vector(v: &[f64]) -> Option<Vec<f64>> {
+    if v.iter().all(|&x| x == 0.0) || v.iter().any(|x| !x.is_finite()) {
+        return None;
+    }
+    let scaled = crate::tol::divided_exactly(v, crate::tol::unit_of(v));
+    let len = norm(&scaled);
+    Some(scaled.iter().map(|x| x / len).collect())
+}
+
 /// Rows of a row-major `(len / dim, dim)` array.
 pub fn rows(data: &[f64], dim: usize) -> impl Iterator<Item = &[f64]> {
     data.chunks_exact(dim.max(1))

@@ -225,7 +225,8 @@ pub enum ConeSlice {
     /// `r_edges <= r_disc`. Support `cos θ a_n + sin θ |a_t|`.
     Disc,
     /// Every force of the cone of magnitude at most 1 (the χ_con constraint `Σ |f_k| <= 1` on
-    /// force magnitudes). Support `|a|` when `a` is inside the cone, else the disc's.
+    /// force magnitudes), the zero force included. Support `|a|` when `a` is inside the cone,
+    /// else the disc's, but at least 0.
     Cap,
 }
 
@@ -304,11 +305,10 @@ impl CoulombCones {
             .zip(rows(normals, space_dim))
             .enumerate()
         {
-            let len = norm(n);
-            if len <= f64::MIN_POSITIVE {
+            let Some(unit) = crate::linalg::unit_vector(n) else {
                 return Err(invalid("normals", format!("normal {k} is zero")));
-            }
-            units.extend(n.iter().map(|x| x / len));
+            };
+            units.extend(unit);
             let arm: Vec<f64> = p
                 .iter()
                 .zip(center)
@@ -585,6 +585,7 @@ impl CoulombCones {
                     for l in 0..=m {
                         add(theta * l as f64 / m as f64, 1.0, 1.0, &mut forces);
                     }
+                    forces.push(vec![0.0; s]);
                 }
                 (ConeSlice::Cap, true) => {
                     // Profile polygon circumscribing the arc, each ring circumscribed, and the apex.
@@ -678,6 +679,11 @@ impl SupportSet for CoulombCones {
                 let moment = twist * dot(&f[..s], self.normal(k));
                 point.copy_from_slice(&self.wrench(k, &f[..s], moment));
             }
+        }
+        if self.slice == ConeSlice::Cap && best < 0.0 {
+            // The cap holds the zero force, the origin of G: where every cone points away.
+            point.fill(0.0);
+            return 0.0;
         }
         best
     }
