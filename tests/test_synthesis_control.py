@@ -110,6 +110,18 @@ def test_minimal_forces_of_targets_at_the_ends_of_the_float_range():
             assert np.abs(f).max() == pytest.approx(size, rel=1e-12)
 
 
+def test_forces_beyond_the_float_range_are_an_error_naming_the_target():
+    """A target near the largest float that only larger forces generate: `solve` returned
+    inf entries (and the minimal distributions could)."""
+    p = np.array([[0, 0, 1.0], [0, 0, -1.0], [1.0, 0, 0], [-1.0, 0, 0]])
+    ft = gc.ForceTargets(gc.contact_wrenches(p, -p, model="friction", mu=0.5, edges=8))
+    w = np.array([1.0, 0.5, -0.3, 0.1, 0.2, 0.3])
+    assert np.isfinite(ft.solve(1e307 * w)).all()
+    for call in (ft.solve, ft.update, lambda t: ft.minimal(t, metric="l1")):
+        with pytest.raises(ValueError, match="w: the forces that generate it exceed"):
+            call(1.79e308 * w)
+
+
 def _least_max_by_linprog(ws, w):
     """min max_i |f_i| with grip · f = w and unisense f >= 0 (bisense g = g⁺ - g⁻), by HiGHS."""
     from scipy.optimize import linprog

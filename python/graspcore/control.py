@@ -78,7 +78,7 @@ class ForceTargets:
 
     def solve(self, w: Any) -> np.ndarray:
         """Forces ``f`` (grip-matrix order, bisense first) with ``grip · f = w`` and every
-        unisense entry ``>= 0``."""
+        unisense entry ``>= 0``; a ``ValueError`` naming ``w`` when they would overflow."""
         return self._native.solve(as_vector(w, "w", length=self._ws.dim))
 
     def update(self, w: Any) -> np.ndarray:
@@ -93,7 +93,7 @@ class ForceTargets:
         (χ_max; an LP over the grip matrix's null space, n + k - d + 1 variables, by the
         core's simplex). Should that simplex not finish on a degenerate program (none of
         ~260 000 fuzzed closure systems since its ratio test was made robust), it raises
-        ``RuntimeError``."""
+        ``RuntimeError``; forces that would overflow, a ``ValueError`` naming ``w``."""
         metric = as_choice(metric, "metric", ("l1", "linf"))
         w = as_vector(w, "w", length=self._ws.dim)
         ws = self._ws

@@ -159,7 +159,7 @@ impl ForceTargets {
             let j = self.basis[p];
             f[j] = f[j].max(0.0);
         }
-        Ok(f)
+        finite_forces(f)
     }
 }
 
@@ -169,7 +169,7 @@ impl ForceTargets {
 pub fn min_sum_forces(ws: &WrenchSystem, w: &[f64]) -> Result<Vec<f64>> {
     check_wrench(w, ws.dim())?;
     let (unit, target) = unit_target(w);
-    Ok(scaled_by(least_sum_forces(ws, &target)?, unit))
+    scaled_by(least_sum_forces(ws, &target)?, unit)
 }
 
 /// Forces are homogeneous of degree 1 in the target: one beyond 2^±500 (whose norm, or the
@@ -183,8 +183,20 @@ fn unit_target(w: &[f64]) -> (f64, Vec<f64>) {
     (unit, crate::tol::divided_exactly(w, unit))
 }
 
-fn scaled_by(f: Vec<f64>, unit: f64) -> Vec<f64> {
-    f.into_iter().map(|x| x * unit).collect()
+fn scaled_by(f: Vec<f64>, unit: f64) -> Result<Vec<f64>> {
+    finite_forces(f.into_iter().map(|x| x * unit).collect())
+}
+
+/// `f`, or an error naming `w` when its forces overflow (a target near the largest float
+/// that only forces beyond it generate).
+fn finite_forces(f: Vec<f64>) -> Result<Vec<f64>> {
+    match f.iter().all(|x| x.is_finite()) {
+        true => Ok(f),
+        false => Err(invalid(
+            "w",
+            "the forces that generate it exceed the floating-point range",
+        )),
+    }
 }
 
 /// [`min_sum_forces`] of a target of moderate size.
@@ -214,7 +226,7 @@ pub fn min_max_forces(ws: &WrenchSystem, w: &[f64]) -> Result<(Vec<f64>, f64)> {
     check_wrench(w, ws.dim())?;
     let (unit, target) = unit_target(w);
     let (f, largest) = least_max_forces(ws, &target)?;
-    Ok((scaled_by(f, unit), largest * unit))
+    Ok((scaled_by(f, unit)?, largest * unit))
 }
 
 /// [`min_max_forces`] of a target of moderate size.
