@@ -187,6 +187,17 @@ def test_ball_rejects_bad_shapes():
         gc.quality(gc.WrenchSystem(np.eye(4)), "l1", ball="force")
     planar = gc.quality(ws, "l1", ball="force")  # d = 3: (fx, fy) section
     assert planar.value == pytest.approx(1 / np.sqrt(2), rel=1e-12)
+    # r(c·A) = r(A) / c: an ellipsoid of 5e-324 leaves a radius beyond f64 (it scored inf);
+    # one of 1e-300 a finite one.
+    exact = 1 / np.sqrt(3)
+    assert gc.quality(ws, "l1", ball=1e-300 * np.eye(3)).value == pytest.approx(exact * 1e300)
+    for score in (
+        lambda a: gc.quality(ws, "l1", ball=a),
+        lambda a: gc.quality_batch(ws.unisense[None], "l1", ball=a),
+        lambda a: gc.exact_cone_quality([[1.0, 0], [-1.0, 0]], [[-1.0, 0], [1.0, 0]], ball=a),
+    ):
+        with pytest.raises(ValueError, match="ball: is so small that the radius in it exceeds"):
+            score(5e-324 * np.eye(3))
 
 
 def norm_ball_radius(points: np.ndarray, dual: int | float) -> float:

@@ -347,14 +347,20 @@ impl Quality {
 
     /// The quality measured in `A / unit` as it is in A (see [`unit_shape`]): the radius and
     /// its bounds divided by `unit`; a negative `signed` is a Euclidean distance, which A does
-    /// not scale.
-    fn in_a_shape_larger_by(mut self, unit: f64) -> Self {
+    /// not scale. An error naming `ball` when the radius overflows (A below ~1e-300).
+    fn in_a_shape_larger_by(mut self, unit: f64) -> Result<Self> {
         self.value /= unit;
         self.bounds = (self.bounds.0 / unit, self.bounds.1 / unit);
         if self.signed > 0.0 {
             self.signed /= unit;
         }
-        self
+        if !(self.value.is_finite() && self.bounds.1.is_finite()) {
+            return Err(invalid(
+                "ball",
+                "is so small that the radius in it exceeds the floating-point range",
+            ));
+        }
+        Ok(self)
     }
 
     fn exact(value: f64, signed: f64, direction: Vec<f64>, support: Vec<usize>) -> Self {
@@ -494,8 +500,7 @@ fn quality_in_shape(ws: &WrenchSystem, req: &Request<'_>, a: &[f64]) -> Result<Q
         None => shape_spectrum(a, ws.dim(), req.metric)?,
     };
     let (unit, scaled) = unit_shape(a, hi);
-    let q = quality_in_unit_shape(ws, req, &scaled, (lo / unit, hi / unit))?;
-    Ok(q.in_a_shape_larger_by(unit))
+    quality_in_unit_shape(ws, req, &scaled, (lo / unit, hi / unit))?.in_a_shape_larger_by(unit)
 }
 
 /// `r(c·A) = r(A) / c`: the engines' tolerances are relative to the wrenches' scale, so they
@@ -1459,7 +1464,7 @@ pub(crate) fn exact_cone_bracket(
     let (unit, scaled) = unit_shape(a, hi);
     let flat = lo <= 1e-12 * hi;
     let (q, short) = exact_cone_bracket_in(cones, tolerance, task, BallNorm::Shape(&scaled), flat)?;
-    Ok((q.in_a_shape_larger_by(unit), short))
+    Ok((q.in_a_shape_larger_by(unit)?, short))
 }
 
 /// Torques more than this factor larger or smaller than the forces are balanced first
