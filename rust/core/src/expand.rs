@@ -1782,8 +1782,8 @@ mod tests {
         }
     }
 
-    /// The packed queue key orders as the offsets' `total_cmp`, then the ids, reversed (the
-    /// max-heap pops the smallest), and gives both back.
+    /// The packed queue key orders as the offsets' `total_cmp`, then the ids, then the
+    /// generations, reversed (the max-heap pops the smallest), and gives all three back.
     #[test]
     fn queue_entries_order_by_offset_then_id() {
         let offsets = [
@@ -1801,11 +1801,17 @@ mod tests {
         ];
         for (a, &x) in offsets.iter().enumerate() {
             for (b, &y) in offsets.iter().enumerate() {
-                for (i, j) in [(0, 0), (1, 7), (7, 1), (NONE - 1, 3)] {
-                    let (e, f) = (Entry::new(x, i, 0), Entry::new(y, j, 0));
-                    let expected = (a, i).cmp(&(b, j)).reverse();
-                    assert_eq!(e.cmp(&f), expected, "({x}, {i}) vs ({y}, {j})");
-                    assert_eq!((e.offset().to_bits(), e.id()), (x.to_bits(), i));
+                for (i, j, g, h) in [
+                    (0, 0, 0, 5),
+                    (1, 7, 3, 0),
+                    (7, 1, 0, 0),
+                    (NONE - 1, 3, NONE, 9),
+                ] {
+                    let (e, f) = (Entry::new(x, i, g), Entry::new(y, j, h));
+                    let expected = (a, i, g).cmp(&(b, j, h)).reverse();
+                    assert_eq!(e.cmp(&f), expected, "({x}, {i}, {g}) vs ({y}, {j}, {h})");
+                    let back = (e.offset().to_bits(), e.id(), e.generation());
+                    assert_eq!(back, (x.to_bits(), i, g));
                 }
             }
         }
