@@ -72,14 +72,16 @@ pub struct ContactWrenches {
 }
 
 /// Checks the arrays shared by every contact model: `(m, s)` points and normals (s = 2 or 3,
-/// m >= 1), a torque origin of length s, a positive torque scale, all finite.
+/// m >= 1), a torque origin of length s, a positive torque scale, all finite, no zero normal.
+/// Returns the unit normals, row-major (normals of any magnitude, subnormal ones too:
+/// [`crate::linalg::unit_vector`]).
 pub fn validate_contacts(
     points: &[f64],
     normals: &[f64],
     space_dim: usize,
     center: &[f64],
     torque_scale: f64,
-) -> Result<()> {
+) -> Result<Vec<f64>> {
     if space_dim != 2 && space_dim != 3 {
         return Err(invalid("points", "must have 2 or 3 columns"));
     }
@@ -107,7 +109,14 @@ pub fn validate_contacts(
             "points, normals and center must be finite",
         ));
     }
-    Ok(())
+    let mut units = Vec::with_capacity(normals.len());
+    for (i, n) in normals.chunks_exact(space_dim).enumerate() {
+        let Some(unit) = crate::linalg::unit_vector(n) else {
+            return Err(invalid("normals", format!("normal {i} is zero")));
+        };
+        units.extend(unit);
+    }
+    Ok(units)
 }
 
 /// Wrenches of contacts at `points` with inward `normals` (row-major `(m, s)`, `s` = 2 or 3).
@@ -120,7 +129,7 @@ pub fn contact_wrenches(
     center: &[f64],
     torque_scale: f64,
 ) -> Result<ContactWrenches> {
-    validate_contacts(points, normals, space_dim, center, torque_scale)?;
+    let units = validate_contacts(points, normals, space_dim, center, torque_scale)?;
     let planar = space_dim == 2;
     model.validate(planar)?;
     let m = points.len() / space_dim;
@@ -135,16 +144,13 @@ pub fn contact_wrenches(
     let mut contact = Vec::new();
     for i in 0..m {
         let p = &points[i * space_dim..(i + 1) * space_dim];
-        let n = &normals[i * space_dim..(i + 1) * space_dim];
-        let Some(unit) = crate::linalg::unit_vector(n) else {
-            return Err(invalid("normals", format!("normal {i} is zero")));
-        };
+        let unit = &units[i * space_dim..(i + 1) * space_dim];
         let r: Vec<f64> = p.iter().zip(center).map(|(a, c)| a - c).collect();
         let before = unisense.len();
         if planar {
-            planar_contact(&r, &unit, model, torque_scale, &mut unisense);
+            planar_contact(&r, unit, model, torque_scale, &mut unisense);
         } else {
-            spatial_contact(&r, &unit, model, torque_scale, &mut unisense);
+            spatial_contact(&r, unit, model, torque_scale, &mut unisense);
         }
         let d = if planar { 3 } else { 6 };
         contact.extend(std::iter::repeat_n(i, (unisense.len() - before) / d));

@@ -296,19 +296,12 @@ impl CoulombCones {
         torque_scale: f64,
         slice: ConeSlice,
     ) -> Result<Self> {
-        crate::contact::validate_contacts(points, normals, space_dim, center, torque_scale)?;
+        let units =
+            crate::contact::validate_contacts(points, normals, space_dim, center, torque_scale)?;
         non_negative("mu", mu)?;
         let mut arms = Vec::with_capacity(points.len());
-        let mut units = Vec::with_capacity(normals.len());
         let mut scale = 0.0f64;
-        for (k, (p, n)) in rows(points, space_dim)
-            .zip(rows(normals, space_dim))
-            .enumerate()
-        {
-            let Some(unit) = crate::linalg::unit_vector(n) else {
-                return Err(invalid("normals", format!("normal {k} is zero")));
-            };
-            units.extend(unit);
+        for p in rows(points, space_dim) {
             let arm: Vec<f64> = p
                 .iter()
                 .zip(center)
