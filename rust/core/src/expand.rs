@@ -1785,7 +1785,7 @@ mod tests {
     /// The packed queue key orders as the offsets' `total_cmp`, then the ids, then the
     /// generations, reversed (the max-heap pops the smallest), and gives all three back.
     #[test]
-    fn queue_entries_order_by_offset_then_id() {
+    fn queue_entries_order_by_offset_id_and_generation() {
         let offsets = [
             f64::NEG_INFINITY,
             -3.5,
