@@ -40,6 +40,27 @@ def test_ellipsoid_equals_qhull_and_mapped_engine(rng):
         assert gc.quality(ws, "linf", ball=a).value >= q.value * (1 - 1e-9)
 
 
+@pytest.mark.parametrize("d", [2, 3, 4])
+def test_ill_conditioned_ellipsoids_in_low_dimensions_equal_qhull(rng, d):
+    """An invertible A maps G by A⁻¹. nalgebra's `try_inverse` takes cofactors in d <= 4,
+    whose error grows as the square of A's condition: with condition 3e4 the radii were up to
+    2.9e-6 (d = 3) and 2.3e-9 (d = 4) off, with equal bounds; by LU, 7e-12."""
+    worst = 0.0
+    for _ in range(60):
+        w = rng.normal(size=(int(rng.integers(d + 2, 4 * d)), d)) + 0.3 * rng.normal(size=d)
+        u, _ = np.linalg.qr(rng.normal(size=(d, d)))
+        lam = 10.0 ** rng.uniform(-4.5, 0.0, size=d)
+        lam[0], lam[-1] = 10.0**-4.5, 1.0
+        a = u @ np.diag(lam) @ u.T
+        a = 0.5 * (a + a.T)
+        q = gc.quality(gc.WrenchSystem(w), "l1", ball=a)
+        ref = section_radius(w, a)
+        if ref <= 1e-9 or not q.closed:
+            continue
+        worst = max(worst, abs(q.value - ref) / ref)
+    assert worst < 1e-10
+
+
 def test_force_and_torque_subspace_radii(rng):
     """Force/torque sections by the expansion: l1 against Qhull and the enumeration, hybrid
     against Qhull of the Minkowski-sum vertices, l2 above l1; and on a 20-contact grasp that

@@ -587,7 +587,10 @@ fn quality_in_mapped_shape(
     lo: f64,
 ) -> Result<Quality> {
     let d = ws.dim();
+    // By LU: `try_inverse` itself takes cofactors in d <= 4, whose error grows as the square
+    // of A's condition (a radius 3e-6 off in d = 3 with condition 3e4).
     let inv = nalgebra::DMatrix::from_row_slice(d, d, a)
+        .lu()
         .try_inverse()
         .ok_or_else(|| invalid("ball", "is singular"))?;
     // Rows of length d, each multiplied by A⁻¹.

@@ -89,7 +89,8 @@ fn rows_of(points: &[f64], dim: usize, idx: &[usize]) -> Vec<f64> {
 /// `(sin α, c)` of the largest equidistant cap in the cone on the rows of `v` (module docs);
 /// `None` when the rows are linearly dependent.
 fn cone_cap(v: &[f64], d: usize) -> Option<(f64, Vec<f64>)> {
-    let inv = DMatrix::from_row_slice(d, d, v).try_inverse()?;
+    // LU, not `try_inverse`: that takes cofactors in d <= 4, inaccurate for a thin cone.
+    let inv = DMatrix::from_row_slice(d, d, v).lu().try_inverse()?;
     let mut s = vec![0.0; d];
     for (j, y) in v.chunks_exact(d).enumerate() {
         let gj = inv.column(j).norm();
@@ -338,7 +339,10 @@ mod tests {
         for d in 2..=6 {
             let v: Vec<f64> = (0..d * d).map(|_| gaussian(&mut rng)).collect();
             let (s, c) = cone_cap(&v, d).unwrap();
-            let inv = DMatrix::from_row_slice(d, d, &v).try_inverse().unwrap();
+            let inv = DMatrix::from_row_slice(d, d, &v)
+                .lu()
+                .try_inverse()
+                .unwrap();
             for j in 0..d {
                 let g = inv.column(j);
                 let dist = (0..d).map(|k| g[k] * c[k]).sum::<f64>() / g.norm();
