@@ -1536,6 +1536,26 @@ def test_task_sets_for_every_metric(seed):
         assert l2.bounds[0] <= l2.value <= l2.bounds[1] + 1e-15
 
 
+def test_a_system_without_wrenches_holds_the_zero_wrench_about_any_offset_or_task():
+    """No wrenches, or only zero ones: G = {0} for every metric and method, so about an offset
+    or a task `signed` is minus the farthest task wrench's norm. `l1`'s expansion indexed its
+    empty point set (a panic, "internal error"), and its enumeration reported 0."""
+    task = np.array([[1.0, 2, 0, 0, 0, 2], [0, 0, 1, 0, 0, 0]])
+    for ws in (gc.WrenchSystem(np.zeros((0, 6))), gc.WrenchSystem(np.zeros((3, 6)))):
+        for metric in ("l1", "linf", "hybrid", "l2"):
+            methods = ("auto", "brute") if metric in ("l1", "linf") else ("auto",)
+            for method, (kw, far) in itertools.product(
+                methods, [({"offset": -task[0]}, 3.0), ({"task": task}, 3.0), ({}, 0.0)]
+            ):
+                q = gc.quality(ws, metric, method=method, **kw)
+                assert (q.value, q.closed) == (0.0, False)
+                assert q.signed == pytest.approx(-far, rel=1e-15), (metric, method, kw)
+    values = gc.quality_batch(np.zeros((2, 0, 6)), "l1", task=task)
+    np.testing.assert_array_equal(values, [0.0, 0.0])
+    ragged = gc.quality_batch([gc.WrenchSystem(np.zeros((0, 6)))], "l1", offset=task[0])
+    np.testing.assert_array_equal(ragged, [0.0])
+
+
 def test_grasps_whose_wolfe_point_stops_short_of_the_origin():
     """Five random 4 x 8 grasps (origin well inside, r = 0.004..0.07) where Wolfe's algorithm
     stops at |x| ~ 1e-7 instead of 0: the outside probe must not take them for open grasps."""

@@ -1244,9 +1244,13 @@ pub fn residual_radius_brute(
     let task = target.task;
     let scale = tol::scale(pts, d);
     if pts.is_empty() || scale == 0.0 {
+        // G = {0} (no wrenches: [`PointHull`]'s convention): `signed` is minus the distance
+        // of the farthest task wrench, as the expansion has it.
         let mut e = vec![0.0; d];
         e[0] = 1.0;
-        return Ok(Quality::exact(0.0, 0.0, e, Vec::new()));
+        let zero = vec![0.0; d];
+        let signed = task_outside(&PointHull::new(&zero, d), task)?;
+        return Ok(Quality::exact(0.0, signed, e, Vec::new()));
     }
     let side = tol::SIDE * scale;
     let first = &pts[..d];

@@ -76,11 +76,18 @@ fn argmax_by<'p>(
     best
 }
 
+/// The hull of no points is taken as `{0}`, as the zonotope of no generators is: a grasp
+/// without wrenches applies the zero wrench alone (and a shifted empty hull is a point, not
+/// an empty set the expansion could not query).
 impl SupportSet for PointHull<'_> {
     fn dim(&self) -> usize {
         self.dim
     }
     fn support(&self, u: &[f64], point: &mut [f64]) -> f64 {
+        if self.points.is_empty() {
+            point.fill(0.0);
+            return 0.0;
+        }
         let (i, v) = self.argmax(u);
         point.copy_from_slice(&self.points[i * self.dim..(i + 1) * self.dim]);
         v
@@ -89,10 +96,13 @@ impl SupportSet for PointHull<'_> {
         self.scale
     }
     fn support_value(&self, u: &[f64]) -> f64 {
-        self.argmax(u).1
+        match self.points.is_empty() {
+            true => 0.0,
+            false => self.argmax(u).1,
+        }
     }
     fn support_points(&self) -> Option<usize> {
-        Some(self.points.len() / self.dim.max(1))
+        Some((self.points.len() / self.dim.max(1)).max(1))
     }
 }
 
