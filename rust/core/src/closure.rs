@@ -211,6 +211,9 @@ type DualLp = fn(&[f64], usize, &[f64]) -> Option<RayDual>;
 /// `u·y <= -r` for every unit y, so no escape passes: `closure` and `l1` draw the boundary of
 /// closure at the same tolerance.
 fn certified_open(ws: &WrenchSystem, y: Vec<f64>, scale: f64) -> Option<Closure> {
+    if !y.iter().all(|x| x.is_finite()) {
+        return None; // `f64::min` below would pass over NaN products
+    }
     let length = norm(&y);
     let worst = rows(ws.unisense(), ws.dim())
         .map(|u| dot(u, &y) / length)
@@ -670,6 +673,36 @@ mod tests {
         let f = c.internal_force.unwrap();
         assert!(f[1] > 0.0 && f[2] > 0.0);
         assert!(residual(&w, &f) < 1e-12);
+    }
+
+    #[test]
+    fn an_escape_of_wrenches_mixing_magnitudes_is_a_unit_twist() {
+        // Forces in one orthant (open) at 1e-170 of the torques, or torques at 1e170 of the
+        // forces: the rank decision's SVD reflected by NaN, and so did the certificate.
+        let mut rng = crate::lp::SplitMix::new(3);
+        let base: Vec<f64> = (0..72)
+            .map(|i| match i % 6 < 3 {
+                true => rng.unit() + 0.01,
+                false => rng.unit() - 0.5,
+            })
+            .collect();
+        for (force, torque) in [(1e-170, 1.0), (1e-300, 1.0), (1.0, 1e170), (1.0, 1e200)] {
+            let w: Vec<f64> = base
+                .iter()
+                .enumerate()
+                .map(|(i, x)| x * if i % 6 < 3 { force } else { torque })
+                .collect();
+            let c = closure(&ws(6, &[], &w));
+            assert!(!c.closed);
+            let t = c.escape_twist.unwrap();
+            assert!(
+                (norm(&t) - 1.0).abs() < 1e-12,
+                "{force:e} {torque:e}: {t:?}"
+            );
+            let y = c.escape_direction.unwrap();
+            let scale = tol::scale(&w, 6);
+            assert!(rows(&w, 6).all(|u| dot(u, &y) >= -tol::RADIUS * scale));
+        }
     }
 
     #[test]

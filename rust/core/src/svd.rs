@@ -139,6 +139,10 @@ fn columns_of(a: &[f64], rows: usize, cols: usize) -> Vec<f64> {
     columns
 }
 
+/// Below this a sum of squares may have lost digits to underflow (as [`crate::linalg::norm`]
+/// has it).
+const TINY_SQUARE: f64 = 1e-290;
+
 /// The `cols × cols` upper triangular R of A = QR (row-major) by Householder reflections, for
 /// `rows >= cols`; Q is not kept.
 fn triangular_factor(a: &[f64], rows: usize, cols: usize) -> Vec<f64> {
@@ -155,7 +159,14 @@ fn triangular_factor(a: &[f64], rows: usize, cols: usize) -> Vec<f64> {
         let v = &mut reflector[k..];
         v.copy_from_slice(x);
         v[0] -= alpha;
-        let vv = dot(v, v);
+        let mut vv = dot(v, v);
+        if vv < TINY_SQUARE {
+            // H does not depend on |v|: a column far below the matrix's unit scale (1e-170 of
+            // it) would square to 0 and reflect by NaN, so v is scaled up by a power of two.
+            let up = 2f64.powi(-length.log2().floor() as i32);
+            v.iter_mut().for_each(|x| *x *= up);
+            vv = dot(v, v);
+        }
         for j in k..cols {
             let column = &mut columns[j * rows + k..(j + 1) * rows];
             let f = 2.0 * dot(v, column) / vv;
@@ -262,6 +273,27 @@ mod tests {
             assert!(svd.values[1..].iter().all(|&s| s <= 1e-14 * exact));
             let (recompose, orthogonality) = errors(&a, rows, cols, &svd);
             assert!(recompose < 1e-14 && orthogonality < 1e-14);
+        }
+    }
+
+    #[test]
+    fn a_column_far_below_the_others_is_factored() {
+        // 12 × 6 with columns 0-2 at 1e-170 of the others: their reflectors' squares
+        // underflowed, and every vector came out NaN.
+        let mut rng = crate::lp::SplitMix::new(9);
+        for tiny in [1e-150, 1e-170, 1e-250, 1e-300] {
+            let a: Vec<f64> = (0..72)
+                .map(|i| (rng.unit() - 0.5) * if i % 6 < 3 { tiny } else { 1.0 })
+                .collect();
+            let svd = right_svd(&a, 12, 6);
+            assert!(svd.vectors.iter().chain(&svd.values).all(|x| x.is_finite()));
+            let (recompose, orthogonality) = errors(&a, 12, 6, &svd);
+            assert!(recompose < 1e-14 && orthogonality < 1e-14, "{tiny:e}");
+            assert!(
+                svd.values[2] > 0.1 && svd.values[3] < 1e-100,
+                "{:?}",
+                svd.values
+            );
         }
     }
 
