@@ -40,6 +40,60 @@ def test_box_mass_properties_are_analytic():
     assert obj.area == pytest.approx(8 * (h[0] * h[1] + h[1] * h[2] + h[0] * h[2]))
 
 
+def inertia_by_divergence(v: np.ndarray, f: np.ndarray) -> np.ndarray:
+    """Independent: the inertia about the centre of mass of an outward mesh, from the second
+    moments of the signed tetrahedra (centroid, face) and the parallel-axis theorem."""
+    o = v.mean(axis=0)
+    p, q, r = (v[f[:, k]] - o for k in range(3))
+    vol = np.einsum("ij,ij->i", p, np.cross(q, r)) / 6
+    com = o + (vol[:, None] * (p + q + r) / 4).sum(axis=0) / vol.sum()
+    s = p + q + r
+    second = sum(np.einsum("i,ij,ik->jk", vol, x, x) for x in (p, q, r, s)) / 20
+    shift = com - o
+    central = second - vol.sum() * np.outer(shift, shift)
+    return np.trace(central) * np.eye(3) - central
+
+
+def test_inertia_is_in_the_mesh_axes(rng):
+    """The tensor in the mesh's own axes (parry's reconstruction had the principal moments in
+    the wrong axes: the cylinder's axial moment on x, the turned box unturned, l_block's
+    product of inertia 0)."""
+    for name in examples.names():
+        obj = examples.object(name)
+        want = inertia_by_divergence(obj.vertices, obj.faces)
+        np.testing.assert_allclose(obj.inertia, want, rtol=0, atol=1e-9 * np.abs(want).max())
+    cylinder = examples.object("cylinder").inertia
+    assert cylinder[2, 2] < cylinder[0, 0] == pytest.approx(cylinder[1, 1])
+    h = np.array([0.5, 0.3, 0.2])
+    v, f = box(h)
+    angle = np.radians(30)
+    turn = np.array(
+        [[np.cos(angle), -np.sin(angle), 0], [np.sin(angle), np.cos(angle), 0], [0, 0, 1]]
+    )
+    turned = gc.Object(v @ turn.T + [1e3, 0, 0], f)
+    body = (
+        8
+        * h.prod()
+        / 3
+        * np.diag([h[1] ** 2 + h[2] ** 2, h[0] ** 2 + h[2] ** 2, h[0] ** 2 + h[1] ** 2])
+    )
+    np.testing.assert_allclose(turned.inertia, turn @ body @ turn.T, atol=1e-12)
+    for _ in range(5):
+        pts = rng.normal(size=(40, 3)) @ rng.normal(size=(3, 3)) + rng.normal(size=3) * 10
+        hull = gc.Object(pts, np.zeros((0, 3), int), pieces="hull")
+        want = inertia_by_divergence(hull.vertices, hull.faces)
+        np.testing.assert_allclose(hull.inertia, want, rtol=0, atol=1e-10 * np.abs(want).max())
+
+
+def test_a_small_mesh_far_from_the_origin_is_a_solid():
+    """Zero volume is judged against the mesh's size, not its distance from the origin: a
+    2 x 1.2 x 0.8 mm box 20 m away (or a unit-sized one 2e4 away) was "zero volume"."""
+    for h, c in [((1e-3, 0.6e-3, 0.4e-3), (20.0, -20.0, 5.0)), ((1.0, 0.6, 0.4), (2e4, 0, 0))]:
+        obj = gc.Object(*box(h, c))
+        assert obj.volume == pytest.approx(8 * np.prod(h), rel=1e-9)
+        np.testing.assert_allclose(obj.center_of_mass, c, rtol=1e-12)
+
+
 @pytest.mark.parametrize("s", [1e-25, 1e25])
 def test_mass_properties_scale_within_the_coordinate_range(s):
     """Volume, centre, inertia (fifth power of the size) and length scale with the mesh up

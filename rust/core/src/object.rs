@@ -8,14 +8,14 @@
 //! vertices along texture seams). A mesh whose signed volume is negative is flipped globally so
 //! that every face is oriented outward.
 //!
-//! Mass properties (unit density: mass = volume) come from parry's polyhedral integration
-//! (`MassProperties::from_trimesh`); the characteristic length used as torque scale (2.6) is
+//! Mass properties (unit density: mass = volume) are integrated exactly over the tetrahedra
+//! from a point to each face ([`mass_properties`]); the characteristic length used as torque
+//! scale (2.6) is
 //! the largest distance from the centre of mass to a vertex. Surface samples are area weighted
 //! and seeded, with inward unit normals as the contact model of 2.7 expects.
 
 use std::collections::HashMap;
 
-use parry3d_f64::mass_properties::MassProperties;
 use parry3d_f64::math::Vector;
 
 use crate::error::{invalid, Result};
@@ -157,9 +157,13 @@ impl Mesh {
             ));
         }
         let signed = signed_volume(&unique, &tris);
+        // The mesh's own size, not its distance from the origin: the volume is summed relative
+        // to a vertex, so its rounding is relative to the size (a 2 mm box 20 m away was
+        // rejected, against the largest coordinate).
+        let o = unique[tris[0][0] as usize];
         let extent = unique
             .iter()
-            .flat_map(|v| v.iter())
+            .flat_map(|v| sub(v, &o))
             .fold(0.0_f64, |m, x| m.max(x.abs()))
             .max(f64::MIN_POSITIVE);
         if signed.abs() <= 1e-12 * extent.powi(3) {
@@ -197,21 +201,7 @@ impl Mesh {
     }
 
     fn assemble(vertices: Vec<[f64; 3]>, faces: Vec<[u32; 3]>, flipped: bool) -> Self {
-        let pv: Vec<Vector> = vertices
-            .iter()
-            .map(|v| Vector::new(v[0], v[1], v[2]))
-            .collect();
-        let mp = MassProperties::from_trimesh(1.0, &pv, &faces);
-        let c = mp.local_com;
-        let com = [c.x, c.y, c.z];
-        let m = mp.reconstruct_inertia_matrix();
-        let cols = [m.x_axis, m.y_axis, m.z_axis];
-        let mut inertia = [[0.0; 3]; 3];
-        for (j, col) in cols.iter().enumerate() {
-            inertia[0][j] = col.x;
-            inertia[1][j] = col.y;
-            inertia[2][j] = col.z;
-        }
+        let (volume, com, inertia) = mass_properties(&vertices, &faces);
         let mut used = vec![false; vertices.len()];
         faces
             .iter()
@@ -239,7 +229,7 @@ impl Mesh {
             });
         }
         Mesh {
-            volume: mp.mass(),
+            volume,
             vertices,
             faces,
             com,
@@ -578,16 +568,9 @@ impl Body {
                 c[a][b] = second[a][b] - vol * com[a] * com[b];
             }
         }
-        let tr = c[0][0] + c[1][1] + c[2][2];
-        let mut inertia = [[0.0; 3]; 3];
-        for a in 0..3 {
-            for b in 0..3 {
-                inertia[a][b] = if a == b { tr - c[a][a] } else { -c[a][b] };
-            }
-        }
         self.volume = vol;
         self.com = com;
-        self.inertia = inertia;
+        self.inertia = inertia_of(&c);
     }
 
     pub fn pieces(&self) -> &[Mesh] {
@@ -956,15 +939,61 @@ fn check_magnitude(vertices: &[[f64; 3]]) -> Result<()> {
 }
 
 /// Signed enclosed volume (divergence theorem, positive for outward faces).
+/// Volume, centre of mass and inertia tensor about it (unit density) of a closed outward mesh,
+/// exactly: the tetrahedron from a point (the origin here) to a face (p, q, r) has the signed
+/// volume `V = p·(q × r) / 6`, first moment `V (p + q + r) / 4` and second moment
+/// `V / 20 (ppᵀ + qqᵀ + rrᵀ + s sᵀ)`, `s = p + q + r`, and their sums are the solid's. The
+/// first pass is relative to a vertex and the second to the centre of mass, so that neither
+/// loses digits far from the origin. (parry's `MassProperties::reconstruct_inertia_matrix`
+/// returned the principal moments in the wrong axes: a cylinder along z had its axial moment
+/// on x.)
+fn mass_properties(v: &[[f64; 3]], tris: &[[u32; 3]]) -> (f64, [f64; 3], [[f64; 3]; 3]) {
+    let o = v[tris[0][0] as usize];
+    let (mut volume, mut first) = (0.0, [0.0; 3]);
+    for (vt, [p, q, r]) in tetrahedra(v, tris, o) {
+        volume += vt;
+        (0..3).for_each(|k| first[k] += vt * (p[k] + q[k] + r[k]) / 4.0);
+    }
+    let com: [f64; 3] = std::array::from_fn(|k| o[k] + first[k] / volume);
+    let mut second = [[0.0; 3]; 3];
+    for (vt, [p, q, r]) in tetrahedra(v, tris, com) {
+        let s: [f64; 3] = std::array::from_fn(|k| p[k] + q[k] + r[k]);
+        for a in 0..3 {
+            for b in 0..3 {
+                second[a][b] += vt / 20.0 * (p[a] * p[b] + q[a] * q[b] + r[a] * r[b] + s[a] * s[b]);
+            }
+        }
+    }
+    (volume, com, inertia_of(&second))
+}
+
+/// The inertia tensor `tr(C) I - C` of the central second moments C.
+fn inertia_of(c: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    let tr = c[0][0] + c[1][1] + c[2][2];
+    std::array::from_fn(|a| std::array::from_fn(|b| if a == b { tr - c[a][a] } else { -c[a][b] }))
+}
+
+/// The tetrahedra from `o` to the faces: each one's signed volume and its vertices relative
+/// to `o`.
+fn tetrahedra<'a>(
+    v: &'a [[f64; 3]],
+    tris: &'a [[u32; 3]],
+    o: [f64; 3],
+) -> impl Iterator<Item = (f64, [[f64; 3]; 3])> + 'a {
+    tris.iter().map(move |t| {
+        let [p, q, r] = t.map(|i| sub(&v[i as usize], &o));
+        let qr = cross(&q, &r);
+        (
+            (p[0] * qr[0] + p[1] * qr[1] + p[2] * qr[2]) / 6.0,
+            [p, q, r],
+        )
+    })
+}
+
 fn signed_volume(v: &[[f64; 3]], tris: &[[u32; 3]]) -> f64 {
     // Relative to the first vertex, for accuracy far from the origin.
-    let o = v[tris[0][0] as usize];
-    tris.iter()
-        .map(|t| {
-            let [a, b, c] = t.map(|i| sub(&v[i as usize], &o));
-            let bc = cross(&b, &c);
-            (a[0] * bc[0] + a[1] * bc[1] + a[2] * bc[2]) / 6.0
-        })
+    tetrahedra(v, tris, v[tris[0][0] as usize])
+        .map(|(vt, _)| vt)
         .sum()
 }
 
@@ -1012,6 +1041,63 @@ mod tests {
         assert!(i[0][1].abs() < 1e-12);
         let len = (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt();
         assert!((m.characteristic_length() - len).abs() < 1e-12);
+    }
+
+    #[test]
+    fn inertia_is_in_the_mesh_axes() {
+        // The tetrahedron (0, e1, e2, e3): V = 1/6, centre (1/4, 1/4, 1/4), central second
+        // moments 1/160 on the diagonal and -1/480 off it, so I = 1/80 and +1/480.
+        let v = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+        let tetra = Mesh::new(&v, &[0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3]).unwrap();
+        let i = tetra.inertia();
+        for a in 0..3 {
+            for b in 0..3 {
+                let exact = if a == b { 1.0 / 80.0 } else { 1.0 / 480.0 };
+                assert!((i[a][b] - exact).abs() < 1e-15, "{i:?}");
+            }
+        }
+        // A box turned by 30° about z, far from the origin: R diag(I) Rᵀ (parry's tensor was
+        // the unturned box's).
+        let h = [0.5, 0.3, 0.2];
+        let (v, f) = box_mesh(h, [0.0; 3]);
+        let (sin, cos) = (30f64.to_radians().sin(), 30f64.to_radians().cos());
+        let turned: Vec<f64> = v
+            .chunks_exact(3)
+            .flat_map(|p| [cos * p[0] - sin * p[1] + 1e3, sin * p[0] + cos * p[1], p[2]])
+            .collect();
+        let i = Mesh::new(&turned, &f).unwrap().inertia();
+        let vol = 8.0 * h[0] * h[1] * h[2];
+        let d = [
+            vol / 3.0 * (h[1] * h[1] + h[2] * h[2]),
+            vol / 3.0 * (h[0] * h[0] + h[2] * h[2]),
+        ];
+        let exact = [
+            [
+                cos * cos * d[0] + sin * sin * d[1],
+                sin * cos * (d[0] - d[1]),
+            ],
+            [
+                sin * cos * (d[0] - d[1]),
+                sin * sin * d[0] + cos * cos * d[1],
+            ],
+        ];
+        for a in 0..2 {
+            for b in 0..2 {
+                assert!((i[a][b] - exact[a][b]).abs() < 1e-10 * d[1], "{i:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_small_mesh_far_from_the_origin_has_its_volume() {
+        // A 2 × 1.2 × 0.8 mm box 20 m away (in metres) was "zero volume" against the largest
+        // coordinate.
+        let h = [1e-3, 0.6e-3, 0.4e-3];
+        let (v, f) = box_mesh(h, [20.0, -20.0, 5.0]);
+        let m = Mesh::new(&v, &f).unwrap();
+        let vol = 8.0 * h[0] * h[1] * h[2];
+        assert!((m.volume() - vol).abs() < 1e-9 * vol, "{}", m.volume());
+        assert!((m.center_of_mass()[0] - 20.0).abs() < 1e-12);
     }
 
     #[test]
