@@ -219,6 +219,10 @@ def test_obj_reader(tmp_path):
     (tmp_path / "bad.obj").write_text("v 0 0 0\nf 1 2 x\n")
     with pytest.raises(ValueError, match="path"):
         read_obj(tmp_path / "bad.obj")
+    # An index beyond int64 was an OverflowError (and a traceback from `graspcore synth`).
+    (tmp_path / "huge.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999\n")
+    with pytest.raises(ValueError, match="path: .*huge.obj:4: face index 9+ is out of range"):
+        read_obj(tmp_path / "huge.obj")
 
 
 def test_fixture_cube_is_a_unit_cube():
@@ -298,6 +302,13 @@ def test_hull_mode_and_pickle():
     again = pickle.loads(pickle.dumps(obj))
     assert again.volume == obj.volume
     assert "Object(" in repr(again)
+    # The pickle is the mesh given, whatever the caller writes into its arrays afterwards.
+    v, f = box([1.0, 2.0, 3.0])
+    obj = gc.Object(v, f)
+    v *= 2
+    f[:] = f[:, ::-1]
+    again = pickle.loads(pickle.dumps(obj))
+    assert again.volume == obj.volume == pytest.approx(48.0) and not again.flipped
 
 
 def test_from_trimesh():

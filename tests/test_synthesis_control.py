@@ -112,7 +112,7 @@ def test_minimal_forces_of_targets_at_the_ends_of_the_float_range():
 
 def test_forces_beyond_the_float_range_are_an_error_naming_the_target():
     """A target near the largest float that only larger forces generate: `solve` returned
-    inf entries (and the minimal distributions could)."""
+    inf entries (and the minimal distributions could), `coefficients` inf and λ = inf."""
     p = np.array([[0, 0, 1.0], [0, 0, -1.0], [1.0, 0, 0], [-1.0, 0, 0]])
     ft = gc.ForceTargets(gc.contact_wrenches(p, -p, model="friction", mu=0.5, edges=8))
     w = np.array([1.0, 0.5, -0.3, 0.1, 0.2, 0.3])
@@ -120,6 +120,24 @@ def test_forces_beyond_the_float_range_are_an_error_naming_the_target():
     for call in (ft.solve, ft.update, lambda t: ft.minimal(t, metric="l1")):
         with pytest.raises(ValueError, match="w: the forces that generate it exceed"):
             call(1.79e308 * w)
+    p = np.array([[1.0, 0.2, 0.1], [-1, -0.1, 0.2], [0.1, 1, 0.3], [-0.2, -1, -0.1]])
+    p = np.vstack([p, [[0.3, 0.1, 1.0], [-0.1, 0.2, -1.0]]])
+    ft = gc.ForceTargets(
+        gc.contact_wrenches(p, -np.sign(p) * (np.abs(p) == 1), mu=0.5, edges=4, model="friction")
+    )
+    with pytest.raises(ValueError, match="w: the forces that generate it exceed"):
+        ft.coefficients(np.full(6, 1e308))
+
+
+def test_coefficients_do_not_share_the_targets_basis():
+    """Writing into the returned basis changed `ForceTargets.basis` and later results."""
+    p = np.array([[0, 0, 1.0], [0, 0, -1.0], [1.0, 0, 0], [-1.0, 0, 0]])
+    ft = gc.ForceTargets(gc.contact_wrenches(p, -p, model="friction", mu=0.5, edges=8))
+    before = ft.basis
+    basis, cp, lam = ft.coefficients(np.full(6, 0.1))
+    basis[:] = 0
+    np.testing.assert_array_equal(ft.basis, before)
+    np.testing.assert_array_equal(ft.coefficients(np.full(6, 0.1))[0], before)
 
 
 def _least_max_by_linprog(ws, w):

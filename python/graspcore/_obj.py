@@ -20,6 +20,8 @@ def _index(token: str, count: int, path: str, line: int) -> int:
         raise GraspError(f"path: {path}:{line}: bad face index {token!r}") from None
     if i == 0:
         raise GraspError(f"path: {path}:{line}: face index 0 (OBJ indices start at 1)")
+    if abs(i) > count + 2**31:  # past any vertex list, and kept from overflowing int64
+        raise GraspError(f"path: {path}:{line}: face index {head} is out of range")
     return i - 1 if i > 0 else count + i
 
 

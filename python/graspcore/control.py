@@ -72,9 +72,10 @@ class ForceTargets:
         return self._fh.copy()
 
     def coefficients(self, w: Any) -> tuple[np.ndarray, np.ndarray, float]:
-        """``(basis, f_p at the basis, λ)`` with ``f = f_p + λ f_h``; O(d²), independent of n."""
+        """``(basis, f_p at the basis, λ)`` with ``f = f_p + λ f_h``; O(d²), independent of n;
+        a ``ValueError`` naming ``w`` when they would overflow."""
         cp, lam = self._native.coefficients(as_vector(w, "w", length=self._ws.dim))
-        return self._basis, cp, lam
+        return self.basis, cp, lam
 
     def solve(self, w: Any) -> np.ndarray:
         """Forces ``f`` (grip-matrix order, bisense first) with ``grip · f = w`` and every

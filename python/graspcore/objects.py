@@ -85,7 +85,9 @@ class Object:
         else:
             native = _native.NativeBody.convex_hull(v)
         self._native = native
-        self._args = (v, f, pieces)
+        # Copies: `as_matrix` passes the caller's own C-order float64 array through, and a
+        # pickle must rebuild the mesh given, not what the caller wrote into it since.
+        self._args = (v.copy(), f.copy(), pieces)
         self._props = native.properties()
 
     @classmethod

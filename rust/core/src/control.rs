@@ -134,7 +134,7 @@ impl ForceTargets {
 
     /// `(f_p at the basis, λ)` with `f = f_p + λ f_h`: one d × d product and a scan of the d
     /// basis entries, O(d²) independently of n. Errors name `w` unless it is a finite wrench
-    /// of length d.
+    /// of length d whose coefficients are finite.
     pub fn coefficients(&self, w: &[f64]) -> Result<(Vec<f64>, f64)> {
         check_wrench(w, self.dim)?;
         let cp: Vec<f64> = rows(&self.inverse, self.dim).map(|r| dot(r, w)).collect();
@@ -143,6 +143,9 @@ impl ForceTargets {
             .iter()
             .map(|&(p, h)| -cp[p] / h)
             .fold(0.0, f64::max);
+        // Near the largest float, f_p or λ overflows (as f would).
+        let cp = finite_forces(cp)?;
+        let lambda = finite_forces(vec![lambda])?[0];
         Ok((cp, lambda))
     }
 
