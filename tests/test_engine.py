@@ -1031,6 +1031,13 @@ def test_rows_whose_norms_overflow_are_rejected():
         gc.nasty(gc.WrenchSystem(np.vstack([np.eye(3), -np.eye(3)])), huge)
     with pytest.raises(ValueError, match="^wrenches: a row's norm overflows"):
         gc.quality_batch(huge[None])
+    # An offset or task whose norm overflows named no argument ("set: scale is not finite").
+    ws = gc.WrenchSystem(np.vstack([np.eye(3), -np.eye(3)]))
+    over = np.full((2, 3), 1.5e308)
+    for kw, name in [({"offset": over[0]}, "offset"), ({"task": over}, "task")]:
+        for call, first in ((gc.quality, ws), (gc.quality_batch, ws.unisense[None])):
+            with pytest.raises(ValueError, match=f"^{name}: a row's norm overflows"):
+                call(first, "linf", **kw)
     # Just below the overflow everything still works.
     big = huge / 4
     assert gc.residual_radius(big) == pytest.approx(

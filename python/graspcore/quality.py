@@ -33,7 +33,15 @@ from ._batch import (
     workers_argument,
 )
 from ._results import ValueEquality, frozen
-from ._validate import GraspError, InexactWarning, as_choice, as_matrix, as_scalar, as_vector
+from ._validate import (
+    GraspError,
+    InexactWarning,
+    as_choice,
+    as_matrix,
+    as_scalar,
+    as_vector,
+    check_row_norms,
+)
 from .closure import _require_system
 from .wrench import WrenchSystem
 
@@ -179,9 +187,11 @@ def _target(
     if offset is not None:
         _takes_a_task(metric, "offset")
         t = -as_vector(offset, "offset", length=d).reshape(1, d)
+        check_row_norms(t, "offset")
     elif task is not None:
         _takes_a_task(metric, "task")
         t = as_matrix(task, "task", cols=d, allow_empty=False)
+        check_row_norms(t, "task")
     p = _p_norm(ball)
     a = None if p is not None else _ball(ball, d)
     return t, a, 2.0 if p is None else p

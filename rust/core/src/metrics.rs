@@ -1612,7 +1612,7 @@ fn check_task_rows(task: &[f64], d: usize) -> Result<()> {
     if task.iter().any(|x| !x.is_finite()) {
         return Err(invalid("task", "contains NaN or inf"));
     }
-    Ok(())
+    tol::finite_scale(task, d, "task").map(|_| ())
 }
 
 /// The exact cones' expansion about the origin: a pinch's in its slice when that is within the
