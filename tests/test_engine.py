@@ -693,6 +693,17 @@ def test_exact_cones_in_unbalanced_units_close_their_brackets(rng):
             assert hi - lo <= 1e-8 * hi, (i, exact.bounds)
 
 
+def test_exact_cones_with_subnormal_torque_arms_name_the_points():
+    """Contact points of 1e-310 leave torques no power of two balances against unit forces:
+    the balancing ball was inf, and the error blamed `ball`, which was not given."""
+    p = np.array([[1.0, 0.2, 0.1], [-1, -0.1, 0.2], [0.1, 1, 0.3], [-0.2, -1, -0.1]])
+    assert gc.exact_cone_quality(p * 1e-300, -p).closed
+    with pytest.raises(ValueError, match="^points: the torque arms .* too small"):
+        gc.exact_cone_quality(p * 1e-310, -p)
+    with pytest.raises(ValueError, match="^points: the torque arms .* too small"):
+        gc.exact_cone_quality_batch((p * 1e-310)[None], -p[None])
+
+
 def test_planar_exact_cones_about_an_offset_are_their_two_edge_polytopes(rng):
     """A planar friction cone is its two edges, so the exact set is the linearised one: about
     an offset (and a task) both score the same, repeated contacts included."""

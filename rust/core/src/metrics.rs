@@ -1497,6 +1497,18 @@ fn exact_cone_balanced(
     let Some(factor) = balancing_factor(cones) else {
         return Ok(None);
     };
+    if !(factor.is_finite() && factor > 0.0) {
+        // Arms below 2^-1023 against unit forces (subnormal contact points): the ball scaled
+        // by 2^1030 was inf, and the error blamed `ball`.
+        return Err(invalid(
+            "points",
+            format!(
+                "the torque arms ({:.3e}) are too small against the unit forces to measure: \
+                 rescale the contact points (or torque_scale)",
+                cones.torque_reach()
+            ),
+        ));
+    }
     if task.is_none() && ball == BallNorm::Euclidean && cones.axial_symmetry().is_some() {
         return Ok(None);
     }
