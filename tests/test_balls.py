@@ -219,6 +219,9 @@ def test_ball_rejects_bad_shapes():
     ):
         with pytest.raises(ValueError, match="ball: is so small that the radius in it exceeds"):
             score(5e-324 * np.eye(3))
+        # Entries of 1e308 (finite eigenvalues would not be) were called "so small" too.
+        with pytest.raises(ValueError, match="^ball: its eigenvalues overflow"):
+            score(1e308 * np.ones((3, 3)))
 
 
 def norm_ball_radius(points: np.ndarray, dual: int | float) -> float:

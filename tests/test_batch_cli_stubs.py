@@ -220,10 +220,22 @@ def test_cli_reports_bad_arguments(capsys):
         assert f"argument {option}: must be" in capsys.readouterr().err, argv
 
 
+def test_demo_names_its_grasp_option(capsys):
+    """Too many grasps named sample_surface's `n`."""
+    assert main(["demo", "--grasps", "100000000000"]) == 2
+    assert "graspcore: error: --grasps: 100000000000 grasps of 4 contacts exceed" in (
+        capsys.readouterr().err
+    )
+
+
 def test_synth_names_its_finger_option(capsys):
-    """optimal_grasp's `m` is the command's --fingers (K.M.Y. needs 2304 candidates in R⁶)."""
+    """optimal_grasp's `fingers` (select's `m`, which the error named) is the command's
+    --fingers (K.M.Y. needs 2304 candidates in R⁶)."""
     assert main(["synth", "--example", "box", "--method", "kmy", "--fingers", "3"]) == 2
     assert "graspcore: error: --fingers: the K.M.Y. grid needs" in capsys.readouterr().err
+    box = gc.examples.object("box")
+    with pytest.raises(ValueError, match="^fingers: the K.M.Y. grid needs"):
+        gc.synthesis.optimal_grasp(box, 3, method="kmy")
 
 
 def test_stubs_match_native_module():

@@ -107,8 +107,11 @@ def test_mass_properties_scale_within_the_coordinate_range(s):
     np.testing.assert_allclose(scaled.inertia, unit.inertia * s**5, rtol=1e-12, atol=1e-12 * big)
     assert scaled.characteristic_length == pytest.approx(unit.characteristic_length * s)
     for far in (1e-100, 1e-31, 1e31, 1e100):
-        with pytest.raises(ValueError, match="^vertices: the mesh's size .* rescale the mesh"):
-            gc.Object(box(h, c)[0] * far, box(h)[1])
+        for pieces in ("single", "union", "hull"):  # "hull" said "needs at least 4 vertices"
+            with pytest.raises(
+                ValueError, match="^vertices: (piece 0: )?the mesh's size .* rescale"
+            ):
+                gc.Object(box(h, c)[0] * far, box(h)[1], pieces=pieces)
 
 
 def test_inward_mesh_is_flipped():

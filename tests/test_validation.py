@@ -131,10 +131,22 @@ def test_batch_rejects():
         gc.quality_batch(np.zeros((2, 4, 3)), bisense=np.zeros((1, 1, 3)))
     with pytest.raises(ValueError, match="^wrenches: contains NaN"):
         gc.quality_batch(np.full((1, 4, 3), np.nan))
-    late = np.ones((50, 4, 3))
-    late[37, 2, 1] = np.inf
-    with pytest.raises(ValueError, match="^wrenches: contains NaN or inf"):
-        gc.quality_batch(late, workers=2)
+    # The message says which grasp: the first bad one, whatever the workers (it said none).
+    late = np.ones((300, 4, 3))
+    late[[37, 120, 250], 2, 1] = np.inf
+    for workers in (1, 2, None):
+        for call in (gc.quality_batch, gc.closure_batch):
+            with pytest.raises(ValueError, match=r"^wrenches: contains NaN or inf \(grasp 37\)$"):
+                call(late, workers=workers)
+        points = np.ones((300, 4, 3))
+        points[[37, 120], 1] = np.nan
+        with pytest.raises(ValueError, match=r"^points: contains NaN or inf \(grasp 37\)$"):
+            gc.exact_cone_quality_batch(points, -points, workers=workers)
+    with pytest.raises(ValueError, match=r"^points: contains NaN or inf \(grasp 37\)$"):
+        gc.contact_wrenches_batch(points, -points)
+        systems = [gc.WrenchSystem(np.eye(3))] * 60 + [gc.WrenchSystem(np.ones((20, 13)))] * 2
+        with pytest.raises(ValueError, match=r"^wrenches: wrench dimension 13 .* \(grasp 60\)$"):
+            gc.quality_batch(systems, "l2", workers=workers)
     with pytest.raises(ValueError, match="^bisense: contains NaN or inf"):
         gc.quality_batch(np.ones((2, 4, 3)), bisense=np.full((2, 1, 3), np.nan))
     # A grasp's own errors are reported under the batch's argument, not the single call's.
@@ -246,3 +258,24 @@ def test_sample_counts_beyond_the_limit_are_value_errors(call, name):
     # The analytic primitives took any count, and would have tried to allocate it.
     with pytest.raises(ValueError, match=f"{name}: .* exceed the limit"):
         call()
+
+
+def test_analytic_examples_name_their_arguments():
+    """A seed numpy rejected came out as its TypeError or an unnamed ValueError, and a list as
+    the primitive's name as "unhashable type"."""
+    box = gc.examples.primitive("box")
+    for seed in (-1, 1.5, "a"):
+        with pytest.raises(ValueError, match="^seed: "):
+            box.sample_surface(5, seed=seed)
+        with pytest.raises(ValueError, match="^seed: "):
+            gc.synthesis.wrench_map(box, 5, seed=seed)
+    with pytest.raises(ValueError, match="^name: unknown object"):
+        gc.examples.primitive(["box"])
+
+
+def test_classify_names_its_own_arguments():
+    """classify's checks named wrench_on_twist's arguments, "wrenches" and "twists"."""
+    with pytest.raises(ValueError, match="^wrench: contains NaN"):
+        gc.screw.classify([np.nan, 0, 0, 0, 0, 1], [0, 0, 0, 1, 0, 0])
+    with pytest.raises(ValueError, match="^twist: must have length 3"):
+        gc.screw.classify([1, 0, 0], [0, 0, 0, 1, 0, 0])

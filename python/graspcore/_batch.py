@@ -74,7 +74,10 @@ def chunked(
         while a < count:
             b = min(count, a + min(size, largest))
             start = time.perf_counter()
-            out[a:b], chunk_short = score(a, b)
+            try:
+                out[a:b], chunk_short = score(a, b)
+            except ValueError as exc:
+                raise type(exc)(_in_the_batch(str(exc), a)) from None
             short.extend(a + i for i in chunk_short)
             took = time.perf_counter() - start
             if took < _CHUNK_SECONDS / 2:
@@ -88,6 +91,15 @@ def chunked(
         if bar is not None:
             bar.close()
     return out, short
+
+
+def _in_the_batch(message: str, first: int) -> str:
+    """A chunk's error message with the grasp it names (``(grasp i)`` at its end, counted in
+    the chunk) counted in the whole batch."""
+    head, sep, tail = message.rpartition(" (grasp ")
+    if sep and tail.endswith(")") and tail[:-1].isdigit():
+        return f"{head} (grasp {first + int(tail[:-1])})"
+    return message
 
 
 def ragged_slice(

@@ -73,8 +73,8 @@ def run(args: argparse.Namespace) -> int:
                 candidates=args.candidates or 200,
             )
         except ValueError as exc:  # the finger count is the option --fingers here
-            if str(exc).startswith("m: "):
-                raise GraspError(f"--fingers: {str(exc)[3:]}") from None
+            if str(exc).startswith("fingers: "):
+                raise GraspError(f"--fingers: {str(exc)[9:]}") from None
             raise
         took = time.perf_counter() - start
         print(

@@ -15,7 +15,7 @@ import numpy as np
 import graspcore as gc
 
 from . import __version__, _cli_planar, _cli_synth, examples
-from ._validate import GraspError, cli_count, cli_vector, text_lines
+from ._validate import MAX_SAMPLES, GraspError, cli_count, cli_vector, text_lines
 from .closure import closure_batch
 from .quality import quality_batch
 from .wrench import contact_wrenches_batch
@@ -36,6 +36,11 @@ def _demo(args: argparse.Namespace) -> int:
     obj = examples.primitive(args.object)
     rng = np.random.default_rng(args.seed)
     m = args.fingers
+    if args.grasps * m > MAX_SAMPLES:  # sample_surface would name its own `n`
+        raise GraspError(
+            f"--grasps: {args.grasps} grasps of {m} contacts exceed the {MAX_SAMPLES} "
+            "surface samples a run may take"
+        )
     pts, nrm = obj.sample_surface(args.grasps * m, seed=args.seed)
     pts = pts.reshape(args.grasps, m, 3)
     nrm = nrm.reshape(args.grasps, m, 3)

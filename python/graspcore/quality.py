@@ -317,7 +317,9 @@ def quality_batch(
     ``r`` with ``conv(task) ⊕ r·Ball ⊆ G`` (0.0 when G does not hold the task or offset; it
     can hold one without being closure), and a sequence of systems must share one dimension.
     One :class:`~graspcore.InexactWarning` lists the grasps whose values are not exact (see
-    :func:`quality`). Memory: an array input is read in place, a sequence of systems copied a
+    :func:`quality`). A grasp that cannot be scored (a NaN, a dimension or size beyond a
+    metric's limit) is a ``ValueError`` naming the first such grasp, ``(grasp i)``, whatever
+    the workers. Memory: an array input is read in place, a sequence of systems copied a
     chunk at a time into flat arrays; beyond that, the batch needs the ``(B,)`` result and one
     wrench system per worker.
     """

@@ -12,7 +12,7 @@ from typing import Any
 import numpy as np
 
 from . import _native
-from ._validate import GraspError, as_float_array, as_matrix, as_scalar
+from ._validate import GraspError, as_float_array, as_matrix, as_scalar, as_vector
 
 __all__ = [
     "pitch",
@@ -80,6 +80,7 @@ def classify(wrench: Any, twist: Any, *, tol: float = 1e-12) -> str:
                 f"{name}: classify takes one screw, got shape {a.shape} "
                 "(wrench_on_twist takes many)"
             )
+        as_vector(a, name, length=None if name == "wrench" else w.shape[0])
     # Each screw at unit size first (a power of two, exactly): w ⊙ t and |w|·|t| overflowed
     # or underflowed at sizes 1e160 and 1e-170, calling every pair reciprocal.
     w, t = (np.ldexp(a, -np.frexp(np.abs(a).max(initial=0.0))[1]) for a in (w, t))

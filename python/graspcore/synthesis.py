@@ -323,7 +323,12 @@ def optimal_grasp(
     if method == "kmy":
         if metric != "l1" or model != "frictionless":
             raise GraspError("method: 'kmy' needs metric='l1' and model='frictionless'")
-        chosen = select(blocks[:, 0, :], fingers, method="kmy").indices.tolist()
+        try:
+            chosen = select(blocks[:, 0, :], fingers, method="kmy").indices.tolist()
+        except ValueError as exc:  # `select` calls the count m
+            if str(exc).startswith("m: "):
+                raise GraspError(f"fingers: {str(exc)[3:]}") from None
+            raise
     elif method == "exhaustive":
         chosen = _exhaustive(score, candidates, fingers)
     else:

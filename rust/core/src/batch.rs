@@ -68,7 +68,7 @@ impl Scores {
 
 /// The value of one grasp of a batch, and whether its engine stopped short.
 fn score(ws: &WrenchSystem, req: &Request<'_>) -> Result<(f64, bool)> {
-    let q = quality(ws, req).map_err(in_batch_terms)?;
+    let q = quality(ws, req)?;
     Ok((q.value, q.stopped_short()))
 }
 
@@ -179,8 +179,10 @@ fn exact_cones(
     check_cone_target(task, ball, if batch.space_dim() == 2 { 3 } else { 6 })?;
     let scored = map_indexed(batch.count(), workers, |i| {
         let (points, normals) = batch.grasp(i);
-        let set = model.cones(points, normals, batch.space_dim())?;
-        let (q, short) = exact_cone_bracket(&set, tolerance, task, ball)?;
+        let bracket = model
+            .cones(points, normals, batch.space_dim())
+            .and_then(|set| exact_cone_bracket(&set, tolerance, task, ball));
+        let (q, short) = bracket.map_err(in_batch_terms(i))?;
         Ok((q.value, short))
     })?;
     Ok(Scores::of(scored))
@@ -192,7 +194,7 @@ pub fn closure_dense(batch: &DenseBatch<'_>, workers: Option<usize>) -> Result<V
     batch.check_lengths()?;
     map_indexed(batch.count, workers, |i| {
         crate::interrupt::poll()?; // a closure takes microseconds: Ctrl-C is seen per grasp
-        Ok(closure(&batch.system(i).map_err(in_batch_terms)?).closed)
+        Ok(closure(&batch.system(i).map_err(in_batch_terms(i))?).closed)
     })
 }
 
@@ -210,18 +212,26 @@ pub fn quality_dense(
     // grasps), and a numpy-side isfinite would allocate a byte per input element.
     let req = req.value_only();
     let scored = map_indexed(batch.count, workers, |i| {
-        score(&batch.system(i).map_err(in_batch_terms)?, &req)
+        batch
+            .system(i)
+            .and_then(|ws| score(&ws, &req))
+            .map_err(in_batch_terms(i))
     })?;
     Ok(Scores::of(scored))
 }
 
-/// A grasp's error in the batch's own terms: its wrench systems are the `wrenches` argument.
-fn in_batch_terms(e: Error) -> Error {
-    match e {
-        Error::InvalidInput {
-            name: "ws" | "unisense",
-            reason,
-        } => invalid("wrenches", reason),
+/// Grasp `i`'s error in the batch's own terms: its wrench systems are the `wrenches`
+/// argument, and the message says which grasp ([`map_indexed`] reports the first).
+fn in_batch_terms(i: usize) -> impl Fn(Error) -> Error {
+    move |e| match e {
+        Error::InvalidInput { name, reason } => {
+            let name = match name {
+                "ws" | "unisense" => "wrenches",
+                name => name,
+            };
+            invalid(name, format!("{reason} (grasp {i})"))
+        }
+        Error::TooLarge(reason) => Error::TooLarge(format!("{reason} (grasp {i})")),
         e => e,
     }
 }
@@ -300,7 +310,7 @@ pub fn closure_ragged(batch: &RaggedBatch<'_>, workers: Option<usize>) -> Result
     batch.wrench_starts()?;
     map_indexed(batch.dims.len(), workers, |i| {
         crate::interrupt::poll()?;
-        Ok(closure(&batch.system(i).map_err(in_batch_terms)?).closed)
+        Ok(closure(&batch.system(i).map_err(in_batch_terms(i))?).closed)
     })
 }
 
@@ -323,11 +333,12 @@ pub fn quality_ragged(
     }
     let req = checked.value_only();
     let scored = map_indexed(batch.dims.len(), workers, |i| {
-        let ws = batch.system(i).map_err(in_batch_terms)?;
+        let ws = batch.system(i).map_err(in_batch_terms(i))?;
         match batch.groups {
             Some(g) => score(&ws, &req.groups(&g[starts[i]..starts[i + 1]])),
             None => score(&ws, &req),
         }
+        .map_err(in_batch_terms(i))
     })?;
     Ok(Scores::of(scored))
 }

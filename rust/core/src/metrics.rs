@@ -269,6 +269,13 @@ fn shape_spectrum(a: &[f64], d: usize, metric: Metric) -> Result<(f64, f64)> {
     }
     let eig = nalgebra::DMatrix::from_row_slice(d, d, a).symmetric_eigenvalues();
     let (lo, hi) = (eig.min(), eig.max());
+    if !(lo.is_finite() && hi.is_finite()) {
+        // 1e308 in every entry: the error said the ball was "so small".
+        return Err(invalid(
+            "ball",
+            "its eigenvalues overflow: divide it by a common factor",
+        ));
+    }
     if hi <= 0.0 || lo < -1e-12 * hi {
         return Err(invalid(
             "ball",

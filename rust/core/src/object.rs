@@ -189,6 +189,9 @@ impl Mesh {
         if points.len() < 12 {
             return Err(invalid("vertices", "a hull needs at least 4 points"));
         }
+        // Before the hull, which degenerates beyond the range ("needs at least 4 vertices").
+        let rows: Vec<[f64; 3]> = points.chunks_exact(3).map(|r| [r[0], r[1], r[2]]).collect();
+        check_magnitude(&rows)?;
         let pts: Vec<Vector> = points
             .chunks_exact(3)
             .map(|r| Vector::new(r[0], r[1], r[2]))

@@ -104,7 +104,8 @@ fn pool_size(workers: Option<usize>) -> Result<usize> {
 
 /// `f(0..count)` collected in order: on the calling thread for `workers == Some(1)` or at most
 /// one item, on a pool otherwise, the workers under the calling thread's watch
-/// ([`crate::interrupt`]) if it has one.
+/// ([`crate::interrupt`]) if it has one. An error is the one of the smallest index, whatever
+/// the workers: items past an error already seen are skipped, those before it still run.
 pub fn map_indexed<T, F>(count: usize, workers: Option<usize>, f: F) -> Result<Vec<T>>
 where
     T: Send,
@@ -121,12 +122,30 @@ where
         return (0..count).map(f).collect();
     }
     let watch = Shared::current();
+    let first_error = AtomicUsize::new(usize::MAX);
     let all = || {
-        (0..count)
+        let each: Vec<Option<Result<T>>> = (0..count)
             .into_par_iter()
-            .map(|i| match &watch {
-                Some(w) => w.on_worker(|| f(i)),
-                None => f(i),
+            .map(|i| {
+                if i > first_error.load(Ordering::Relaxed) {
+                    return None;
+                }
+                let r = match &watch {
+                    Some(w) => w.on_worker(|| f(i)),
+                    None => f(i),
+                };
+                if r.is_err() {
+                    first_error.fetch_min(i, Ordering::Relaxed);
+                }
+                Some(r)
+            })
+            .collect();
+        // Skipped items all follow the least failed index, where the collection stops.
+        each.into_iter()
+            .map(|r| {
+                r.unwrap_or_else(|| {
+                    Err(Error::Numerical("an item skipped before any error".into()))
+                })
             })
             .collect()
     };
@@ -334,10 +353,12 @@ mod tests {
             assert_eq!(map_indexed(1000, workers, |i| Ok(i * i)).unwrap(), serial);
         }
         assert!(map_indexed(10, Some(0), Ok).is_err());
-        let failed = map_indexed(100, Some(2), |i| match i {
-            57 => Err(invalid("wrenches", "bad")),
-            _ => Ok(i),
-        });
-        assert!(failed.is_err());
+        for workers in [Some(1), Some(2), None] {
+            let failed = map_indexed(1000, workers, |i| match i % 97 {
+                57 => Err(invalid("wrenches", format!("bad {i}"))),
+                _ => Ok(i),
+            });
+            assert_eq!(failed, Err(invalid("wrenches", "bad 57")));
+        }
     }
 }
