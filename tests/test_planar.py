@@ -141,6 +141,8 @@ def test_result_object():
     [
         ([[0, 0], [1, 0]], "polygon"),
         ([[0, 0], [2, 2], [2, 0], [0, 1]], "polygon: is not simple"),
+        # A symmetric bow-tie has zero signed area: that alone was the message.
+        ([[0, 0], [1, 1], [1, 0], [0, 1]], "^polygon: has zero area and is not simple: edges"),
         ([[0, 0], [1, 0], [1, 0], [0, 1]], "polygon: edge 1 has zero length"),
         ([[0, 0], [np.nan, 0], [0, 1]], "polygon"),
         ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], "polygon"),

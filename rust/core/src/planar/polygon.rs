@@ -173,7 +173,12 @@ impl Polygon {
         }
         let area2: f64 = (0..n).map(|i| cross(v[i], v[(i + 1) % n])).sum();
         if area2.abs() <= LENGTH_TOL {
-            return Err(invalid("polygon", "has zero area"));
+            // A symmetric bow-tie's lobes cancel: that it is not simple says why.
+            let why = match check_simple(&v) {
+                Err(crate::Error::InvalidInput { reason, .. }) => format!(" and {reason}"),
+                _ => String::new(),
+            };
+            return Err(invalid("polygon", format!("has zero area{why}")));
         }
         let orientation = area2.signum();
         let convex = is_convex(&v, orientation);
