@@ -68,6 +68,18 @@ def test_ctrl_c_stops_an_expansion():
     assert _interrupted_after(0.1, lambda: gc.quality(ws, "linf")) < 0.1 + 0.5 * whole
 
 
+def test_ctrl_c_stops_the_basis_enumeration_and_the_antipodal_rays():
+    # d(W*) over C(42, 6) bases and 1e6 rays cast on the torus: ~1.5 s each, which ran to the
+    # end (they did not poll); each is timed whole first, as the expansion above.
+    ws = gc.WrenchSystem(np.random.default_rng(0).normal(size=(42, 6)))
+    torus = gc.examples.object("torus")
+    for call in (lambda: gc.null_bound(ws), lambda: torus.antipodal_pairs(1_000_000)):
+        started = time.perf_counter()
+        call()
+        whole = time.perf_counter() - started
+        assert _interrupted_after(0.2, call) < 0.2 + 0.5 * whole
+
+
 def test_calls_from_other_threads_are_not_watched_and_agree():
     # Only the main thread runs signal handlers, so other threads' calls skip the watch.
     import threading

@@ -1,10 +1,11 @@
 //! Stopping a long computation from outside: Ctrl-C in Python.
 //!
 //! The engine's long loops (the expansion's support queries, the reference enumerations'
-//! subsets, the planar enumeration's pairs and the arrangement sweep's lines) call [`poll`] at
-//! every step. Outside [`watched`], a poll is a thread-local read and nothing else. Inside it,
-//! every 64th poll looks at the clock, and at most every [`CHECK_INTERVAL`] it calls the
-//! watcher's hook (the Python bindings run the pending signal handlers there); once the hook
+//! subsets, d(W*)'s bases, the antipodal rays, the planar enumeration's pairs and the
+//! arrangement sweep's lines) call [`poll`] at every step. Outside [`watched`], a poll is a thread-local read and nothing else. Inside it,
+//! every few polls look at the clock (every one while polls come more than a few ms apart, up
+//! to every 64th in a fast loop), and at most every [`CHECK_INTERVAL`] it calls the watcher's
+//! hook (the Python bindings run the pending signal handlers there); once the hook
 //! says stop, every poll returns [`Error::Interrupted`].
 //!
 //! Worker threads of [`crate::parallel`] share the watching thread's stop flag (they never call
@@ -31,13 +32,19 @@ const HOOK_SHARE: u32 = 50;
 /// The longest wait between two calls of the hook (one that runs a slow signal handler, say).
 const LONGEST_INTERVAL: Duration = Duration::from_secs(1);
 
-/// Polls between two looks at the clock: a poll then costs a thread-local decrement.
+/// The most polls between two looks at the clock: a poll then costs a thread-local decrement.
+/// A watch starts at one and doubles its stride while looks come less than
+/// [`CHECK_INTERVAL`] / 8 apart, halving it when they come more than half of it apart: with a
+/// fixed 64, a loop polling every 40 ms (an expansion in R¹²) saw Ctrl-C after 2.5 s.
 const POLLS_PER_CHECK: u32 = 64;
 
 /// What the current thread's polls report to.
 struct Watch {
     shared: Shared,
     countdown: u32,
+    /// Polls between looks at the clock now (1 to [`POLLS_PER_CHECK`]).
+    stride: u32,
+    last_look: Option<Instant>,
     next_check: Option<Instant>,
 }
 
@@ -65,12 +72,26 @@ pub fn poll() -> Result<()> {
 }
 
 impl Watch {
+    /// The polls until the next look at the clock, after a look at `now` ([`POLLS_PER_CHECK`]).
+    fn next_stride(&mut self, now: Instant) -> u32 {
+        if let Some(last) = self.last_look.replace(now) {
+            let apart = now - last;
+            if apart < CHECK_INTERVAL / 8 {
+                self.stride = (2 * self.stride).min(POLLS_PER_CHECK);
+            } else if apart > CHECK_INTERVAL / 2 {
+                self.stride = (self.stride / 2).max(1);
+            }
+        }
+        self.stride
+    }
+
     fn poll(&mut self) -> Result<()> {
         self.countdown -= 1;
         if self.countdown == 0 {
             self.countdown = POLLS_PER_CHECK;
             if self.shared.has_hook() {
                 let now = Instant::now();
+                self.countdown = self.next_stride(now);
                 match self.next_check {
                     None => self.next_check = Some(now + CHECK_INTERVAL),
                     Some(at) if now >= at => {
@@ -146,7 +167,9 @@ fn with_watch<T>(shared: Shared, work: impl FnOnce() -> T) -> T {
     }
     let watch = Watch {
         shared,
-        countdown: POLLS_PER_CHECK,
+        countdown: 1,
+        stride: 1,
+        last_look: None,
         next_check: None,
     };
     WATCH.with(|w| *w.borrow_mut() = Some(watch));
@@ -200,6 +223,25 @@ mod tests {
             true
         });
         assert!(kept_going);
+    }
+
+    #[test]
+    fn sparse_polls_look_at_the_clock_each_time() {
+        // A loop polling every 20 ms stops within a few of them (64 polls before the first
+        // look at the clock took 1.3 s), and a fast one after it still stops.
+        let started = Instant::now();
+        let polls = watched(stop, || {
+            polls_until_stopped_by(200, || std::thread::sleep(Duration::from_millis(20)))
+        });
+        assert!(polls.is_some_and(|p| p <= 8), "{polls:?}");
+        assert!(started.elapsed() < Duration::from_millis(500));
+    }
+
+    fn polls_until_stopped_by(limit: usize, work: impl Fn()) -> Option<usize> {
+        (1..=limit).find(|_| {
+            work();
+            poll().is_err()
+        })
     }
 
     #[test]

@@ -135,6 +135,7 @@ pub fn best_basis_measure(ws: &WrenchSystem) -> Result<f64> {
     let mut best = 0.0f64;
     let mut idx: Vec<usize> = (0..d).collect();
     loop {
+        crate::interrupt::poll()?;
         let prod: f64 = idx.iter().map(|&i| norms[i]).product();
         if prod > 0.0 {
             let m = nalgebra::DMatrix::from_fn(d, d, |r, c| all[idx[c] * d + r]);

@@ -650,6 +650,7 @@ impl Body {
         };
         let reach = 4.0 * self.length.max(f64::MIN_POSITIVE);
         for (p, d) in pts.chunks_exact(3).zip(nrm.chunks_exact(3)) {
+            crate::interrupt::poll()?;
             let p = [p[0], p[1], p[2]];
             let d = [d[0], d[1], d[2]];
             let hit = match mesh {
