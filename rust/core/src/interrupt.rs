@@ -2,11 +2,12 @@
 //!
 //! The engine's long loops (the expansion's support queries, the reference enumerations'
 //! subsets, d(W*)'s bases, the antipodal rays, the planar enumeration's pairs and the
-//! arrangement sweep's lines) call [`poll`] at every step. Outside [`watched`], a poll is a thread-local read and nothing else. Inside it,
-//! every few polls look at the clock (every one while polls come more than a few ms apart, up
-//! to every 64th in a fast loop), and at most every [`CHECK_INTERVAL`] it calls the watcher's
-//! hook (the Python bindings run the pending signal handlers there); once the hook
-//! says stop, every poll returns [`Error::Interrupted`].
+//! arrangement sweep's lines) call [`poll`] at every step. Outside [`watched`], a poll is a
+//! thread-local read and nothing else. Inside it, every few polls look at the clock (every
+//! one while polls come more than a few ms apart, up to every 64th in a fast loop), and at
+//! most every [`CHECK_INTERVAL`] it calls the watcher's hook (the Python bindings run the
+//! pending signal handlers there); once the hook says stop, every poll returns
+//! [`Error::Interrupted`].
 //!
 //! Worker threads of [`crate::parallel`] share the watching thread's stop flag (they never call
 //! the hook: Python runs signal handlers on its main thread only), and the watching thread,

@@ -944,7 +944,7 @@ fn check_magnitude(vertices: &[[f64; 3]]) -> Result<()> {
 
 /// Signed enclosed volume (divergence theorem, positive for outward faces).
 /// Volume, centre of mass and inertia tensor about it (unit density) of a closed outward mesh,
-/// exactly: the tetrahedron from a point (the origin here) to a face (p, q, r) has the signed
+/// exactly: the tetrahedron from a point o to a face (p, q, r), relative to o, has the signed
 /// volume `V = p·(q × r) / 6`, first moment `V (p + q + r) / 4` and second moment
 /// `V / 20 (ppᵀ + qqᵀ + rrᵀ + s sᵀ)`, `s = p + q + r`, and their sums are the solid's. The
 /// first pass is relative to a vertex and the second to the centre of mass, so that neither
