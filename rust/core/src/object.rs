@@ -9,7 +9,7 @@
 //! that every face is oriented outward.
 //!
 //! Mass properties (unit density: mass = volume) are integrated exactly over the tetrahedra
-//! from a point to each face ([`mass_properties`]); the characteristic length used as torque
+//! from a point to each face (`mass_properties`); the characteristic length used as torque
 //! scale (2.6) is
 //! the largest distance from the centre of mass to a vertex. Surface samples are area weighted
 //! and seeded, with inward unit normals as the contact model of 2.7 expects.
