@@ -355,3 +355,21 @@ def test_sample_count_is_bounded():
         obj.antipodal_pairs(10**12)
     with pytest.raises(ValueError, match="n"):
         obj.sample_surface(10**30)
+
+
+def test_obj_files_with_a_byte_order_mark_and_seeds_beyond_64_bits(tmp_path):
+    """A byte-order mark hid the first vertex (every face then named the next one: a
+    different solid, or "index 7 outside 0..7"); a seed of 2**64 drew the samples of 0."""
+    v, f = box([1.0, 2.0, 3.0])
+    text = "".join(f"v {a} {b} {c}\n" for a, b, c in v) + "".join(
+        f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in f
+    )
+    (tmp_path / "bom.obj").write_text("\ufeff" + text, encoding="utf-8")
+    assert gc.Object.from_obj(tmp_path / "bom.obj").volume == pytest.approx(48.0)
+    obj = gc.Object(v, f)
+    with pytest.raises(ValueError, match=r"^seed: must be below 2\*\*64"):
+        obj.sample_surface(10, seed=2**64)
+    with pytest.raises(ValueError, match=r"^seed: must be below 2\*\*64"):
+        gc.qst.steinitz(np.eye(3), seed=2**64)
+    with pytest.raises(ValueError, match="^faces: vertex index 8 outside 0 to 7"):
+        gc.Object(v, np.vstack([f, [[0, 1, 8]]]))

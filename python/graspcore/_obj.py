@@ -31,7 +31,9 @@ def read_obj(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
     verts: list[list[float]] = []
     faces: list[tuple[int, int, int]] = []
     try:
-        handle = open(name, encoding="utf-8", errors="replace")
+        # utf-8-sig: a byte-order mark (as some editors write) made the first record
+        # "\ufeffv", skipped, and every face index then named the next vertex.
+        handle = open(name, encoding="utf-8-sig", errors="replace")
     except OSError as exc:
         raise GraspError(f"path: cannot read {name!r} ({exc.strerror})") from None
     with handle:

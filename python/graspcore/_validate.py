@@ -138,6 +138,15 @@ def as_positive_int(x: Any, name: str, *, minimum: int = 1) -> int:
     return int(x)
 
 
+def as_seed(x: Any) -> int:
+    """A random seed: an integer in 0..2**64 (the core's generator takes 64 bits; larger seeds
+    were reduced modulo 2**64, so that 2**64 drew the samples of 0)."""
+    seed = as_positive_int(x, "seed", minimum=0)
+    if seed >= 1 << 64:
+        raise GraspError(f"seed: must be below 2**64, got {seed}")
+    return seed
+
+
 # The most surface samples one call draws (2.4 GB of points and normals): more are a mistake,
 # and their allocation could exhaust memory instead of failing.
 MAX_SAMPLES = 50_000_000

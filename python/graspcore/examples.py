@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validate import GraspError, as_positive_int, as_sample_count
+from ._validate import GraspError, as_sample_count, as_seed
 
 __all__ = [
     "Primitive",
@@ -52,7 +52,7 @@ class Primitive:
     def sample_surface(self, n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
         """``n`` points uniform by area on the surface and their inward unit normals."""
         n = as_sample_count(n)
-        rng = np.random.default_rng(as_positive_int(seed, "seed", minimum=0))
+        rng = np.random.default_rng(as_seed(seed))
         if self.kind == "box":
             return _box(np.asarray(self.size), n, rng)
         return _cylinder(self.size[0], self.size[1], n, rng)

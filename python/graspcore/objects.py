@@ -26,7 +26,7 @@ import numpy as np
 
 from . import _native
 from ._obj import read_obj
-from ._validate import GraspError, as_choice, as_matrix, as_positive_int, as_sample_count
+from ._validate import GraspError, as_choice, as_matrix, as_sample_count, as_seed
 
 __all__ = ["Object"]
 
@@ -39,7 +39,7 @@ def _as_faces(faces: Any, n_vertices: int) -> np.ndarray:
     a = _as_indices(faces)
     if a.size and (a.min() < 0 or a.max() >= n_vertices):
         bad = int(a.min()) if a.min() < 0 else int(a.max())
-        raise GraspError(f"faces: vertex index {bad} outside 0..{n_vertices}")
+        raise GraspError(f"faces: vertex index {bad} outside 0 to {n_vertices - 1}")
     return a
 
 
@@ -174,8 +174,8 @@ class Object:
     def sample_surface(self, n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
         """``n`` seeded points uniform by area on the boundary and their inward unit normals."""
         n = as_sample_count(n)
-        seed = as_positive_int(seed, "seed", minimum=0)
-        pts, nrm, _ = self._native.sample_surface(n, seed % (1 << 64))
+        seed = as_seed(seed)
+        pts, nrm, _ = self._native.sample_surface(n, seed)
         return pts, nrm
 
     def antipodal_pairs(self, n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
@@ -184,5 +184,5 @@ class Object:
         inward normal to the point where it leaves the solid. Returns ``points`` and inward
         ``normals`` ``(k, 2, 3)``, ``k <= n`` (rays grazing an edge are dropped)."""
         n = as_sample_count(n)
-        seed = as_positive_int(seed, "seed", minimum=0)
-        return self._native.antipodal_pairs(n, seed % (1 << 64))
+        seed = as_seed(seed)
+        return self._native.antipodal_pairs(n, seed)

@@ -41,7 +41,7 @@ import numpy as np
 
 from . import _native
 from ._results import ValueEquality
-from ._validate import GraspError, as_choice, as_matrix, as_positive_int
+from ._validate import GraspError, as_choice, as_matrix, as_positive_int, as_seed
 
 __all__ = [
     "steinitz",
@@ -63,8 +63,8 @@ def steinitz(points: Any, *, seed: int = 0) -> np.ndarray:
     """Sorted indices (at most ``2 d``) of rows of ``points`` ``(n, d)`` whose convex hull has the
     origin in its interior. ``ValueError`` naming ``points`` when conv(points) does not."""
     p = as_matrix(points, "points", allow_empty=False)
-    seed = as_positive_int(seed, "seed", minimum=0)
-    return _native.qst_steinitz(p, seed % (1 << 64))
+    seed = as_seed(seed)
+    return _native.qst_steinitz(p, seed)
 
 
 def _check(d: Any, m: Any) -> tuple[int, int]:
@@ -250,7 +250,7 @@ def select(points: Any, m: int, *, method: str = "kmy", seed: int = 0) -> Select
     p = as_matrix(points, "points", allow_empty=False)
     m = as_positive_int(m, "m")
     method = as_choice(method, "method", METHODS)
-    seed = as_positive_int(seed, "seed", minimum=0)
+    seed = as_seed(seed)
     d = p.shape[1]
     if method == "bkp" and m < 2 * d:
         raise GraspError(f"m: the B.K.P. construction chooses up to 2d = {2 * d} points")
@@ -259,7 +259,7 @@ def select(points: Any, m: int, *, method: str = "kmy", seed: int = 0) -> Select
         raise GraspError("points: the origin is not in the interior of their convex hull")
     # Every method treats an m beyond 2^63 as the largest native count (the K.M.Y. grid is
     # then too large, the others choose among all n points).
-    idx, _alpha = _native.qst_select(p, min(m, sys.maxsize), method, seed % (1 << 64))
+    idx, _alpha = _native.qst_select(p, min(m, sys.maxsize), method, seed)
     idx_arr = np.asarray(idx, dtype=np.int64)
     r_y = _radius(p[idx_arr])
     return Selection(idx_arr, r_y, r_y / r_x, guaranteed_ratio(method, d, m), method)

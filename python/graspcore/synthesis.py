@@ -40,6 +40,7 @@ from ._validate import (
     as_positive_int,
     as_sample_count,
     as_scalar,
+    as_seed,
 )
 from .closure import closure
 from .qst import steinitz
@@ -202,7 +203,7 @@ def closure_grasp(
     model = as_choice(model, "model", ("frictionless", "friction"))
     max_fingers = as_positive_int(max_fingers, "max_fingers")
     candidates = as_sample_count(candidates, "candidates")
-    seed = as_positive_int(seed, "seed", minimum=0)
+    seed = as_seed(seed)
     mu = as_scalar(mu, "mu", minimum=0.0)
     if prune is not None and not isinstance(prune, bool):
         raise GraspError(f"prune: must be True, False or None, got {prune!r}")
@@ -302,7 +303,7 @@ def optimal_grasp(
     metric = as_choice(metric, "metric", METRICS)
     method = as_choice(method, "method", ("exhaustive", "greedy", "kmy"))
     model = as_choice(model, "model", ("frictionless", "friction"))
-    seed = as_positive_int(seed, "seed", minimum=0)
+    seed = as_seed(seed)
     if fingers > candidates and method != "kmy":
         raise GraspError(f"fingers: {fingers} exceeds the {candidates} candidates")
     pts, nrm = obj.sample_surface(candidates, seed=seed)

@@ -121,7 +121,7 @@ impl Mesh {
             if let Some(&bad) = tri.iter().find(|&&i| i < 0 || i >= nv) {
                 return Err(invalid(
                     "faces",
-                    format!("face {f} has vertex index {bad} outside 0..{nv}"),
+                    format!("face {f} has vertex index {bad} outside 0 to {}", nv - 1),
                 ));
             }
         }
@@ -452,7 +452,7 @@ impl Body {
         if let Some(bad) = faces.iter().find(|&&i| i < 0 || i >= nv) {
             return Err(invalid(
                 "faces",
-                format!("vertex index {bad} outside 0..{nv}"),
+                format!("vertex index {bad} outside 0 to {}", nv - 1),
             ));
         }
         // Pieces by the file's own indices first (touching pieces may share positions);
