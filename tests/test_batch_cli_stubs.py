@@ -285,6 +285,15 @@ def test_score_contacts_and_wrenches(tmp_path, capsys):
     np.save(w, np.vstack([np.eye(3), -np.eye(3)]))
     assert main(["score", str(w), "--wrenches"]) == 0
     assert "0.57735" in capsys.readouterr().out
+    # An upper-case suffix was read as text; a complex array lost its imaginary part.
+    upper = tmp_path / "W.NPY"
+    upper.write_bytes(w.read_bytes())
+    assert main(["score", str(upper), "--wrenches"]) == 0
+    assert "0.57735" in capsys.readouterr().out
+    complex_rows = tmp_path / "complex.npy"
+    np.save(complex_rows, np.vstack([np.eye(3), -np.eye(3)]) * (1 + 1j))
+    assert main(["score", str(complex_rows), "--wrenches"]) == 2
+    assert "holds complex128 numbers, not real ones" in capsys.readouterr().err
     bad = tmp_path / "bad.txt"
     bad.write_text("1 2 x\n")
     assert main(["score", str(bad)]) == 2

@@ -87,13 +87,17 @@ def _demo(args: argparse.Namespace) -> int:
 
 def _load_rows(path: str) -> np.ndarray:
     """A 2-D float array from a .npy file or a text file (whitespace or commas, '#' comments)."""
-    if path.endswith(".npy"):
+    if path.lower().endswith(".npy"):  # x.NPY was read as text
         try:
-            return np.load(path, allow_pickle=False)
+            rows = np.load(path, allow_pickle=False)
         except OSError as exc:
             raise GraspError(f"file: cannot read {path!r} ({exc.strerror or exc})") from None
         except ValueError:
             raise GraspError(f"file: {path!r} is not a numeric .npy array") from None
+        if not (np.issubdtype(rows.dtype, np.integer) or np.issubdtype(rows.dtype, np.floating)):
+            # A complex array lost its imaginary part with a numpy warning only.
+            raise GraspError(f"file: {path!r} holds {rows.dtype} numbers, not real ones")
+        return rows
     lines = [ln.split("#", 1)[0].replace(",", " ").split() for ln in text_lines(path, "file")]
     rows = [ln for ln in lines if ln]
     if not rows:
