@@ -237,3 +237,30 @@ def test_degenerate_least_max_lps_finish():
         ws = gc.WrenchSystem(data[f"unisense_{i}"], data[f"bisense_{i}"])
         assert gc.closure(ws).closed
         _assert_least_max(ws, data[f"w_{i}"])
+
+
+def test_least_max_forces_of_many_soft_fingers():
+    """With z free of cost the least-max LP is dual degenerate: on most grasps of 7-8 soft
+    fingers its simplex stalled to the pivot cap (14 s here, then RuntimeError). Now its
+    objective is tilted by 1e-10; the optimum is HiGHS's."""
+    p = np.array(
+        [
+            [0.10946133598171867, 0.3608911027234759, 0.8898387369384937],
+            [-0.5210351112459856, 0.45879697847004847, -0.1419076675797852],
+            [-0.5210351112459856, -0.5648442698814328, 0.02159424644481698],
+            [-0.2822584032652382, 0.8229914346350469, 0.6799229565604483],
+            [0.2081493621740712, 0.06495809852304099, 0.8898387369384937],
+            [-0.5210351112459856, -0.17376747990996289, 0.3301428265350017],
+            [0.11336477194958954, -0.479791088773987, -0.8898387369384937],
+            [0.0635537059023463, 0.8229914346350469, 0.7419171465244715],
+        ]
+    )
+    n = np.array(
+        [[0, 0, -1], [1, 0, 0], [1, 0, 0], [0, -1, 0], [0, 0, -1], [1, 0, 0], [0, 0, 1], [0, -1, 0]]
+    )
+    w = np.array([-1.1634948, -2.3856257, -0.6484718, -1.8821362, -1.0931752, -0.1822740])
+    ws = gc.contact_wrenches(p, n, model="soft", mu=0.45813219116201015, edges=12, torsion=0.2)
+    f = gc.ForceTargets(ws).minimal(w, metric="linf")
+    np.testing.assert_allclose(ws.grip_matrix() @ f, w, rtol=1e-9, atol=1e-9)
+    assert f.min() >= 0.0
+    assert np.abs(f).max() == pytest.approx(_least_max_by_linprog(ws, w), rel=1e-7)

@@ -92,10 +92,10 @@ class ForceTargets:
         ``metric="l1"``, the total magnitude ``Σ|f_i|`` (χ_con; at most d non-zero entries, by
         one ray-shooting LP); ``metric="linf"``, the largest finger force ``max |f_i|``
         (χ_max; an LP over the grip matrix's null space, n + k - d + 1 variables, by the
-        core's simplex). Should that simplex not finish on a degenerate program (one of
-        ~260 000 fuzzed closure systems since its ratio test was made robust, 8 soft fingers
-        of 12 edges, after 12 s), it raises ``RuntimeError``; forces that would overflow, a
-        ``ValueError`` naming ``w``."""
+        core's simplex, its objective tilted by 1e-10 so that the optimum is one vertex: the
+        largest force is within 1e-10 of the least, relative to the wrenches' scale). Should
+        that simplex not finish on a degenerate program, it raises ``RuntimeError``; forces
+        that would overflow, a ``ValueError`` naming ``w``."""
         metric = as_choice(metric, "metric", ("l1", "linf"))
         w = as_vector(w, "w", length=self._ws.dim)
         ws = self._ws

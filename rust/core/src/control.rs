@@ -270,8 +270,14 @@ fn least_max_forces(ws: &WrenchSystem, w: &[f64]) -> Result<(Vec<f64>, f64)> {
         a.extend(column().map(|x| -x).chain([floor]));
         b.push(fp[i]);
     }
+    // Maximise -t, tilted by 1e-10 along z: with z free of cost the program is dual
+    // degenerate (a face of optima), and the simplex stalled to its pivot cap on most grasps
+    // of 7–8 soft fingers (14 s, then an error). Every vertex is still feasible; its t is
+    // within 1e-10 of the unit-scale optimum.
     let mut c = vec![0.0; nv];
     c[m] = -1.0;
+    let mut tilt = crate::lp::SplitMix::new(17);
+    c[..m].iter_mut().for_each(|x| *x = 1e-10 * (tilt.unit() - 0.5));
     let mut bound = 1e3;
     loop {
         // n - d + 1 variables, too many for Seidel's algorithm (d!-like cost). The simplex's
