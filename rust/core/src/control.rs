@@ -277,7 +277,9 @@ fn least_max_forces(ws: &WrenchSystem, w: &[f64]) -> Result<(Vec<f64>, f64)> {
     let mut c = vec![0.0; nv];
     c[m] = -1.0;
     let mut tilt = crate::lp::SplitMix::new(17);
-    c[..m].iter_mut().for_each(|x| *x = 1e-10 * (tilt.unit() - 0.5));
+    c[..m]
+        .iter_mut()
+        .for_each(|x| *x = 1e-10 * (tilt.unit() - 0.5));
     let mut bound = 1e3;
     loop {
         // n - d + 1 variables, too many for Seidel's algorithm (d!-like cost). The simplex's
