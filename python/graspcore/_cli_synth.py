@@ -9,7 +9,7 @@ import time
 import numpy as np
 
 from . import examples, synthesis
-from ._validate import GraspError, cli_count
+from ._validate import GraspError, cli_count, renamed
 from .objects import Object
 from .quality import METRICS
 
@@ -73,9 +73,7 @@ def run(args: argparse.Namespace) -> int:
                 candidates=args.candidates or 200,
             )
         except ValueError as exc:  # the finger count is the option --fingers here
-            if str(exc).startswith("fingers: "):
-                raise GraspError(f"--fingers: {str(exc)[9:]}") from None
-            raise
+            raise renamed(exc, "fingers", "--fingers") from None
         took = time.perf_counter() - start
         print(
             f"best {g.fingers}-finger grasp ({args.method}, {args.model}): "

@@ -138,6 +138,15 @@ def as_positive_int(x: Any, name: str, *, minimum: int = 1) -> int:
     return int(x)
 
 
+def renamed(exc: ValueError, old: str, new: str) -> ValueError:
+    """``exc`` naming the argument ``new`` where it names ``old`` (a caller's own name for
+    the argument it passed on), else ``exc`` itself."""
+    message = str(exc)
+    if message.startswith(f"{old}: "):
+        return GraspError(f"{new}: {message[len(old) + 2 :]}")
+    return exc
+
+
 def as_seed(x: Any) -> int:
     """A random seed: an integer in 0..2**64 (the core's generator takes 64 bits; larger seeds
     were reduced modulo 2**64, so that 2**64 drew the samples of 0)."""

@@ -80,7 +80,8 @@ def classify(wrench: Any, twist: Any, *, tol: float = 1e-12) -> str:
                 f"{name}: classify takes one screw, got shape {a.shape} "
                 "(wrench_on_twist takes many)"
             )
-        as_vector(a, name, length=None if name == "wrench" else w.shape[0])
+    w = as_vector(w, "wrench")
+    t = as_vector(t, "twist", length=w.shape[0])
     # Each screw at unit size first (a power of two, exactly): w ⊙ t and |w|·|t| overflowed
     # or underflowed at sizes 1e160 and 1e-170, calling every pair reciprocal.
     w, t = (np.ldexp(a, -np.frexp(np.abs(a).max(initial=0.0))[1]) for a in (w, t))

@@ -41,6 +41,7 @@ from ._validate import (
     as_sample_count,
     as_scalar,
     as_seed,
+    renamed,
 )
 from .closure import closure
 from .qst import steinitz
@@ -327,9 +328,7 @@ def optimal_grasp(
         try:
             chosen = select(blocks[:, 0, :], fingers, method="kmy").indices.tolist()
         except ValueError as exc:  # `select` calls the count m
-            if str(exc).startswith("m: "):
-                raise GraspError(f"fingers: {str(exc)[3:]}") from None
-            raise
+            raise renamed(exc, "m", "fingers") from None
     elif method == "exhaustive":
         chosen = _exhaustive(score, candidates, fingers)
     else:

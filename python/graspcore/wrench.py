@@ -297,11 +297,11 @@ def _as_grasps(x: Any, name: str) -> np.ndarray:
     a = as_float_array(x, name)
     if a.ndim != 3 or a.shape[1] == 0 or a.shape[2] not in (2, 3):
         raise GraspError(f"{name}: must be a (B, m, 3) or (B, m, 2) array, got shape {a.shape}")
-    if not np.isfinite(a).all():
-        bad = int(np.argmax(~np.isfinite(a).all(axis=(1, 2))))
+    finite = np.isfinite(a)
+    if not finite.all():
+        bad = int(np.argmax(~finite.all(axis=(1, 2))))
         raise GraspError(f"{name}: contains NaN or inf (grasp {bad})")
-    flat = as_matrix(a.reshape(-1, a.shape[2]), name, cols=(2, 3))
-    return flat.reshape(a.shape)
+    return np.ascontiguousarray(a)
 
 
 def _contact_model(

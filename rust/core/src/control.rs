@@ -144,9 +144,10 @@ impl ForceTargets {
             .map(|&(p, h)| -cp[p] / h)
             .fold(0.0, f64::max);
         // Near the largest float, f_p or λ overflows (as f would).
-        let cp = finite_forces(cp)?;
-        let lambda = finite_forces(vec![lambda])?[0];
-        Ok((cp, lambda))
+        if !lambda.is_finite() {
+            return Err(forces_overflow());
+        }
+        Ok((finite_forces(cp)?, lambda))
     }
 
     /// Forces `f` (grip-matrix order, bisense first) with `grip · f = w` and every unisense
@@ -195,11 +196,15 @@ fn scaled_by(f: Vec<f64>, unit: f64) -> Result<Vec<f64>> {
 fn finite_forces(f: Vec<f64>) -> Result<Vec<f64>> {
     match f.iter().all(|x| x.is_finite()) {
         true => Ok(f),
-        false => Err(invalid(
-            "w",
-            "the forces that generate it exceed the floating-point range",
-        )),
+        false => Err(forces_overflow()),
     }
+}
+
+fn forces_overflow() -> Error {
+    invalid(
+        "w",
+        "the forces that generate it exceed the floating-point range",
+    )
 }
 
 /// [`min_sum_forces`] of a target of moderate size.

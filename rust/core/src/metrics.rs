@@ -1255,8 +1255,7 @@ pub fn residual_radius_brute(
         // of the farthest task wrench, as the expansion has it.
         let mut e = vec![0.0; d];
         e[0] = 1.0;
-        let zero = vec![0.0; d];
-        let signed = task_outside(&PointHull::new(&zero, d), task)?;
+        let signed = task_outside(&PointHull::new(pts, d), task)?;
         return Ok(Quality::exact(0.0, signed, e, Vec::new()));
     }
     let side = tol::SIDE * scale;
