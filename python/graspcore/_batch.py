@@ -56,7 +56,8 @@ def chunked(
     chunks sized to take about ``_CHUNK_SECONDS`` (doubled from 16 grasps while they take less
     than half of it, halved above twice it; at most 1 % of the batch each with a progress bar),
     with the positions of every grasp stopped short. Grasps are scored independently, so the
-    chunks do not change the results."""
+    chunks do not change the results; an error names its grasp in the whole batch (the native
+    calls take the chunk's start, ``first=a``)."""
     if count == 0:
         return np.asarray(score(0, 0)[0], dtype=dtype), []
     bar = None
@@ -74,10 +75,7 @@ def chunked(
         while a < count:
             b = min(count, a + min(size, largest))
             start = time.perf_counter()
-            try:
-                out[a:b], chunk_short = score(a, b)
-            except ValueError as exc:
-                raise type(exc)(_in_the_batch(str(exc), a)) from None
+            out[a:b], chunk_short = score(a, b)
             short.extend(a + i for i in chunk_short)
             took = time.perf_counter() - start
             if took < _CHUNK_SECONDS / 2:
@@ -91,15 +89,6 @@ def chunked(
         if bar is not None:
             bar.close()
     return out, short
-
-
-def _in_the_batch(message: str, first: int) -> str:
-    """A chunk's error message with the grasp it names (``(grasp i)`` at its end, counted in
-    the chunk) counted in the whole batch."""
-    head, sep, tail = message.rpartition(" (grasp ")
-    if sep and tail.endswith(")") and tail[:-1].isdigit():
-        return f"{head} (grasp {first + int(tail[:-1])})"
-    return message
 
 
 def ragged_slice(

@@ -57,6 +57,7 @@ def exact_cone_quality_batch(
     tolerance: float,
     workers: int | None = None,
     target: Target = (None, None, 2.0),
+    first: int = 0,
 ) -> tuple[Array, list[int]]: ...
 def exact_cone_quality_ragged(
     points: Array,
@@ -66,6 +67,7 @@ def exact_cone_quality_ragged(
     tolerance: float,
     workers: int | None = None,
     target: Target = (None, None, 2.0),
+    first: int = 0,
 ) -> tuple[Array, list[int]]: ...
 def null_bound(unisense: Array, bisense: Array) -> tuple[float, float]: ...
 def ray_shoot(points: Array, direction: Sequence[float]) -> tuple[float, IntArray, Array]: ...
@@ -80,17 +82,21 @@ def quality_batch_dense(
     workers: int | None = None,
     groups: Sequence[int] | None = None,
     target: Target = (None, None, 2.0),
+    first: int = 0,
 ) -> tuple[Array, list[int]]: ...
 def closure_batch_dense(
-    wrenches: Array, bisense: Array, workers: int | None = None
+    wrenches: Array, bisense: Array, workers: int | None = None, first: int = 0
 ) -> npt.NDArray[np.bool_]: ...
-def closure_batch_ragged(systems: Ragged, workers: int | None = None) -> npt.NDArray[np.bool_]: ...
+def closure_batch_ragged(
+    systems: Ragged, workers: int | None = None, first: int = 0
+) -> npt.NDArray[np.bool_]: ...
 def quality_batch_ragged(
     systems: Ragged,
     metric: str,
     method: str,
     workers: int | None = None,
     target: Target = (None, None, 2.0),
+    first: int = 0,
 ) -> tuple[Array, list[int]]: ...
 def screw_pitch(s: Array) -> Array: ...
 def screw_magnitude(s: Array) -> Array: ...

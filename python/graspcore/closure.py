@@ -81,7 +81,7 @@ def closure_batch(
         chunk = ragged_systems(systems, groups=False)
         closed, _ = chunked(
             len(systems),
-            lambda a, b: (_native.closure_batch_ragged(chunk(a, b), w), []),
+            lambda a, b: (_native.closure_batch_ragged(chunk(a, b), w, first=a), []),
             progress,
             dtype=bool,
         )
@@ -89,7 +89,7 @@ def closure_batch(
     arr, bi = dense_arrays(wrenches, bisense)
     closed, _ = chunked(
         arr.shape[0],
-        lambda a, b: (_native.closure_batch_dense(arr[a:b], bi[a:b], w), []),
+        lambda a, b: (_native.closure_batch_dense(arr[a:b], bi[a:b], w, first=a), []),
         progress,
         dtype=bool,
     )

@@ -342,7 +342,9 @@ def quality_batch(
         return _warned(
             chunked(
                 len(systems),
-                lambda a, b: _native.quality_batch_ragged(chunk(a, b), metric, "auto", w, target),
+                lambda a, b: _native.quality_batch_ragged(
+                    chunk(a, b), metric, "auto", w, target, first=a
+                ),
                 progress,
             )
         )
@@ -353,7 +355,7 @@ def quality_batch(
         chunked(
             arr.shape[0],
             lambda a, b: _native.quality_batch_dense(
-                arr[a:b], bi[a:b], metric, "auto", w, g, target
+                arr[a:b], bi[a:b], metric, "auto", w, g, target, first=a
             ),
             progress,
         )
@@ -491,11 +493,13 @@ def exact_cone_quality_batch(
 
     def score(a: int, b: int) -> tuple[np.ndarray, list[int]]:
         if ragged is None:
-            return _native.exact_cone_quality_batch(pts[a:b], nrm[a:b], model, tolerance, w, target)
+            return _native.exact_cone_quality_batch(
+                pts[a:b], nrm[a:b], model, tolerance, w, target, first=a
+            )
         rows, chunk = ragged_slice(pts, ends, a, b)
         normals_rows, _ = ragged_slice(nrm, ends, a, b)
         return _native.exact_cone_quality_ragged(
-            rows, normals_rows, chunk, model, tolerance, w, target
+            rows, normals_rows, chunk, model, tolerance, w, target, first=a
         )
 
     return _warned(

@@ -373,9 +373,13 @@ fn exact_cone_quality<'py>(
 }
 
 /// (values, positions stopped short) of the exact cones of `(B, m, s)` contacts, one model for
-/// every grasp: as `exact_cone_quality`, grasp by grasp.
+/// every grasp: as `exact_cone_quality`, grasp by grasp. `first` is the caller's number for
+/// grasp 0 (a chunk of a larger batch): errors name their grasp counted from it.
 #[pyfunction]
-#[pyo3(signature = (points, normals, model, tolerance, workers=None, target=(None, None, 2.0)))]
+#[pyo3(signature = (
+    points, normals, model, tolerance, workers=None, target=(None, None, 2.0), first=0
+))]
+#[allow(clippy::too_many_arguments)]
 fn exact_cone_quality_batch<'py>(
     py: Python<'py>,
     points: PyReadonlyArray3<'py, f64>,
@@ -384,6 +388,7 @@ fn exact_cone_quality_batch<'py>(
     tolerance: f64,
     workers: Option<usize>,
     target: TargetArgs<'py>,
+    first: usize,
 ) -> PyResult<ScoresOut<'py>> {
     let target = Target::of(target)?;
     let (count, m, space_dim) = points.as_array().dim();
@@ -397,6 +402,7 @@ fn exact_cone_quality_batch<'py>(
         count,
         m,
         space_dim,
+        first,
     };
     let model = cone_model(model);
     let scores = detached(py, || {
@@ -409,7 +415,7 @@ fn exact_cone_quality_batch<'py>(
 /// to `ends[i]` from the previous grasp's end.
 #[pyfunction]
 #[pyo3(signature = (
-    points, normals, ends, model, tolerance, workers=None, target=(None, None, 2.0)
+    points, normals, ends, model, tolerance, workers=None, target=(None, None, 2.0), first=0
 ))]
 #[allow(clippy::too_many_arguments)]
 fn exact_cone_quality_ragged<'py>(
@@ -421,6 +427,7 @@ fn exact_cone_quality_ragged<'py>(
     tolerance: f64,
     workers: Option<usize>,
     target: TargetArgs<'py>,
+    first: usize,
 ) -> PyResult<ScoresOut<'py>> {
     let target = Target::of(target)?;
     let space_dim = points.as_array().ncols();
@@ -429,6 +436,7 @@ fn exact_cone_quality_ragged<'py>(
         normals: contiguous(&normals, "normals")?,
         ends: &ends,
         space_dim,
+        first,
     };
     let model = cone_model(model);
     let scores = detached(py, || {
@@ -458,7 +466,8 @@ fn scores_out(py: Python<'_>, scores: core::batch::Scores) -> ScoresOut<'_> {
 /// with optional bisense `(B, k, d)`.
 #[pyfunction]
 #[pyo3(signature = (
-    wrenches, bisense, metric, method, workers=None, groups=None, target=(None, None, 2.0)
+    wrenches, bisense, metric, method, workers=None, groups=None, target=(None, None, 2.0),
+    first=0
 ))]
 #[allow(clippy::too_many_arguments)]
 fn quality_batch_dense<'py>(
@@ -470,9 +479,10 @@ fn quality_batch_dense<'py>(
     workers: Option<usize>,
     groups: Option<Vec<usize>>,
     target: TargetArgs<'py>,
+    first: usize,
 ) -> PyResult<ScoresOut<'py>> {
     let (metric, method) = metric_and_method(metric, method)?;
-    let batch = dense_batch(&wrenches, &bisense)?;
+    let batch = dense_batch(&wrenches, &bisense, first)?;
     let target = Target::of(target)?;
     let scores = detached(py, || {
         let req = target.request(metric, method, groups.as_deref());
@@ -483,14 +493,15 @@ fn quality_batch_dense<'py>(
 
 /// Force closure of every grasp of a dense batch `(B, n, d)` with bisense `(B, k, d)`.
 #[pyfunction]
-#[pyo3(signature = (wrenches, bisense, workers=None))]
+#[pyo3(signature = (wrenches, bisense, workers=None, first=0))]
 fn closure_batch_dense<'py>(
     py: Python<'py>,
     wrenches: PyReadonlyArray3<'py, f64>,
     bisense: PyReadonlyArray3<'py, f64>,
     workers: Option<usize>,
+    first: usize,
 ) -> PyResult<Bound<'py, PyArray1<bool>>> {
-    let batch = dense_batch(&wrenches, &bisense)?;
+    let batch = dense_batch(&wrenches, &bisense, first)?;
     let closed = detached(py, || core::batch::closure_dense(&batch, workers))?;
     Ok(closed.into_pyarray(py))
 }
@@ -498,13 +509,14 @@ fn closure_batch_dense<'py>(
 /// Force closure of wrench systems of any sizes, laid out as for [`quality_batch_ragged`]
 /// (`groups` is not read).
 #[pyfunction]
-#[pyo3(signature = (systems, workers=None))]
+#[pyo3(signature = (systems, workers=None, first=0))]
 fn closure_batch_ragged<'py>(
     py: Python<'py>,
     systems: RaggedArgs<'py>,
     workers: Option<usize>,
+    first: usize,
 ) -> PyResult<Bound<'py, PyArray1<bool>>> {
-    let batch = ragged_batch(&systems)?;
+    let batch = ragged_batch(&systems, first)?;
     let closed = detached(py, || core::batch::closure_ragged(&batch, workers))?;
     Ok(closed.into_pyarray(py))
 }
@@ -520,8 +532,11 @@ type RaggedArgs<'py> = (
     Option<Vec<usize>>,
 );
 
-/// The core's view of [`RaggedArgs`].
-fn ragged_batch<'a>(args: &'a RaggedArgs<'_>) -> PyResult<core::batch::RaggedBatch<'a>> {
+/// The core's view of [`RaggedArgs`], its systems counted from `first`.
+fn ragged_batch<'a>(
+    args: &'a RaggedArgs<'_>,
+    first: usize,
+) -> PyResult<core::batch::RaggedBatch<'a>> {
     let (unisense, unisense_ends, bisense, bisense_ends, dims, groups) = args;
     Ok(core::batch::RaggedBatch {
         unisense: contiguous(unisense, "wrenches")?,
@@ -530,6 +545,7 @@ fn ragged_batch<'a>(args: &'a RaggedArgs<'_>) -> PyResult<core::batch::RaggedBat
         bisense_ends,
         dims,
         groups: groups.as_deref(),
+        first,
     })
 }
 
@@ -543,10 +559,12 @@ fn contiguous<'a, D: numpy::ndarray::Dimension>(
         .map_err(|_| PyValueError::new_err(format!("{name}: must be C-contiguous")))
 }
 
-/// A view of C-contiguous `(B, n, d)` unisense and `(B, k, d)` bisense arrays.
+/// A view of C-contiguous `(B, n, d)` unisense and `(B, k, d)` bisense arrays, their grasps
+/// counted from `first`.
 fn dense_batch<'a>(
     wrenches: &'a PyReadonlyArray3<'_, f64>,
     bisense: &'a PyReadonlyArray3<'_, f64>,
+    first: usize,
 ) -> PyResult<core::batch::DenseBatch<'a>> {
     let (count, n, dim) = wrenches.as_array().dim();
     let (_, k, _) = bisense.as_array().dim();
@@ -557,12 +575,15 @@ fn dense_batch<'a>(
         n,
         k,
         dim,
+        first,
     })
 }
 
 /// (values, positions stopped short) of wrench systems of any sizes ([`RaggedArgs`]).
 #[pyfunction]
-#[pyo3(signature = (systems, metric, method, workers=None, target=(None, None, 2.0)))]
+#[pyo3(signature = (
+    systems, metric, method, workers=None, target=(None, None, 2.0), first=0
+))]
 fn quality_batch_ragged<'py>(
     py: Python<'py>,
     systems: RaggedArgs<'py>,
@@ -570,10 +591,11 @@ fn quality_batch_ragged<'py>(
     method: &str,
     workers: Option<usize>,
     target: TargetArgs<'py>,
+    first: usize,
 ) -> PyResult<ScoresOut<'py>> {
     let (metric, method) = metric_and_method(metric, method)?;
     let target = Target::of(target)?;
-    let batch = ragged_batch(&systems)?;
+    let batch = ragged_batch(&systems, first)?;
     let scores = detached(py, || {
         let req = target.request(metric, method, None);
         core::batch::quality_ragged(&batch, &req, workers)

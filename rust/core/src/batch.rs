@@ -22,6 +22,9 @@ pub struct DenseBatch<'a> {
     pub n: usize,
     pub k: usize,
     pub dim: usize,
+    /// The caller's number for grasp 0 (past 0 when this is a chunk of a larger batch): the
+    /// grasp an error names is counted from it.
+    pub first: usize,
 }
 
 impl DenseBatch<'_> {
@@ -80,6 +83,9 @@ pub struct ContactBatch<'a> {
     pub count: usize,
     pub m: usize,
     pub space_dim: usize,
+    /// The caller's number for grasp 0 (past 0 when this is a chunk of a larger batch): the
+    /// grasp an error names is counted from it.
+    pub first: usize,
 }
 
 /// The contacts of grasps of any sizes: row-major `(n, s)` points and inward normals, grasp i
@@ -89,6 +95,9 @@ pub struct RaggedContacts<'a> {
     pub normals: &'a [f64],
     pub ends: &'a [usize],
     pub space_dim: usize,
+    /// The caller's number for grasp 0 (past 0 when this is a chunk of a larger batch): the
+    /// grasp an error names is counted from it.
+    pub first: usize,
 }
 
 /// Grasps given by their contacts, for [`exact_cones`]: how many, and grasp i's rows.
@@ -97,6 +106,7 @@ trait Contacts: Sync {
     /// Grasp i's points and normals, row-major `(m_i, s)`.
     fn grasp(&self, i: usize) -> (&[f64], &[f64]);
     fn space_dim(&self) -> usize;
+    fn first(&self) -> usize;
 }
 
 impl Contacts for ContactBatch<'_> {
@@ -109,6 +119,9 @@ impl Contacts for ContactBatch<'_> {
     }
     fn space_dim(&self) -> usize {
         self.space_dim
+    }
+    fn first(&self) -> usize {
+        self.first
     }
 }
 
@@ -123,6 +136,9 @@ impl Contacts for RaggedContacts<'_> {
     }
     fn space_dim(&self) -> usize {
         self.space_dim
+    }
+    fn first(&self) -> usize {
+        self.first
     }
 }
 
@@ -182,7 +198,7 @@ fn exact_cones(
         let bracket = model
             .cones(points, normals, batch.space_dim())
             .and_then(|set| exact_cone_bracket(&set, tolerance, task, ball));
-        let (q, short) = bracket.map_err(in_batch_terms(i))?;
+        let (q, short) = bracket.map_err(in_batch_terms(batch.first() + i))?;
         Ok((q.value, short))
     })?;
     Ok(Scores::of(scored))
@@ -194,7 +210,7 @@ pub fn closure_dense(batch: &DenseBatch<'_>, workers: Option<usize>) -> Result<V
     batch.check_lengths()?;
     map_indexed(batch.count, workers, |i| {
         crate::interrupt::poll()?; // a closure takes microseconds: Ctrl-C is seen per grasp
-        Ok(closure(&batch.system(i).map_err(in_batch_terms(i))?).closed)
+        Ok(closure(&batch.system(i).map_err(in_batch_terms(batch.first + i))?).closed)
     })
 }
 
@@ -215,13 +231,13 @@ pub fn quality_dense(
         batch
             .system(i)
             .and_then(|ws| score(&ws, &req))
-            .map_err(in_batch_terms(i))
+            .map_err(in_batch_terms(batch.first + i))
     })?;
     Ok(Scores::of(scored))
 }
 
-/// Grasp `i`'s error in the batch's own terms: its wrench systems are the `wrenches`
-/// argument, and the message says which grasp ([`map_indexed`] reports the first).
+/// The error of the caller's grasp `i` in the batch's own terms: its wrench systems are the
+/// `wrenches` argument, and the message says which grasp ([`map_indexed`] reports the first).
 fn in_batch_terms(i: usize) -> impl Fn(Error) -> Error {
     move |e| match e {
         Error::InvalidInput { name, reason } => {
@@ -247,6 +263,9 @@ pub struct RaggedBatch<'a> {
     pub bisense_ends: &'a [usize],
     pub dims: &'a [usize],
     pub groups: Option<&'a [usize]>,
+    /// The caller's number for grasp 0 (past 0 when this is a chunk of a larger batch): the
+    /// grasp an error names is counted from it.
+    pub first: usize,
 }
 
 impl RaggedBatch<'_> {
@@ -268,13 +287,19 @@ impl RaggedBatch<'_> {
             if d == 0 {
                 return Err(invalid(
                     "wrenches",
-                    format!("wrench dimension must be at least 1 (system {i})"),
+                    format!(
+                        "wrench dimension must be at least 1 (system {})",
+                        self.first + i
+                    ),
                 ));
             }
             if u1 < u0 || b1 < b0 || !(u1 - u0).is_multiple_of(d) || !(b1 - b0).is_multiple_of(d) {
                 return Err(invalid(
                     "wrenches",
-                    format!("system {i}'s entries are not whole rows of {d}"),
+                    format!(
+                        "system {}'s entries are not whole rows of {d}",
+                        self.first + i
+                    ),
                 ));
             }
             starts.push(starts[i] + (u1 - u0) / d + (b1 - b0) / d);
@@ -310,7 +335,7 @@ pub fn closure_ragged(batch: &RaggedBatch<'_>, workers: Option<usize>) -> Result
     batch.wrench_starts()?;
     map_indexed(batch.dims.len(), workers, |i| {
         crate::interrupt::poll()?;
-        Ok(closure(&batch.system(i).map_err(in_batch_terms(i))?).closed)
+        Ok(closure(&batch.system(i).map_err(in_batch_terms(batch.first + i))?).closed)
     })
 }
 
@@ -333,12 +358,12 @@ pub fn quality_ragged(
     }
     let req = checked.value_only();
     let scored = map_indexed(batch.dims.len(), workers, |i| {
-        let ws = batch.system(i).map_err(in_batch_terms(i))?;
+        let ws = batch.system(i).map_err(in_batch_terms(batch.first + i))?;
         match batch.groups {
             Some(g) => score(&ws, &req.groups(&g[starts[i]..starts[i + 1]])),
             None => score(&ws, &req),
         }
-        .map_err(in_batch_terms(i))
+        .map_err(in_batch_terms(batch.first + i))
     })?;
     Ok(Scores::of(scored))
 }
@@ -373,9 +398,25 @@ mod tests {
             n: 6,
             k: 0,
             dim: 3,
+            first: 0,
         };
         for workers in [Some(1), Some(2)] {
             assert_eq!(closure_dense(&batch, workers).unwrap(), [true, false, true]);
+        }
+        // A chunk of a larger batch names the grasp in the caller's numbering.
+        let mut nan = unisense.clone();
+        nan[18 + 4] = f64::NAN;
+        let chunk = DenseBatch {
+            unisense: &nan,
+            first: 40,
+            ..batch
+        };
+        match closure_dense(&chunk, Some(2)) {
+            Err(Error::InvalidInput { name, reason }) => {
+                assert_eq!(name, "wrenches");
+                assert!(reason.ends_with("(grasp 41)"), "{reason}");
+            }
+            other => panic!("{other:?}"),
         }
         let short = DenseBatch { count: 4, ..batch };
         assert!(matches!(
@@ -399,6 +440,7 @@ mod tests {
             n: 4,
             k: 0,
             dim: 3,
+            first: 0,
         };
         let skew = [0.0, 1.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
         let nan_task = [f64::NAN, 0.0, 0.0];
@@ -421,6 +463,7 @@ mod tests {
             bisense_ends: &[],
             dims: &[],
             groups: None,
+            first: 0,
         };
         assert_eq!(
             quality_ragged(&no_systems, &l1.shape(&skew), None)
@@ -462,6 +505,7 @@ mod tests {
             count: 3,
             m: 4,
             space_dim: 3,
+            first: 0,
         };
         let model = ConeModel {
             mu: 0.5,
@@ -519,6 +563,7 @@ mod tests {
             normals: &ragged_normals,
             ends: &[4, 6, 10],
             space_dim: 3,
+            first: 0,
         };
         for workers in [Some(1), Some(2)] {
             let scores =
@@ -553,6 +598,7 @@ mod tests {
             bisense_ends: &[0, 0, 2],
             dims: &[3, 2, 2],
             groups: None,
+            first: 0,
         };
         for workers in [Some(1), Some(2)] {
             assert_eq!(
@@ -593,6 +639,7 @@ mod tests {
             bisense_ends: &[0, 2, 2],
             dims: &[3, 2, 3],
             groups: None,
+            first: 0,
         };
         for metric in [Metric::L1, Metric::Linf] {
             let req = Request::new(metric);
