@@ -80,6 +80,22 @@ def test_ctrl_c_stops_the_basis_enumeration_and_the_antipodal_rays():
         assert _interrupted_after(0.2, call) < 0.2 + 0.5 * whole
 
 
+def test_ctrl_c_stops_the_lps_of_closure_null_and_steinitz():
+    # 2·10⁶ wrenches in R⁶: the closure test's and Steinitz's ray-shooting LPs and the null
+    # metric's LP (~1-2 s each) ran to the end (the LP solvers did not poll).
+    points = np.random.default_rng(0).normal(size=(2_000_000, 6))
+    ws = gc.WrenchSystem(points)
+    for call in (
+        lambda: gc.closure(ws),
+        lambda: gc.quality(ws, "null"),
+        lambda: gc.qst.steinitz(points),
+    ):
+        started = time.perf_counter()
+        call()
+        whole = time.perf_counter() - started
+        assert _interrupted_after(0.2, call) < 0.2 + 0.5 * whole
+
+
 def test_calls_from_other_threads_are_not_watched_and_agree():
     # Only the main thread runs signal handlers, so other threads' calls skip the watch.
     import threading

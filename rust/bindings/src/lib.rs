@@ -204,7 +204,7 @@ fn closure<'py>(
     bisense: PyReadonlyArray2<'py, f64>,
 ) -> PyResult<ClosureOut<'py>> {
     let ws = system(&unisense, &bisense)?;
-    let c = detached(py, || Ok(core::closure(&ws)))?;
+    let c = detached(py, || core::closure(&ws))?;
     Ok((
         c.closed,
         c.internal_force.map(|f| f.into_pyarray(py)),

@@ -210,7 +210,7 @@ pub fn closure_dense(batch: &DenseBatch<'_>, workers: Option<usize>) -> Result<V
     batch.check_lengths()?;
     map_indexed(batch.count, workers, |i| {
         crate::interrupt::poll()?; // a closure takes microseconds: Ctrl-C is seen per grasp
-        Ok(closure(&batch.system(i).map_err(in_batch_terms(batch.first + i))?).closed)
+        Ok(closure(&batch.system(i).map_err(in_batch_terms(batch.first + i))?)?.closed)
     })
 }
 
@@ -335,7 +335,7 @@ pub fn closure_ragged(batch: &RaggedBatch<'_>, workers: Option<usize>) -> Result
     batch.wrench_starts()?;
     map_indexed(batch.dims.len(), workers, |i| {
         crate::interrupt::poll()?;
-        Ok(closure(&batch.system(i).map_err(in_batch_terms(batch.first + i))?).closed)
+        Ok(closure(&batch.system(i).map_err(in_batch_terms(batch.first + i))?)?.closed)
     })
 }
 

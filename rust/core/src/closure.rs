@@ -44,6 +44,7 @@
 //! [`tol::CLOSURE_BAND`] of the boundary, and the two always agree.
 
 use crate::distance::nearest_point_of;
+use crate::error::{Error, Result};
 use crate::linalg::{dot, least_squares, lift, norm, project_rows, rows, span_split, translated};
 use crate::ray::{dual_feasible, ray_dual, ray_dual_scaled, tight_weights, RayDual};
 use crate::screw::twist_from_wrench_direction;
@@ -79,8 +80,9 @@ impl Closure {
     }
 }
 
-/// Decides force/torque closure of `ws`.
-pub fn closure(ws: &WrenchSystem) -> Closure {
+/// Decides force/torque closure of `ws`. Its LPs poll [`crate::interrupt`]: `Err` only when the
+/// computation was stopped.
+pub fn closure(ws: &WrenchSystem) -> Result<Closure> {
     // Closure and its certificates (a normalised force, a unit twist) do not change when the
     // wrenches are scaled; the Gram matrix and the LP need scales whose squares are finite.
     if !(UNSCALED..=1.0 / UNSCALED).contains(&ws.scale()) {
@@ -96,19 +98,19 @@ pub fn closure(ws: &WrenchSystem) -> Closure {
 /// cost a copy per call for nothing.
 const UNSCALED: f64 = 8.636168555094445e-78; // 2^-256
 
-fn closure_at_scale(ws: &WrenchSystem) -> Closure {
+fn closure_at_scale(ws: &WrenchSystem) -> Result<Closure> {
     let d = ws.dim();
     let scale = ws.scale();
     if ws.is_empty() || scale == 0.0 {
         let mut e = vec![0.0; d];
         e[0] = 1.0;
-        return Closure::open(e);
+        return Ok(Closure::open(e));
     }
     let split = span_split(ws.bisense(), d, scale, tol::RANK);
     let free = split.complement; // rows: orthonormal basis of L^⊥
     let dp = d - split.rank;
     if dp == 0 {
-        return closed_with(ws, vec![1.0; ws.n_unisense()]);
+        return Ok(closed_with(ws, vec![1.0; ws.n_unisense()]));
     }
     // Without bisense wrenches L^⊥ = R^d and `free` is the identity: skip the projection.
     let p = if ws.n_bisense() == 0 {
@@ -116,7 +118,10 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
     } else {
         project_rows(ws.unisense(), d, &free)
     };
+    // Each step below is a pass or a few over the wrenches (0.1 s each over 10⁶ of them).
+    crate::interrupt::poll()?;
     let gram = clear_gram_factor(&p, dp);
+    crate::interrupt::poll()?;
     if gram.is_none() {
         let own = span_split(&p, dp, scale, tol::RANK);
         if own.rank < dp {
@@ -129,7 +134,7 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
             if let Some(open) =
                 certified_open(ws, y, scale).or_else(|| certified_open(ws, minus, scale))
             {
-                return open;
+                return Ok(open);
             }
         }
     }
@@ -138,20 +143,22 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
         .as_ref()
         .and_then(|g| projected_internal_force(&p, dp, g, &c, scale))
     {
-        return closed_with(ws, f);
+        return Ok(closed_with(ws, f));
     }
     let cn = norm(&c);
     if cn <= 1e-14 * rows(&p, dp).map(norm).sum::<f64>() {
         // Σ p_i = 0 with full rank: f = 1 is a strictly positive internal force.
-        return closed_with(ws, vec![1.0; p.len() / dp]);
+        return Ok(closed_with(ws, vec![1.0; p.len() / dp]));
     }
     // An origin clearly outside conv{p_i} (as far as the projections' margin) is certified by
     // its nearest point x there (Wolfe's algorithm, 1–3 µs where the LP takes 10 or more):
     // x·p_i >= |x|² > 0 for every i. Grasps nearer the boundary go to the LP as before.
+    crate::interrupt::poll()?;
     let nearest = crate::distance::nearest_point(&crate::support::PointHull::new(&p, dp));
+    crate::interrupt::poll()?;
     if nearest.distance > CLEAR_MARGIN * scale {
         if let Some(open) = certified_open(ws, lift(&nearest.point, &free, d), scale) {
-            return open;
+            return Ok(open);
         }
     }
     // An origin inside Wolfe's last corral, a simplex of d + 1 of the p_i, gives an internal
@@ -160,15 +167,18 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
         .as_ref()
         .and_then(|g| corral_internal_force(&p, dp, g, &c, &nearest, scale))
     {
-        return closed_with(ws, f);
+        return Ok(closed_with(ws, f));
     }
     // Ray shooting from the origin along -Σ p_i: closure iff the ray gets a positive length.
+    crate::interrupt::poll()?;
     let q: Vec<f64> = p.iter().map(|x| x / scale).collect();
     let b: Vec<f64> = c.iter().map(|x| -x / cn).collect();
     // The LP of a set thin across the ray can fail both certificates; its scaled form is the
     // second try ([`ray_dual_scaled`]).
-    let duals = [ray_dual as DualLp, ray_dual_scaled];
-    for dual in duals.iter().filter_map(|lp| lp(&q, dp, &b)) {
+    for lp in [ray_dual as DualLp, ray_dual_scaled] {
+        let Some(dual) = lp(&q, dp, &b)? else {
+            continue;
+        };
         if dual.bounded && dual.s > tol::RADIUS && dual_feasible(&q, dp, &dual) {
             // Σ α_i q_i = s b = -(s/cn) Σ q_i, so f_i = s/cn + α_i > 0.
             if let Some(w) = tight_weights(&q, dp, &b, &dual) {
@@ -176,17 +186,17 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
                 for (i, wi) in w {
                     f[i] += wi;
                 }
-                return closed_with(ws, f);
+                return Ok(closed_with(ws, f));
             }
         } else {
             // max_i a*·q_i = s* <= 0: every projected unisense wrench repels -a*.
             let t: Vec<f64> = dual.a.iter().map(|x| -x).collect();
             if let Some(open) = certified_open(ws, lift(&t, &free, d), scale) {
-                return open;
+                return Ok(open);
             }
         }
     }
-    match strictly_positive_combination(&p, dp, &c) {
+    Ok(match strictly_positive_combination(&p, dp, &c)? {
         Some(f) => closed_with(ws, f),
         None => {
             // Neither certificate could be built numerically: the grasp is on the boundary of
@@ -199,11 +209,11 @@ fn closure_at_scale(ws: &WrenchSystem) -> Closure {
             };
             Closure::open(y)
         }
-    }
+    })
 }
 
 /// [`ray_dual`] or [`ray_dual_scaled`].
-type DualLp = fn(&[f64], usize, &[f64]) -> Option<RayDual>;
+type DualLp = fn(&[f64], usize, &[f64]) -> Result<Option<RayDual>>;
 
 /// The open verdict with the escape along the wrench direction `y` (orthogonal to the bisense
 /// span), when every unisense wrench has `u·y >= 0` to the radius tolerance of the scale
@@ -457,21 +467,24 @@ fn closed_with(ws: &WrenchSystem, f_uni: Vec<f64>) -> Closure {
 /// (`c = Σ p_i`) reaches `-λ* c = Σ α_i p_i` with λ* > 0 for a closure grasp, so
 /// `f_i = λ* + α_i` works; if the ray's certificate fails numerically, ε is halved until
 /// `-ε c` lies in conv{p_i} by Wolfe's algorithm.
-fn strictly_positive_combination(p: &[f64], dp: usize, c: &[f64]) -> Option<Vec<f64>> {
+fn strictly_positive_combination(p: &[f64], dp: usize, c: &[f64]) -> Result<Option<Vec<f64>>> {
     let n = p.len() / dp;
     let minus_c: Vec<f64> = c.iter().map(|x| -x).collect();
-    if let Ok(Some(hit)) = crate::ray::ray_shoot(p, dp, &minus_c) {
-        if hit.lambda > 0.0 {
+    match crate::ray::ray_shoot(p, dp, &minus_c) {
+        Ok(Some(hit)) if hit.lambda > 0.0 => {
             let mut f = vec![hit.lambda; n];
             for (&i, &w) in hit.support.iter().zip(&hit.weights) {
                 f[i] += w;
             }
-            return Some(f);
+            return Ok(Some(f));
         }
+        Err(Error::Interrupted) => return Err(Error::Interrupted),
+        _ => {} // a miss, or an error of input this test has checked: Wolfe's algorithm below
     }
     let scale = tol::scale(p, dp);
     let mut eps = 1.0 / n as f64;
     for _ in 0..80 {
+        crate::interrupt::poll()?;
         // conv{p_i + ε c}: the origin is in it iff -ε c is in conv{p_i}.
         let shifted = translated(rows(p, dp), c, eps);
         let (np, weights) = nearest_point_of(&shifted, dp);
@@ -480,11 +493,11 @@ fn strictly_positive_combination(p: &[f64], dp: usize, c: &[f64]) -> Option<Vec<
             for (i, w) in weights {
                 f[i] += w;
             }
-            return Some(f);
+            return Ok(Some(f));
         }
         eps *= 0.5;
     }
-    None
+    Ok(None)
 }
 
 #[cfg(test)]
@@ -558,9 +571,9 @@ mod tests {
             for s in [1e-300, 1e-200, 1e-80, 1.0, 1e80, 1e200, 1e300] {
                 let scaled = |v: &[f64]| v.iter().map(|x| x * s).collect::<Vec<_>>();
                 let open = WrenchSystem::new(d, Vec::new(), scaled(&few)).unwrap();
-                assert!(!closure(&open).closed, "d={d} s={s:e}");
+                assert!(!closure(&open).unwrap().closed, "d={d} s={s:e}");
                 let closed = WrenchSystem::new(d, Vec::new(), scaled(&cross)).unwrap();
-                let c = closure(&closed);
+                let c = closure(&closed).unwrap();
                 let f = c.internal_force.expect("the cross-polytope is closure");
                 assert!(
                     f.iter().all(|&x| (x - 0.5 / d as f64).abs() < 1e-12),
@@ -593,7 +606,7 @@ mod tests {
         // written with bisense pairs).
         assert_eq!(projected(&[1.0, -1e-9], 1), None);
         let w = ws(2, &[], &pts);
-        let c = closure(&w);
+        let c = closure(&w).unwrap();
         assert!(c.closed);
         let f = c.internal_force.unwrap();
         assert!(f.iter().all(|&x| x > 0.0));
@@ -622,7 +635,7 @@ mod tests {
                 proptest::prop_assert!(norm(&r) <= 1e-11 * f.iter().sum::<f64>());
                 let c: Vec<f64> = (0..d).map(|j| p.chunks_exact(d).map(|r| r[j]).sum()).collect();
                 let b: Vec<f64> = c.iter().map(|x| -x / norm(&c)).collect();
-                let dual = ray_dual(&p, d, &b).expect("feasible");
+                let dual = ray_dual(&p, d, &b).unwrap().expect("feasible");
                 proptest::prop_assert!(dual.bounded && dual.s > 0.0, "s = {}", dual.s);
             }
         }
@@ -646,7 +659,7 @@ mod tests {
     #[test]
     fn simplex_is_closure() {
         let w = ws(2, &[], &[1.0, 0.0, 0.0, 1.0, -1.0, -1.0]);
-        let c = closure(&w);
+        let c = closure(&w).unwrap();
         assert!(c.closed);
         let f = c.internal_force.unwrap();
         assert!(f.iter().all(|&x| x > 0.0));
@@ -656,7 +669,7 @@ mod tests {
     #[test]
     fn half_plane_is_not_closure() {
         let w = ws(2, &[], &[1.0, 0.0, 0.0, 1.0, -1.0, 0.5]);
-        let c = closure(&w);
+        let c = closure(&w).unwrap();
         assert!(!c.closed);
         let t = c.escape_twist.unwrap();
         for u in w.unisense().chunks(2) {
@@ -668,7 +681,7 @@ mod tests {
     fn bisense_line_plus_two_unisense() {
         // bisense ±e1, unisense e2 and -e2 + e1: closure in R^2.
         let w = ws(2, &[1.0, 0.0], &[0.0, 1.0, 1.0, -1.0]);
-        let c = closure(&w);
+        let c = closure(&w).unwrap();
         assert!(c.closed);
         let f = c.internal_force.unwrap();
         assert!(f[1] > 0.0 && f[2] > 0.0);
@@ -692,7 +705,7 @@ mod tests {
                 .enumerate()
                 .map(|(i, x)| x * if i % 6 < 3 { force } else { torque })
                 .collect();
-            let c = closure(&ws(6, &[], &w));
+            let c = closure(&ws(6, &[], &w)).unwrap();
             assert!(!c.closed);
             let t = c.escape_twist.unwrap();
             assert!(
@@ -712,7 +725,7 @@ mod tests {
             &[],
             &[1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0],
         );
-        let c = closure(&w);
+        let c = closure(&w).unwrap();
         assert!(!c.closed);
         let t = c.escape_twist.unwrap();
         assert!((t[0].abs() - 1.0).abs() < 1e-12); // planar twist (ωz, vx, vy) = rotation

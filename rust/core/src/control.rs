@@ -67,7 +67,7 @@ impl ForceTargets {
     /// Chooses and factors the basis (O(n d²)) and takes f_h from the closure LP. Errors name
     /// `ws` when the system is not force closure or does not span R^d.
     pub fn new(ws: &WrenchSystem) -> Result<Self> {
-        let c = closure(ws);
+        let c = closure(ws)?;
         let fh = match c.internal_force {
             Some(f) if c.closed => f,
             _ => {
@@ -290,7 +290,7 @@ fn least_max_forces(ws: &WrenchSystem, w: &[f64]) -> Result<(Vec<f64>, f64)> {
         // n - d + 1 variables, too many for Seidel's algorithm (d!-like cost). The simplex's
         // ratio test survives the degenerate vertices these programs have (many forces at 0
         // or at t); should it still give up, the error says so.
-        let Some(outcome) = maximize_by_simplex(&c, &a, &b, bound) else {
+        let Some(outcome) = maximize_by_simplex(&c, &a, &b, bound)? else {
             return Err(Error::Numerical(format!(
                 "the least-max force LP ({nv} variables) did not finish"
             )));
@@ -532,7 +532,7 @@ mod tests {
         let mut closed = 0;
         for seed in 0..12u64 {
             let ws = sphere_grasp(seed, 4 + (seed as usize % 3));
-            if closure(&ws).closed {
+            if closure(&ws).unwrap().closed {
                 check_targets(&ws, seed);
                 closed += 1;
             } else {

@@ -1,8 +1,9 @@
 //! Stopping a long computation from outside: Ctrl-C in Python.
 //!
 //! The engine's long loops (the expansion's support queries, the reference enumerations'
-//! subsets, d(W*)'s bases, the antipodal rays, the planar enumeration's pairs and the
-//! arrangement sweep's lines) call [`poll`] at every step. Outside [`watched`], a poll is a
+//! subsets, d(W*)'s bases, the LPs' pivots ([`crate::lp`]) and the closure test's passes, the
+//! antipodal rays, the planar enumeration's pairs and the arrangement sweep's lines) call
+//! [`poll`] at every step. Outside [`watched`], a poll is a
 //! thread-local read and nothing else. Inside it, every few polls look at the clock (every
 //! one while polls come more than a few ms apart, up to every 64th in a fast loop), and at
 //! most every [`CHECK_INTERVAL`] it calls the watcher's hook (the Python bindings run the

@@ -22,6 +22,7 @@
 //! constraint, some optimum of the enlarged program lies on that constraint's hyperplane, and the
 //! recursion finds one there.
 
+use crate::error::Result;
 use crate::tol;
 
 /// Outcome of a linear program.
@@ -63,10 +64,11 @@ impl SplitMix {
 
 /// Maximises `c·x` subject to `a x <= b` (`a` row-major `(m, d)`, `d = c.len()`) and
 /// `|x_j| <= bound`, by the dual simplex; Seidel's algorithm (with `seed`) if it hits its pivot
-/// cap. Deterministic.
-pub fn maximize(c: &[f64], a: &[f64], b: &[f64], bound: f64, seed: u64) -> LpOutcome {
-    match dual_simplex(c, a, b, bound) {
-        Some((outcome, _)) => outcome,
+/// cap. Deterministic. Every solver here polls [`crate::interrupt`] (a pivot over 10⁶ rows takes
+/// milliseconds): `Err` only when the computation was stopped.
+pub fn maximize(c: &[f64], a: &[f64], b: &[f64], bound: f64, seed: u64) -> Result<LpOutcome> {
+    match dual_simplex(c, a, b, bound)? {
+        Some((outcome, _)) => Ok(outcome),
         None => maximize_seidel(c, a, b, bound, seed),
     }
 }
@@ -74,8 +76,13 @@ pub fn maximize(c: &[f64], a: &[f64], b: &[f64], bound: f64, seed: u64) -> LpOut
 /// [`maximize`] by the dual simplex alone, for programs beyond the fixed dimensions, where
 /// Seidel's fallback would cost like d!: `None` when the simplex gives up (its pivot cap, or a
 /// singular basis).
-pub fn maximize_by_simplex(c: &[f64], a: &[f64], b: &[f64], bound: f64) -> Option<LpOutcome> {
-    dual_simplex(c, a, b, bound).map(|(outcome, _)| outcome)
+pub fn maximize_by_simplex(
+    c: &[f64],
+    a: &[f64],
+    b: &[f64],
+    bound: f64,
+) -> Result<Option<LpOutcome>> {
+    Ok(dual_simplex(c, a, b, bound)?.map(|(outcome, _)| outcome))
 }
 
 /// The optimum of [`maximize_with_duals`]: x, c·x, and the multipliers y_i >= 0 of the active
@@ -89,21 +96,19 @@ pub struct Vertex {
 
 /// [`maximize`] with the optimal dual multipliers, from the dual simplex alone: `None` when it
 /// could not finish (pivot cap or a singular basis) or the program is infeasible.
-pub fn maximize_with_duals(c: &[f64], a: &[f64], b: &[f64], bound: f64) -> Option<Vertex> {
-    match dual_simplex(c, a, b, bound)? {
-        (LpOutcome::Optimal { x, value }, duals) => Some(Vertex { x, value, duals }),
-        (LpOutcome::Infeasible, _) => None,
-    }
+pub fn maximize_with_duals(c: &[f64], a: &[f64], b: &[f64], bound: f64) -> Result<Option<Vertex>> {
+    Ok(match dual_simplex(c, a, b, bound)? {
+        Some((LpOutcome::Optimal { x, value }, duals)) => Some(Vertex { x, value, duals }),
+        _ => None,
+    })
 }
+
+/// The multipliers of an optimal basis' general rows, as (row, y_i) pairs.
+type Duals = Vec<(usize, f64)>;
 
 /// The dual simplex of [`maximize`] with the multipliers of the optimal basis' general rows;
 /// `None` when the pivot cap is reached.
-fn dual_simplex(
-    c: &[f64],
-    a: &[f64],
-    b: &[f64],
-    bound: f64,
-) -> Option<(LpOutcome, Vec<(usize, f64)>)> {
+fn dual_simplex(c: &[f64], a: &[f64], b: &[f64], bound: f64) -> Result<Option<(LpOutcome, Duals)>> {
     let d = c.len();
     if d == 0 {
         let outcome = if b.iter().all(|&bi| bi >= -tol::LP * bound) {
@@ -114,7 +119,7 @@ fn dual_simplex(
         } else {
             LpOutcome::Infeasible
         };
-        return Some((outcome, Vec::new()));
+        return Ok(Some((outcome, Vec::new())));
     }
     let eps = tol::LP * bound;
     let mut origin: Vec<usize> = Vec::with_capacity(b.len());
@@ -126,7 +131,7 @@ fn dual_simplex(
         let n = crate::linalg::norm(row);
         if n <= 1e-14 * (1.0 + bi.abs()) {
             if bi < -eps {
-                return Some((LpOutcome::Infeasible, Vec::new()));
+                return Ok(Some((LpOutcome::Infeasible, Vec::new())));
             }
             continue;
         }
@@ -167,6 +172,7 @@ fn dual_simplex(
     let mut y = vec![0.0; d];
     let mut w = vec![0.0; d];
     for iter in 0..cap {
+        crate::interrupt::poll()?;
         for (r, xr) in x.iter_mut().enumerate() {
             let row = &inv[r * d..(r + 1) * d];
             *xr = active.iter().zip(row).map(|(&i, m)| m * rows_b[i]).sum();
@@ -175,12 +181,15 @@ fn dual_simplex(
         let mut entering = price(&rows_a, &rows_b, &x, eps, bland);
         if entering.is_some_and(|e| set_aside.contains(&e)) {
             // None: only rows whose pivots are singular to rounding are violated.
-            entering = Some(price_except(&rows_a, &rows_b, &x, eps, bland, &set_aside)?);
+            let Some(e) = price_except(&rows_a, &rows_b, &x, eps, bland, &set_aside) else {
+                return Ok(None);
+            };
+            entering = Some(e);
         }
         if entering.is_none() && since_refresh > 0 {
             // Confirm the optimum on a fresh inverse (rank-one updates accumulate rounding).
             if !refresh(&mut lu, &mut inv, &active, &rows_a) {
-                return None;
+                return Ok(None);
             }
             since_refresh = 0;
             continue;
@@ -196,12 +205,12 @@ fn dual_simplex(
                 .filter(|(&i, _)| i < general)
                 .map(|(&i, &yi)| (origin[i], yi.max(0.0) / norms[i]))
                 .collect();
-            return Some((LpOutcome::Optimal { x, value }, duals));
+            return Ok(Some((LpOutcome::Optimal { x, value }, duals)));
         };
         // The entering row in the basis: w = M^T a_e (A_Bᵀ w = a_e).
         transposed_product(&inv, &rows_a[e * d..(e + 1) * d], &mut w);
         let Some(k) = leaving(&w, &y, &active, c_norm, bland) else {
-            return Some((LpOutcome::Infeasible, Vec::new()));
+            return Ok(Some((LpOutcome::Infeasible, Vec::new())));
         };
         let left = std::mem::replace(&mut active[k], e);
         since_refresh += 1;
@@ -211,7 +220,7 @@ fn dual_simplex(
                 // the basis it makes is singular. Undo it and let another violated row enter.
                 active[k] = left;
                 if !refresh(&mut lu, &mut inv, &active, &rows_a) {
-                    return None;
+                    return Ok(None);
                 }
                 set_aside.push(e);
                 since_refresh = 0;
@@ -234,7 +243,7 @@ fn dual_simplex(
             }
         }
     }
-    None
+    Ok(None)
 }
 
 /// The dual ratio test: the basis position whose multiplier reaches zero first as the entering
@@ -464,8 +473,15 @@ impl Lu {
 }
 
 /// Seidel's algorithm for the program of [`maximize`]. The constraint order is shuffled with
-/// `seed`; the result is deterministic for a given seed.
-pub fn maximize_seidel(c: &[f64], a: &[f64], b: &[f64], bound: f64, seed: u64) -> LpOutcome {
+/// `seed`; the result is deterministic for a given seed. It polls [`crate::interrupt`] at every
+/// recursion (a violated constraint).
+pub fn maximize_seidel(
+    c: &[f64],
+    a: &[f64],
+    b: &[f64],
+    bound: f64,
+    seed: u64,
+) -> Result<LpOutcome> {
     let d = c.len();
     let eps = tol::LP * bound;
     let mut cons = Vec::with_capacity(b.len());
@@ -473,7 +489,7 @@ pub fn maximize_seidel(c: &[f64], a: &[f64], b: &[f64], bound: f64, seed: u64) -
         match normalised(row.to_vec(), bi, eps) {
             Normalised::Keep(k) => cons.push(k),
             Normalised::Redundant => {}
-            Normalised::Infeasible => return LpOutcome::Infeasible,
+            Normalised::Infeasible => return Ok(LpOutcome::Infeasible),
         }
     }
     let mut rng = SplitMix::new(seed);
@@ -481,13 +497,13 @@ pub fn maximize_seidel(c: &[f64], a: &[f64], b: &[f64], bound: f64, seed: u64) -
         let j = rng.below(i + 1);
         cons.swap(i, j);
     }
-    match solve(c, &cons, bound, eps) {
+    Ok(match solve(c, &cons, bound, eps)? {
         Some(x) => {
             let value = crate::linalg::dot(c, &x);
             LpOutcome::Optimal { x, value }
         }
         None => LpOutcome::Infeasible,
-    }
+    })
 }
 
 enum Normalised {
@@ -524,17 +540,14 @@ fn box_optimum(c: &[f64], bound: f64) -> Vec<f64> {
         .collect()
 }
 
-fn solve(c: &[f64], cons: &[Constraint], bound: f64, eps: f64) -> Option<Vec<f64>> {
+/// The optimum of `cons` and the box, `None` when infeasible.
+fn solve(c: &[f64], cons: &[Constraint], bound: f64, eps: f64) -> Result<Option<Vec<f64>>> {
     let d = c.len();
     if d == 0 {
-        return if cons.iter().all(|h| h.b >= -eps) {
-            Some(Vec::new())
-        } else {
-            None
-        };
+        return Ok(cons.iter().all(|h| h.b >= -eps).then(Vec::new));
     }
     if d == 1 {
-        return solve_1d(c[0], cons, bound, eps);
+        return Ok(solve_1d(c[0], cons, bound, eps));
     }
     let mut x = box_optimum(c, bound);
     for i in 0..cons.len() {
@@ -542,9 +555,13 @@ fn solve(c: &[f64], cons: &[Constraint], bound: f64, eps: f64) -> Option<Vec<f64
         if crate::linalg::dot(&h.a, &x) <= h.b + eps {
             continue;
         }
-        x = on_hyperplane(c, h, &cons[..i], bound, eps)?;
+        crate::interrupt::poll()?;
+        match on_hyperplane(c, h, &cons[..i], bound, eps)? {
+            Some(on) => x = on,
+            None => return Ok(None),
+        }
     }
-    Some(x)
+    Ok(Some(x))
 }
 
 /// Optimum of `cons` and the box restricted to `h.a · x = h.b`, by eliminating the coordinate
@@ -555,7 +572,7 @@ fn on_hyperplane(
     cons: &[Constraint],
     bound: f64,
     eps: f64,
-) -> Option<Vec<f64>> {
+) -> Result<Option<Vec<f64>>> {
     let d = c.len();
     let k = (0..d)
         .max_by(|&i, &j| h.a[i].abs().total_cmp(&h.a[j].abs()))
@@ -579,7 +596,7 @@ fn on_hyperplane(
         match normalised(a, b, eps) {
             Normalised::Keep(kc) => sub.push(kc),
             Normalised::Redundant => {}
-            Normalised::Infeasible => return None,
+            Normalised::Infeasible => return Ok(None),
         }
     }
     for g in cons {
@@ -588,10 +605,12 @@ fn on_hyperplane(
         match normalised(a, b, eps) {
             Normalised::Keep(kc) => sub.push(kc),
             Normalised::Redundant => {}
-            Normalised::Infeasible => return None,
+            Normalised::Infeasible => return Ok(None),
         }
     }
-    let y = solve(&c_sub, &sub, bound, eps)?;
+    let Some(y) = solve(&c_sub, &sub, bound, eps)? else {
+        return Ok(None);
+    };
     let mut x = Vec::with_capacity(d);
     let mut yi = y.iter();
     for j in 0..d {
@@ -603,7 +622,7 @@ fn on_hyperplane(
     }
     let s: f64 = (0..d).filter(|&j| j != k).map(|j| h.a[j] * x[j]).sum();
     x[k] = (h.b - s) / ak;
-    Some(x)
+    Ok(Some(x))
 }
 
 fn solve_1d(c: f64, cons: &[Constraint], bound: f64, eps: f64) -> Option<Vec<f64>> {
@@ -649,8 +668,8 @@ mod tests {
             let a: Vec<f64> = (0..m * d).map(|_| rng.unit() - 0.5).collect();
             let b = vec![0.0; m];
             let c: Vec<f64> = (0..d).map(|_| rng.unit() - 0.5).collect();
-            let s = value(&maximize(&c, &a, &b, 1.0, 1));
-            let z = value(&maximize_seidel(&c, &a, &b, 1.0, 1));
+            let s = value(&maximize(&c, &a, &b, 1.0, 1).unwrap());
+            let z = value(&maximize_seidel(&c, &a, &b, 1.0, 1).unwrap());
             assert!((s - z).abs() < 1e-9, "{s} vs {z}");
         }
     }
@@ -667,7 +686,7 @@ mod tests {
         // max x + y s.t. x + 2y <= 4, 3x + y <= 6, x, y >= 0
         let a = [1.0, 2.0, 3.0, 1.0, -1.0, 0.0, 0.0, -1.0];
         let b = [4.0, 6.0, 0.0, 0.0];
-        let o = maximize(&[1.0, 1.0], &a, &b, 100.0, 1);
+        let o = maximize(&[1.0, 1.0], &a, &b, 100.0, 1).unwrap();
         assert!((value(&o) - 2.8).abs() < 1e-9, "{o:?}");
     }
 
@@ -676,7 +695,7 @@ mod tests {
         let a = [1.0, 0.0, -1.0, 0.0];
         let b = [-1.0, -1.0];
         assert_eq!(
-            maximize(&[1.0, 0.0], &a, &b, 10.0, 3),
+            maximize(&[1.0, 0.0], &a, &b, 10.0, 3).unwrap(),
             LpOutcome::Infeasible
         );
     }
@@ -687,7 +706,7 @@ mod tests {
         let a = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0];
         let b = [0.0; 4];
         for seed in 0..20 {
-            let o = maximize(&[1.0, 1.0, 1.0], &a, &b, 1.0, seed);
+            let o = maximize(&[1.0, 1.0, 1.0], &a, &b, 1.0, seed).unwrap();
             assert!(value(&o).abs() < 1e-9);
         }
     }

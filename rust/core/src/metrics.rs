@@ -416,7 +416,7 @@ pub fn quality(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
     if auto
         && enumerates_the_zonotope(d, ws.len())
         && zonotope()
-        && (req.task.is_some() || closure(ws).closed)
+        && (req.task.is_some() || closure(ws)?.closed)
     {
         return quality_of_resolved(ws, &enumerated);
     }
@@ -561,7 +561,7 @@ fn quality_in_unit_shape(
         let expanded_hull =
             req.metric == Metric::L1 && req.method.resolved(req.metric, d) != Method::Brute;
         if req.task.is_some() || !(holds_origin(req.metric) || expanded_hull) {
-            q = with_closure_of(q, ws, req);
+            q = with_closure_of(q, ws, req)?;
         }
         return Ok(q);
     }
@@ -582,7 +582,7 @@ fn quality_in_unit_shape(
             ))
         }
     };
-    zonotope_below_its_tolerance(with_closure_of(q, ws, req), ws, req, BallNorm::Shape(a))
+    zonotope_below_its_tolerance(with_closure_of(q, ws, req)?, ws, req, BallNorm::Shape(a))
 }
 
 /// [`quality_in_shape`] for an invertible A (`lo`: its least eigenvalue): the quality of
@@ -651,7 +651,7 @@ fn quality_in_mapped_shape(
         };
     Ok(match decided {
         true => q,
-        false => with_closure_of(q, ws, req),
+        false => with_closure_of(q, ws, req)?,
     })
 }
 
@@ -675,7 +675,7 @@ fn quality_in_ball(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
         (Metric::SigmaMin | Metric::Null, _) if req.ball != BallNorm::Euclidean => {
             return Err(not_defined_for("ball", req.metric))
         }
-        (Metric::SigmaMin, _) => sigma_min(ws),
+        (Metric::SigmaMin, _) => sigma_min(ws)?,
         (Metric::Null, _) => null_metric(ws)?,
         (Metric::L1, Method::Brute) => l1_brute(ws, &target)?,
         (Metric::Linf, Method::Brute) => linf_brute(ws, &target)?,
@@ -689,9 +689,9 @@ fn quality_in_ball(ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
         _ => by_expansion(ws, &engine, single_task)?,
     };
     if req.task.is_some() {
-        q = with_closure_of(q, ws, req);
+        q = with_closure_of(q, ws, req)?;
     } else if req.method == Method::Brute {
-        q = decided_near_the_boundary_of_closure(q, ws, ws.scale());
+        q = decided_near_the_boundary_of_closure(q, ws, ws.scale())?;
         q = zonotope_below_its_tolerance(q, ws, req, req.ball)?;
     }
     Ok(q)
@@ -831,7 +831,10 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
     };
     // The closure test decides first whether the origin is on the boundary of a set that holds
     // it ([`on_the_boundary`]).
-    let verdict = (shift.is_none() && holds_origin(metric)).then(|| closure(ws));
+    let verdict = match shift.is_none() && holds_origin(metric) {
+        true => Some(closure(ws)?),
+        false => None,
+    };
     let mut e = match verdict.as_ref().and_then(|c| c.escape_direction.as_deref()) {
         Some(y) => on_the_boundary(y),
         None => expand::residual_radius(set, &opts)?,
@@ -886,8 +889,8 @@ fn by_expansion(ws: &WrenchSystem, engine: &Engine<'_>, task: Option<&[f64]>) ->
         }
         Some(c) => q.with_closure(c.closed),
         None if shift.is_none() => match engine.ball {
-            BallNorm::Shape(_) => closure_beyond_the_band(q, ws, scale, interior),
-            _ => decided_near_the_boundary_of_closure(q, ws, scale),
+            BallNorm::Shape(_) => closure_beyond_the_band(q, ws, scale, interior)?,
+            _ => decided_near_the_boundary_of_closure(q, ws, scale)?,
         },
         None => q,
     })
@@ -923,14 +926,19 @@ fn face_of_the_groups(ws: &WrenchSystem, groups: &[usize], u: &[f64], side: f64)
 /// inner polytope (`interior`, beyond [`tol::CLOSURE_BAND`] of the scale), an open grasp by
 /// its `signed`, the Euclidean distance to G, below minus the band, and only a grasp within
 /// the band goes to the closure test.
-fn closure_beyond_the_band(q: Quality, ws: &WrenchSystem, scale: f64, interior: f64) -> Quality {
+fn closure_beyond_the_band(
+    q: Quality,
+    ws: &WrenchSystem,
+    scale: f64,
+    interior: f64,
+) -> Result<Quality> {
     let band = tol::CLOSURE_BAND * scale;
     let closed = match (interior > band, q.signed < -band) {
         (true, _) => true,
         (false, true) => false,
-        (false, false) => closure(ws).closed,
+        (false, false) => closure(ws)?.closed,
     };
-    q.with_closure(closed)
+    Ok(q.with_closure(closed))
 }
 
 /// A closure grasp whose χ_max, χ_hyb or χ_2 radius r in `ball` the expansion could not tell
@@ -1089,15 +1097,15 @@ fn radius_tolerance(metric: Metric) -> f64 {
 /// `q` with the closure test's verdict on `ws`: for a task, `closed` alone (the value and
 /// `signed` measure the task set, closure or not), and not at all for a request of the value
 /// alone; otherwise by [`Quality::with_closure`].
-fn with_closure_of(q: Quality, ws: &WrenchSystem, req: &Request<'_>) -> Quality {
-    match (req.task.is_some(), req.value_only) {
+fn with_closure_of(q: Quality, ws: &WrenchSystem, req: &Request<'_>) -> Result<Quality> {
+    Ok(match (req.task.is_some(), req.value_only) {
         (true, true) => q,
         (true, false) => Quality {
-            closed: closure(ws).closed,
+            closed: closure(ws)?.closed,
             ..q
         },
-        (false, _) => q.with_closure(closure(ws).closed),
-    }
+        (false, _) => q.with_closure(closure(ws)?.closed),
+    })
 }
 
 /// Whether the metric's set holds the origin (all forces zero): `linf`, `hybrid` and `l2`.
@@ -1109,13 +1117,17 @@ fn holds_origin(metric: Metric) -> bool {
 /// [`tol::CLOSURE_BAND`] of the set's `scale` of the boundary of closure, where that test has
 /// the last word. (An expansion stopped with closure unproven is there too: its lower bound
 /// and its `signed` are 0.)
-fn decided_near_the_boundary_of_closure(q: Quality, ws: &WrenchSystem, scale: f64) -> Quality {
+fn decided_near_the_boundary_of_closure(
+    q: Quality,
+    ws: &WrenchSystem,
+    scale: f64,
+) -> Result<Quality> {
     let band = tol::CLOSURE_BAND * scale;
-    if q.bounds.0 <= band && q.signed >= -band {
-        q.with_closure(closure(ws).closed)
+    Ok(if q.bounds.0 <= band && q.signed >= -band {
+        q.with_closure(closure(ws)?.closed)
     } else {
         q
-    }
+    })
 }
 
 /// The sets of `linf`, `hybrid` and `l2` hold the origin (all forces zero), so for a grasp
@@ -1397,12 +1409,12 @@ fn task_outside(set: &dyn SupportSet, task: Option<&[f64]>) -> Result<f64> {
 
 /// χ̃_2: the smallest singular value of the grip matrix (paper 2.4 (1)), reported as 0 when the
 /// grasp is not force closure (the positivity axiom of 2.2).
-pub fn sigma_min(ws: &WrenchSystem) -> Quality {
+pub fn sigma_min(ws: &WrenchSystem) -> Result<Quality> {
     let d = ws.dim();
     let all = ws.all_rows();
     let n = ws.len();
     let scale = ws.scale();
-    let closed = closure(ws).closed;
+    let closed = closure(ws)?.closed;
     let (sigma, direction) = if n >= d && scale > 0.0 {
         // The right singular vector of the `(n, d)` row matrix for its smallest singular
         // value: the unit wrench u minimising |Wᵀu| (the grip matrix's left singular vector).
@@ -1414,7 +1426,7 @@ pub fn sigma_min(ws: &WrenchSystem) -> Quality {
     let value = if closed { sigma } else { 0.0 };
     let mut q = Quality::exact(value, value, direction, (0..n).collect());
     q.closed = closed;
-    q
+    Ok(q)
 }
 
 /// The χ_con radius of exact (non-linearised) Coulomb cones, or soft fingers'
@@ -1663,7 +1675,7 @@ fn exact_cone_closure(cones: &crate::support_sets::CoulombCones, tolerance: f64)
     let (edges, _, _) = linearisation_steps(cones.slice);
     let closed = |outer: bool| -> Result<bool> {
         let points = cones.linearisation(edges, outer);
-        Ok(closure(&WrenchSystem::unisense_only(cones.dim(), points)?).closed)
+        Ok(closure(&WrenchSystem::unisense_only(cones.dim(), points)?)?.closed)
     };
     if closed(false)? {
         return Ok(true);
@@ -2789,7 +2801,7 @@ mod tests {
         ];
         for t in &triangles {
             let ws = WrenchSystem::new(2, Vec::new(), t.to_vec()).unwrap();
-            let closed = closure(&ws).closed;
+            let closed = closure(&ws).unwrap().closed;
             for metric in [Metric::L1, Metric::Linf, Metric::Hybrid, Metric::L2] {
                 let q = quality(&ws, &Request::new(metric)).unwrap();
                 assert_eq!(q.closed, closed, "{metric:?} on {t:?}");

@@ -48,7 +48,7 @@ pub fn null_metric(ws: &WrenchSystem) -> Result<Quality> {
         bounds: (0.0, 0.0),
         resolved: false,
     };
-    if !closure(ws).closed {
+    if !closure(ws)?.closed {
         return Ok(zero());
     }
     let scale = ws.scale();
@@ -71,7 +71,7 @@ pub fn null_metric(ws: &WrenchSystem) -> Result<Quality> {
     // the LP's box until the optimum is well inside it.
     let mut bound = 1e3;
     loop {
-        match maximize(&c, &a, &b, bound, 0x6e75_6c6c) {
+        match maximize(&c, &a, &b, bound, 0x6e75_6c6c)? {
             LpOutcome::Optimal { x, value } => {
                 let inside = x.iter().all(|v| v.abs() < 0.5 * bound);
                 if inside || bound >= 1e12 {

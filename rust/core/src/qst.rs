@@ -36,7 +36,7 @@ pub(crate) fn interior(points: &[f64], dim: usize, idx: &[usize]) -> Result<bool
         .iter()
         .flat_map(|&i| points[i * dim..(i + 1) * dim].iter().copied())
         .collect();
-    Ok(closure(&WrenchSystem::unisense_only(dim, sub)?).closed)
+    Ok(closure(&WrenchSystem::unisense_only(dim, sub)?)?.closed)
 }
 
 /// A standard normal deviate (Box–Muller).

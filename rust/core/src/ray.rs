@@ -44,7 +44,8 @@ pub(crate) struct RayDual {
     pub weights: Option<Vec<(usize, f64)>>,
 }
 
-pub(crate) fn ray_dual(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDual> {
+/// `Err` only when the computation was stopped ([`crate::interrupt`]), as for every LP here.
+pub(crate) fn ray_dual(q: &[f64], dim: usize, b: &[f64]) -> Result<Option<RayDual>> {
     ray_dual_along(q, dim, b, false)
 }
 
@@ -54,16 +55,17 @@ pub(crate) fn ray_dual(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDual> {
 /// `|z*|` of their inverse, which the simplex takes for zeros. It is the second try, after a
 /// certificate of [`ray_dual`]'s fails: its rounding, ~ε / w_j, is coarser where the line
 /// touches the hull at a face.
-pub(crate) fn ray_dual_scaled(q: &[f64], dim: usize, b: &[f64]) -> Option<RayDual> {
-    (dim >= 2)
-        .then(|| ray_dual_along(q, dim, b, true))
-        .flatten()
+pub(crate) fn ray_dual_scaled(q: &[f64], dim: usize, b: &[f64]) -> Result<Option<RayDual>> {
+    if dim < 2 {
+        return Ok(None);
+    }
+    ray_dual_along(q, dim, b, true)
 }
 
 /// [`ray_dual`] with z in the coordinates of `Z` (`scaled == false`), or along the principal
 /// axes v_j of the points' projections onto b^⊥, each scaled by the points' spread w_j
 /// along it: `z = Σ_j (z'_j / w_j) v_j`.
-fn ray_dual_along(q: &[f64], dim: usize, b: &[f64], scaled: bool) -> Option<RayDual> {
+fn ray_dual_along(q: &[f64], dim: usize, b: &[f64], scaled: bool) -> Result<Option<RayDual>> {
     let m = dim - 1;
     let n = q.len() / dim;
     let (z_basis, projected) = across(q, dim, b);
@@ -89,11 +91,11 @@ fn ray_dual_along(q: &[f64], dim: usize, b: &[f64], scaled: bool) -> Option<RayD
     let mut bound = 1e3;
     let mut previous: Option<Solved> = None;
     loop {
-        let (x, duals) = match maximize_with_duals(&c, &a, &rhs, bound) {
+        let (x, duals) = match maximize_with_duals(&c, &a, &rhs, bound)? {
             Some(v) => (v.x, Some(v.duals)),
-            None => match maximize(&c, &a, &rhs, bound, RAY_SEED) {
+            None => match maximize(&c, &a, &rhs, bound, RAY_SEED)? {
                 LpOutcome::Optimal { x, .. } => (x, None),
-                LpOutcome::Infeasible => return None,
+                LpOutcome::Infeasible => return Ok(None),
             },
         };
         let inside = x.iter().all(|v| v.abs() < 0.5 * bound);
@@ -138,12 +140,12 @@ fn ray_dual_along(q: &[f64], dim: usize, b: &[f64], scaled: bool) -> Option<RayD
                     .sqrt();
                 bounded && (total - 1.0).abs() <= 1e-9 && resid <= 1e-9
             });
-            return Some(RayDual {
+            return Ok(Some(RayDual {
                 s: x[m],
                 a: astar,
                 bounded,
                 weights,
-            });
+            }));
         }
         previous = Some((x, duals));
         bound *= 1e3;
@@ -271,7 +273,7 @@ pub fn ray_shoot(points: &[f64], dim: usize, direction: &[f64]) -> Result<Option
     } else {
         1.0
     };
-    let hit = shoot(&q, dim, &b);
+    let hit = shoot(&q, dim, &b)?;
     Ok(hit.map(|(lambda, support, weights)| RayHit {
         lambda: lambda * stretch * scale / bn,
         support,
@@ -311,15 +313,18 @@ fn normalised(b: &[f64], dual: &RayDual) -> bool {
 /// `|a*|` up to which the LP's rows vouch for its dual feasibility ([`dual_feasible`]).
 const WELL_SCALED: f64 = 1e3;
 
+/// A ray's far end as [`shoot`] finds it: `(λ, support, weights)`.
+type Shot = (f64, Vec<usize>, Vec<f64>);
+
 /// `(λ, support, weights)` for points `q` of norm <= 1 and a unit `b`.
 /// The dual's s is λ* once weights on its tight points place s·b in their hull (checked to
 /// 1e-9) and its a* has every `a*·q_i <= s` ([`dual_feasible`]) with `a*·b = 1` to 1e-7
 /// ([`normalised`]): a miss, or a certificate that fails, gets the scaled LP's second try.
-fn shoot(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usize>, Vec<f64>)> {
+fn shoot(q: &[f64], dim: usize, b: &[f64]) -> Result<Option<Shot>> {
     // Built once, and only for a hull thin across the line (an SVD of the projections).
     let frame = std::cell::OnceCell::new();
     let frame = || frame.get_or_init(|| ScaledFrame::of(q, dim, b));
-    let hit = |dual: RayDual| -> Option<(f64, Vec<usize>, Vec<f64>)> {
+    let hit = |dual: RayDual| -> Option<Shot> {
         let large = norm(&dual.a) > WELL_SCALED;
         if !dual.bounded || !dual_feasible(q, dim, &dual) || (large && !normalised(b, &dual)) {
             return None;
@@ -331,10 +336,13 @@ fn shoot(q: &[f64], dim: usize, b: &[f64]) -> Option<(f64, Vec<usize>, Vec<f64>)
         let (support, weights) = weights.into_iter().unzip();
         Some((dual.s, support, weights))
     };
-    ray_dual(q, dim, b)
-        .and_then(hit)
-        .or_else(|| ray_dual_scaled(q, dim, b).and_then(hit))
-        .or_else(|| shoot_by_distances(q, dim, b, frame()))
+    if let Some(found) = ray_dual(q, dim, b)?.and_then(hit) {
+        return Ok(Some(found));
+    }
+    if let Some(found) = ray_dual_scaled(q, dim, b)?.and_then(hit) {
+        return Ok(Some(found));
+    }
+    shoot_by_distances(q, dim, b, frame())
 }
 
 /// Distances below this (of points of norm <= 1) put a point in the hull.
@@ -408,7 +416,7 @@ fn shoot_by_distances(
     dim: usize,
     b: &[f64],
     frame: &ScaledFrame,
-) -> Option<(f64, Vec<usize>, Vec<f64>)> {
+) -> Result<Option<Shot>> {
     let (m, n) = (dim - 1, q.len() / dim);
     let (projected, coordinates, spread) = (&frame.projected, &frame.coordinates, &frame.spread);
     let allowance = frame.allowance;
@@ -434,8 +442,10 @@ fn shoot_by_distances(
     let on_line = if m == 0 {
         vec![(0, 1.0)]
     } else {
-        near(&scaled(None), m, allowance)?;
-        near(projected, m, MEMBERSHIP)?
+        let Some(w) = near(&scaled(None), m, allowance).and(near(projected, m, MEMBERSHIP)) else {
+            return Ok(None);
+        };
+        w
     };
     let member = |lambda: f64| {
         near(&scaled(Some(lambda)), dim, allowance)?;
@@ -448,6 +458,7 @@ fn shoot_by_distances(
         if hi - lo <= 1e-13 * (1.0 + hi.abs()) {
             break;
         }
+        crate::interrupt::poll()?;
         let mid = 0.5 * (lo + hi);
         match member(mid) {
             Some(w) => (lo, best) = (mid, w),
@@ -455,7 +466,7 @@ fn shoot_by_distances(
         }
     }
     let (support, weights) = best.into_iter().unzip();
-    Some((lo, support, weights))
+    Ok(Some((lo, support, weights)))
 }
 
 #[cfg(test)]
@@ -637,6 +648,6 @@ mod tests {
             "{hit:?}"
         );
         let ws = WrenchSystem::unisense_only(2, pts.to_vec()).unwrap();
-        assert!(crate::closure(&ws).closed);
+        assert!(crate::closure(&ws).unwrap().closed);
     }
 }

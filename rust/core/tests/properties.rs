@@ -95,7 +95,7 @@ proptest! {
     ) {
         let delta = if inside { 1.0 } else { -1.0 } * 10f64.powf(exponent);
         let ws = WrenchSystem::unisense_only(d, pyramid(d, delta, apexes, &raw)).unwrap();
-        let closed = closure(&ws).closed;
+        let closed = closure(&ws).unwrap().closed;
         if delta.abs() > 1e-8 {
             prop_assert_eq!(closed, inside);
         }
@@ -128,6 +128,7 @@ proptest! {
         let b: Vec<f64> = raw[d + m * d..d + m * d + m].iter().map(|x| x.abs() - 1.0).collect();
         let reference = lp_by_vertices(&c, &a, &b, 10.0);
         for outcome in [maximize(&c, &a, &b, 10.0, seed), maximize_seidel(&c, &a, &b, 10.0, seed)] {
+        let outcome = outcome.unwrap();
         match outcome {
             LpOutcome::Optimal { value, x } => {
                 let r = reference.expect("vertex enumeration finds the optimum");
@@ -151,7 +152,7 @@ proptest! {
         let uni = raw[..n * d].to_vec();
         let bi = raw[n * d..(n + k) * d].to_vec();
         let ws = WrenchSystem::new(d, bi, uni).unwrap();
-        let c = closure(&ws);
+        let c = closure(&ws).unwrap();
         let q = l1_brute(&ws, &Default::default()).unwrap();
         prop_assert_eq!(c.closed, q.value > 0.0);
         if let Some(f) = c.internal_force {

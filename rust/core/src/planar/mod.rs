@@ -207,7 +207,7 @@ fn circular_center(poly: &Polygon, segs: &[Segment]) -> Result<[f64; 2]> {
         a.extend([s.u[0], s.u[1], 1.0]);
         b.push(s.hi);
     }
-    match crate::lp::maximize(&[0.0, 0.0, 1.0], &a, &b, 2.0, 0x9a5c_0e11) {
+    match crate::lp::maximize(&[0.0, 0.0, 1.0], &a, &b, 2.0, 0x9a5c_0e11)? {
         crate::lp::LpOutcome::Optimal { x, .. } if x[2] > concurrency::FEAS_TOL => Ok([x[0], x[1]]),
         _ => Err(invalid(
             "polygon",
