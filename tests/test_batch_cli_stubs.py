@@ -305,7 +305,24 @@ def test_score_contacts_and_wrenches(tmp_path, capsys):
     assert main(["score", str(f), "--metric", "exact", "--json", *soft]) == 0
     assert json.loads(capsys.readouterr().out)["exact"]["value"] > data["exact"]["value"]
     assert main(["score", str(w), "--wrenches", "--metric", "exact"]) == 2
-    assert "metric: 'exact' needs" in capsys.readouterr().err
+    assert "metric: 'exact' needs contacts, not wrenches" in capsys.readouterr().err
+    # Frictionless contacts were reported as wrenches.
+    assert main(["score", str(f), "--metric", "exact", "--model", "frictionless"]) == 2
+    assert "needs --model friction or soft, not frictionless" in capsys.readouterr().err
+    # Rows of different lengths were "not all numbers".
+    ragged = tmp_path / "ragged.txt"
+    ragged.write_text("0 0 1 0 0 -1\n0 0 -1 0 0\n")
+    assert main(["score", str(ragged)]) == 2
+    assert "row 2 has 5 numbers, row 1 has 6" in capsys.readouterr().err
+    # A torque origin whose first coordinate is negative was taken for an option (exit 2,
+    # "expected one argument"); it scores as the same origin written with '='.
+    scores = []
+    for center in (["--center", "-0.5,0,0"], ["--center=-0.5,0,0"], ["--center", "-.5,0,0"]):
+        assert main(["score", str(f), "--json", *center]) == 0
+        scores.append(json.loads(capsys.readouterr().out)["l1"]["value"])
+    assert scores[0] == scores[1] == scores[2]
+    assert main(["score", str(f), "--json", "--center", "0.5,0,0"]) == 0
+    assert json.loads(capsys.readouterr().out)["l1"]["value"] != scores[0]
 
 
 @pytest.mark.parametrize("command", ["score", "planar"])

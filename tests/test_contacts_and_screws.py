@@ -129,6 +129,12 @@ def test_pitch_and_axis_of_screws_whose_halves_differ_by_hundreds_of_orders():
         np.testing.assert_array_equal(screw.plucker(s), [a, 0, 0, 0, 0, 0])
     s = np.array([1e-100, 2e-100, 0, 3e90, -1e90, 5e90])
     assert screw.pitch(s) == pytest.approx(2e189, rel=1e-14)
+    # A moment nearly orthogonal to a force 1e600 below it: the pitch 1e300 was inf (the
+    # halves' ratio of scales, 2^1993, overflowed before the tiny cosine scaled it back).
+    assert screw.pitch([1e-300, 0, 0, 1, 1e300, 0]) == pytest.approx(1e300, rel=1e-15)
+    # (The moment's 1e-10 is subnormal once the moment is scaled to its 1e300: 13 digits.)
+    assert screw.pitch([1e-300, 0, 0, 1e-10, 1e300, 0]) == pytest.approx(1e290, rel=1e-13)
+    assert screw.pitch([1e-300, 0, 0, 1e10, 1e300, 0]) == np.inf
     np.testing.assert_allclose(screw.plucker(s), [1e-100, 2e-100, 0, 2.8e90, -1.4e90, 5e90])
 
 

@@ -103,16 +103,25 @@ def _load_rows(path: str) -> np.ndarray:
     if not rows:
         raise ValueError(f"file: {path} holds no rows")
     try:
-        return np.array([[float(x) for x in r] for r in rows])
+        numbers = [[float(x) for x in r] for r in rows]
     except ValueError:
         raise ValueError(f"file: {path} has a row that is not all numbers") from None
+    short = next((i for i, r in enumerate(numbers) if len(r) != len(numbers[0])), None)
+    if short is not None:  # numpy's "inhomogeneous shape" was reported as "not all numbers"
+        raise ValueError(
+            f"file: {path}: row {short + 1} has {len(numbers[short])} numbers, "
+            f"row 1 has {len(numbers[0])}"
+        )
+    return np.array(numbers)
 
 
 def _exact_cones(args: argparse.Namespace, data: np.ndarray, center: list[float] | None):
     """``--metric exact``: the ``l1`` quality of the contacts' exact (non-linearised) friction
     cones, soft fingers for ``--model soft``."""
-    if args.wrenches or args.model == "frictionless":
-        raise ValueError("metric: 'exact' needs friction or soft contacts, not wrenches")
+    if args.wrenches:
+        raise ValueError("metric: 'exact' needs contacts, not wrenches")
+    if args.model == "frictionless":
+        raise ValueError("metric: 'exact' needs --model friction or soft, not frictionless")
     s = data.shape[1] // 2
     torsion = args.torsion if args.model == "soft" else 0.0
     return gc.exact_cone_quality(
@@ -236,9 +245,21 @@ def _show_warning(message, category, filename, lineno, file=None, line=None) -> 
     print(f"graspcore: warning: {message}", file=sys.stderr if file is None else file)
 
 
+def _negative_vectors(argv: Sequence[str]) -> list[str]:
+    """``argv`` with ``--center -0.5,0,0`` written ``--center=-0.5,0,0``: argparse takes a
+    value that starts with '-' and is not a lone number for an option, and rejected it."""
+    out: list[str] = []
+    for arg in argv:
+        if out and out[-1] == "--center" and arg[:2] in {f"-{c}" for c in ".0123456789"}:
+            out[-1] = f"--center={arg}"
+        else:
+            out.append(arg)
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_negative_vectors(sys.argv[1:] if argv is None else argv))
     try:
         with warnings.catch_warnings():
             warnings.showwarning = _show_warning

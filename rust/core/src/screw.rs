@@ -51,8 +51,20 @@ pub fn pitch(s: &[f64; 6]) -> f64 {
     if ratio == 0.0 {
         0.0
     } else {
-        ratio * (b / a)
+        // b / a itself can overflow (2^1993) where the pitch does not: a tiny ratio.
+        times_power_of_two(ratio, (b.log2() - a.log2()) as i32)
     }
+}
+
+/// `x · 2^k`, in steps of at most 2^±1000 all one way: each step is exact while in range, so
+/// the product overflows or underflows only when the result does.
+fn times_power_of_two(mut x: f64, mut k: i32) -> f64 {
+    while k != 0 && x != 0.0 && x.is_finite() {
+        let step = k.clamp(-1000, 1000);
+        x *= 2f64.powi(step);
+        k -= step;
+    }
+    x
 }
 
 /// `v` (three entries) divided by the power of two at or below its largest entry, exactly,
