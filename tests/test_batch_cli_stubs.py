@@ -238,6 +238,17 @@ def test_synth_names_its_finger_option(capsys):
         gc.synthesis.optimal_grasp(box, 3, method="kmy")
 
 
+def test_synth_applies_pieces_to_embedded_objects_and_names_its_example_option(capsys):
+    """`synth --example torus --pieces hull` scored the torus itself (--pieces was ignored for
+    embedded objects); an unknown example was reported as the argument `name`."""
+    assert main(["synth", "--example", "torus", "--pieces", "hull"]) == 0
+    torus = gc.examples.object("torus")
+    hull = gc.Object(torus.vertices, torus.faces, pieces="hull")
+    assert f"object: torus: {hull!r}" in capsys.readouterr().out
+    assert main(["synth", "--example", "nope"]) == 2
+    assert capsys.readouterr().err.startswith("graspcore: error: --example: unknown object 'nope'")
+
+
 def test_stubs_match_native_module():
     stub = pathlib.Path(gc.__file__).with_name("_native.pyi")
     tree = ast.parse(stub.read_text())

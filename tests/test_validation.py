@@ -36,6 +36,10 @@ N = -P
         ),
         ({"points": P, "normals": N, "center": [0, 0]}, "center"),
         ({"points": [[1.0, 0.0]], "normals": [[-1.0, 0.0]], "model": "soft"}, "model"),
+        # text and bools were numbers: mu="0.5" scored with 0.5, mu=True with 1
+        ({"points": P, "normals": N, "mu": "0.5"}, "^mu: must be a number, got '0.5'"),
+        ({"points": P, "normals": N, "mu": True}, "^mu: must be a number, got True"),
+        ({"points": P, "normals": N, "torque_scale": b"1"}, "^torque_scale: must be a number"),
     ],
 )
 def test_contact_wrenches_rejects(kwargs, name):
@@ -157,6 +161,21 @@ def test_batch_rejects():
     systems = [gc.WrenchSystem(np.ones((20, 13)))]
     with pytest.raises(ValueError, match="^wrenches: wrench dimension 13 is above"):
         gc.quality_batch(systems, "l2")
+
+
+def test_flags_are_bools():
+    """`progress="no"` showed a progress bar (any truthy value did), `all_optimal=1` listed."""
+    grasps = np.ones((2, 4, 3))
+    for call in (gc.quality_batch, gc.closure_batch):
+        with pytest.raises(ValueError, match="^progress: must be True or False, got 'no'$"):
+            call(grasps, progress="no")
+        assert len(call(grasps, progress=np.False_)) == 2
+    with pytest.raises(ValueError, match="^progress: must be True or False"):
+        gc.exact_cone_quality_batch(grasps, -grasps, progress=None)
+    triangle = np.array([[0, 0], [1, 0], [0.5, 0.75**0.5]])
+    with pytest.raises(ValueError, match="^all_optimal: must be True or False, got 1$"):
+        gc.planar.optimal_three_finger(triangle, all_optimal=1)
+    assert len(gc.planar.optimal_three_finger(triangle, all_optimal=True)) >= 1
 
 
 def test_expansion_dimension_limit_names_the_argument():

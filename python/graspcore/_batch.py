@@ -11,7 +11,7 @@ from typing import Any, Callable
 import numpy as np
 
 from . import _native
-from ._validate import GraspError, as_float_array
+from ._validate import GraspError, as_flag, as_float_array
 
 #: Each native call of a batch scores a chunk of about this many seconds: the progress bar's
 #: step. (The native calls see Ctrl-C themselves, within ~50 ms.)
@@ -58,6 +58,7 @@ def chunked(
     with the positions of every grasp stopped short. Grasps are scored independently, so the
     chunks do not change the results; an error names its grasp in the whole batch (the native
     calls take the chunk's start, ``first=a``)."""
+    progress = as_flag(progress, "progress")
     if count == 0:
         return np.asarray(score(0, 0)[0], dtype=dtype), []
     bar = None

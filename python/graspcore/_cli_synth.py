@@ -39,9 +39,15 @@ def add_parser(sub) -> argparse.ArgumentParser:
 def run(args: argparse.Namespace) -> int:
     if (args.mesh is None) == (args.example is None):
         raise GraspError("mesh: give either a mesh file or --example NAME")
-    obj = examples.object(args.example) if args.example else None
-    if obj is None:
+    if args.example is None:
         obj = Object.from_obj(args.mesh, pieces=args.pieces)
+    else:
+        try:
+            obj = examples.object(args.example)
+        except ValueError as exc:  # the object's name is the option --example here
+            raise renamed(exc, "name", "--example") from None
+        if args.pieces != "single":  # --pieces was ignored for embedded objects
+            obj = Object(obj.vertices, obj.faces, pieces=args.pieces)
     name = args.example or args.mesh
     print(f"object: {name}: {obj!r}, centre of mass {np.round(obj.center_of_mass, 5)}")
     start = time.perf_counter()

@@ -114,7 +114,10 @@ def as_vector(x: Any, name: str, *, length: int | None = None) -> np.ndarray:
 
 
 def as_scalar(x: Any, name: str, *, minimum: float | None = None, strict: bool = False) -> float:
-    """A finite float, optionally bounded below (strictly or not)."""
+    """A finite float, optionally bounded below (strictly or not). Text and bools are not
+    numbers here (``mu="0.5"`` and ``mu=True`` were read as 0.5 and 1)."""
+    if isinstance(x, (str, bytes, bool, np.bool_)):
+        raise GraspError(f"{name}: must be a number, got {x!r}")
     try:
         v = float(x)
     except OverflowError:
@@ -127,6 +130,13 @@ def as_scalar(x: Any, name: str, *, minimum: float | None = None, strict: bool =
         op = ">" if strict else ">="
         raise GraspError(f"{name}: must be {op} {minimum}, got {v}")
     return v
+
+
+def as_flag(x: Any, name: str) -> bool:
+    """A bool (``progress="no"`` was true)."""
+    if not isinstance(x, (bool, np.bool_)):
+        raise GraspError(f"{name}: must be True or False, got {x!r}")
+    return bool(x)
 
 
 def as_positive_int(x: Any, name: str, *, minimum: int = 1) -> int:

@@ -19,7 +19,7 @@ import numpy as np
 
 from . import _native
 from ._results import ValueEquality
-from ._validate import text_lines
+from ._validate import as_flag, text_lines
 
 __all__ = ["PlanarGrasp", "optimal_three_finger", "read_polygon"]
 
@@ -174,7 +174,8 @@ def optimal_three_finger(
         raise ValueError(f"method: must be one of {_METHODS}, got {method!r}")
     feas = _as_feasible(feasible, p.shape[0])
     c = _as_center(center)
-    raw = _native.planar_optimal(p, metric, method, feas, c, bool(all_optimal))
+    all_optimal = as_flag(all_optimal, "all_optimal")
+    raw = _native.planar_optimal(p, metric, method, feas, c, all_optimal)
     grasps = [
         PlanarGrasp(
             float(rho),
