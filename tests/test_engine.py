@@ -1038,6 +1038,10 @@ def test_rows_whose_norms_overflow_are_rejected():
         gc.ray_shoot(huge, np.ones(3))
     with pytest.raises(ValueError, match="^direction: a row's norm overflows"):
         gc.ray_shoot(np.eye(3), np.full(3, 1.7e308))
+    # A lam beyond the floats is inf, with the point that attains it (as documented).
+    square = np.array([[1e300, 0], [-1e300, 0], [0, 1e300], [0, -1e300]])
+    lam, support = gc.ray_shoot(square, [1e-300, 0])
+    assert lam == np.inf and support.tolist() == [0]
     with pytest.raises(ValueError, match="^boundary_wrenches: a row's norm overflows"):
         gc.nasty(gc.WrenchSystem(np.vstack([np.eye(3), -np.eye(3)])), huge)
     with pytest.raises(ValueError, match="^wrenches: a row's norm overflows"):

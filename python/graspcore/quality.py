@@ -542,7 +542,8 @@ def ray_shoot(points: Any, direction: Any) -> tuple[float, np.ndarray]:
     for t = 1e-9, against ``lam`` of the same floats in exact arithmetic). A hull thin along
     the line itself (a small ``lam``) is stretched along it first: ``lam`` then has the
     relative accuracy of the points' coordinates along the line (to rounding, 1e-16, for a
-    slab 1e-13 thin shot across)."""
+    slab 1e-13 thin shot across). ``lam`` is ``inf`` (with its support) when it exceeds the
+    floats: points 1e300 away shot along a direction of length 1e-300."""
     pts = as_matrix(points, "points", allow_empty=False)
     b = as_vector(direction, "direction", length=pts.shape[1])
     if not np.any(b):
