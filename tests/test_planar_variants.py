@@ -154,6 +154,29 @@ def test_point_contacts_just_off_concurrency_agree_across_methods():
                 assert got == pytest.approx(rho), (scale, fraction, method)
 
 
+def test_point_contacts_near_concurrency_agree_across_methods_on_any_edge():
+    """A triangle's three midpoint contacts, one normal line moved `fraction` of the tolerance
+    (1e-9 of the size) off the other two's crossing: the sweep and the brute force tried the
+    crossing of the first two lines only, whose distance to the third is the moved one's over
+    a sine, so from 0.9 of the tolerance they refused what the arrangement accepted."""
+    tri = np.array([[0.0, 0], [4, 0], [1, 3]])
+    size = np.ptp(tri, axis=0).max()
+    for edge in range(3):
+        length = np.linalg.norm(tri[(edge + 1) % 3] - tri[edge])
+        for fraction in (0.5, 0.9, 1.2, 2.0, 4.0, 10.0):
+            t = 0.5 + fraction * 1e-9 * size / length
+            feas = [(e, t, t) if e == edge else (e, 0.5, 0.5) for e in range(3)]
+            rhos = {
+                method: optimal_three_finger(tri, feasible=feas, method=method).rho
+                for method in ("sweep", "arrangement", "brute")
+            }
+            assert len(set(rhos.values())) == 1, (edge, fraction, rhos)
+            if fraction < 1:
+                assert rhos["sweep"] == pytest.approx(np.cos(3 * np.pi / 8)), (edge, fraction)
+            if fraction == 10.0:
+                assert rhos["sweep"] == 0.0, edge
+
+
 def test_feasible_matches_brute():
     rng = np.random.default_rng(5)
     closed = 0

@@ -32,7 +32,7 @@ class PlanarGrasp(ValueEquality):
     """A three-finger frictionless grasp of a polygon.
 
     ``rho`` is the residual radius (0.0 when no three-finger closure exists, and then every
-    other field is ``None``); ``edges`` the three edge indices (edge ``i`` joins vertices ``i``
+    other field but ``metric`` is ``None``); ``edges`` the three edge indices (edge ``i`` joins vertices ``i``
     and ``i + 1``), in counter-clockwise order of their normals; ``contacts`` ``(3, 2)``;
     ``normals`` ``(3, 2)`` inner unit normals; ``center`` ``(2,)`` the point where the three
     normal lines meet; ``alpha_max`` the largest angular gap between the normals (radians).
@@ -157,7 +157,7 @@ def optimal_three_finger(
         it, so widening a point contact into a sub-segment that starts there can lose it).
         ``t0 == t1`` is a point contact (inside the edge: ``0 < t0 < 1``), the one closed
         case: its normal line must pass through the centre (within 1e-9 of the polygon's
-        size).
+        size; with several, some crossing of two of their lines that near the others).
     center : (2,) point, optional
         The three normal lines must meet at this point.
     all_optimal : bool

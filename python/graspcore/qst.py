@@ -22,7 +22,7 @@
 ``"kmy"`` 1/√d for every admissible m (its grid holds the 2^d cube vertices, whose far ends
 span a cube of inradius r(X)/√d; the core's docs prove it) or Lemma 3.4's bound where that is
 larger (m >= 13^d d^((d+3)/2), about 1.5e10 for d = 6, far beyond any grasp); ``"bkp"``
-Theorem 3.3's d^(-2d) (2e-10 for d = 6); ``"exhaustive"`` the largest of these that applies to
+Theorem 3.3's d^(-2d) (4.6e-10 for d = 6); ``"exhaustive"`` the largest of these that applies to
 m, as the optimum beats every construction (with :func:`bounds`' lower bound on r_d(m));
 ``"greedy"`` 0.0 (no guarantee beyond keeping 0 interior). For grasp-sized m the paper's
 bounds say little, which is its own conclusion ("highly pessimistic for moderately small

@@ -71,31 +71,53 @@ fn on_line(point: &Segment, open: &[&Segment]) -> ([f64; 2], f64) {
     best
 }
 
-/// The crossing of the first two non-parallel point-contact lines, with its margin in the open
-/// slabs, or minus its distance to the farthest other point-contact line when that exceeds
-/// [`LINE_TOL`]. Coincident lines only: as [`on_line`]; parallel distinct ones: `None`.
+/// The crossing of two non-parallel point-contact lines that every other point-contact line
+/// passes within [`LINE_TOL`] of, with its margin in the open slabs (the best such crossing),
+/// or minus the least distance of a crossing to its farthest other line when none does. Every
+/// pair's crossing is tried, as the arrangement sweep meets each as an event: with the first
+/// pair's alone, three lines 9e-10 of the size from concurrent were feasible there and not
+/// here (the third line's distance from one crossing is the first's from another over the
+/// sine of their angle). Coincident lines only: as [`on_line`]; parallel distinct ones:
+/// `None`.
 fn through_points(points: &[&Segment], open: &[&Segment]) -> Option<([f64; 2], f64)> {
     let cross = |p: &Segment, q: &Segment| p.u[0] * q.u[1] - p.u[1] * q.u[0];
-    let first = points[0];
-    let Some(second) = points[1..].iter().find(|q| cross(first, q).abs() > 1e-12) else {
-        let same = points[1..]
-            .iter()
-            .all(|q| (dot(q.u, first.a) - q.lo).abs() <= LINE_TOL);
-        return same.then(|| on_line(first, open));
-    };
-    let det = cross(first, second);
-    let x = [
-        (first.lo * second.u[1] - second.lo * first.u[1]) / det,
-        (first.u[0] * second.lo - second.u[0] * first.lo) / det,
-    ];
-    let miss = points
-        .iter()
-        .map(|q| (dot(q.u, x) - q.lo).abs())
-        .fold(0.0, f64::max);
-    if miss > LINE_TOL {
+    let mut concurrent: Option<([f64; 2], f64)> = None;
+    let mut nearest: Option<([f64; 2], f64)> = None;
+    for (i, p) in points.iter().enumerate() {
+        for q in &points[i + 1..] {
+            let det = cross(p, q);
+            if det.abs() <= 1e-12 {
+                continue;
+            }
+            let x = [
+                (p.lo * q.u[1] - q.lo * p.u[1]) / det,
+                (p.u[0] * q.lo - q.u[0] * p.lo) / det,
+            ];
+            let miss = points
+                .iter()
+                .map(|r| (dot(r.u, x) - r.lo).abs())
+                .fold(0.0, f64::max);
+            if miss <= LINE_TOL {
+                let m = margin(x, open);
+                if concurrent.is_none_or(|(_, best)| m > best) {
+                    concurrent = Some((x, m));
+                }
+            } else if nearest.is_none_or(|(_, least)| miss < least) {
+                nearest = Some((x, miss));
+            }
+        }
+    }
+    if concurrent.is_some() {
+        return concurrent;
+    }
+    if let Some((x, miss)) = nearest {
         return Some((x, -miss));
     }
-    Some((x, margin(x, open)))
+    let first = points[0];
+    let same = points[1..]
+        .iter()
+        .all(|q| (dot(q.u, first.a) - q.lo).abs() <= LINE_TOL);
+    same.then(|| on_line(first, open))
 }
 
 /// [`chebyshev`] when every segment is open: the best vertex of the 3-variable LP.
