@@ -163,6 +163,30 @@ def test_batch_rejects():
         gc.quality_batch(systems, "l2")
 
 
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda: gc.planar.optimal_three_finger([[0, 0], [1, 0]]),
+        lambda: gc.planar.optimal_three_finger(gc.examples.polygon("star"), metric="l2"),
+        lambda: gc.contact_wrenches([[1.0, 0], [-1, 0]], [[-1.0, 0], [1, 0]], model="soft"),
+        lambda: gc.quality(
+            gc.WrenchSystem(np.eye(3)), "l1", ball=[[1, 2, 0], [0, 1, 0], [0, 0, 1]]
+        ),
+        lambda: gc.quality(gc.WrenchSystem(np.eye(3)), "l1", ball=0.5),
+        lambda: gc.quality_batch(np.full((2, 4, 3), np.nan)),
+        lambda: gc.Object(gc.examples.object("box").vertices, gc.examples.object("box").faces[:-1]),
+        lambda: gc.qst.select(np.vstack([np.eye(3), -np.eye(3)]), 10),
+        lambda: gc.quality(np.eye(3)),
+        lambda: gc.screw.pitch(np.zeros(5)),
+    ],
+)
+def test_every_input_error_is_a_grasp_error(call):
+    """The core's checks (and the planar module's) raised plain ValueError, which
+    `except graspcore.GraspError` missed; the native module defines GraspError now."""
+    with pytest.raises(gc.GraspError):
+        call()
+
+
 def test_flags_are_bools():
     """`progress="no"` showed a progress bar (any truthy value did), `all_optimal=1` listed."""
     grasps = np.ones((2, 4, 3))

@@ -9,6 +9,8 @@ __version__: str
 MAX_WRENCHES: int
 MAX_WORKERS: int
 
+class GraspError(ValueError): ...
+
 Array = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
 # (task rows, ellipsoid, p of a p-norm ball): what a quality call measures beside the wrenches.

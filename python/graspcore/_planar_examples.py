@@ -7,6 +7,8 @@ from typing import Callable
 
 import numpy as np
 
+from ._validate import GraspError
+
 __all__ = ["EXAMPLES", "example", "names", "regular"]
 
 
@@ -106,4 +108,4 @@ def example(name: str) -> np.ndarray:
     try:
         return EXAMPLES[name]()
     except KeyError:
-        raise ValueError(f"example: unknown {name!r}; choose from {', '.join(names())}") from None
+        raise GraspError(f"example: unknown {name!r}; choose from {', '.join(names())}") from None

@@ -10,11 +10,14 @@ from typing import Any
 
 import numpy as np
 
+from . import _native
+
 __all__ = ["GraspError", "as_matrix", "as_vector", "as_choice", "as_positive_int"]
 
 
-class GraspError(ValueError):
-    """Invalid input to graspcore; the message names the offending argument."""
+#: Invalid input to graspcore (a ``ValueError``); the message names the offending argument.
+#: The native module defines it, so that the core's own checks raise it too.
+GraspError = _native.GraspError
 
 
 class InexactWarning(RuntimeWarning):

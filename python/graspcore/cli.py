@@ -101,14 +101,14 @@ def _load_rows(path: str) -> np.ndarray:
     lines = [ln.split("#", 1)[0].replace(",", " ").split() for ln in text_lines(path, "file")]
     rows = [ln for ln in lines if ln]
     if not rows:
-        raise ValueError(f"file: {path} holds no rows")
+        raise GraspError(f"file: {path} holds no rows")
     try:
         numbers = [[float(x) for x in r] for r in rows]
     except ValueError:
-        raise ValueError(f"file: {path} has a row that is not all numbers") from None
+        raise GraspError(f"file: {path} has a row that is not all numbers") from None
     short = next((i for i, r in enumerate(numbers) if len(r) != len(numbers[0])), None)
     if short is not None:  # numpy's "inhomogeneous shape" was reported as "not all numbers"
-        raise ValueError(
+        raise GraspError(
             f"file: {path}: row {short + 1} has {len(numbers[short])} numbers, "
             f"row 1 has {len(numbers[0])}"
         )
@@ -119,9 +119,9 @@ def _exact_cones(args: argparse.Namespace, data: np.ndarray, center: list[float]
     """``--metric exact``: the ``l1`` quality of the contacts' exact (non-linearised) friction
     cones, soft fingers for ``--model soft``."""
     if args.wrenches:
-        raise ValueError("metric: 'exact' needs contacts, not wrenches")
+        raise GraspError("metric: 'exact' needs contacts, not wrenches")
     if args.model == "frictionless":
-        raise ValueError("metric: 'exact' needs --model friction or soft, not frictionless")
+        raise GraspError("metric: 'exact' needs --model friction or soft, not frictionless")
     s = data.shape[1] // 2
     torsion = args.torsion if args.model == "soft" else 0.0
     return gc.exact_cone_quality(
@@ -142,7 +142,7 @@ def _score(args: argparse.Namespace) -> int:
         what = f"{data.shape[0]} unisense wrenches in R^{data.shape[1]}"
     else:
         if data.ndim != 2 or data.shape[1] not in (4, 6):
-            raise ValueError(
+            raise GraspError(
                 "file: contact rows must be 'x y z nx ny nz' (or 'x y nx ny' for planar parts)"
             )
         s = data.shape[1] // 2

@@ -10,6 +10,7 @@ import numpy as np
 from . import _native
 from ._batch import chunked, dense_arrays, ragged_systems, system_sequence, workers_argument
 from ._results import ValueEquality, frozen
+from ._validate import GraspError
 from .wrench import WrenchSystem
 
 __all__ = ["Closure", "closure"]
@@ -39,7 +40,7 @@ class Closure(ValueEquality):
 
 def _require_system(ws: object) -> WrenchSystem:
     if not isinstance(ws, WrenchSystem):
-        raise ValueError(f"ws: must be a WrenchSystem, got {type(ws).__name__}")
+        raise GraspError(f"ws: must be a WrenchSystem, got {type(ws).__name__}")
     return ws
 
 

@@ -19,7 +19,7 @@ import numpy as np
 
 from . import _native
 from ._results import ValueEquality
-from ._validate import as_flag, text_lines
+from ._validate import GraspError, as_flag, text_lines
 
 __all__ = ["PlanarGrasp", "optimal_three_finger", "read_polygon"]
 
@@ -32,8 +32,9 @@ class PlanarGrasp(ValueEquality):
     """A three-finger frictionless grasp of a polygon.
 
     ``rho`` is the residual radius (0.0 when no three-finger closure exists, and then every
-    other field but ``metric`` is ``None``); ``edges`` the three edge indices (edge ``i`` joins vertices ``i``
-    and ``i + 1``), in counter-clockwise order of their normals; ``contacts`` ``(3, 2)``;
+    other field but ``metric`` is ``None``); ``edges`` the three edge indices (edge ``i``
+    joins vertices ``i`` and ``i + 1``), in counter-clockwise order of their normals;
+    ``contacts`` ``(3, 2)``;
     ``normals`` ``(3, 2)`` inner unit normals; ``center`` ``(2,)`` the point where the three
     normal lines meet; ``alpha_max`` the largest angular gap between the normals (radians).
     """
@@ -69,13 +70,13 @@ def _as_polygon(polygon: Any) -> np.ndarray:
     try:
         p = np.asarray(polygon, dtype=np.float64)
     except (TypeError, ValueError, OverflowError) as exc:
-        raise ValueError(f"polygon: cannot be converted to a float array ({exc})") from None
+        raise GraspError(f"polygon: cannot be converted to a float array ({exc})") from None
     if p.ndim != 2 or p.shape[1] != 2:
-        raise ValueError(f"polygon: must have shape (n, 2), got {p.shape}")
+        raise GraspError(f"polygon: must have shape (n, 2), got {p.shape}")
     if p.shape[0] < 3:
-        raise ValueError(f"polygon: needs at least 3 vertices, got {p.shape[0]}")
+        raise GraspError(f"polygon: needs at least 3 vertices, got {p.shape[0]}")
     if not np.all(np.isfinite(p)):
-        raise ValueError("polygon: contains NaN or inf")
+        raise GraspError("polygon: contains NaN or inf")
     if p.shape[0] > 3 and np.array_equal(p[0], p[-1]):
         p = p[:-1]  # a closed ring: the same polygon, and the same edge indices
     return np.ascontiguousarray(p)
@@ -88,24 +89,24 @@ def _as_feasible(feasible: Any, n: int) -> list[tuple[int, float, float]] | None
     try:
         items = list(feasible)
     except TypeError:
-        raise ValueError("feasible: must be a list of (edge, t0, t1)") from None
+        raise GraspError("feasible: must be a list of (edge, t0, t1)") from None
     for k, item in enumerate(items):
         try:
             e, t0, t1 = item
         except (TypeError, ValueError):
-            raise ValueError(f"feasible: entry {k} is not an (edge, t0, t1) triple") from None
+            raise GraspError(f"feasible: entry {k} is not an (edge, t0, t1) triple") from None
         if isinstance(e, bool) or not isinstance(e, (int, np.integer)) or not 0 <= e < n:
-            raise ValueError(f"feasible: entry {k}: edge must be an integer in 0..{n - 1}")
+            raise GraspError(f"feasible: entry {k}: edge must be an integer in 0..{n - 1}")
         try:
             t0, t1 = float(t0), float(t1)
         except (TypeError, ValueError, OverflowError):
-            raise ValueError(f"feasible: entry {k}: t0 and t1 must be numbers") from None
+            raise GraspError(f"feasible: entry {k}: t0 and t1 must be numbers") from None
         if not (np.isfinite(t0) and np.isfinite(t1) and 0.0 <= t0 <= t1 <= 1.0):
-            raise ValueError(f"feasible: entry {k}: need 0 <= t0 <= t1 <= 1, got ({t0}, {t1})")
+            raise GraspError(f"feasible: entry {k}: need 0 <= t0 <= t1 <= 1, got ({t0}, {t1})")
         if t0 == t1 and t0 in (0.0, 1.0):
             # A sub-segment's ends are open (contacts lie inside edges, section 6); a point
             # contact at one would be a vertex, whose normal is undefined.
-            raise ValueError(
+            raise GraspError(
                 f"feasible: entry {k}: a point contact must lie inside its edge "
                 f"(0 < t < 1), got t = {t0}"
             )
@@ -119,9 +120,9 @@ def _as_center(center: Any) -> tuple[float, float] | None:
     try:
         c = np.asarray(center, dtype=np.float64)
     except (TypeError, ValueError, OverflowError):
-        raise ValueError("center: must be two finite numbers") from None
+        raise GraspError("center: must be two finite numbers") from None
     if c.shape != (2,) or not np.all(np.isfinite(c)):
-        raise ValueError("center: must be two finite numbers")
+        raise GraspError("center: must be two finite numbers")
     return float(c[0]), float(c[1])
 
 
@@ -169,9 +170,9 @@ def optimal_three_finger(
     """
     p = _as_polygon(polygon)
     if metric not in _METRICS:
-        raise ValueError(f"metric: must be one of {_METRICS}, got {metric!r}")
+        raise GraspError(f"metric: must be one of {_METRICS}, got {metric!r}")
     if method not in _METHODS:
-        raise ValueError(f"method: must be one of {_METHODS}, got {method!r}")
+        raise GraspError(f"method: must be one of {_METHODS}, got {method!r}")
     feas = _as_feasible(feasible, p.shape[0])
     c = _as_center(center)
     all_optimal = as_flag(all_optimal, "all_optimal")
@@ -202,9 +203,9 @@ def read_polygon(path: str) -> np.ndarray:
         if not text:
             continue
         if len(text) != 2:
-            raise ValueError(f"polygon: {path}:{lineno}: expected 'x y', got {line.strip()!r}")
+            raise GraspError(f"polygon: {path}:{lineno}: expected 'x y', got {line.strip()!r}")
         try:
             rows.append((float(text[0]), float(text[1])))
         except ValueError:
-            raise ValueError(f"polygon: {path}:{lineno}: not a number: {line.strip()!r}") from None
+            raise GraspError(f"polygon: {path}:{lineno}: not a number: {line.strip()!r}") from None
     return _as_polygon(rows) if rows else _as_polygon(np.zeros((0, 2)))

@@ -399,7 +399,8 @@ def exact_cone_quality(
 
     ``forces="disc"``: each contact applies the unit-length forces on its cone's surface and
     their convex combinations — the limit of ``contact_wrenches(model="friction", edges=k)`` as
-    ``k`` grows, so every linearised value is a lower bound of it; its normal component cos(atan
+    ``k`` grows, so every linearised value is a lower bound of it (to rounding: one whose cone
+    holds the optimal face can be an ulp or two above); its normal component cos(atan
     mu) shrinks as ``mu`` grows, so it is not monotone in ``mu``. ``forces="cap"``: every cone
     force of magnitude at most 1, the zero force included (monotone in ``mu``; an open grasp's
     origin is on G, so its ``signed`` is 0, and G can hold a ball about a wrench near it).

@@ -2,7 +2,6 @@
 //! targets cross the boundary as a handle class holding the factored core struct.
 
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1, PyReadonlyArray2};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use graspcore_core::control::{self, ForceTargets};
@@ -12,7 +11,7 @@ use crate::{detached, system, to_py};
 /// A contiguous `w` as a slice.
 fn wrench<'a>(w: &'a PyReadonlyArray1<'_, f64>) -> PyResult<&'a [f64]> {
     w.as_slice()
-        .map_err(|_| PyValueError::new_err("w: must be C-contiguous"))
+        .map_err(|_| crate::GraspError::new_err("w: must be C-contiguous"))
 }
 
 /// Force targets of a force-closure system (core `control::ForceTargets`). The set-up runs

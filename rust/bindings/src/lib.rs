@@ -13,6 +13,7 @@ use numpy::{
     PyReadonlyArray3,
 };
 use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
+
 use pyo3::prelude::*;
 
 use graspcore_core as core;
@@ -22,11 +23,18 @@ mod objects;
 mod planar;
 mod screw;
 
+pyo3::create_exception!(
+    graspcore,
+    GraspError,
+    PyValueError,
+    "Invalid input to graspcore; the message names the offending argument."
+);
+
 /// Converts a core error into a Python exception.
 pub(crate) fn to_py(err: core::Error) -> PyErr {
     match err {
         core::Error::InvalidInput { .. } | core::Error::TooLarge(_) => {
-            PyValueError::new_err(err.to_string())
+            GraspError::new_err(err.to_string())
         }
         core::Error::Numerical(_) => PyRuntimeError::new_err(err.to_string()),
         core::Error::Interrupted => PyKeyboardInterrupt::new_err(()),
@@ -138,7 +146,7 @@ pub(crate) fn system(
     let (_, d, uni) = rows_of(unisense);
     let (kb, db, bi) = rows_of(bisense);
     if kb > 0 && db != d {
-        return Err(PyValueError::new_err(
+        return Err(GraspError::new_err(
             "bisense: must have as many columns as unisense",
         ));
     }
@@ -171,7 +179,7 @@ fn contact_wrenches<'py>(
         "friction" => core::ContactModel::Friction { mu, edges },
         "soft" => core::ContactModel::Soft { mu, edges, torsion },
         other => {
-            return Err(PyValueError::new_err(format!(
+            return Err(GraspError::new_err(format!(
             "model: unknown contact model {other:?}; expected 'frictionless', 'friction' or 'soft'"
         )))
         }
@@ -556,7 +564,7 @@ fn contiguous<'a, D: numpy::ndarray::Dimension>(
 ) -> PyResult<&'a [f64]> {
     array
         .as_slice()
-        .map_err(|_| PyValueError::new_err(format!("{name}: must be C-contiguous")))
+        .map_err(|_| GraspError::new_err(format!("{name}: must be C-contiguous")))
 }
 
 /// A view of C-contiguous `(B, n, d)` unisense and `(B, k, d)` bisense arrays, their grasps
@@ -634,7 +642,7 @@ fn nasty(
     let (_, d, p) = rows_of(&points);
     let (_, db, b) = rows_of(&boundary);
     if db != d {
-        return Err(PyValueError::new_err(format!(
+        return Err(GraspError::new_err(format!(
             "boundary_wrenches: must have {d} columns, got {db}"
         )));
     }
@@ -646,6 +654,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("MAX_WRENCHES", core::contact::MAX_WRENCHES)?;
     m.add("MAX_WORKERS", core::parallel::MAX_WORKERS)?;
+    m.add("GraspError", m.py().get_type::<GraspError>())?;
     m.add_function(wrap_pyfunction!(contact_wrenches, m)?)?;
     m.add_function(wrap_pyfunction!(closure, m)?)?;
     m.add_function(wrap_pyfunction!(quality, m)?)?;

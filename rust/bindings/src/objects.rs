@@ -2,7 +2,6 @@
 //! only. A mesh crosses the boundary as a handle class holding the validated core mesh.
 
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray2};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use graspcore_core::object::{Body, Mesh};
@@ -33,11 +32,13 @@ fn mesh_arrays(
 ) -> PyResult<(Vec<f64>, Vec<i64>)> {
     let (_, vc, v) = rows_of(vertices);
     if vc != 3 {
-        return Err(PyValueError::new_err("vertices: must have shape (n, 3)"));
+        return Err(crate::GraspError::new_err(
+            "vertices: must have shape (n, 3)",
+        ));
     }
     let fv = faces.as_array();
     if fv.dim().1 != 3 {
-        return Err(PyValueError::new_err("faces: must have shape (m, 3)"));
+        return Err(crate::GraspError::new_err("faces: must have shape (m, 3)"));
     }
     Ok((v, fv.iter().copied().collect()))
 }
@@ -72,7 +73,9 @@ impl NativeBody {
     fn convex_hull(py: Python<'_>, points: PyReadonlyArray2<'_, f64>) -> PyResult<Self> {
         let (_, c, p) = rows_of(&points);
         if c != 3 {
-            return Err(PyValueError::new_err("vertices: must have shape (n, 3)"));
+            return Err(crate::GraspError::new_err(
+                "vertices: must have shape (n, 3)",
+            ));
         }
         let body = detached(py, || Mesh::convex_hull(&p).map(Body::single))?;
         Ok(Self { body })

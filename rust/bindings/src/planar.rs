@@ -1,7 +1,6 @@
 //! Bindings of the core's `planar` module (paper, section 6): conversion only.
 
 use numpy::PyReadonlyArray2;
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use graspcore_core::planar::{self, FeasibleSegment, PlanarMethod, PlanarMetric, PlanarOptions};
@@ -32,7 +31,9 @@ fn planar_optimal(
 ) -> PyResult<Vec<GraspOut>> {
     let (_, cols, data) = rows_of(&polygon);
     if cols != 2 {
-        return Err(PyValueError::new_err("polygon: must have shape (n, 2)"));
+        return Err(crate::GraspError::new_err(
+            "polygon: must have shape (n, 2)",
+        ));
     }
     let vertices: Vec<[f64; 2]> = data.chunks_exact(2).map(|r| [r[0], r[1]]).collect();
     let opts = PlanarOptions {

@@ -1,7 +1,6 @@
 //! Bindings of the core's screw module, vectorised over rows of `(N, 6)` arrays.
 
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray2};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use graspcore_core::screw;
@@ -11,7 +10,7 @@ use crate::{matrix, rows_of};
 fn screws(a: &PyReadonlyArray2<'_, f64>, name: &str) -> PyResult<Vec<[f64; 6]>> {
     let (_, c, data) = rows_of(a);
     if c != 6 {
-        return Err(PyValueError::new_err(format!(
+        return Err(crate::GraspError::new_err(format!(
             "{name}: must have 6 columns"
         )));
     }
@@ -57,7 +56,7 @@ fn screw_virtual_coefficient<'py>(
     let a = screws(&a, "a")?;
     let b = screws(&b, "b")?;
     if a.len() != b.len() && b.len() != 1 && a.len() != 1 {
-        return Err(PyValueError::new_err(
+        return Err(crate::GraspError::new_err(
             "b: must have as many rows as a, or one",
         ));
     }
@@ -82,12 +81,12 @@ fn wrench_on_twist<'py>(
     let (nw, dw, wd) = rows_of(&w);
     let (nt, dt, td) = rows_of(&t);
     if dw != dt {
-        return Err(PyValueError::new_err(
+        return Err(crate::GraspError::new_err(
             "twists: must have as many columns as wrenches",
         ));
     }
     if nw != nt && nt != 1 && nw != 1 {
-        return Err(PyValueError::new_err(
+        return Err(crate::GraspError::new_err(
             "twists: must have as many rows as wrenches, or one",
         ));
     }
