@@ -267,6 +267,32 @@ def test_fixture_meshes_are_unions_of_convex_pieces(name):
     np.testing.assert_allclose(np.linalg.norm(nrm, axis=1), 1.0)
 
 
+def test_union_mass_properties_of_small_pieces_far_away_and_of_pieces_the_grid_misses():
+    """The union's columns took z moments in absolute coordinates ((z1² - z0²) / 2 at
+    z = -216): two overlapping slabs 3e-7 wide and 1e-9 thick had their centre 1.1e-3 off in
+    z (8.5 off at 2e-13 thick). And two plates thinner than the grid's cells, which no column
+    meets, had volume 0 and the origin for a centre; they are now the pieces' sum (exact for
+    disjoint pieces)."""
+    c = np.array([148.5, -607.7, -216.49])
+    for t in (1e-9, 1e-6):
+        h = np.array([1e-7, 1e-7, t / 2])
+        a, b = box(h, c + h), box(h, c + h + [1e-7, 0, 0])
+        u = gc.Object(np.vstack([a[0], b[0]]), np.vstack([a[1], b[1] + 8]), pieces="union")
+        assert u.volume == pytest.approx(3e-7 * 2e-7 * t, rel=1e-9)
+        np.testing.assert_allclose(
+            u.center_of_mass, c + [1.5e-7, 1e-7, t / 2], rtol=0, atol=t * 1e-6
+        )
+    h = np.array([5e-5, 0.5, 0.5])
+    a, b = box(h, h), box(h, h + [1.0, 0, 0])
+    u = gc.Object(np.vstack([a[0], b[0]]), np.vstack([a[1], b[1] + 8]), pieces="union")
+    assert u.volume == pytest.approx(2e-4, rel=1e-12)
+    np.testing.assert_allclose(u.center_of_mass, [0.5 + 5e-5, 0.5, 0.5], atol=1e-12)
+    single = gc.Object(*box(h, h))
+    shift = (0.5**2) * single.volume  # each plate's centre 0.5 from the common one along x
+    want = 2 * single.inertia + 2 * shift * np.diag([0.0, 1.0, 1.0])
+    np.testing.assert_allclose(u.inertia, want, rtol=1e-10, atol=1e-18)
+
+
 def test_union_samples_cover_faces_that_pieces_share_in_one_plane():
     """Two boxes overlapping along x, their side faces in the same four planes: the union's
     boundary (the box [0, 1.5] x [0, 1]², area 8) is sampled uniformly by area, the strips

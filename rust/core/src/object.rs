@@ -42,6 +42,10 @@ fn sub(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
+fn add(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
 fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
     [
         a[1] * b[2] - a[2] * b[1],
@@ -322,12 +326,16 @@ const UNION_GRID: usize = 160;
 /// their samples. Its mass properties are integrated over columns along
 /// z at the centres of an (x, y) grid (160 cells along the longer side): exact along
 /// each column (the union of the pieces' z-intervals), midpoint rule across columns, so they
-/// are approximate; a single mesh has exact ones.
+/// are approximate (the pieces' sum when no column meets one); a single mesh has exact ones.
 #[derive(Debug, Clone)]
 pub struct Body {
     pieces: Vec<Mesh>,
-    /// Per piece: outward face planes (n, offset) with n·x <= offset inside.
+    /// Per piece: outward face planes (n, offset) with n·(x − origin) <= offset inside.
     planes: Vec<Vec<([f64; 3], f64)>>,
+    /// A corner of the union's bounding box: the planes' offsets and the integration are taken
+    /// from it, so that they carry a piece thinner than its coordinates' rounding (a piece
+    /// 6e-14 thick 600 from the origin had no column span: volume 0, centre at the origin).
+    origin: [f64; 3],
     aabbs: Vec<([f64; 3], [f64; 3])>,
     tol: f64,
     volume: f64,
@@ -362,6 +370,7 @@ impl Body {
             length: mesh.characteristic_length(),
             exact: true,
             planes: vec![Vec::new()],
+            origin: [0.0; 3],
             aabbs: vec![box_],
             tol: 0.0,
             caster: std::sync::OnceLock::new(),
@@ -383,6 +392,7 @@ impl Body {
         let (lo, hi) = aabb(&all);
         let extent = (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max);
         let tol = 1e-6 * extent;
+        let origin = lo;
         let mut planes = Vec::with_capacity(pieces.len());
         for (i, m) in pieces.iter().enumerate() {
             let mut ps = Vec::with_capacity(m.faces().len());
@@ -391,11 +401,12 @@ impl Body {
                 if n == [0.0; 3] {
                     continue;
                 }
-                let a = m.vertices()[t[0] as usize];
+                let a = sub(&m.vertices()[t[0] as usize], &origin);
                 let off = n[0] * a[0] + n[1] * a[1] + n[2] * a[2];
                 let worst = m
                     .vertices()
                     .iter()
+                    .map(|v| sub(v, &origin))
                     .map(|v| n[0] * v[0] + n[1] * v[1] + n[2] * v[2] - off)
                     .fold(f64::NEG_INFINITY, f64::max);
                 if worst > 1e3 * tol {
@@ -415,6 +426,7 @@ impl Body {
         let mut body = Body {
             pieces,
             planes,
+            origin,
             aabbs,
             tol,
             volume: 0.0,
@@ -424,7 +436,7 @@ impl Body {
             exact: false,
             caster: std::sync::OnceLock::new(),
         };
-        body.integrate(lo, hi);
+        body.integrate(sub(&hi, &origin));
         body.length = all
             .iter()
             .map(|v| norm3(&sub(v, &body.com)))
@@ -477,6 +489,7 @@ impl Body {
             return Against::Outside;
         }
         let mut on_a_face_alike = false;
+        let p = sub(p, &self.origin);
         for (n, off) in &self.planes[j] {
             let side = n[0] * p[0] + n[1] * p[1] + n[2] * p[2] - off;
             if side > self.tol {
@@ -491,9 +504,12 @@ impl Body {
         }
     }
 
-    fn integrate(&mut self, lo: [f64; 3], hi: [f64; 3]) {
+    /// The mass properties of a union whose bounding box is `[origin, origin + hi]`.
+    fn integrate(&mut self, hi: [f64; 3]) {
         // Columns along z over a grid of (x, y) cell centres; along each column the union of
-        // the pieces' exact z-intervals is integrated in closed form.
+        // the pieces' exact z-intervals is integrated in closed form (coordinates from
+        // `origin`).
+        let lo = [0.0; 3];
         let ext = [hi[0] - lo[0], hi[1] - lo[1]];
         let longest = ext[0].max(ext[1]).max(f64::MIN_POSITIVE);
         let cells: Vec<usize> = ext
@@ -511,6 +527,7 @@ impl Body {
                 spans.clear();
                 for q in 0..self.pieces.len() {
                     let (a, b) = self.aabbs[q];
+                    let (a, b) = (sub(&a, &self.origin), sub(&b, &self.origin));
                     if x < a[0] || x > b[0] || y < a[1] || y > b[1] {
                         continue;
                     }
@@ -561,6 +578,8 @@ impl Body {
         second[2][0] = second[0][2];
         second[2][1] = second[1][2];
         if vol <= 0.0 {
+            // Every piece narrower than a cell across x or y: no column meets one.
+            self.sum_of_the_pieces();
             return;
         }
         let com = first.map(|x| x / vol);
@@ -572,8 +591,32 @@ impl Body {
             }
         }
         self.volume = vol;
-        self.com = com;
+        self.com = add(&com, &self.origin);
         self.inertia = inertia_of(&c);
+    }
+
+    /// The pieces' own (exact) mass properties summed, overlaps counted twice: the union's
+    /// when the pieces are disjoint.
+    fn sum_of_the_pieces(&mut self) {
+        let volume: f64 = self.pieces.iter().map(Mesh::volume).sum();
+        let mut com = [0.0; 3];
+        for m in &self.pieces {
+            let c = m.center_of_mass();
+            (0..3).for_each(|k| com[k] += m.volume() / volume * c[k]);
+        }
+        // Parallel axes: I = Σ I_i + m_i (|r_i|² E − r_i r_iᵀ), r_i from the common centre.
+        let mut inertia = [[0.0; 3]; 3];
+        for m in &self.pieces {
+            let (own, r) = (m.inertia(), sub(&m.center_of_mass(), &com));
+            let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+            for a in 0..3 {
+                for b in 0..3 {
+                    let shift = if a == b { r2 } else { 0.0 } - r[a] * r[b];
+                    inertia[a][b] += own[a][b] + m.volume() * shift;
+                }
+            }
+        }
+        (self.volume, self.com, self.inertia) = (volume, com, inertia);
     }
 
     pub fn pieces(&self) -> &[Mesh] {
@@ -695,12 +738,13 @@ impl Body {
     /// Exit of the ray from the union of convex pieces: merge the pieces' exact intervals.
     fn cast_union(&self, p: &[f64; 3], d: &[f64; 3]) -> Option<([f64; 3], [f64; 3])> {
         let mut spans: Vec<(f64, f64, [f64; 3])> = Vec::new();
+        let from = sub(p, &self.origin);
         for q in 0..self.pieces.len() {
             let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
             let mut exit = [0.0; 3];
             for (n, off) in &self.planes[q] {
                 let nd = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
-                let gap = off - (n[0] * p[0] + n[1] * p[1] + n[2] * p[2]);
+                let gap = off - (n[0] * from[0] + n[1] * from[1] + n[2] * from[2]);
                 if nd > 1e-12 {
                     let t = gap / nd;
                     if t < t1 {
