@@ -250,7 +250,7 @@ def _negative_vectors(argv: Sequence[str]) -> list[str]:
     value that starts with '-' and is not a lone number for an option, and rejected it."""
     out: list[str] = []
     for arg in argv:
-        if out and out[-1] == "--center" and arg[:2] in {f"-{c}" for c in ".0123456789"}:
+        if out and out[-1] == "--center" and arg[:1] == "-" and arg[1:2] in set(".0123456789"):
             out[-1] = f"--center={arg}"
         else:
             out.append(arg)

@@ -19,7 +19,7 @@ import numpy as np
 
 from . import _native
 from ._results import ValueEquality
-from ._validate import GraspError, as_flag, text_lines
+from ._validate import GraspError, as_choice, as_flag, as_vector, text_lines
 
 __all__ = ["PlanarGrasp", "optimal_three_finger", "read_polygon"]
 
@@ -34,9 +34,9 @@ class PlanarGrasp(ValueEquality):
     ``rho`` is the residual radius (0.0 when no three-finger closure exists, and then every
     other field but ``metric`` is ``None``); ``edges`` the three edge indices (edge ``i``
     joins vertices ``i`` and ``i + 1``), in counter-clockwise order of their normals;
-    ``contacts`` ``(3, 2)``;
-    ``normals`` ``(3, 2)`` inner unit normals; ``center`` ``(2,)`` the point where the three
-    normal lines meet; ``alpha_max`` the largest angular gap between the normals (radians).
+    ``contacts`` ``(3, 2)``; ``normals`` ``(3, 2)`` inner unit normals; ``center`` ``(2,)``
+    the point where the three normal lines meet; ``alpha_max`` the largest angular gap
+    between the normals (radians).
     """
 
     rho: float
@@ -117,12 +117,7 @@ def _as_feasible(feasible: Any, n: int) -> list[tuple[int, float, float]] | None
 def _as_center(center: Any) -> tuple[float, float] | None:
     if center is None:
         return None
-    try:
-        c = np.asarray(center, dtype=np.float64)
-    except (TypeError, ValueError, OverflowError):
-        raise GraspError("center: must be two finite numbers") from None
-    if c.shape != (2,) or not np.all(np.isfinite(c)):
-        raise GraspError("center: must be two finite numbers")
+    c = as_vector(center, "center", length=2)
     return float(c[0]), float(c[1])
 
 
@@ -169,10 +164,8 @@ def optimal_three_finger(
     PlanarGrasp, or a list of them with ``all_optimal=True``.
     """
     p = _as_polygon(polygon)
-    if metric not in _METRICS:
-        raise GraspError(f"metric: must be one of {_METRICS}, got {metric!r}")
-    if method not in _METHODS:
-        raise GraspError(f"method: must be one of {_METHODS}, got {method!r}")
+    metric = as_choice(metric, "metric", _METRICS)
+    method = as_choice(method, "method", _METHODS)
     feas = _as_feasible(feasible, p.shape[0])
     c = _as_center(center)
     all_optimal = as_flag(all_optimal, "all_optimal")

@@ -163,7 +163,7 @@ fn triangular_factor(a: &[f64], rows: usize, cols: usize) -> Vec<f64> {
         if vv < TINY_SQUARE {
             // H does not depend on |v|: a column far below the matrix's unit scale (1e-170 of
             // it) would square to 0 and reflect by NaN, so v is scaled up by a power of two.
-            let up = 2f64.powi(-length.log2().floor() as i32);
+            let up = 1.0 / crate::tol::power_of_two_below(length);
             v.iter_mut().for_each(|x| *x *= up);
             vv = dot(v, v);
         }
